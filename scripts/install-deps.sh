@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages that cspz's build, tests, benchmarks and experiments need.
+# Idempotent: packages already installed are skipped, and apt is not touched when none is missing.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build pkg-config time
+  libgtest-dev libgmock-dev libbenchmark-dev
+  libcli11-dev nlohmann-json3-dev libfmt-dev
+  libzstd-dev libxxhash-dev liblzma-dev libhdf5-dev libeigen3-dev libfftw3-dev
+  liburdfdom-dev liborocos-kdl-dev libfcl-dev libompl-dev libtbb-dev
+  libzfp-dev libroaring-dev libqhull-dev
+  python3 python3-matplotlib
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+echo "install-deps: installing ${missing[*]}" >&2
+sudo_cmd=()
+[ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
+export DEBIAN_FRONTEND=noninteractive
+"${sudo_cmd[@]}" apt-get update -qq
+"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

@@ -1,0 +1,1 @@
+cspz_add_test(core_test SOURCES grid_test.cpp status_test.cpp)
