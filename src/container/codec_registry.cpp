@@ -1,0 +1,66 @@
+// The codec registry: one line per codec and section. A new codec adds its line here.
+#include <string>
+
+#include "container/raw_codec.h"
+#include "cspz/codec.h"
+
+namespace cspz {
+
+namespace {
+
+template <typename Decoder>
+struct CodecEntry {
+  const char* name;
+  uint32_t id;
+  Result<std::unique_ptr<Decoder>> (*make)(const DecoderContext&);
+};
+
+constexpr CodecEntry<FieldDecoder> kFieldCodecs[] = {
+    {detail::kRawCodecName, detail::kRawFieldCodecId, &detail::make_raw_field_decoder},
+};
+
+constexpr CodecEntry<MaskDecoder> kMaskCodecs[] = {
+    {detail::kRawCodecName, detail::kRawMaskCodecId, &detail::make_raw_mask_decoder},
+};
+
+template <typename Decoder, size_t N>
+Result<std::unique_ptr<Decoder>> make_decoder(const CodecEntry<Decoder> (&codecs)[N], const DecoderContext& ctx) {
+  const SectionLayout& layout = ctx.metadata.section(ctx.section);
+  const std::string what = std::string(section_name(ctx.section)) + " codec '" + layout.codec + "' (id " +
+                           std::to_string(layout.codec_id) + ")";
+  for (const auto& c : codecs) {
+    if (c.id != layout.codec_id) continue;
+    if (layout.codec != c.name) return Status::corruption(what + ": id " + std::to_string(c.id) + " is '" + c.name + "'");
+    return c.make(ctx);
+  }
+  return Status::unsupported(what + " is not known to this cspz");
+}
+
+template <typename Decoder, size_t N>
+Result<uint32_t> find_id(const CodecEntry<Decoder> (&codecs)[N], Section s, std::string_view name) {
+  for (const auto& c : codecs) {
+    if (name == c.name) return c.id;
+  }
+  return Status::not_found(std::string("no ") + section_name(s) + " codec named '" + std::string(name) + "'");
+}
+
+}  // namespace
+
+Result<std::unique_ptr<FieldDecoder>> make_field_decoder(const DecoderContext& ctx) { return make_decoder(kFieldCodecs, ctx); }
+Result<std::unique_ptr<MaskDecoder>> make_mask_decoder(const DecoderContext& ctx) { return make_decoder(kMaskCodecs, ctx); }
+
+Result<std::unique_ptr<FieldDecoder>> make_field_decoder(const ContainerReader& reader) {
+  return make_field_decoder(DecoderContext{reader.metadata(), Section::kField, reader.tiling(Section::kField),
+                                           reader.stores_blocks(Section::kField)});
+}
+
+Result<std::unique_ptr<MaskDecoder>> make_mask_decoder(const ContainerReader& reader) {
+  return make_mask_decoder(DecoderContext{reader.metadata(), Section::kMask, reader.tiling(Section::kMask),
+                                          reader.stores_blocks(Section::kMask)});
+}
+
+Result<uint32_t> codec_id_of(Section section, std::string_view name) {
+  return section == Section::kField ? find_id(kFieldCodecs, section, name) : find_id(kMaskCodecs, section, name);
+}
+
+}  // namespace cspz

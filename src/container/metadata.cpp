@@ -1,0 +1,104 @@
+// ContainerMetadata <-> the JSON text of the metadata section (doc/format.md, "Metadata").
+#include <cmath>
+
+#include "container/json_fields.h"
+#include "cspz/container.h"
+
+namespace cspz {
+
+using nlohmann::json;
+
+const char* section_name(Section s) { return s == Section::kField ? "field" : "mask"; }
+
+Result<std::string> ContainerMetadata::to_json() const {
+  json axes = json::array();
+  for (const Axis& a : grid.axes()) axes.push_back({{"min_deg", a.min_deg}, {"max_deg", a.max_deg}, {"samples", a.samples}});
+  json robot = nullptr;
+  if (!robot_json.empty()) {
+    robot = json::parse(robot_json, nullptr, /*allow_exceptions=*/false);
+    if (robot.is_discarded()) return Status::invalid_argument("the robot description is not valid JSON");
+  }
+  json sections_json = json::object();
+  for (Section s : kSections) {
+    const SectionLayout& l = section(s);
+    sections_json[section_name(s)] = {
+        {"codec", l.codec}, {"codec_id", l.codec_id}, {"block_edge", l.block_edge},
+        {"params", l.params.is_null() ? json::object() : l.params}};
+  }
+  const json j = {{"format_version", kFormatVersion},
+                  {"tool_version", tool_version},
+                  {"grid", {{"axes", axes}}},
+                  {"field", {{"name", info.name}, {"unit", info.unit}, {"forbidden_fraction", forbidden_fraction}}},
+                  {"sections", sections_json},
+                  {"robot", robot}};
+  return j.dump(1, ' ', /*ensure_ascii=*/false, json::error_handler_t::replace);
+}
+
+Result<ContainerMetadata> ContainerMetadata::from_json(std::string_view text) {
+  using namespace detail;
+  const json j = json::parse(text.begin(), text.end(), nullptr, /*allow_exceptions=*/false);
+  if (j.is_discarded() || !j.is_object()) return Status::corruption("metadata is not a JSON object");
+  ContainerMetadata m;
+  CSPZ_ASSIGN_OR_RETURN(const int64_t version, json_int(j, "", "format_version"));
+  if (version != kFormatVersion) {
+    return Status::corruption("metadata says format version " + std::to_string(version) + ", the header " +
+                              std::to_string(kFormatVersion));
+  }
+  CSPZ_ASSIGN_OR_RETURN(m.tool_version, json_string(j, "", "tool_version"));
+
+  CSPZ_ASSIGN_OR_RETURN(const json* grid, json_object_member(j, "", "grid"));
+  CSPZ_ASSIGN_OR_RETURN(const json* axes, json_member(*grid, "grid", "axes"));
+  if (!axes->is_array() || axes->empty() || axes->size() > static_cast<size_t>(kMaxRank)) {
+    return Status::corruption("metadata key grid.axes is not an array of 1.." + std::to_string(kMaxRank) + " axes");
+  }
+  std::vector<Axis> grid_axes;
+  for (size_t a = 0; a < axes->size(); ++a) {
+    const json& ax = (*axes)[a];
+    const std::string path = "grid.axes[" + std::to_string(a) + "]";
+    if (!ax.is_object()) return Status::corruption("metadata key " + path + " is not an object");
+    Axis axis;
+    CSPZ_ASSIGN_OR_RETURN(axis.min_deg, json_number(ax, path, "min_deg"));
+    CSPZ_ASSIGN_OR_RETURN(axis.max_deg, json_number(ax, path, "max_deg"));
+    CSPZ_ASSIGN_OR_RETURN(axis.samples, json_int(ax, path, "samples"));
+    grid_axes.push_back(axis);
+  }
+  auto g = Grid::make(std::move(grid_axes));
+  if (!g.is_ok()) return Status::corruption("metadata grid: " + g.status().message());
+  m.grid = std::move(g).value();
+
+  CSPZ_ASSIGN_OR_RETURN(const json* field, json_object_member(j, "", "field"));
+  CSPZ_ASSIGN_OR_RETURN(m.info.name, json_string(*field, "field", "name"));
+  CSPZ_ASSIGN_OR_RETURN(m.info.unit, json_string(*field, "field", "unit"));
+  CSPZ_ASSIGN_OR_RETURN(m.forbidden_fraction, json_number(*field, "field", "forbidden_fraction"));
+  if (!(m.forbidden_fraction >= 0.0 && m.forbidden_fraction <= 1.0)) {
+    return Status::corruption("metadata field.forbidden_fraction lies outside [0, 1]");
+  }
+
+  CSPZ_ASSIGN_OR_RETURN(const json* sections, json_object_member(j, "", "sections"));
+  for (Section s : kSections) {
+    CSPZ_ASSIGN_OR_RETURN(const json* sec, json_object_member(*sections, "sections", section_name(s)));
+    const std::string path = std::string("sections.") + section_name(s);
+    SectionLayout& l = m.section(s);
+    CSPZ_ASSIGN_OR_RETURN(l.codec, json_string(*sec, path, "codec"));
+    CSPZ_ASSIGN_OR_RETURN(const int64_t id, json_int(*sec, path, "codec_id"));
+    if (id <= 0 || id > UINT32_MAX) return Status::corruption("metadata " + path + ".codec_id is out of range");
+    l.codec_id = static_cast<uint32_t>(id);
+    CSPZ_ASSIGN_OR_RETURN(l.block_edge, json_int_array(*sec, path, "block_edge", kMaxRank));
+    if (l.block_edge.size() != static_cast<size_t>(m.grid.rank())) {
+      return Status::corruption("metadata " + path + ".block_edge has " + std::to_string(l.block_edge.size()) +
+                                " entries for rank " + std::to_string(m.grid.rank()));
+    }
+    auto t = m.tiling(s);
+    if (!t.is_ok()) return Status::corruption("metadata " + path + ": " + t.status().message());
+    CSPZ_ASSIGN_OR_RETURN(const json* params, json_object_member(*sec, path, "params"));
+    l.params = *params;
+  }
+
+  CSPZ_ASSIGN_OR_RETURN(const json* robot, json_member(j, "", "robot"));
+  if (!robot->is_null()) m.robot_json = robot->dump();
+  return m;
+}
+
+Result<BlockTiling> ContainerMetadata::tiling(Section s) const { return BlockTiling::make(grid, section(s).block_edge); }
+
+}  // namespace cspz
