@@ -6,34 +6,15 @@
 
 #include <filesystem>
 #include <fstream>
-#include <iterator>
+
+#include "temp_dir.h"
 
 namespace cspz {
 namespace {
 
 namespace fs = std::filesystem;
-
-// A fresh, empty folder for one test, removed afterwards.
-class TempDir {
- public:
-  TempDir() {
-    path_ = fs::temp_directory_path() / ("cspz_io_test_" + std::to_string(::getpid()) + "_" +
-                                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  std::string file(const std::string& name) const { return (path_ / name).string(); }
-  size_t entries() const { return static_cast<size_t>(std::distance(fs::directory_iterator(path_), {})); }
-
- private:
-  fs::path path_;
-};
-
-std::vector<uint8_t> read_whole(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
+using testing::TempDir;
+using testing::read_file_bytes;
 
 TEST(MemoryFile, ReadsInPlaceAndChecksBounds) {
   std::vector<uint8_t> bytes{1, 2, 3, 4, 5};
@@ -72,8 +53,8 @@ TEST(AtomicFileWriter, CommitPublishesExactBytes) {
     EXPECT_EQ(w->size(), expected.size());
     ASSERT_TRUE(w->commit().is_ok());
   }
-  EXPECT_EQ(read_whole(path), expected);
-  EXPECT_EQ(dir.entries(), 1u);  // no temporary left
+  EXPECT_EQ(read_file_bytes(path), expected);
+  EXPECT_EQ(dir.entries(), std::vector<std::string>{"out.bin"});  // no temporary left
   auto f = PosixFile::open(path).value();
   std::span<const uint8_t> got;
   ASSERT_TRUE(f->read(0, expected.size(), &got, nullptr).is_ok());
@@ -89,8 +70,8 @@ TEST(AtomicFileWriter, UncommittedLeavesNothingAndKeepsTheOldFile) {
     ASSERT_TRUE(w->append(std::vector<uint8_t>(10, 1)).is_ok());
     EXPECT_TRUE(fs::exists(w->temp_path()));
   }
-  EXPECT_EQ(read_whole(path), (std::vector<uint8_t>{'o', 'l', 'd'}));
-  EXPECT_EQ(dir.entries(), 1u);
+  EXPECT_EQ(read_file_bytes(path), (std::vector<uint8_t>{'o', 'l', 'd'}));
+  EXPECT_EQ(dir.entries(), std::vector<std::string>{"out.bin"});
 }
 
 TEST(AtomicFileWriter, RejectsDirectoriesAndMissingFolders) {

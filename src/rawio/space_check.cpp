@@ -1,0 +1,47 @@
+#include "rawio/space_check.h"
+
+#include <cmath>
+
+#include "cspz/field.h"
+
+namespace cspz::detail {
+
+Status check_box_values(const std::string& source, const Grid& grid, const IndexBox& box, std::span<const float> field,
+                        std::span<const uint8_t> forbidden) {
+  const int rank = grid.rank();
+  Coord c = box.lo;
+  for (size_t k = 0; k < field.size(); ++k) {
+    const bool bad_mask = forbidden[k] > 1;
+    if (bad_mask || (!forbidden[k] && !std::isfinite(field[k]))) {
+      const std::string where = " at voxel " + voxel_to_string(c, rank);
+      if (bad_mask) {
+        return Status::invalid_argument(source + ": mask value " + std::to_string(forbidden[k]) + where +
+                                        " is neither 0 (free) nor 1 (forbidden)");
+      }
+      return Status::invalid_argument(source + ": field is " + (std::isnan(field[k]) ? "NaN" : "infinite") + where +
+                                      ", which the mask calls free");
+    }
+    for (int a = rank - 1; a >= 0; --a) {
+      if (++c[a] < box.hi[a]) break;
+      c[a] = box.lo[a];
+    }
+  }
+  return Status::ok();
+}
+
+Status check_box_arrays(const Grid& grid, const IndexBox& box, size_t field_size, size_t forbidden_size) {
+  for (int a = 0; a < grid.rank(); ++a) {
+    if (box.lo[a] < 0 || box.hi[a] > grid.shape()[a] || box.lo[a] >= box.hi[a]) {
+      return Status::invalid_argument("box [" + std::to_string(box.lo[a]) + ", " + std::to_string(box.hi[a]) +
+                                      ") on axis " + std::to_string(a + 1) + " is empty or outside the grid");
+    }
+  }
+  const auto n = static_cast<size_t>(box.voxels(grid.rank()));
+  if (field_size != n || forbidden_size != n) {
+    return Status::invalid_argument("box of " + std::to_string(n) + " voxels given arrays of " +
+                                    std::to_string(field_size) + " and " + std::to_string(forbidden_size));
+  }
+  return Status::ok();
+}
+
+}  // namespace cspz::detail
