@@ -11,6 +11,7 @@ Status pack_raw(const RawPackInput& input, const BoxSource& source, ContainerWri
   m.grid = input.grid;
   m.info = input.info;
   m.robot_json = input.robot_json;
+  m.tool_version = input.tool_version;
   m.section(Section::kField) = {kRawCodecName, kRawFieldCodecId, input.field_edge, nlohmann::json::object()};
   m.section(Section::kMask) = {kRawCodecName, kRawMaskCodecId, input.mask_edge, nlohmann::json::object()};
   CSPZ_ASSIGN_OR_RETURN(const BlockTiling field_tiling, m.tiling(Section::kField));

@@ -20,6 +20,7 @@ struct RawPackInput {
   std::string robot_json;
   std::vector<int64_t> field_edge;  // one per axis
   std::vector<int64_t> mask_edge;   // one per axis
+  std::string tool_version;         // empty: this build's (golden files pin it)
 };
 
 // Appends every block of both sections (interleaved when the tilings agree) and commits.

@@ -23,6 +23,16 @@ std::string base_of(const std::string& path) {
   return slash == std::string::npos ? path : path.substr(slash + 1);
 }
 
+// The process's umask, read once (umask() can only be read by setting it).
+mode_t process_umask() {
+  static const mode_t mask = [] {
+    const mode_t m = ::umask(022);
+    ::umask(m);
+    return m;
+  }();
+  return mask;
+}
+
 }  // namespace
 
 Status errno_status(const std::string& what, int err) {
@@ -49,6 +59,7 @@ Result<std::string> create_temp_beside(const std::string& path, int* fd) {
   buf.push_back('\0');
   const int f = ::mkstemp(buf.data());
   if (f < 0) return errno_status("cannot create a temporary file beside " + path, errno);
+  ::fchmod(f, 0666 & ~process_umask());  // mkstemp makes 0600; an output file gets the usual mode
   if (fd) {
     *fd = f;
   } else {

@@ -74,7 +74,7 @@ TEST(BoxDecoder, AnyBoxMatchesTheSourceForEveryRank) {
     }
     std::vector<uint8_t> bytes;
     auto w = ContainerWriter::create(std::make_unique<MemoryAppendFile>(&bytes)).value();
-    ASSERT_TRUE(detail::pack_raw({s.grid, s.info, "", fe, me}, detail::box_source_of(s), *w).is_ok());
+    ASSERT_TRUE(detail::pack_raw({s.grid, s.info, "", fe, me, ""}, detail::box_source_of(s), *w).is_ok());
     auto r = ContainerReader::open(MemoryFile::borrowing(bytes)).value();
     auto dec = detail::BoxDecoder::make(*r).value();
     for (int trial = 0; trial < 20; ++trial) {

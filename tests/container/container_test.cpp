@@ -3,38 +3,22 @@
 #include "cspz/container.h"
 
 #include <gtest/gtest.h>
-#include <xxhash.h>
 
 #include <cstring>
 
 #include "container/box_decoder.h"
 #include "container/raw_pack.h"
+#include "container_patch.h"
 
 namespace cspz {
 namespace {
 
-uint64_t le64(const std::vector<uint8_t>& b, size_t at) {
-  uint64_t v = 0;
-  for (int i = 0; i < 8; ++i) v |= static_cast<uint64_t>(b[at + i]) << (8 * i);
-  return v;
-}
-void set_le64(std::vector<uint8_t>& b, size_t at, uint64_t v) {
-  for (int i = 0; i < 8; ++i) b[at + i] = static_cast<uint8_t>(v >> (8 * i));
-}
-void set_le32(std::vector<uint8_t>& b, size_t at, uint32_t v) {
-  for (int i = 0; i < 4; ++i) b[at + i] = static_cast<uint8_t>(v >> (8 * i));
-}
-uint64_t xxh(const std::vector<uint8_t>& b, size_t at, size_t n) { return XXH64(b.data() + at, n, 0); }
-
-// Recomputes header, index and footer checksums after a test patched a field, so that the
-// reader gets past them to the check under test.
-void reseal(std::vector<uint8_t>& b) {
-  set_le64(b, 24, xxh(b, 0, 24));
-  const size_t footer = b.size() - 64;
-  const uint64_t index_at = le64(b, footer + 16), index_size = le64(b, footer + 24);
-  if (index_at <= b.size() && index_size <= b.size() - index_at) set_le64(b, footer + 40, xxh(b, index_at, index_size));
-  set_le64(b, footer + 48, xxh(b, footer, 48));
-}
+using testing::le64;
+using testing::reseal;
+using testing::set_le32;
+using testing::set_le64;
+using testing::with_entry;
+using testing::xxh;
 
 // A rank-3 space, 5 x 4 x 3, with a closed-form field and mask.
 SampledSpace small_space() {
@@ -53,7 +37,7 @@ SampledSpace small_space() {
 std::vector<uint8_t> pack_in_memory(const SampledSpace& s, std::vector<int64_t> field_edge, std::vector<int64_t> mask_edge) {
   std::vector<uint8_t> bytes;
   auto w = ContainerWriter::create(std::make_unique<MemoryAppendFile>(&bytes)).value();
-  const detail::RawPackInput in{s.grid, s.info, s.robot_json, std::move(field_edge), std::move(mask_edge)};
+  const detail::RawPackInput in{s.grid, s.info, s.robot_json, std::move(field_edge), std::move(mask_edge), ""};
   EXPECT_TRUE(detail::pack_raw(in, detail::box_source_of(s), *w).is_ok());
   return bytes;
 }
@@ -239,20 +223,11 @@ TEST(ContainerRejects, FooterPointingPastTheEndOrOverflowing) {
   expect_rejected(b, StatusCode::kCorruption, "footer");
 }
 
-// Patches entry `k` (over both sections) of the index and reseals.
-std::vector<uint8_t> with_entry(std::vector<uint8_t> b, size_t k, uint64_t offset, uint64_t size) {
-  const size_t i = static_cast<size_t>(le64(b, b.size() - 64 + 16));
-  set_le64(b, i + 40 + 24 * k, offset);
-  set_le64(b, i + 48 + 24 * k, size);
-  reseal(b);
-  return b;
-}
-
 TEST(ContainerRejects, BadIndexEntries) {
   const auto good = pack_in_memory(small_space(), {3, 4, 3}, {3, 4, 3});  // 2 blocks a section
   // file order: field 0 @32 (144 B), mask 0 @176 (5 B), field 1 @181 (96 B), mask 1 @277 (3 B);
   // index order: the field's entries, then the mask's
-  const size_t i = static_cast<size_t>(le64(good, good.size() - 64 + 16));
+  const size_t i = testing::index_offset(good);
   ASSERT_EQ(le64(good, i + 40 + 24 * 0), 32u);
   ASSERT_EQ(le64(good, i + 40 + 24 * 1), 181u);
   ASSERT_EQ(le64(good, i + 40 + 24 * 2), 176u);

@@ -35,7 +35,7 @@ TEST(Corruption, EveryFlippedByteAndEveryTruncation) {
   const SampledSpace s = tiny_space();
   std::vector<uint8_t> good;
   auto w = ContainerWriter::create(std::make_unique<MemoryAppendFile>(&good)).value();
-  ASSERT_TRUE(detail::pack_raw({s.grid, s.info, s.robot_json, {2, 3, 1}, {3, 2, 1}}, detail::box_source_of(s), *w).is_ok());
+  ASSERT_TRUE(detail::pack_raw({s.grid, s.info, s.robot_json, {2, 3, 1}, {3, 2, 1}, ""}, detail::box_source_of(s), *w).is_ok());
   ASSERT_TRUE(open_verify_decode(good, s).is_ok());
   size_t rejected = 0;
   for (size_t i = 0; i < good.size(); ++i) {

@@ -1,0 +1,96 @@
+// cspz info FILE [--json]: the grid, the codecs, the sizes, the ratio and the forbidden fraction.
+#include <fmt/format.h>
+
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "command.h"
+#include "cspz/container.h"
+
+namespace cspz::tool {
+namespace {
+
+// ratio_f32 compares the file with the field alone as float32 (4 bytes a voxel), the baseline
+// the paper's ratios use.
+nlohmann::json describe(const ContainerReader& r) {
+  const ContainerMetadata& m = r.metadata();
+  nlohmann::json axes = nlohmann::json::array();
+  for (const Axis& a : m.grid.axes()) axes.push_back({{"min_deg", a.min_deg}, {"max_deg", a.max_deg}, {"samples", a.samples}});
+  const uint64_t total = r.file().size();
+  nlohmann::json j = {{"format_version", kFormatVersion},
+                      {"tool_version", m.tool_version},
+                      {"rank", m.grid.rank()},
+                      {"axes", axes},
+                      {"voxels", m.grid.size()},
+                      {"field_name", m.info.name},
+                      {"field_unit", m.info.unit},
+                      {"total_bytes", total},
+                      {"ratio_f32", 4.0 * static_cast<double>(m.grid.size()) / static_cast<double>(total)},
+                      {"forbidden_fraction", m.forbidden_fraction}};
+  for (Section s : kSections) {
+    const std::string p = section_name(s);
+    j[p + "_codec"] = m.section(s).codec;
+    j[p + "_codec_id"] = m.section(s).codec_id;
+    j[p + "_block_edge"] = m.section(s).block_edge;
+    j[p + "_blocks"] = r.stores_blocks(s) ? r.tiling(s).block_count() : 0;
+    j[p + "_bytes"] = r.section_bytes(s);
+  }
+  return j;
+}
+
+std::string edge_text(const std::vector<int64_t>& edge) {
+  std::string s;
+  for (size_t i = 0; i < edge.size(); ++i) s += (i ? "x" : "") + std::to_string(edge[i]);
+  return s;
+}
+
+void print_text(const std::string& path, const ContainerReader& r) {
+  const ContainerMetadata& m = r.metadata();
+  std::cout << fmt::format("{}: cspz container, format {}, written by cspz {}\n", path, kFormatVersion, m.tool_version);
+  std::cout << fmt::format("grid       {} joints, {} voxels\n", m.grid.rank(), m.grid.size());
+  for (int a = 0; a < m.grid.rank(); ++a) {
+    const Axis& ax = m.grid.axis(a);
+    std::cout << fmt::format("  joint {}  {} .. {} deg, {} samples\n", a + 1, ax.min_deg, ax.max_deg, ax.samples);
+  }
+  std::cout << fmt::format("field      {} [{}]\n", m.info.name, m.info.unit);
+  for (Section s : kSections) {
+    const SectionLayout& l = m.section(s);
+    std::cout << fmt::format("{:<10} codec {} (id {}), blocks {}, {} blocks stored, {} bytes\n",
+                             std::string(section_name(s)) + " data", l.codec, l.codec_id, edge_text(l.block_edge),
+                             r.stores_blocks(s) ? r.tiling(s).block_count() : 0, r.section_bytes(s));
+  }
+  std::cout << fmt::format("forbidden  {:.4f} of the voxels\n", m.forbidden_fraction);
+  std::cout << fmt::format("total      {} bytes, ratio {:.4g} against the field as float32\n", r.file().size(),
+                           4.0 * static_cast<double>(m.grid.size()) / static_cast<double>(r.file().size()));
+}
+
+struct InfoOptions {
+  std::string path;
+  bool json = false;
+};
+
+int run_info(const InfoOptions& o) {
+  auto r = ContainerReader::open(o.path);
+  if (!r.is_ok()) {
+    print_error("info", r.status().to_string());
+    return exit_code_for(r.status());
+  }
+  if (o.json) {
+    std::cout << describe(*r.value()).dump(1) << "\n";
+  } else {
+    print_text(o.path, *r.value());
+  }
+  return 0;
+}
+
+CommandRegistration reg{"info", 40, [](CLI::App& root, int& exit_code) {
+  auto opts = std::make_shared<InfoOptions>();
+  auto* cmd = root.add_subcommand("info", "Describe a .cspz file: grid, codecs, sizes, ratio, forbidden fraction");
+  cmd->add_option("file", opts->path, "The .cspz file")->required();
+  cmd->add_flag("--json", opts->json, "Print one JSON object (rank, axes, field_codec, mask_codec, field_bytes, "
+                                      "mask_bytes, total_bytes, ratio_f32, forbidden_fraction, ...)");
+  cmd->callback([opts, &exit_code] { exit_code = run_info(*opts); });
+}};
+
+}  // namespace
+}  // namespace cspz::tool
