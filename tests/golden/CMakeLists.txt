@@ -1,0 +1,6 @@
+add_library(cspz_golden_spaces STATIC golden_spaces.cpp)
+target_link_libraries(cspz_golden_spaces PUBLIC cspz_all xxhash)
+add_executable(cspz_make_golden make_golden.cpp)
+target_link_libraries(cspz_make_golden PRIVATE cspz_golden_spaces)
+cspz_add_test(golden_test SOURCES golden_test.cpp LIBS cspz_golden_spaces)
+add_dependencies(golden_test cspz)
