@@ -60,4 +60,30 @@ Result<std::vector<int64_t>> json_int_array(const nlohmann::json& object, const 
   return out;
 }
 
+nlohmann::json axes_to_json(const Grid& grid) {
+  nlohmann::json axes = nlohmann::json::array();
+  for (const Axis& a : grid.axes()) axes.push_back({{"min_deg", a.min_deg}, {"max_deg", a.max_deg}, {"samples", a.samples}});
+  return axes;
+}
+
+Result<std::vector<Axis>> json_axes(const nlohmann::json& object, const std::string& path, const char* key) {
+  CSPZ_ASSIGN_OR_RETURN(const nlohmann::json* axes, json_member(object, path, key));
+  const std::string where = key_path(path, key);
+  if (!axes->is_array() || axes->empty() || axes->size() > static_cast<size_t>(kMaxRank)) {
+    return Status::corruption("metadata key " + where + " is not an array of 1.." + std::to_string(kMaxRank) + " axes");
+  }
+  std::vector<Axis> out;
+  for (size_t a = 0; a < axes->size(); ++a) {
+    const nlohmann::json& ax = (*axes)[a];
+    const std::string p = where + "[" + std::to_string(a) + "]";
+    if (!ax.is_object()) return Status::corruption("metadata key " + p + " is not an object");
+    Axis axis;
+    CSPZ_ASSIGN_OR_RETURN(axis.min_deg, json_number(ax, p, "min_deg"));
+    CSPZ_ASSIGN_OR_RETURN(axis.max_deg, json_number(ax, p, "max_deg"));
+    CSPZ_ASSIGN_OR_RETURN(axis.samples, json_int(ax, p, "samples"));
+    out.push_back(axis);
+  }
+  return out;
+}
+
 }  // namespace cspz::detail

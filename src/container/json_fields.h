@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "cspz/grid.h"
 #include "cspz/status.h"
 
 namespace cspz::detail {
@@ -21,5 +22,12 @@ Result<int64_t> json_int(const nlohmann::json& object, const std::string& path, 
 // An array of at most `max_size` integers.
 Result<std::vector<int64_t>> json_int_array(const nlohmann::json& object, const std::string& path, const char* key,
                                             size_t max_size);
+
+// The axes as [{"min_deg", "max_deg", "samples"}, ...], as the metadata, `cspz info --json` and
+// the .npy sidecar write them.
+nlohmann::json axes_to_json(const Grid& grid);
+// Parses such an array (the member `key` of `object`) of 1..kMaxRank axes; the grid is not yet
+// checked (Grid::make does that).
+Result<std::vector<Axis>> json_axes(const nlohmann::json& object, const std::string& path, const char* key);
 
 }  // namespace cspz::detail

@@ -11,8 +11,6 @@ using nlohmann::json;
 const char* section_name(Section s) { return s == Section::kField ? "field" : "mask"; }
 
 Result<std::string> ContainerMetadata::to_json() const {
-  json axes = json::array();
-  for (const Axis& a : grid.axes()) axes.push_back({{"min_deg", a.min_deg}, {"max_deg", a.max_deg}, {"samples", a.samples}});
   json robot = nullptr;
   if (!robot_json.empty()) {
     robot = json::parse(robot_json, nullptr, /*allow_exceptions=*/false);
@@ -27,7 +25,7 @@ Result<std::string> ContainerMetadata::to_json() const {
   }
   const json j = {{"format_version", kFormatVersion},
                   {"tool_version", tool_version},
-                  {"grid", {{"axes", axes}}},
+                  {"grid", {{"axes", detail::axes_to_json(grid)}}},
                   {"field", {{"name", info.name}, {"unit", info.unit}, {"forbidden_fraction", forbidden_fraction}}},
                   {"sections", sections_json},
                   {"robot", robot}};
@@ -47,21 +45,7 @@ Result<ContainerMetadata> ContainerMetadata::from_json(std::string_view text) {
   CSPZ_ASSIGN_OR_RETURN(m.tool_version, json_string(j, "", "tool_version"));
 
   CSPZ_ASSIGN_OR_RETURN(const json* grid, json_object_member(j, "", "grid"));
-  CSPZ_ASSIGN_OR_RETURN(const json* axes, json_member(*grid, "grid", "axes"));
-  if (!axes->is_array() || axes->empty() || axes->size() > static_cast<size_t>(kMaxRank)) {
-    return Status::corruption("metadata key grid.axes is not an array of 1.." + std::to_string(kMaxRank) + " axes");
-  }
-  std::vector<Axis> grid_axes;
-  for (size_t a = 0; a < axes->size(); ++a) {
-    const json& ax = (*axes)[a];
-    const std::string path = "grid.axes[" + std::to_string(a) + "]";
-    if (!ax.is_object()) return Status::corruption("metadata key " + path + " is not an object");
-    Axis axis;
-    CSPZ_ASSIGN_OR_RETURN(axis.min_deg, json_number(ax, path, "min_deg"));
-    CSPZ_ASSIGN_OR_RETURN(axis.max_deg, json_number(ax, path, "max_deg"));
-    CSPZ_ASSIGN_OR_RETURN(axis.samples, json_int(ax, path, "samples"));
-    grid_axes.push_back(axis);
-  }
+  CSPZ_ASSIGN_OR_RETURN(std::vector<Axis> grid_axes, json_axes(*grid, "grid", "axes"));
   auto g = Grid::make(std::move(grid_axes));
   if (!g.is_ok()) return Status::corruption("metadata grid: " + g.status().message());
   m.grid = std::move(g).value();

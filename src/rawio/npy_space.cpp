@@ -33,8 +33,7 @@ Result<std::shared_ptr<PosixFile>> open_input(const std::string& path) {
 Status read_meta(const std::string& path, const std::vector<int64_t>& shape, SampledSpace* s) {
   std::vector<Axis> axes;
   if (!exists(path)) {
-    for (const int64_t n : shape) axes.push_back(n == 1 ? Axis{0, 0, 1} : Axis{-90, 90, n});
-    CSPZ_ASSIGN_OR_RETURN(s->grid, Grid::make(std::move(axes)));
+    CSPZ_ASSIGN_OR_RETURN(s->grid, Grid::make(detail::default_axes(shape)));
     return Status::ok();
   }
   CSPZ_ASSIGN_OR_RETURN(auto file, open_input(path));
@@ -43,23 +42,16 @@ Status read_meta(const std::string& path, const std::vector<int64_t>& shape, Sam
   const json j = json::parse(text.begin(), text.end(), nullptr, /*allow_exceptions=*/false);
   if (j.is_discarded() || !j.is_object()) return Status::invalid_argument(path + ": not a JSON object");
   auto parse = [&]() -> Status {
-    CSPZ_ASSIGN_OR_RETURN(const json* ax, detail::json_member(j, "", "axes"));
-    if (!ax->is_array() || ax->size() != shape.size()) {
-      return Status::corruption("axes is not an array of " + std::to_string(shape.size()) + " axes (the array's rank)");
+    CSPZ_ASSIGN_OR_RETURN(axes, detail::json_axes(j, "", "axes"));
+    if (axes.size() != shape.size()) {
+      return Status::corruption("axes holds " + std::to_string(axes.size()) + " axes, the array has rank " +
+                                std::to_string(shape.size()));
     }
     for (size_t a = 0; a < shape.size(); ++a) {
-      const json& e = (*ax)[a];
-      const std::string p = "axes[" + std::to_string(a) + "]";
-      if (!e.is_object()) return Status::corruption(p + " is not an object");
-      Axis axis;
-      CSPZ_ASSIGN_OR_RETURN(axis.min_deg, detail::json_number(e, p, "min_deg"));
-      CSPZ_ASSIGN_OR_RETURN(axis.max_deg, detail::json_number(e, p, "max_deg"));
-      CSPZ_ASSIGN_OR_RETURN(axis.samples, detail::json_int(e, p, "samples"));
-      if (axis.samples != shape[a]) {
-        return Status::corruption(p + ".samples is " + std::to_string(axis.samples) + ", the array has " +
-                                  std::to_string(shape[a]));
+      if (axes[a].samples != shape[a]) {
+        return Status::corruption("axes[" + std::to_string(a) + "].samples is " + std::to_string(axes[a].samples) +
+                                  ", the array has " + std::to_string(shape[a]));
       }
-      axes.push_back(axis);
     }
     if (j.contains("field_name")) {
       CSPZ_ASSIGN_OR_RETURN(s->info.name, detail::json_string(j, "", "field_name"));
@@ -111,15 +103,13 @@ Status write_npy(const std::string& path, const SampledSpace& space) {
   if (!is_npy_path(path)) return Status::invalid_argument(path + ": an .npy path must end in .npy");
   CSPZ_RETURN_IF_ERROR(space.validate());
   std::vector<int64_t> shape(space.grid.shape().begin(), space.grid.shape().begin() + space.grid.rank());
-  json axes = json::array();
-  for (const Axis& a : space.grid.axes()) axes.push_back({{"min_deg", a.min_deg}, {"max_deg", a.max_deg}, {"samples", a.samples}});
   json robot = nullptr;
   if (!space.robot_json.empty()) {
     robot = json::parse(space.robot_json, nullptr, /*allow_exceptions=*/false);
     if (robot.is_discarded()) return Status::invalid_argument("the robot description is not valid JSON");
   }
   const std::string meta =
-      json{{"axes", axes}, {"field_name", space.info.name}, {"field_unit", space.info.unit}, {"robot", robot}}.dump(1) + "\n";
+      json{{"axes", detail::axes_to_json(space.grid)}, {"field_name", space.info.name}, {"field_unit", space.info.unit}, {"robot", robot}}.dump(1) + "\n";
 
   // All three are written before any is committed, so a failure leaves none behind.
   CSPZ_ASSIGN_OR_RETURN(auto field_out, AtomicFileWriter::create(path));

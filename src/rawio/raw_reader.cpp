@@ -56,10 +56,7 @@ Result<std::vector<Axis>> read_axes(hid_t root, const std::vector<int64_t>& shap
   const char* names[] = {"axis_min_deg", "axis_max_deg", "axis_samples"};
   int present = 0;
   for (const char* n : names) present += detail::has_attribute(root, n);
-  if (present == 0) {
-    for (const int64_t n : shape) axes.push_back(n == 1 ? Axis{0, 0, 1} : Axis{-90, 90, n});
-    return axes;
-  }
+  if (present == 0) return detail::default_axes(shape);
   CSPZ_ASSIGN_OR_RETURN(const auto lo, detail::read_double_array_attribute(root, names[0]));
   CSPZ_ASSIGN_OR_RETURN(const auto hi, detail::read_double_array_attribute(root, names[1]));
   CSPZ_ASSIGN_OR_RETURN(const auto samples, detail::read_int_array_attribute(root, names[2]));

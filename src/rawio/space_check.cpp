@@ -44,4 +44,10 @@ Status check_box_arrays(const Grid& grid, const IndexBox& box, size_t field_size
   return Status::ok();
 }
 
+std::vector<Axis> default_axes(const std::vector<int64_t>& shape) {
+  std::vector<Axis> axes;
+  for (const int64_t n : shape) axes.push_back(n == 1 ? Axis{0, 0, 1} : Axis{-90, 90, n});
+  return axes;
+}
+
 }  // namespace cspz::detail

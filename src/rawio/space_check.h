@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "cspz/grid.h"
 #include "cspz/status.h"
@@ -17,5 +18,9 @@ Status check_box_values(const std::string& source, const Grid& grid, const Index
 
 // kInvalidArgument unless box lies inside the grid and is non-empty and both arrays fit it.
 Status check_box_arrays(const Grid& grid, const IndexBox& box, size_t field_size, size_t forbidden_size);
+
+// The axes a raw file without axis information gets: -90..90 degrees on every axis of more
+// than one sample (the default robot's joint range), 0..0 on a one-sample axis.
+std::vector<Axis> default_axes(const std::vector<int64_t>& shape);
 
 }  // namespace cspz::detail

@@ -22,6 +22,7 @@ Status decompress_to_hdf5(const ContainerReader& r, const std::string& output) {
   const BlockTiling& tiling = r.tiling(Section::kField);
   std::vector<float> field;
   std::vector<uint8_t> forbidden;
+  const bool show_progress = stderr_is_terminal();
   for (int64_t b = 0; b < tiling.block_count(); ++b) {
     const IndexBox box = tiling.block_box(b);
     const auto n = static_cast<size_t>(box.voxels(m.grid.rank()));
@@ -29,6 +30,10 @@ Status decompress_to_hdf5(const ContainerReader& r, const std::string& output) {
     forbidden.resize(n);
     CSPZ_RETURN_IF_ERROR(decoder->decode_box(box, field, forbidden));
     CSPZ_RETURN_IF_ERROR(writer->write_box(box, field, forbidden));
+    const int64_t percent = 100 * (b + 1) / tiling.block_count();
+    if (show_progress && percent != 100 * b / tiling.block_count()) {
+      std::cerr << "\rcspz decompress: " << percent << "%" << (b + 1 == tiling.block_count() ? "\n" : "") << std::flush;
+    }
   }
   return writer->commit();
 }

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "command.h"
+#include "container/json_fields.h"
 #include "cspz/container.h"
 
 namespace cspz::tool {
@@ -14,13 +15,11 @@ namespace {
 // the paper's ratios use.
 nlohmann::json describe(const ContainerReader& r) {
   const ContainerMetadata& m = r.metadata();
-  nlohmann::json axes = nlohmann::json::array();
-  for (const Axis& a : m.grid.axes()) axes.push_back({{"min_deg", a.min_deg}, {"max_deg", a.max_deg}, {"samples", a.samples}});
   const uint64_t total = r.file().size();
   nlohmann::json j = {{"format_version", kFormatVersion},
                       {"tool_version", m.tool_version},
                       {"rank", m.grid.rank()},
-                      {"axes", axes},
+                      {"axes", detail::axes_to_json(m.grid)},
                       {"voxels", m.grid.size()},
                       {"field_name", m.info.name},
                       {"field_unit", m.info.unit},

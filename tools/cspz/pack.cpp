@@ -55,6 +55,18 @@ Status pack(const PackOptions& o) {
   }
   CSPZ_ASSIGN_OR_RETURN(input.field_edge, edges_for(input.grid, o.block, "--block"));
   CSPZ_ASSIGN_OR_RETURN(input.mask_edge, edges_for(input.grid, o.mask_block.empty() ? o.block : o.mask_block, "--mask-block"));
+  if (stderr_is_terminal()) {  // progress: the voxels read so far (twice over when the tilings differ)
+    const int64_t total = input.grid.size() * (input.field_edge == input.mask_edge ? 1 : 2);
+    source = [inner = std::move(source), total, done = int64_t{0}, shown = int64_t{-1}, rank = input.grid.rank()](
+                 const IndexBox& box, std::span<float> f, std::span<uint8_t> m) mutable {
+      done += box.voxels(rank);
+      if (100 * done / total != shown) {
+        shown = 100 * done / total;
+        std::cerr << "\rcspz pack: " << shown << "%" << (done == total ? "\n" : "") << std::flush;
+      }
+      return inner(box, f, m);
+    };
+  }
   CSPZ_ASSIGN_OR_RETURN(auto writer, ContainerWriter::create(o.output));
   return detail::pack_raw(input, source, *writer);
 }
