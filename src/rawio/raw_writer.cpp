@@ -15,19 +15,28 @@ using detail::H5Id;
 namespace {
 
 constexpr int64_t kChunkVoxels = int64_t{1} << 17;
-constexpr size_t kChunkCacheBytes = size_t{32} << 20;
+constexpr size_t kChunkCacheBytes = size_t{64} << 20;
 
-// Chunks of at most kChunkVoxels: the grid's shape with the longest axis halved until it fits.
+// Chunks of at most kChunkVoxels that waste little at the grid's upper edges (HDF5 stores an
+// edge chunk whole): trailing axes whole while they fit, the next axis cut into equal parts,
+// the leading axes 1. A 19^6 grid gets 1 x 1 x 19^4, which wastes nothing.
 std::array<hsize_t, kMaxRank> chunk_shape(const Grid& grid) {
   std::array<hsize_t, kMaxRank> c{};
-  for (int a = 0; a < grid.rank(); ++a) c[a] = static_cast<hsize_t>(grid.shape()[a]);
-  for (;;) {
-    hsize_t n = 1;
-    for (int a = 0; a < grid.rank(); ++a) n *= c[a];
-    if (n <= static_cast<hsize_t>(kChunkVoxels)) return c;
-    const auto longest = std::max_element(c.begin(), c.begin() + grid.rank());
-    *longest = (*longest + 1) / 2;
+  c.fill(1);
+  int64_t voxels = 1;
+  for (int a = grid.rank() - 1; a >= 0; --a) {
+    const int64_t n = grid.shape()[a];
+    if (voxels * n <= kChunkVoxels) {
+      c[a] = static_cast<hsize_t>(n);
+      voxels *= n;
+      continue;
+    }
+    const int64_t fit = kChunkVoxels / voxels;  // >= 1
+    const int64_t parts = (n + fit - 1) / fit;
+    c[a] = static_cast<hsize_t>((n + parts - 1) / parts);
+    break;
   }
+  return c;
 }
 
 Result<H5Id> create_dataset(hid_t file, const char* name, hid_t type, const Grid& grid) {
