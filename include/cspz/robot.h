@@ -1,0 +1,131 @@
+// Robot models: for a configuration (joint angles in degrees) a weight and whether the
+// configuration is forbidden (self-collision or collision with the scene).
+//
+// Two models: the built-in planar inchworm climber of DESIGN.md §3, and any serial chain of
+// revolute joints described in URDF (kinematics and gravity through KDL, collision through FCL).
+// A model serialises to JSON (model + scene), which travels into raw and compressed files and
+// rebuilds the same model through robot_from_json.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <span>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "cspz/field.h"
+#include "cspz/grid.h"
+#include "cspz/scene.h"
+#include "cspz/status.h"
+
+namespace cspz {
+
+// Which weight a model computes for a configuration.
+enum class FieldKind {
+  kTau1,       // the signed static torque at the torque joint (the inchworm's joint 1), N m
+  kMaxTorque,  // max over joints of |tau_i|, N m
+  kEffort,     // sum over joints of tau_i^2, N^2 m^2
+};
+
+const char* field_kind_name(FieldKind kind);  // "tau1", "max-torque", "effort"
+Result<FieldKind> parse_field_kind(std::string_view name);
+FieldInfo field_info_for(FieldKind kind);
+
+// Evaluation state for one thread: models keep solver scratch here, so an evaluator must not be
+// shared between threads (make one per thread; the model itself is immutable and shareable).
+class ConfigEvaluator {
+ public:
+  virtual ~ConfigEvaluator() = default;
+  // One configuration. REQUIRES: q_deg.size() == the model's dof().
+  virtual Status evaluate(std::span<const double> q_deg, double* value, bool* forbidden) = 0;
+  // Every voxel of `box`, in C order over the box, into field[] and forbidden[] (1 = forbidden).
+  // Reuses work along the grid: links before a joint are placed once for all its samples.
+  // The result at a voxel does not depend on the box it was evaluated in.
+  // REQUIRES: grid.rank() == dof(); box non-empty and inside the grid;
+  //           field.size() == forbidden.size() == box.voxels(grid.rank()).
+  virtual Status evaluate_box(const Grid& grid, const IndexBox& box, std::span<float> field,
+                              std::span<uint8_t> forbidden) = 0;
+};
+
+class RobotModel {
+ public:
+  virtual ~RobotModel() = default;
+  virtual int dof() const = 0;
+  // One axis per joint over the joint's range, `samples` samples each (REQUIRES: samples >= 2).
+  virtual std::vector<Axis> default_axes(int64_t samples) const = 0;
+  virtual std::unique_ptr<ConfigEvaluator> make_evaluator(FieldKind kind) const = 0;
+  // The model and its scene; robot_from_json(to_json()) rebuilds an equal model.
+  virtual nlohmann::json to_json() const = 0;
+  // The field's name and unit for this model ("tau1" at the URDF torque joint, ...).
+  virtual FieldInfo field_info(FieldKind kind) const { return field_info_for(kind); }
+
+  // Conveniences that build an evaluator per call (planners that query often keep one).
+  // REQUIRES: q_deg.size() == dof().
+  Status evaluate(std::span<const double> q_deg, FieldKind kind, double* value, bool* forbidden) const;
+  // A configuration whose evaluation fails counts as forbidden.
+  bool is_forbidden(std::span<const double> q_deg) const;
+};
+
+// Rebuilds a model from its to_json() form ("model": "inchworm" or "urdf").
+Result<std::unique_ptr<RobotModel>> robot_from_json(const nlohmann::json& j);
+
+// ---- The inchworm climber (DESIGN.md §3) ----
+
+inline constexpr int kInchwormMaxLinks = kMaxRank;
+
+struct InchwormParams {
+  int links = 6;               // n: links = joints; 1..kInchwormMaxLinks (the paper: 3..7)
+  double link_length = 0.10;   // m
+  double radius = 0.015;       // capsule radius, m
+  double joint1_x = 0.10;      // joint 1 sits at (joint1_x, 0) on the fixed foot
+  double link_mass = 0.05;     // kg, at each link's midpoint
+  double servo_mass = 0.066;   // kg, at each of joints 2..n
+  double foot_mass = 0.04;     // kg, the free foot at the tip
+  double gravity = 9.81;       // m/s^2, along -y
+  double joint_min_deg = -90;  // every joint's range
+  double joint_max_deg = 90;
+
+  // Positive lengths and radius, non-negative masses, min < max, finite everything.
+  Status validate() const;
+  bool operator==(const InchwormParams&) const = default;
+};
+
+Result<std::unique_ptr<RobotModel>> make_inchworm(const InchwormParams& params, const Scene& scene);
+
+struct PlanarPoint {
+  double x = 0, y = 0;
+};
+
+// Forward kinematics for planners and plots: the n + 1 joint positions P_0 (joint 1) .. P_n
+// (the free foot's tip) of a configuration. REQUIRES: q_deg.size() == params.links.
+std::vector<PlanarPoint> inchworm_joint_positions(const InchwormParams& params, std::span<const double> q_deg);
+
+// The inchworm as URDF, in the base frame's x–z plane (z up, joint axes along -y so that a
+// positive angle turns towards +z): base link "foot", links "link_1".."link_n" each with its
+// capsule as a cylinder plus two end spheres, tip link "free_foot" carrying the foot's mass.
+std::string inchworm_urdf(const InchwormParams& params);
+
+// ---- URDF robots ----
+
+struct UrdfRobotSpec {
+  std::string urdf_text;  // the URDF document itself (it travels inside the model's JSON)
+  std::string base_link;
+  std::string tip_link;
+  // The joint whose torque is tau1; empty: the first joint whose gravity torque is not
+  // identically zero.
+  std::string torque_joint;
+  // Link pairs never checked against each other (as SRDF's disable_collisions).
+  std::vector<std::pair<std::string, std::string>> allowed_pairs;
+  Scene scene = Scene::default_scene();
+};
+
+// Parses the URDF and builds the base-to-tip chain. Errors (exit 2 at the CLI): unparsable URDF,
+// unknown link or joint, tip not below base, a joint other than revolute, continuous or fixed,
+// a collision shape other than sphere, box or cylinder.
+Result<std::unique_ptr<RobotModel>> make_urdf_robot(const UrdfRobotSpec& spec);
+
+}  // namespace cspz

@@ -1,0 +1,153 @@
+#include "robot/inchworm_model.h"
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "robot/box_walk.h"
+#include "robot/inchworm_chain.h"
+#include "robot/json_fields.h"
+
+namespace cspz {
+
+Status InchwormParams::validate() const {
+  if (links < 1 || links > kInchwormMaxLinks) {
+    return Status::invalid_argument("inchworm needs 1.." + std::to_string(kInchwormMaxLinks) + " links, not " +
+                                    std::to_string(links));
+  }
+  const double positive[] = {link_length, radius, gravity};
+  for (double v : positive) {
+    if (!std::isfinite(v) || v <= 0) return Status::invalid_argument("inchworm lengths, radius and gravity must be positive");
+  }
+  const double masses[] = {link_mass, servo_mass, foot_mass};
+  for (double v : masses) {
+    if (!std::isfinite(v) || v < 0) return Status::invalid_argument("inchworm masses must be finite and not negative");
+  }
+  if (!std::isfinite(joint1_x)) return Status::invalid_argument("inchworm joint1_x must be finite");
+  if (!std::isfinite(joint_min_deg) || !std::isfinite(joint_max_deg) || !(joint_min_deg < joint_max_deg)) {
+    return Status::invalid_argument("inchworm joint range needs finite joint_min_deg < joint_max_deg");
+  }
+  return Status::ok();
+}
+
+namespace detail {
+namespace {
+
+double radians(double deg) { return deg * (std::numbers::pi / 180.0); }
+
+class InchwormEvaluator final : public ConfigEvaluator {
+ public:
+  InchwormEvaluator(const InchwormParams& params, const Scene& scene, FieldKind kind)
+      : chain_(params, scene), kind_(kind) {}
+
+  Status evaluate(std::span<const double> q_deg, double* value, bool* forbidden) override {
+    bool f = false;
+    for (int k = 0; k < chain_.links(); ++k) {
+      const double q = radians(q_deg[k]);
+      chain_.place(k, std::cos(q), std::sin(q));
+      f = f || chain_.link_collides(k);
+    }
+    *value = chain_.value(kind_);
+    *forbidden = f;
+    return Status::ok();
+  }
+
+  Status evaluate_box(const Grid& grid, const IndexBox& box, std::span<float> field,
+                      std::span<uint8_t> forbidden) override {
+    // cos/sin of every sample of every axis, computed as evaluate() computes them.
+    cos_.clear();
+    sin_.clear();
+    for (int a = 0; a < grid.rank(); ++a) {
+      offset_[a] = static_cast<int64_t>(cos_.size());
+      for (int64_t i = 0; i < grid.axis(a).samples; ++i) {
+        const double q = radians(grid.axis(a).angle_deg(i));
+        cos_.push_back(std::cos(q));
+        sin_.push_back(std::sin(q));
+      }
+    }
+    walk_box(grid.rank(), box, *this, field.data(), forbidden.data());
+    return Status::ok();
+  }
+
+  // The BoxWalk walker.
+  bool place(int joint, int64_t sample, bool prefix_forbidden) {
+    const size_t t = static_cast<size_t>(offset_[joint] + sample);
+    chain_.place(joint, cos_[t], sin_[t]);
+    return prefix_forbidden || chain_.link_collides(joint);
+  }
+  float leaf_value() const { return static_cast<float>(chain_.value(kind_)); }
+
+ private:
+  InchwormChain chain_;
+  FieldKind kind_;
+  std::vector<double> cos_, sin_;
+  int64_t offset_[kMaxRank] = {};
+};
+
+}  // namespace
+
+std::vector<Axis> InchwormModel::default_axes(int64_t samples) const {
+  return std::vector<Axis>(static_cast<size_t>(params_.links), Axis{params_.joint_min_deg, params_.joint_max_deg, samples});
+}
+
+std::unique_ptr<ConfigEvaluator> InchwormModel::make_evaluator(FieldKind kind) const {
+  return std::make_unique<InchwormEvaluator>(params_, scene_, kind);
+}
+
+nlohmann::json InchwormModel::to_json() const {
+  return {{"model", "inchworm"},
+          {"links", params_.links},
+          {"link_length", params_.link_length},
+          {"radius", params_.radius},
+          {"joint1_x", params_.joint1_x},
+          {"link_mass", params_.link_mass},
+          {"servo_mass", params_.servo_mass},
+          {"foot_mass", params_.foot_mass},
+          {"gravity", params_.gravity},
+          {"joint_min_deg", params_.joint_min_deg},
+          {"joint_max_deg", params_.joint_max_deg},
+          {"scene", scene_.to_json()}};
+}
+
+Result<std::unique_ptr<RobotModel>> inchworm_from_json(const nlohmann::json& j) {
+  JsonFields f(j, "inchworm model");
+  InchwormParams p;
+  f.optional_int("links", &p.links);
+  f.optional_number("link_length", &p.link_length);
+  f.optional_number("radius", &p.radius);
+  f.optional_number("joint1_x", &p.joint1_x);
+  f.optional_number("link_mass", &p.link_mass);
+  f.optional_number("servo_mass", &p.servo_mass);
+  f.optional_number("foot_mass", &p.foot_mass);
+  f.optional_number("gravity", &p.gravity);
+  f.optional_number("joint_min_deg", &p.joint_min_deg);
+  f.optional_number("joint_max_deg", &p.joint_max_deg);
+  f.ignore("model");
+  Scene scene = Scene::default_scene();
+  if (j.contains("scene")) {
+    CSPZ_ASSIGN_OR_RETURN(scene, Scene::from_json(j.at("scene")));
+    f.ignore("scene");
+  }
+  CSPZ_RETURN_IF_ERROR(f.finish());
+  return make_inchworm(p, scene);
+}
+
+}  // namespace detail
+
+Result<std::unique_ptr<RobotModel>> make_inchworm(const InchwormParams& params, const Scene& scene) {
+  CSPZ_RETURN_IF_ERROR(params.validate());
+  return std::unique_ptr<RobotModel>(std::make_unique<detail::InchwormModel>(params, scene));
+}
+
+std::vector<PlanarPoint> inchworm_joint_positions(const InchwormParams& params, std::span<const double> q_deg) {
+  detail::InchwormChain chain(params, Scene{});
+  std::vector<PlanarPoint> points{{chain.joint(0).x, chain.joint(0).y}};
+  for (int k = 0; k < params.links; ++k) {
+    const double q = detail::radians(q_deg[k]);
+    chain.place(k, std::cos(q), std::sin(q));
+    points.push_back({chain.joint(k + 1).x, chain.joint(k + 1).y});
+  }
+  return points;
+}
+
+}  // namespace cspz

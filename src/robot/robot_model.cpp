@@ -1,0 +1,28 @@
+#include <string>
+
+#include "cspz/robot.h"
+#include "robot/inchworm_model.h"
+
+namespace cspz {
+
+Status RobotModel::evaluate(std::span<const double> q_deg, FieldKind kind, double* value, bool* forbidden) const {
+  return make_evaluator(kind)->evaluate(q_deg, value, forbidden);
+}
+
+bool RobotModel::is_forbidden(std::span<const double> q_deg) const {
+  double value = 0;
+  bool forbidden = true;
+  if (!evaluate(q_deg, FieldKind::kTau1, &value, &forbidden).is_ok()) return true;
+  return forbidden;
+}
+
+Result<std::unique_ptr<RobotModel>> robot_from_json(const nlohmann::json& j) {
+  if (!j.is_object() || !j.contains("model") || !j.at("model").is_string()) {
+    return Status::invalid_argument("robot JSON needs a \"model\" string");
+  }
+  const std::string model = j.at("model").get<std::string>();
+  if (model == "inchworm") return detail::inchworm_from_json(j);
+  return Status::invalid_argument("unknown robot model \"" + model + "\" (expected inchworm or urdf)");
+}
+
+}  // namespace cspz

@@ -1,0 +1,84 @@
+#include "cspz/scene.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "robot/json_fields.h"
+
+namespace cspz {
+
+Scene Scene::default_scene() {
+  Scene s;
+  s.truss_x = 0.0;
+  s.boxes.push_back({0.0, 0.08, 0.20, 0.24});
+  return s;
+}
+
+namespace {
+
+// Reads [lo, hi] with lo < hi, both finite.
+Status read_range(const nlohmann::json& j, const std::string& where, double* lo, double* hi) {
+  if (!j.is_array() || j.size() != 2 || !j[0].is_number() || !j[1].is_number()) {
+    return Status::invalid_argument(where + " must be [min, max]");
+  }
+  *lo = j[0].get<double>();
+  *hi = j[1].get<double>();
+  if (!std::isfinite(*lo) || !std::isfinite(*hi) || !(*lo < *hi)) {
+    return Status::invalid_argument(where + " needs finite min < max");
+  }
+  return Status::ok();
+}
+
+}  // namespace
+
+Result<Scene> Scene::from_json(const nlohmann::json& j) {
+  Scene s;
+  detail::JsonFields f(j, "scene");
+  if (j.is_object() && j.contains("truss_x") && !j.at("truss_x").is_null()) {
+    double x = 0;
+    f.optional_number("truss_x", &x);
+    s.truss_x = x;
+  }
+  f.ignore("truss_x");
+  if (j.is_object() && j.contains("boxes")) {
+    f.ignore("boxes");
+    const auto& boxes = j.at("boxes");
+    if (!boxes.is_array()) return Status::invalid_argument("scene: \"boxes\" must be an array");
+    for (size_t i = 0; i < boxes.size(); ++i) {
+      const std::string where = "scene: box " + std::to_string(i);
+      detail::JsonFields bf(boxes[i], where);
+      const nlohmann::json* x = bf.required("x");
+      const nlohmann::json* y = bf.required("y");
+      CSPZ_RETURN_IF_ERROR(bf.finish());
+      SceneBox b;
+      CSPZ_RETURN_IF_ERROR(read_range(*x, where + " \"x\"", &b.x_min, &b.x_max));
+      CSPZ_RETURN_IF_ERROR(read_range(*y, where + " \"y\"", &b.y_min, &b.y_max));
+      s.boxes.push_back(b);
+    }
+  }
+  CSPZ_RETURN_IF_ERROR(f.finish());
+  return s;
+}
+
+nlohmann::json Scene::to_json() const {
+  nlohmann::json boxes = nlohmann::json::array();
+  for (const SceneBox& b : this->boxes) boxes.push_back({{"x", {b.x_min, b.x_max}}, {"y", {b.y_min, b.y_max}}});
+  nlohmann::json j{{"boxes", boxes}};
+  j["truss_x"] = truss_x ? nlohmann::json(*truss_x) : nlohmann::json(nullptr);
+  return j;
+}
+
+Result<Scene> load_scene_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return Status::not_found("cannot read scene file " + path);
+  std::stringstream text;
+  text << in.rdbuf();
+  const nlohmann::json j = nlohmann::json::parse(text.str(), nullptr, /*allow_exceptions=*/false);
+  if (j.is_discarded()) return Status::invalid_argument("scene file " + path + " is not valid JSON");
+  Result<Scene> s = Scene::from_json(j);
+  if (!s.is_ok()) return s.status().with_context(path);
+  return s;
+}
+
+}  // namespace cspz

@@ -1,0 +1,1 @@
+cspz_add_test(inchworm_test SOURCES inchworm_torque_test.cpp inchworm_collision_test.cpp scene_test.cpp)
