@@ -1,0 +1,1 @@
+cspz_add_test(sampler_test SOURCES sampler_test.cpp)
