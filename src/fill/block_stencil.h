@@ -1,0 +1,47 @@
+// The axis neighbours of the voxels of one block: which of the 2 * rank neighbours lie inside
+// the block, and their offsets in the block's dense C-order array.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "cspz/grid.h"
+
+namespace cspz::detail {
+
+// Bit 2a of a neighbour mask: the voxel has a neighbour at -1 along axis a; bit 2a + 1: at +1.
+using NeighbourMask = uint16_t;
+static_assert(sizeof(NeighbourMask) * 8 >= 2 * kMaxRank);
+
+class BlockStencil {
+ public:
+  // Recomputes the masks only when rank or shape differ from the last call.
+  // REQUIRES: 1 <= rank <= kMaxRank, shape[a] >= 1 for a < rank.
+  void reset(int rank, const Coord& shape);
+
+  int rank() const { return rank_; }
+  int64_t voxels() const { return voxels_; }
+  int64_t extent(int axis) const { return shape_[axis]; }
+  int64_t stride(int axis) const { return strides_[axis]; }
+  NeighbourMask mask(int64_t voxel) const { return masks_[voxel]; }
+
+  // Calls fn(neighbour) for each axis neighbour of `voxel` inside the block, in a fixed order:
+  // axis 0 first, on each axis the lower neighbour before the upper.
+  template <typename Fn>
+  void for_each_neighbour(int64_t voxel, Fn&& fn) const {
+    const NeighbourMask m = masks_[voxel];
+    for (int a = 0; a < rank_; ++a) {
+      if (m & (1u << (2 * a))) fn(voxel - strides_[a]);
+      if (m & (2u << (2 * a))) fn(voxel + strides_[a]);
+    }
+  }
+
+ private:
+  int rank_ = 0;
+  Coord shape_{};
+  Coord strides_{};
+  int64_t voxels_ = 0;
+  std::vector<NeighbourMask> masks_;
+};
+
+}  // namespace cspz::detail
