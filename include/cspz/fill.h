@@ -26,11 +26,14 @@ enum class FillMethod {
   // The harmonic (Laplace) extension: the discrete Laplacian is zero at every forbidden voxel,
   // free voxels are Dirichlet data, block faces are reflective (the DCT-II's even extension).
   kHarmonic,
+  // The biharmonic extension: the fill minimising the sum of squared Laplacians over the block
+  // (reflective faces), i.e. sum_k lambda_k^2 c_k^2 over its DCT-II coefficients c_k.
+  kBiharmonic,
 };
 
-// The name used on the command line (`--fill mean|neighbour|harmonic`).
+// The name used on the command line (`--fill mean|neighbour|harmonic|biharmonic`).
 const char* fill_method_name(FillMethod method);
-// "mean, neighbour, harmonic": for help texts.
+// "mean, neighbour, harmonic, biharmonic": for help texts.
 const char* fill_method_names();
 // An invalid-argument error naming the choices when `name` is none of them.
 Result<FillMethod> parse_fill_method(std::string_view name);
@@ -48,10 +51,12 @@ class FillScratch {
   FillScratch(FillScratch&&) noexcept;
   FillScratch& operator=(FillScratch&&) noexcept;
 
-  // Conjugate-gradient iterations of the last harmonic fill (0 after the other methods).
+  // Conjugate-gradient iterations of the last (bi)harmonic fill (0 after the other methods;
+  // the biharmonic fill counts its harmonic start too).
   int last_iterations() const;
-  // The largest |u - mean of its axis neighbours| over forbidden voxels when the last harmonic
-  // fill stopped, divided by the range of the block's free values (0 when that range is 0).
+  // max |r_v| / A_vv over forbidden voxels when the last (bi)harmonic solve stopped (for the
+  // harmonic fill: the distance of u_v from the mean of its axis neighbours), divided by the
+  // range of the block's free values; 0 when that range is 0 or after the other methods.
   double last_relative_residual() const;
 
   detail::FillBuffers& buffers() { return *buffers_; }
@@ -60,12 +65,14 @@ class FillScratch {
   std::unique_ptr<detail::FillBuffers> buffers_;
 };
 
-// The harmonic fill stops when every forbidden voxel is within this fraction of the block's
-// free-value range of the mean of its axis neighbours, ...
-inline constexpr double kHarmonicTolerance = 1e-5;
+// A (bi)harmonic solve stops when max |r_v| / A_vv (above) is at most this fraction of the
+// block's free-value range, ...
+inline constexpr double kFillTolerance = 1e-4;
 // ... or after this many conjugate-gradient iterations times the sum of the block's edges
-// (the iterations CG needs grow with the diameter of the forbidden region).
+// (the iterations CG needs grow with the diameter of the forbidden region, and with its
+// square for the biharmonic system).
 inline constexpr int kHarmonicIterationsPerEdge = 4;
+inline constexpr int kBiharmonicIterationsPerEdge = 40;
 
 // Gives the forbidden voxels of one block values that make it cheap to code with a DCT.
 // `values` and `forbidden` are dense C-order arrays over the block's true shape (shape[a] for

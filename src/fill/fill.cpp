@@ -16,14 +16,16 @@ const char* fill_method_name(FillMethod method) {
       return "neighbour";
     case FillMethod::kHarmonic:
       return "harmonic";
+    case FillMethod::kBiharmonic:
+      return "biharmonic";
   }
   return "unknown";
 }
 
-const char* fill_method_names() { return "mean, neighbour, harmonic"; }
+const char* fill_method_names() { return "mean, neighbour, harmonic, biharmonic"; }
 
 Result<FillMethod> parse_fill_method(std::string_view name) {
-  for (FillMethod m : {FillMethod::kMean, FillMethod::kNeighbour, FillMethod::kHarmonic}) {
+  for (FillMethod m : {FillMethod::kMean, FillMethod::kNeighbour, FillMethod::kHarmonic, FillMethod::kBiharmonic}) {
     if (name == fill_method_name(m)) return m;
   }
   return Status::invalid_argument("unknown fill method '" + std::string(name) + "' (choose one of " +
@@ -68,6 +70,9 @@ void fill_forbidden(FillMethod method, int rank, const Coord& shape, std::span<f
       return;
     case FillMethod::kHarmonic:
       detail::fill_harmonic(values, forbidden, buffers);
+      return;
+    case FillMethod::kBiharmonic:
+      detail::fill_biharmonic(values, forbidden, buffers);
       return;
   }
 }

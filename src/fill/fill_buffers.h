@@ -18,7 +18,9 @@ struct FillBuffers {
   std::vector<int32_t> queue;     // voxels in breadth-first order
   std::vector<float> direction;   // per voxel: the CG search direction (0 at free voxels)
   std::vector<float> residual;    // per forbidden voxel, in the order of `queue`
-  std::vector<float> product;     // per forbidden voxel: the Laplacian applied to `direction`
+  std::vector<float> product;     // per forbidden voxel: the system matrix times `direction`
+  std::vector<float> laplacian;   // per voxel (biharmonic): the Laplacian of `direction`
+  std::vector<int32_t> ring;      // biharmonic: the free voxels next to a forbidden voxel
   int last_iterations = 0;
   double last_relative_residual = 0.0;
 };
@@ -30,5 +32,6 @@ void fill_mean(std::span<float> values, std::span<const uint8_t> forbidden, Fill
 // order they were valued, buffers.label their pass numbers.
 int64_t fill_neighbour(std::span<float> values, std::span<const uint8_t> forbidden, FillBuffers& buffers);
 void fill_harmonic(std::span<float> values, std::span<const uint8_t> forbidden, FillBuffers& buffers);
+void fill_biharmonic(std::span<float> values, std::span<const uint8_t> forbidden, FillBuffers& buffers);
 
 }  // namespace cspz::detail

@@ -130,7 +130,22 @@ std::vector<double> reference_neighbour_fill(const Block& block) {
   return out;
 }
 
-std::vector<double> reference_harmonic_fill(const Block& block) {
+namespace {
+
+DenseSolve solve_dense(const Block& block, const Eigen::MatrixXd& a, const Eigen::VectorXd& b,
+                       const std::vector<int64_t>& unknowns) {
+  const auto lu = a.fullPivLu();
+  DenseSolve out;
+  out.values.assign(block.values.begin(), block.values.end());
+  const Eigen::VectorXd x = lu.solve(b);
+  for (size_t r = 0; r < unknowns.size(); ++r) out.values[unknowns[r]] = x(static_cast<Eigen::Index>(r));
+  out.inverse_norm = lu.inverse().cwiseAbs().rowwise().sum().maxCoeff();
+  return out;
+}
+
+}  // namespace
+
+DenseSolve reference_harmonic_fill(const Block& block) {
   const int64_t n = block.voxels();
   std::vector<int64_t> unknown(static_cast<size_t>(n), -1);
   int64_t m = 0;
@@ -150,17 +165,45 @@ std::vector<double> reference_harmonic_fill(const Block& block) {
       }
     }
   }
-  const Eigen::VectorXd x = a.fullPivLu().solve(b);
-  std::vector<double> out(block.values.begin(), block.values.end());
+  std::vector<int64_t> unknowns;
   for (int64_t i = 0; i < n; ++i) {
-    if (block.forbidden[i]) out[i] = x(unknown[i]);
+    if (block.forbidden[i]) unknowns.push_back(i);
   }
-  return out;
+  return solve_dense(block, a, b, unknowns);
 }
 
-double laplacian_at(const Block& block, const std::vector<float>& x, int64_t voxel) {
+DenseSolve reference_biharmonic_fill(const Block& block) {
+  const int64_t n = block.voxels();
+  Eigen::MatrixXd lap = Eigen::MatrixXd::Zero(n, n);
+  for (int64_t i = 0; i < n; ++i) {
+    for (int64_t u : neighbours_of(block, i)) {
+      lap(i, u) += 1.0;
+      lap(i, i) -= 1.0;
+    }
+  }
+  const Eigen::MatrixXd bilap = lap * lap;
+  std::vector<int64_t> unknowns, knowns;
+  for (int64_t i = 0; i < n; ++i) (block.forbidden[i] ? unknowns : knowns).push_back(i);
+  const auto m = static_cast<Eigen::Index>(unknowns.size());
+  Eigen::MatrixXd a(m, m);
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(m);
+  for (Eigen::Index r = 0; r < m; ++r) {
+    for (Eigen::Index c = 0; c < m; ++c) a(r, c) = bilap(unknowns[r], unknowns[c]);
+    for (int64_t k : knowns) b(r) -= bilap(unknowns[r], k) * block.values[k];
+  }
+  return solve_dense(block, a, b, unknowns);
+}
+
+double laplacian_at(const Block& block, const std::vector<double>& x, int64_t voxel) {
   double sum = 0.0;
-  for (int64_t u : neighbours_of(block, voxel)) sum += static_cast<double>(x[u]) - x[voxel];
+  for (int64_t u : neighbours_of(block, voxel)) sum += x[u] - x[voxel];
+  return sum;
+}
+
+double bilaplacian_at(const Block& block, const std::vector<double>& x, int64_t voxel) {
+  double sum = 0.0;
+  const double here = laplacian_at(block, x, voxel);
+  for (int64_t u : neighbours_of(block, voxel)) sum += laplacian_at(block, x, u) - here;
   return sum;
 }
 

@@ -29,10 +29,22 @@ Block random_block(int rank, const Coord& shape, double forbidden_probability, d
 std::vector<double> reference_mean_fill(const Block& block);
 // Neighbour fill: literal passes over the whole block until every voxel is valued.
 std::vector<double> reference_neighbour_fill(const Block& block);
+
+// The exact solution of a fill's linear system A x_F = b over the forbidden voxels F, and
+// ||A^-1||_inf, which bounds |x - exact| by ||A^-1||_inf * max |A x - b| for any x.
+struct DenseSolve {
+  std::vector<double> values;
+  double inverse_norm = 0.0;
+};
 // Harmonic fill: the Laplace system assembled as a dense matrix and solved by Eigen.
-std::vector<double> reference_harmonic_fill(const Block& block);
+DenseSolve reference_harmonic_fill(const Block& block);
+// Biharmonic fill: the Neumann Laplacian L of the whole block as a dense matrix, then
+// (L L)_FF x_F = -(L L)_F,free x_free solved by Eigen.
+DenseSolve reference_biharmonic_fill(const Block& block);
 
 // Sum over in-block neighbours u of (x_u - x_v), in double.
-double laplacian_at(const Block& block, const std::vector<float>& x, int64_t voxel);
+double laplacian_at(const Block& block, const std::vector<double>& x, int64_t voxel);
+// The same Laplacian applied twice.
+double bilaplacian_at(const Block& block, const std::vector<double>& x, int64_t voxel);
 
 }  // namespace cspz::test

@@ -15,7 +15,8 @@ namespace {
 using test::Block;
 using test::random_block;
 
-constexpr FillMethod kAllMethods[] = {FillMethod::kMean, FillMethod::kNeighbour, FillMethod::kHarmonic};
+constexpr FillMethod kAllMethods[] = {FillMethod::kMean, FillMethod::kNeighbour, FillMethod::kHarmonic,
+                                      FillMethod::kBiharmonic};
 
 std::vector<float> filled(FillMethod method, const Block& block, FillScratch* scratch) {
   std::vector<float> v = block.values;
@@ -154,33 +155,73 @@ TEST(NeighbourFill, PassesAreJacobiNotGaussSeidel) {
   EXPECT_EQ(v[2], 4.0f);
 }
 
-TEST(HarmonicFill, LaplacianVanishesAndMatchesDenseSolve) {
+// For both solved fills on small random blocks of rank 1..4: the stopping rule held (the
+// operator, applied by the test's own code, is ~0 at every forbidden voxel relative to its
+// diagonal) and the values match a dense solve within the bound that the residual implies.
+void check_solved_fill(FillMethod method, int max_rank, int iterations_per_edge,
+                       test::DenseSolve (*reference)(const Block&),
+                       double (*op)(const Block&, const std::vector<double>&, int64_t), double (*diagonal)(double)) {
   std::mt19937 rng(5);
   FillScratch scratch;
   int checked = 0;
-  for (int rank = 1; rank <= 4; ++rank) {
+  for (int rank = 1; rank <= max_rank; ++rank) {
     for (int trial = 0; trial < 25; ++trial) {
-      const Block b = random_block(rank, random_shape(rank, rank == 1 ? 40 : (rank == 2 ? 14 : 6), rng),
+      const Block b = random_block(rank, random_shape(rank, rank == 1 ? 40 : (rank == 2 ? 12 : 5), rng),
                                    0.2 + 0.025 * trial, 0.5, rng);
       if (!has_free_and_forbidden(b)) continue;
       const double range = free_range(b);
-      const std::vector<float> v = filled(FillMethod::kHarmonic, b, &scratch);
+      const std::vector<float> v = filled(method, b, &scratch);
+      const std::vector<double> x(v.begin(), v.end());
       int64_t edge_sum = 0;
       for (int a = 0; a < rank; ++a) edge_sum += b.shape[a];
-      EXPECT_LE(scratch.last_iterations(), kHarmonicIterationsPerEdge * edge_sum);
-      EXPECT_LE(scratch.last_relative_residual(), kHarmonicTolerance);
-      const std::vector<double> want = test::reference_harmonic_fill(b);
+      EXPECT_LE(scratch.last_iterations(), (kHarmonicIterationsPerEdge + iterations_per_edge) * edge_sum);
+      EXPECT_LE(scratch.last_relative_residual(), kFillTolerance);
+      const test::DenseSolve want = reference(b);
+      double residual = 0.0;
       for (int64_t i = 0; i < b.voxels(); ++i) {
         if (!b.forbidden[i]) continue;
-        const double d = static_cast<double>(test::neighbours_of(b, i).size());
-        ASSERT_LE(std::abs(test::laplacian_at(b, v, i)) / d, 2 * kHarmonicTolerance * range + 1e-6)
-            << "rank " << rank << " voxel " << i;
-        ASSERT_NEAR(v[i], want[i], 1e-3 * range + 1e-6) << "rank " << rank << " voxel " << i;
+        const double r = std::abs(op(b, x, i));
+        const double d = diagonal(static_cast<double>(test::neighbours_of(b, i).size()));
+        ASSERT_LE(r / d, 1.5 * kFillTolerance * range + 1e-5)
+            << fill_method_name(method) << " rank " << rank << " voxel " << i;
+        residual = std::max(residual, r);
+      }
+      for (int64_t i = 0; i < b.voxels(); ++i) {
+        ASSERT_NEAR(v[i], want.values[i], want.inverse_norm * residual * 1.001 + 1e-9)
+            << fill_method_name(method) << " rank " << rank << " voxel " << i;
       }
       ++checked;
     }
   }
   EXPECT_GT(checked, 60);
+}
+
+TEST(HarmonicFill, LaplacianVanishesAndMatchesDenseSolve) {
+  check_solved_fill(FillMethod::kHarmonic, 4, 0, test::reference_harmonic_fill, test::laplacian_at,
+                    [](double d) { return d; });
+}
+
+TEST(BiharmonicFill, BilaplacianVanishesAndMatchesDenseSolve) {
+  check_solved_fill(FillMethod::kBiharmonic, 3, kBiharmonicIterationsPerEdge, test::reference_biharmonic_fill,
+                    test::bilaplacian_at, [](double d) { return d * d + d; });
+}
+
+// Gaps at least two voxels from the block's ends in a cubic 1-D field are filled by that cubic
+// (L L of a cubic is 0 away from the ends); the harmonic fill would fill them linearly.
+TEST(BiharmonicFill, ReproducesCubicFieldIn1D) {
+  Block b;
+  b.rank = 1;
+  b.shape[0] = 32;
+  b.values.resize(32);
+  b.forbidden.assign(32, 0);
+  const auto cubic = [](double t) { return 1e-3 * (t - 5) * (t - 14) * (t - 25) + 0.5; };
+  for (int i = 0; i < 32; ++i) b.values[i] = static_cast<float>(cubic(i));
+  for (int i : {2, 3, 4, 5, 9, 10, 11, 12, 13, 14, 15, 20, 26, 27, 28, 29}) {
+    b.forbidden[i] = 1;
+    b.values[i] = NAN;
+  }
+  const std::vector<float> v = filled(FillMethod::kBiharmonic, b, nullptr);
+  for (int i = 0; i < 32; ++i) EXPECT_NEAR(v[i], cubic(i), 2e-3 * kFillTolerance * 40 + 1e-5) << i;
 }
 
 // Gaps between free voxels of a linear 1-D field are filled linearly (the harmonic functions
