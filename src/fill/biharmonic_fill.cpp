@@ -1,6 +1,4 @@
 // The biharmonic fill: the fill that minimises the squared Laplacian of the block.
-#include <bit>
-
 #include "fill/conjugate_gradients.h"
 
 namespace cspz::detail {
@@ -12,20 +10,8 @@ namespace {
 // lap[w] = (L x)_w for every w in F (queue[0, m)) and in the ring.
 void laplacian_on_support(const BlockStencil& stencil, const float* x, const int32_t* q, int64_t m,
                           const std::vector<int32_t>& ring, float* lap) {
-  const auto at = [&](int32_t w) {
-    double sum = 0.0;
-    stencil.for_each_neighbour(w, [&](int64_t u) { sum += x[u]; });
-    lap[w] = static_cast<float>(sum - std::popcount(stencil.mask(w)) * static_cast<double>(x[w]));
-  };
-  for (int64_t k = 0; k < m; ++k) at(q[k]);
-  for (int32_t w : ring) at(w);
-}
-
-// (L lap)_v for a forbidden v.
-double laplacian_at(const BlockStencil& stencil, const float* lap, int32_t v) {
-  double sum = 0.0;
-  stencil.for_each_neighbour(v, [&](int64_t u) { sum += lap[u]; });
-  return sum - std::popcount(stencil.mask(v)) * static_cast<double>(lap[v]);
+  for (int64_t k = 0; k < m; ++k) lap[q[k]] = static_cast<float>(stencil.laplacian(x, q[k]));
+  for (int32_t w : ring) lap[w] = static_cast<float>(stencil.laplacian(x, w));
 }
 
 }  // namespace
@@ -61,14 +47,14 @@ void fill_biharmonic(std::span<float> values, std::span<const uint8_t> forbidden
   float* lap = buffers.laplacian.data();
   laplacian_on_support(stencil, values.data(), q, m, buffers.ring, lap);
   buffers.residual.resize(static_cast<size_t>(m));
-  for (int64_t k = 0; k < m; ++k) buffers.residual[k] = static_cast<float>(-laplacian_at(stencil, lap, q[k]));
+  for (int64_t k = 0; k < m; ++k) buffers.residual[k] = static_cast<float>(-stencil.laplacian(lap, q[k]));
   const auto diagonal = [&](int64_t k) {
-    const double d = std::popcount(stencil.mask(q[k]));
+    const double d = stencil.degree(q[k]);
     return d * d + d;
   };
   const auto apply = [&](const float* p, float* ap) {
     laplacian_on_support(stencil, p, q, m, buffers.ring, lap);
-    for (int64_t k = 0; k < m; ++k) ap[k] = static_cast<float>(laplacian_at(stencil, lap, q[k]));
+    for (int64_t k = 0; k < m; ++k) ap[k] = static_cast<float>(stencil.laplacian(lap, q[k]));
   };
   SolveLimits second_limits = limits;
   second_limits.max_iterations = kBiharmonicIterationsPerEdge * (limits.max_iterations / kHarmonicIterationsPerEdge);

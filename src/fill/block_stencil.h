@@ -24,6 +24,29 @@ class BlockStencil {
   int64_t extent(int axis) const { return shape_[axis]; }
   int64_t stride(int axis) const { return strides_[axis]; }
   NeighbourMask mask(int64_t voxel) const { return masks_[voxel]; }
+  // The number of in-block axis neighbours of `voxel` (the bits set in its mask).
+  int degree(int64_t voxel) const { return degrees_[voxel]; }
+
+  // The sum of x over the 2 * rank axis neighbours of `voxel`, where a neighbour beyond a block
+  // face is the mirror image of `voxel` across it (x[voxel] itself). So the Laplacian with
+  // reflective faces is mirrored_neighbour_sum(x, v) - 2 * rank * x[v]. Branch-free: faces
+  // are common in small blocks.
+  template <typename T>
+  double mirrored_neighbour_sum(const T* x, int64_t voxel) const {
+    const uint32_t m = masks_[voxel];
+    double sum = 0.0;
+    for (int a = 0; a < rank_; ++a) {
+      const int64_t down = strides_[a] & -static_cast<int64_t>((m >> (2 * a)) & 1u);
+      const int64_t up = strides_[a] & -static_cast<int64_t>((m >> (2 * a + 1)) & 1u);
+      sum += static_cast<double>(x[voxel - down]) + static_cast<double>(x[voxel + up]);
+    }
+    return sum;
+  }
+  // The Laplacian with reflective faces at `voxel`.
+  template <typename T>
+  double laplacian(const T* x, int64_t voxel) const {
+    return mirrored_neighbour_sum(x, voxel) - 2.0 * rank_ * static_cast<double>(x[voxel]);
+  }
 
   // Calls fn(neighbour) for each axis neighbour of `voxel` inside the block, in a fixed order:
   // axis 0 first, on each axis the lower neighbour before the upper.
@@ -42,6 +65,7 @@ class BlockStencil {
   Coord strides_{};
   int64_t voxels_ = 0;
   std::vector<NeighbourMask> masks_;
+  std::vector<uint8_t> degrees_;
 };
 
 }  // namespace cspz::detail

@@ -42,13 +42,15 @@ SolveReport conjugate_gradients(std::span<float> values, int64_t m, FillBuffers&
   float* p = buffers.direction.data();
   float* r = buffers.residual.data();
   float* ap = buffers.product.data();
+  buffers.inverse_diagonal.resize(static_cast<size_t>(m));
+  float* inv = buffers.inverse_diagonal.data();
   for (size_t i = 0; i < n; ++i) p[i] = 0.0f;
   double rz = 0.0, worst = 0.0;
   for (int64_t k = 0; k < m; ++k) {
-    const double d = diagonal(k);
-    p[q[k]] = static_cast<float>(r[k] / d);
-    rz += r[k] * (r[k] / d);
-    worst = std::max(worst, std::abs(r[k]) / d);
+    inv[k] = static_cast<float>(1.0 / diagonal(k));
+    p[q[k]] = r[k] * inv[k];
+    rz += static_cast<double>(r[k]) * p[q[k]];
+    worst = std::max(worst, static_cast<double>(std::abs(r[k]) * inv[k]));
   }
   SolveReport report;
   while (worst > limits.stop && report.iterations < limits.max_iterations) {
@@ -64,12 +66,11 @@ SolveReport conjugate_gradients(std::span<float> values, int64_t m, FillBuffers&
       values[v] = static_cast<float>(values[v] + alpha * p[v]);
       const double res = r[k] - alpha * ap[k];
       r[k] = static_cast<float>(res);
-      const double d = diagonal(k);
-      rz_next += res * (res / d);
-      worst = std::max(worst, std::abs(res) / d);
+      rz_next += res * res * inv[k];
+      worst = std::max(worst, std::abs(res) * inv[k]);
     }
     const double beta = rz_next / rz;
-    for (int64_t k = 0; k < m; ++k) p[q[k]] = static_cast<float>(r[k] / diagonal(k) + beta * p[q[k]]);
+    for (int64_t k = 0; k < m; ++k) p[q[k]] = static_cast<float>(r[k] * inv[k] + beta * p[q[k]]);
     rz = rz_next;
     ++report.iterations;
   }

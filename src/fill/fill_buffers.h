@@ -18,6 +18,7 @@ struct FillBuffers {
   std::vector<int32_t> queue;     // voxels in breadth-first order
   std::vector<float> direction;   // per voxel: the CG search direction (0 at free voxels)
   std::vector<float> residual;    // per forbidden voxel, in the order of `queue`
+  std::vector<float> inverse_diagonal;  // per forbidden voxel: the CG preconditioner
   std::vector<float> product;     // per forbidden voxel: the system matrix times `direction`
   std::vector<float> laplacian;   // per voxel (biharmonic): the Laplacian of `direction`
   std::vector<int32_t> ring;      // biharmonic: the free voxels next to a forbidden voxel

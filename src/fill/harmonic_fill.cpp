@@ -1,6 +1,4 @@
 // The harmonic fill: a discrete Laplace equation over the forbidden voxels.
-#include <bit>
-
 #include "fill/conjugate_gradients.h"
 
 namespace cspz::detail {
@@ -16,18 +14,10 @@ SolveReport solve_harmonic(std::span<float> values, int64_t m, FillBuffers& buff
   const BlockStencil& stencil = buffers.stencil;
   const int32_t* q = buffers.queue.data();
   buffers.residual.resize(static_cast<size_t>(m));
-  for (int64_t k = 0; k < m; ++k) {
-    double sum = 0.0;
-    stencil.for_each_neighbour(q[k], [&](int64_t u) { sum += values[u]; });
-    buffers.residual[k] = static_cast<float>(sum - std::popcount(stencil.mask(q[k])) * static_cast<double>(values[q[k]]));
-  }
-  const auto diagonal = [&](int64_t k) { return static_cast<double>(std::popcount(stencil.mask(q[k]))); };
+  for (int64_t k = 0; k < m; ++k) buffers.residual[k] = static_cast<float>(stencil.laplacian(values.data(), q[k]));
+  const auto diagonal = [&](int64_t k) { return static_cast<double>(stencil.degree(q[k])); };
   const auto apply = [&](const float* p, float* ap) {
-    for (int64_t k = 0; k < m; ++k) {
-      double sum = 0.0;
-      stencil.for_each_neighbour(q[k], [&](int64_t u) { sum += p[u]; });
-      ap[k] = static_cast<float>(std::popcount(stencil.mask(q[k])) * static_cast<double>(p[q[k]]) - sum);
-    }
+    for (int64_t k = 0; k < m; ++k) ap[k] = static_cast<float>(-stencil.laplacian(p, q[k]));
   };
   return conjugate_gradients(values, m, buffers, apply, diagonal, limits);
 }
