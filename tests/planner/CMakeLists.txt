@@ -1,0 +1,4 @@
+cspz_add_test(planner_local_test SOURCES local_planner_test.cpp)
+cspz_add_test(planner_roadmap_test SOURCES roadmap_test.cpp)
+cspz_add_test(planner_grid_test SOURCES grid_planner_test.cpp)
+cspz_add_test(planner_ompl_test SOURCES ompl_test.cpp)
