@@ -1,0 +1,50 @@
+// The default task: the climbing step the paper describes, picked from the free space.
+#include <vector>
+
+#include "cspz/planner.h"
+
+namespace cspz {
+
+Result<ClimbingTask> choose_climbing_task(const SpaceView& space, const FootPosition& foot,
+                                          const ClimbingScene& scene) {
+  const Grid& grid = space.grid();
+  const int rank = grid.rank();
+  std::vector<double> q(static_cast<size_t>(rank));
+  ClimbingTask task;
+  bool have_start = false;
+  bool have_goal = false;
+  Coord voxel{};
+  // Invariant: voxel is the voxel of flat index f (C order, last axis fastest).
+  for (int64_t f = 0; f < grid.size(); ++f) {
+    if (f > 0) {
+      for (int a = rank - 1; a >= 0; --a) {
+        if (++voxel[a] < grid.shape()[a]) break;
+        voxel[a] = 0;
+      }
+    }
+    bool free = false;
+    CSPZ_RETURN_IF_ERROR(space.is_free_at(voxel, &free));
+    if (!free) continue;
+    grid.angles_of(voxel, q);
+    const std::array<double, 2> p = foot(q);
+    const bool touches = p[0] >= scene.truss_face_x && p[0] <= scene.truss_face_x + scene.contact_band;
+    if (!touches) continue;
+    if (!have_start || p[1] < task.start_foot[1]) {
+      have_start = true;
+      task.start = voxel;
+      task.start_foot = p;
+    }
+    if (p[1] > scene.obstacle_top_y && (!have_goal || p[1] < task.goal_foot[1])) {
+      have_goal = true;
+      task.goal = voxel;
+      task.goal_foot = p;
+    }
+  }
+  if (!have_start) return Status::invalid_argument("no free configuration puts the free foot on the truss");
+  if (!have_goal) {
+    return Status::invalid_argument("no free configuration puts the free foot on the truss above the obstacle");
+  }
+  return task;
+}
+
+}  // namespace cspz

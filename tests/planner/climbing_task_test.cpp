@@ -1,0 +1,44 @@
+// Choosing the default climbing step, with a foot position simple enough to work out by hand.
+#include <gtest/gtest.h>
+
+#include "cspz/planner.h"
+
+namespace cspz {
+namespace {
+
+// Two joints over [0, 100] degrees in steps of 10; the foot sits at (q1 / 1000, q2 / 100) m.
+SampledSpace plane() {
+  SampledSpace s;
+  s.grid = Grid::make({{0, 100, 11}, {0, 100, 11}}).value();
+  s.field.assign(121, 1.0f);
+  s.forbidden.assign(121, 0);
+  return s;
+}
+
+std::array<double, 2> foot(std::span<const double> q) { return {q[0] / 1000.0, q[1] / 100.0}; }
+
+TEST(ClimbingTask, LowestTouchingFootAndLowestAboveTheObstacle) {
+  SampledSpace s = plane();
+  // Contact band x in [0, 0.03]: q1 in {0, 10, 20, 30}. Forbid the lowest foot at q1 = 0..20,
+  // so the start is q1 = 30, q2 = 0; forbid q2 = 30 (y 0.3) at q1 = 0, so the lowest foot above
+  // y = 0.25 is at q1 = 10, q2 = 30.
+  for (int64_t i = 0; i <= 2; ++i) s.forbidden[static_cast<size_t>(s.grid.flat_index(Coord{i, 0}))] = 1;
+  s.forbidden[static_cast<size_t>(s.grid.flat_index(Coord{0, 3}))] = 1;
+  const InMemorySpace view(s);
+  const ClimbingScene scene{0.0, 0.03, 0.25};
+  const ClimbingTask task = choose_climbing_task(view, foot, scene).value();
+  EXPECT_EQ(task.start, (Coord{3, 0}));
+  EXPECT_EQ(task.goal, (Coord{1, 3}));
+  EXPECT_DOUBLE_EQ(task.start_foot[0], 0.03);
+  EXPECT_DOUBLE_EQ(task.goal_foot[1], 0.3);
+}
+
+TEST(ClimbingTask, NoFootholdIsAnError) {
+  SampledSpace s = plane();
+  const InMemorySpace view(s);
+  EXPECT_FALSE(choose_climbing_task(view, foot, ClimbingScene{0.5, 0.03, 0.25}).is_ok());  // truss beyond reach
+  EXPECT_FALSE(choose_climbing_task(view, foot, ClimbingScene{0.0, 0.03, 2.0}).is_ok());   // obstacle too high
+}
+
+}  // namespace
+}  // namespace cspz
