@@ -4,12 +4,12 @@
 #include <functional>
 #include <limits>
 #include <queue>
-#include <unordered_map>
 #include <utility>
 
 #include "cspz/planner.h"
 #include "planner/endpoints.h"
 #include "planner/neighbourhood.h"
+#include "planner/voxel_index_map.h"
 
 namespace cspz {
 
@@ -33,8 +33,8 @@ class TouchedVoxels {
 
   // The node of `voxel` (flat index `flat`), reading its free bit and value on first touch.
   Result<int64_t> node_of(const Coord& voxel, int64_t flat) {
-    const auto [it, inserted] = index_.try_emplace(flat, static_cast<int64_t>(nodes_.size()));
-    if (!inserted) return it->second;
+    const auto [index, inserted] = index_.find_or_insert(flat, static_cast<int64_t>(nodes_.size()));
+    if (!inserted) return index;
     SearchNode n;
     n.flat = flat;
     CSPZ_RETURN_IF_ERROR(space_.is_free_at(voxel, &n.free));
@@ -44,14 +44,14 @@ class TouchedVoxels {
       ++stats_->values_read;
     }
     nodes_.push_back(n);
-    return it->second;
+    return index;
   }
   SearchNode& operator[](int64_t i) { return nodes_[static_cast<size_t>(i)]; }
 
  private:
   const SpaceView& space_;
   GridSearchStats* stats_;
-  std::unordered_map<int64_t, int64_t> index_;
+  detail::VoxelIndexMap index_;
   std::vector<SearchNode> nodes_;
 };
 

@@ -2,8 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <random>
 
 #include "cspz/planner.h"
+#include "planner/voxel_index_map.h"
 #include "test_spaces.h"
 
 namespace cspz {
@@ -93,6 +95,20 @@ TEST(GridPlanner, ReadsEachVoxelOnceAndReportsIt) {
   EXPECT_TRUE(stopped.stopped_early);
   EXPECT_FALSE(stopped.found);
   EXPECT_EQ(limited.voxels_expanded, 3);
+}
+
+TEST(VoxelIndexMap, KeepsEveryKeyThroughGrowth) {
+  detail::VoxelIndexMap map;
+  std::map<int64_t, int64_t> reference;
+  std::mt19937_64 rng(1);
+  for (int64_t i = 0; i < 50000; ++i) {
+    const auto key = static_cast<int64_t>(rng() % 200000);  // repeats as well as new keys
+    const auto [value, inserted] = map.find_or_insert(key, i);
+    const auto [it, new_in_reference] = reference.try_emplace(key, i);
+    EXPECT_EQ(inserted, new_in_reference);
+    EXPECT_EQ(value, it->second);
+  }
+  EXPECT_EQ(map.size(), static_cast<int64_t>(reference.size()));
 }
 
 TEST(GridPlanner, StartEqualsGoalAndBadEndpoints) {
