@@ -60,8 +60,6 @@ class RobotModel {
   virtual std::unique_ptr<ConfigEvaluator> make_evaluator(FieldKind kind) const = 0;
   // The model and its scene; robot_from_json(to_json()) rebuilds an equal model.
   virtual nlohmann::json to_json() const = 0;
-  // The field's name and unit for this model ("tau1" at the URDF torque joint, ...).
-  virtual FieldInfo field_info(FieldKind kind) const { return field_info_for(kind); }
 
   // Conveniences that build an evaluator per call (planners that query often keep one).
   // REQUIRES: q_deg.size() == dof().

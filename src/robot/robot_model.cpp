@@ -2,6 +2,7 @@
 
 #include "cspz/robot.h"
 #include "robot/inchworm_model.h"
+#include "robot/urdf_model.h"
 
 namespace cspz {
 
@@ -22,6 +23,7 @@ Result<std::unique_ptr<RobotModel>> robot_from_json(const nlohmann::json& j) {
   }
   const std::string model = j.at("model").get<std::string>();
   if (model == "inchworm") return detail::inchworm_from_json(j);
+  if (model == "urdf") return detail::urdf_robot_from_json(j);
   return Status::invalid_argument("unknown robot model \"" + model + "\" (expected inchworm or urdf)");
 }
 

@@ -24,7 +24,7 @@ class InMemoryConsumer final : public BlockConsumer {
 Result<SampledSpace> sample_in_memory(const RobotModel& model, const Grid& grid, const SampleOptions& options) {
   SampledSpace space;
   space.grid = grid;
-  space.info = model.field_info(options.field);
+  space.info = field_info_for(options.field);
   space.robot_json = model.to_json().dump();
   try {
     space.field.resize(static_cast<size_t>(grid.size()));

@@ -1,1 +1,4 @@
 cspz_add_test(inchworm_test SOURCES inchworm_torque_test.cpp inchworm_collision_test.cpp scene_test.cpp)
+cspz_add_test(urdf_test SOURCES urdf_inchworm_test.cpp urdf_arm_test.cpp)
+find_package(Eigen3 REQUIRED NO_MODULE)
+target_link_libraries(urdf_test PRIVATE Eigen3::Eigen)

@@ -1,0 +1,154 @@
+#include "robot/urdf_chain.h"
+
+#include <console_bridge/console.h>
+
+#include <algorithm>
+#include <cmath>
+#include <kdl/rigidbodyinertia.hpp>
+#include <kdl/rotationalinertia.hpp>
+#include <kdl/segment.hpp>
+#include <numbers>
+#include <urdf_parser/urdf_parser.h>
+
+namespace cspz::detail {
+namespace {
+
+// Collects urdfdom's console messages during a parse so that the error can quote them.
+class CapturedLog final : public console_bridge::OutputHandler {
+ public:
+  CapturedLog() : previous_(console_bridge::getOutputHandler()) { console_bridge::useOutputHandler(this); }
+  ~CapturedLog() override { console_bridge::useOutputHandler(previous_); }
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && first_error_.empty()) first_error_ = text;
+  }
+  const std::string& first_error() const { return first_error_; }
+
+ private:
+  console_bridge::OutputHandler* previous_;
+  std::string first_error_;
+};
+
+KDL::Vector to_kdl(const urdf::Vector3& v) { return {v.x, v.y, v.z}; }
+
+KDL::Frame to_kdl(const urdf::Pose& p) {
+  return {KDL::Rotation::Quaternion(p.rotation.x, p.rotation.y, p.rotation.z, p.rotation.w), to_kdl(p.position)};
+}
+
+// The link's inertia in its own frame: URDF gives the mass, the centre of mass and the
+// rotational inertia about it in the inertial frame.
+KDL::RigidBodyInertia link_inertia(const urdf::Link& link) {
+  if (!link.inertial) return KDL::RigidBodyInertia::Zero();
+  const urdf::Inertial& in = *link.inertial;
+  const KDL::Frame origin = to_kdl(in.origin);
+  const KDL::RigidBodyInertia at_com(in.mass, KDL::Vector::Zero(),
+                                     KDL::RotationalInertia(in.ixx, in.iyy, in.izz, in.ixy, in.ixz, in.iyz));
+  return origin * at_com;
+}
+
+// Rounds a limit converted to degrees to 1e-9 degrees, so that -pi/2 reads as -90.
+double limit_deg(double rad) { return std::round(rad * (180.0 / std::numbers::pi) * 1e9) / 1e9; }
+
+Result<std::vector<CollisionShape>> link_shapes(const urdf::Link& link) {
+  std::vector<CollisionShape> shapes;
+  for (const auto& c : link.collision_array) {
+    if (!c || !c->geometry) continue;
+    CollisionShape s;
+    s.origin = to_kdl(c->origin);
+    switch (c->geometry->type) {
+      case urdf::Geometry::SPHERE:
+        s.kind = CollisionShape::Kind::kSphere;
+        s.size[0] = static_cast<const urdf::Sphere&>(*c->geometry).radius;
+        break;
+      case urdf::Geometry::BOX: {
+        const auto& b = static_cast<const urdf::Box&>(*c->geometry);
+        s.kind = CollisionShape::Kind::kBox;
+        s.size[0] = b.dim.x;
+        s.size[1] = b.dim.y;
+        s.size[2] = b.dim.z;
+        break;
+      }
+      case urdf::Geometry::CYLINDER: {
+        const auto& y = static_cast<const urdf::Cylinder&>(*c->geometry);
+        s.kind = CollisionShape::Kind::kCylinder;
+        s.size[0] = y.radius;
+        s.size[1] = y.length;
+        break;
+      }
+      default:
+        return Status::unsupported("link '" + link.name +
+                                   "' has a mesh collision shape; only sphere, box and cylinder are supported");
+    }
+    shapes.push_back(s);
+  }
+  return shapes;
+}
+
+}  // namespace
+
+Result<UrdfChain> build_urdf_chain(const std::string& urdf_text, const std::string& base, const std::string& tip) {
+  urdf::ModelInterfaceSharedPtr model;
+  {
+    CapturedLog log;
+    model = urdf::parseURDF(urdf_text);
+    if (!model) {
+      return Status::invalid_argument("cannot parse the URDF" + (log.first_error().empty() ? "" : ": " + log.first_error()));
+    }
+  }
+  if (!model->getLink(base)) return Status::not_found("the URDF has no link named '" + base + "' (base)");
+  if (!model->getLink(tip)) return Status::not_found("the URDF has no link named '" + tip + "' (tip)");
+
+  // The links from tip up to base.
+  std::vector<urdf::LinkConstSharedPtr> path;
+  for (urdf::LinkConstSharedPtr l = model->getLink(tip); l; l = l->getParent()) {
+    path.push_back(l);
+    if (l->name == base) break;
+  }
+  if (path.back()->name != base) return Status::invalid_argument("link '" + tip + "' is not below base link '" + base + "'");
+  std::reverse(path.begin(), path.end());
+
+  UrdfChain out;
+  for (size_t i = 0; i < path.size(); ++i) {
+    const urdf::Link& link = *path[i];
+    ChainLink cl;
+    cl.name = link.name;
+    CSPZ_ASSIGN_OR_RETURN(cl.shapes, link_shapes(link));
+    if (i > 0) {
+      const urdf::Joint& j = *link.parent_joint;
+      const KDL::Frame to_joint = to_kdl(j.parent_to_joint_origin_transform);
+      KDL::Joint kj(j.name, KDL::Joint::Fixed);
+      switch (j.type) {
+        case urdf::Joint::FIXED:
+          break;
+        case urdf::Joint::REVOLUTE:
+        case urdf::Joint::CONTINUOUS: {
+          // KDL turns about the axis through the joint's origin, both in the parent's frame.
+          kj = KDL::Joint(j.name, to_joint.p, to_joint.M * to_kdl(j.axis), KDL::Joint::RotAxis);
+          MovableJoint mj{j.name};
+          if (j.type == urdf::Joint::REVOLUTE) {
+            if (!j.limits) return Status::invalid_argument("revolute joint '" + j.name + "' has no limits");
+            mj.min_deg = limit_deg(j.limits->lower);
+            mj.max_deg = limit_deg(j.limits->upper);
+            if (!(mj.min_deg < mj.max_deg)) {
+              return Status::invalid_argument("joint '" + j.name + "' has an empty range (lower >= upper)");
+            }
+          }
+          out.joints.push_back(mj);
+          break;
+        }
+        default: {
+          const char* kind = j.type == urdf::Joint::PRISMATIC ? "prismatic" : j.type == urdf::Joint::FLOATING ? "floating"
+                             : j.type == urdf::Joint::PLANAR ? "planar" : "of unknown type";
+          return Status::unsupported("joint '" + j.name + "' is " + kind +
+                                     "; only revolute, continuous and fixed joints are supported");
+        }
+      }
+      out.chain.addSegment(KDL::Segment(link.name, kj, to_joint, link_inertia(link)));
+    }
+    cl.moved_by = static_cast<int>(out.joints.size());
+    out.links.push_back(std::move(cl));
+  }
+  if (out.joints.empty()) return Status::invalid_argument("the chain from '" + base + "' to '" + tip + "' has no movable joint");
+  return out;
+}
+
+}  // namespace cspz::detail

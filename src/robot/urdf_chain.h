@@ -1,0 +1,45 @@
+// A URDF's base-to-tip chain as cspz uses it: a KDL chain built from urdfdom's model (we build
+// it ourselves; Debian's kdl_parser needs ROS 1), the movable joints with their limits, and the
+// links along the chain with their collision primitives.
+#pragma once
+
+#include <kdl/chain.hpp>
+#include <string>
+#include <vector>
+
+#include "cspz/status.h"
+
+namespace cspz::detail {
+
+// One collision element of a link, posed in the link's frame.
+struct CollisionShape {
+  enum class Kind { kSphere, kBox, kCylinder };
+  Kind kind = Kind::kSphere;
+  double size[3] = {0, 0, 0};  // sphere: radius; box: x, y, z edges; cylinder: radius, length
+  KDL::Frame origin;
+};
+
+struct ChainLink {
+  std::string name;
+  // The link moves with movable joints 0..moved_by - 1; 0 when it is fixed to the base.
+  int moved_by = 0;
+  std::vector<CollisionShape> shapes;
+};
+
+struct MovableJoint {
+  std::string name;
+  double min_deg = -180, max_deg = 180;  // from the URDF limits; a continuous joint spans -180..180
+};
+
+struct UrdfChain {
+  KDL::Chain chain;                  // segment k carries links[k + 1]
+  std::vector<MovableJoint> joints;  // base to tip
+  std::vector<ChainLink> links;      // links[0] is the base; link i > 0 is the tip of segment i - 1
+};
+
+// Parses `urdf_text` and builds the chain from `base` down to `tip`. Errors name the link, joint
+// or shape: unknown link, tip not below base, a prismatic/floating/planar joint, a revolute joint
+// with an empty range, a mesh collision shape, a chain without movable joints.
+Result<UrdfChain> build_urdf_chain(const std::string& urdf_text, const std::string& base, const std::string& tip);
+
+}  // namespace cspz::detail

@@ -1,0 +1,93 @@
+#include <algorithm>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/halfspace.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <set>
+
+#include "robot/urdf_model.h"
+
+namespace cspz::detail {
+namespace {
+
+std::shared_ptr<fcl::CollisionGeometryd> fcl_geometry(const CollisionShape& s) {
+  std::shared_ptr<fcl::CollisionGeometryd> g;
+  switch (s.kind) {
+    case CollisionShape::Kind::kSphere:
+      g = std::make_shared<fcl::Sphered>(s.size[0]);
+      break;
+    case CollisionShape::Kind::kBox:
+      g = std::make_shared<fcl::Boxd>(s.size[0], s.size[1], s.size[2]);
+      break;
+    case CollisionShape::Kind::kCylinder:
+      g = std::make_shared<fcl::Cylinderd>(s.size[0], s.size[1]);
+      break;
+  }
+  g->computeLocalAABB();
+  return g;
+}
+
+// The scene in the base frame: plane x = base x, plane y (up) = base z.
+std::vector<UrdfCollisionPlan::SceneObject> fcl_scene(const Scene& scene) {
+  std::vector<UrdfCollisionPlan::SceneObject> out;
+  if (scene.truss_x) {
+    // Solid where n . p < d: x < truss_x.
+    auto h = std::make_shared<fcl::Halfspaced>(fcl::Vector3d(1, 0, 0), *scene.truss_x);
+    h->computeLocalAABB();
+    out.push_back({h, KDL::Frame::Identity()});
+  }
+  for (const SceneBox& b : scene.boxes) {
+    auto box = std::make_shared<fcl::Boxd>(b.x_max - b.x_min, kSceneBoxDepth, b.y_max - b.y_min);
+    box->computeLocalAABB();
+    out.push_back({box, KDL::Frame(KDL::Vector((b.x_min + b.x_max) / 2, 0, (b.y_min + b.y_max) / 2))});
+  }
+  return out;
+}
+
+}  // namespace
+
+Result<UrdfCollisionPlan> plan_urdf_collisions(const UrdfChain& chain, const UrdfRobotSpec& spec) {
+  auto link_index = [&](const std::string& name) {
+    for (size_t i = 0; i < chain.links.size(); ++i) {
+      if (chain.links[i].name == name) return static_cast<int>(i);
+    }
+    return -1;
+  };
+  std::set<std::pair<int, int>> allowed;
+  for (const auto& [a, b] : spec.allowed_pairs) {
+    const int ia = link_index(a), ib = link_index(b);
+    if (ia < 0 || ib < 0) {
+      return Status::not_found("allowed pair (" + a + ", " + b + ") names link '" + (ia < 0 ? a : b) +
+                               "', which is not on the chain from '" + spec.base_link + "' to '" + spec.tip_link + "'");
+    }
+    allowed.insert({std::min(ia, ib), std::max(ia, ib)});
+  }
+
+  UrdfCollisionPlan plan;
+  for (size_t l = 0; l < chain.links.size(); ++l) {
+    for (const CollisionShape& s : chain.links[l].shapes) plan.shapes.push_back({static_cast<int>(l), fcl_geometry(s), s.origin});
+  }
+  plan.scene = fcl_scene(spec.scene);
+  const size_t joints = chain.joints.size();
+  plan.pairs.resize(joints);
+  plan.scene_pairs.resize(joints);
+  const int n_shapes = static_cast<int>(plan.shapes.size());
+  for (int a = 0; a < n_shapes; ++a) {
+    const int la = plan.shapes[static_cast<size_t>(a)].link;
+    const int moved_a = chain.links[static_cast<size_t>(la)].moved_by;
+    // Links fixed to the base are mounted on the scene: only moving links meet it.
+    if (moved_a > 0) {
+      for (int o = 0; o < static_cast<int>(plan.scene.size()); ++o) plan.scene_pairs[static_cast<size_t>(moved_a - 1)].push_back({a, o});
+    }
+    for (int b = a + 1; b < n_shapes; ++b) {
+      const int lb = plan.shapes[static_cast<size_t>(b)].link;
+      // Same link, adjacent links (one joint apart) and allowed pairs are never checked.
+      if (lb - la <= 1 || allowed.count({la, lb})) continue;
+      const int moved = std::max(moved_a, chain.links[static_cast<size_t>(lb)].moved_by);
+      (moved == 0 ? plan.static_pairs : plan.pairs[static_cast<size_t>(moved - 1)]).push_back({a, b});
+    }
+  }
+  return plan;
+}
+
+}  // namespace cspz::detail

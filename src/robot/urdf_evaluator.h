@@ -1,0 +1,54 @@
+// Per-thread evaluation of a URDF robot: KDL solver scratch, link frames and FCL objects.
+#pragma once
+
+#include <fcl/narrowphase/collision_object.h>
+#include <kdl/chaindynparam.hpp>
+#include <kdl/jntarray.hpp>
+#include <memory>
+#include <vector>
+
+#include "cspz/robot.h"
+#include "robot/urdf_model.h"
+
+namespace cspz::detail {
+
+class UrdfEvaluator final : public ConfigEvaluator {
+ public:
+  // The chain and plan must outlive the evaluator.
+  UrdfEvaluator(const UrdfChain& chain, const UrdfCollisionPlan& plan, int torque_joint, FieldKind kind);
+
+  Status evaluate(std::span<const double> q_deg, double* value, bool* forbidden) override;
+  Status evaluate_box(const Grid& grid, const IndexBox& box, std::span<float> field, std::span<uint8_t> forbidden) override;
+
+  // The BoxWalk walker.
+  bool place(int joint, int64_t sample, bool prefix_forbidden) {
+    return place_radians(joint, radians_[static_cast<size_t>(offset_[joint] + sample)], prefix_forbidden);
+  }
+  float leaf_value();
+
+ private:
+  // Sets joint j; when the prefix is not yet forbidden, moves the links that joint j moves and
+  // checks the pairs it decides. Returns whether the configuration is forbidden through joint j.
+  bool place_radians(int joint, double q, bool prefix_forbidden);
+  bool collide(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b);
+  void pose_link_shapes(int link);
+  double value();
+
+  const UrdfChain& chain_;
+  const UrdfCollisionPlan& plan_;
+  const int torque_joint_;
+  const FieldKind kind_;
+  KDL::ChainDynParam dynamics_;
+  KDL::JntArray q_, gravity_;
+  Status status_;
+  std::vector<KDL::Frame> frames_;                   // per link, in the base frame
+  std::vector<std::vector<int>> segments_of_joint_;  // segments whose tip moves with joint j alone
+  std::vector<int> segment_joint_;                   // the movable joint of each segment, or -1
+  std::vector<std::vector<int>> shapes_of_link_;
+  std::vector<fcl::CollisionObjectd> shapes_, scene_;
+  bool static_forbidden_ = false;
+  std::vector<double> radians_;
+  int64_t offset_[kMaxRank] = {};
+};
+
+}  // namespace cspz::detail

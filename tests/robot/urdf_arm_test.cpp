@@ -1,0 +1,239 @@
+// A hand-written 3-joint URDF with offsets, tilted axes, a fixed joint and off-axis centres of
+// mass, against a direct sum of moments (Eigen forward kinematics, no KDL), and its sphere
+// collisions against centre distances. Then URDFs that must be rejected.
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <vector>
+
+#include "cspz/robot.h"
+#include "test_scale.h"
+
+namespace cspz {
+namespace {
+
+// base -> j1 (vertical z axis) -> l1 -> j2 (tilted) -> l2 -> fixed -> l2b -> j3 (tilted) -> l3
+const char* kArm = R"(<?xml version="1.0"?>
+<robot name="arm3">
+  <link name="base"/>
+  <joint name="j1" type="revolute">
+    <parent link="base"/><child link="l1"/>
+    <origin xyz="0.05 0.0 0.2" rpy="0 0 0"/><axis xyz="0 0 1"/>
+    <limit lower="-2.0" upper="2.0" effort="1" velocity="1"/>
+  </joint>
+  <link name="l1">
+    <inertial><origin xyz="0.03 0.01 0.1" rpy="0.1 0.2 0.3"/><mass value="1.5"/>
+      <inertia ixx="0.01" ixy="0.001" ixz="0" iyy="0.02" iyz="0" izz="0.03"/></inertial>
+    <collision><origin xyz="0 0 0.05"/><geometry><sphere radius="0.17"/></geometry></collision>
+  </link>
+  <joint name="j2" type="revolute">
+    <parent link="l1"/><child link="l2"/>
+    <origin xyz="0.0 0.02 0.25" rpy="0.3 -0.2 0.5"/><axis xyz="0.2 1 0.1"/>
+    <limit lower="-1.5" upper="1.5" effort="1" velocity="1"/>
+  </joint>
+  <link name="l2">
+    <inertial><origin xyz="0.12 0 0.01"/><mass value="0.8"/>
+      <inertia ixx="0.001" ixy="0" ixz="0" iyy="0.001" iyz="0" izz="0.001"/></inertial>
+  </link>
+  <joint name="j2_fixed" type="fixed">
+    <parent link="l2"/><child link="l2b"/>
+    <origin xyz="0.2 0.0 0.0" rpy="0 0.4 0"/>
+  </joint>
+  <link name="l2b">
+    <inertial><origin xyz="0.01 0.02 0"/><mass value="0.3"/>
+      <inertia ixx="0.001" ixy="0" ixz="0" iyy="0.001" iyz="0" izz="0.001"/></inertial>
+  </link>
+  <joint name="j3" type="continuous">
+    <parent link="l2b"/><child link="l3"/>
+    <origin xyz="0.05 0 0" rpy="0 0 -0.7"/><axis xyz="1 0.5 -0.3"/>
+  </joint>
+  <link name="l3">
+    <inertial><origin xyz="0.1 -0.02 0.03"/><mass value="0.5"/>
+      <inertia ixx="0.001" ixy="0" ixz="0" iyy="0.001" iyz="0" izz="0.001"/></inertial>
+    <collision><origin xyz="0.15 0 0"/><geometry><sphere radius="0.05"/></geometry></collision>
+  </link>
+</robot>
+)";
+
+using Eigen::Affine3d;
+using Eigen::AngleAxisd;
+using Eigen::Vector3d;
+
+Affine3d origin(Vector3d xyz, Vector3d rpy) {
+  Affine3d t = Affine3d::Identity();
+  t.translate(xyz);
+  t.rotate(AngleAxisd(rpy.z(), Vector3d::UnitZ()) * AngleAxisd(rpy.y(), Vector3d::UnitY()) *
+           AngleAxisd(rpy.x(), Vector3d::UnitX()));
+  return t;
+}
+
+struct Expected {
+  std::vector<double> tau;
+  bool spheres_touch;
+  Vector3d s1, s3;  // sphere centres in the base frame
+};
+
+// Forward kinematics by hand; torque_i = axis_i . sum over masses after joint i of
+// (c - p_i) x (m g z): the holding torque against gravity g along -z.
+Expected by_hand(const std::vector<double>& q_deg) {
+  const double g = 9.81;
+  auto rad = [](double d) { return d * std::numbers::pi / 180; };
+  const Vector3d a1 = Vector3d(0, 0, 1), a2 = Vector3d(0.2, 1, 0.1).normalized(), a3 = Vector3d(1, 0.5, -0.3).normalized();
+  const Affine3d j1 = origin({0.05, 0, 0.2}, {0, 0, 0});
+  const Affine3d l1 = j1 * AngleAxisd(rad(q_deg[0]), a1);
+  const Affine3d j2 = l1 * origin({0, 0.02, 0.25}, {0.3, -0.2, 0.5});
+  const Affine3d l2 = j2 * AngleAxisd(rad(q_deg[1]), a2);
+  const Affine3d l2b = l2 * origin({0.2, 0, 0}, {0, 0.4, 0});
+  const Affine3d j3 = l2b * origin({0.05, 0, 0}, {0, 0, -0.7});
+  const Affine3d l3 = j3 * AngleAxisd(rad(q_deg[2]), a3);
+  struct Mass {
+    double m;
+    Vector3d c;
+    int after;  // carried by joints 0..after
+  };
+  const Mass masses[] = {{1.5, l1 * Vector3d(0.03, 0.01, 0.1), 0},
+                         {0.8, l2 * Vector3d(0.12, 0, 0.01), 1},
+                         {0.3, l2b * Vector3d(0.01, 0.02, 0), 1},
+                         {0.5, l3 * Vector3d(0.1, -0.02, 0.03), 2}};
+  const Vector3d pivots[] = {j1.translation(), j2.translation(), j3.translation()};
+  const Vector3d axes[] = {j1.linear() * a1, j2.linear() * a2, j3.linear() * a3};
+  Expected e;
+  for (int i = 0; i < 3; ++i) {
+    Vector3d moment = Vector3d::Zero();
+    for (const Mass& m : masses) {
+      if (m.after >= i) moment += (m.c - pivots[i]).cross(Vector3d(0, 0, m.m * g));
+    }
+    e.tau.push_back(axes[i].dot(moment));
+  }
+  e.s1 = l1 * Vector3d(0, 0, 0.05);
+  e.s3 = l3 * Vector3d(0.15, 0, 0);
+  e.spheres_touch = (e.s1 - e.s3).norm() < 0.22;
+  return e;
+}
+
+UrdfRobotSpec arm_spec() {
+  UrdfRobotSpec s;
+  s.urdf_text = kArm;
+  s.base_link = "base";
+  s.tip_link = "l3";
+  s.scene = Scene{};
+  return s;
+}
+
+TEST(UrdfArm, TorquesMatchADirectSumOfMoments) {
+  const auto robot = make_urdf_robot(arm_spec());
+  ASSERT_TRUE(robot.is_ok()) << robot.status().to_string();
+  ASSERT_EQ((*robot)->dof(), 3);
+  // j1's axis is vertical: no gravity torque at any pose, so the default torque joint is j2.
+  EXPECT_EQ((*robot)->to_json()["torque_joint"], "j2");
+  const auto axes = (*robot)->default_axes(5);
+  EXPECT_NEAR(axes[0].min_deg, -2.0 * 180 / std::numbers::pi, 1e-8);
+  EXPECT_EQ(axes[2].min_deg, -180);  // continuous
+  EXPECT_EQ(axes[2].max_deg, 180);
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> angle(-85, 85);
+  auto ev = (*robot)->make_evaluator(FieldKind::kEffort);
+  for (int t = 0; t < test::scaled(500, 100); ++t) {
+    const std::vector<double> q{angle(rng), angle(rng), 2 * angle(rng)};
+    const Expected e = by_hand(q);
+    double tau1 = 0, max_t = 0, effort = 0;
+    bool f1, f2, f3;
+    ASSERT_TRUE((*robot)->evaluate(q, FieldKind::kTau1, &tau1, &f1).is_ok());
+    ASSERT_TRUE((*robot)->evaluate(q, FieldKind::kMaxTorque, &max_t, &f2).is_ok());
+    ASSERT_TRUE(ev->evaluate(q, &effort, &f3).is_ok());
+    EXPECT_NEAR(tau1, e.tau[1], 1e-9);
+    EXPECT_NEAR(max_t, std::max({std::abs(e.tau[0]), std::abs(e.tau[1]), std::abs(e.tau[2])}), 1e-9);
+    EXPECT_NEAR(effort, e.tau[0] * e.tau[0] + e.tau[1] * e.tau[1] + e.tau[2] * e.tau[2], 1e-9);
+    EXPECT_NEAR(e.tau[0], 0.0, 1e-12);
+  }
+  UrdfRobotSpec named = arm_spec();
+  named.torque_joint = "j3";
+  double v;
+  bool f;
+  const std::vector<double> q{10, 20, 30};
+  ASSERT_TRUE(make_urdf_robot(named).value()->evaluate(q, FieldKind::kTau1, &v, &f).is_ok());
+  EXPECT_NEAR(v, by_hand(q).tau[2], 1e-9);
+}
+
+TEST(UrdfArm, SphereCollisionsMatchCentreDistances) {
+  UrdfRobotSpec spec = arm_spec();
+  spec.scene.truss_x = -0.2;
+  const auto robot = make_urdf_robot(spec).value();
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> a1(-114, 114), a2(-85, 85), a3(-180, 180);
+  int touching = 0, truss = 0, trials = test::scaled(3000, 500);
+  for (int t = 0; t < trials; ++t) {
+    const std::vector<double> q{a1(rng), a2(rng), a3(rng)};
+    const Expected e = by_hand(q);
+    // l1's sphere stays on j1's axis at x = 0.05 (0.05 - 0.17 > -0.2); l3's reaches the truss
+    // when its centre's x is below -0.2 + 0.05.
+    const bool in_truss = e.s3.x() - 0.05 < -0.2;
+    const double margin = std::min(std::abs((e.s1 - e.s3).norm() - 0.22), std::abs(e.s3.x() + 0.15));
+    if (margin < 1e-6) continue;
+    ASSERT_EQ(robot->is_forbidden(q), e.spheres_touch || in_truss) << t;
+    touching += e.spheres_touch;
+    truss += in_truss;
+  }
+  EXPECT_GT(touching, 0);
+  EXPECT_GT(truss, 0);
+  // An allowed pair is never checked.
+  spec.allowed_pairs = {{"l3", "l1"}};
+  spec.scene = Scene{};
+  const auto allowed = make_urdf_robot(spec).value();
+  for (int t = 0; t < 300; ++t) EXPECT_FALSE(allowed->is_forbidden(std::vector<double>{a1(rng), a2(rng), a3(rng)}));
+}
+
+TEST(UrdfArm, JsonRoundTrip) {
+  UrdfRobotSpec spec = arm_spec();
+  spec.allowed_pairs = {{"l1", "l3"}};
+  const auto robot = make_urdf_robot(spec).value();
+  const auto back = robot_from_json(robot->to_json());
+  ASSERT_TRUE(back.is_ok()) << back.status().to_string();
+  EXPECT_EQ((*back)->to_json(), robot->to_json());
+}
+
+std::string replaced(std::string s, const std::string& from, const std::string& to) {
+  s.replace(s.find(from), from.size(), to);
+  return s;
+}
+
+TEST(UrdfArm, BadInputsAreRejectedWithClearMessages) {
+  auto expect = [](UrdfRobotSpec spec, StatusCode code, const std::string& words) {
+    const auto r = make_urdf_robot(spec);
+    ASSERT_FALSE(r.is_ok()) << words;
+    EXPECT_EQ(r.status().code(), code) << r.status().to_string();
+    EXPECT_NE(r.status().message().find(words), std::string::npos) << r.status().message();
+    EXPECT_EQ(exit_code_for(r.status()), 2);
+  };
+  UrdfRobotSpec s = arm_spec();
+  s.tip_link = "hand";
+  expect(s, StatusCode::kNotFound, "hand");
+  s = arm_spec();
+  s.base_link = "l3";
+  s.tip_link = "l1";
+  expect(s, StatusCode::kInvalidArgument, "not below base");
+  s = arm_spec();
+  s.urdf_text = replaced(kArm, "name=\"j2\" type=\"revolute\"", "name=\"j2\" type=\"prismatic\"");
+  expect(s, StatusCode::kUnsupported, "prismatic");
+  s = arm_spec();
+  s.urdf_text = replaced(kArm, "<sphere radius=\"0.05\"/>", "<mesh filename=\"hand.stl\"/>");
+  expect(s, StatusCode::kUnsupported, "mesh");
+  s = arm_spec();
+  s.urdf_text = "<robot name=\"x\"><link name=\"a\"/>";
+  expect(s, StatusCode::kInvalidArgument, "cannot parse");
+  s = arm_spec();
+  s.torque_joint = "j9";
+  expect(s, StatusCode::kNotFound, "j9");
+  s = arm_spec();
+  s.allowed_pairs = {{"l1", "gripper"}};
+  expect(s, StatusCode::kNotFound, "gripper");
+  s = arm_spec();
+  s.tip_link = "base";
+  expect(s, StatusCode::kInvalidArgument, "no movable joint");
+}
+
+}  // namespace
+}  // namespace cspz
