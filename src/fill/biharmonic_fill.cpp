@@ -3,15 +3,35 @@
 
 namespace cspz::detail {
 
-SolveReport solve_harmonic(std::span<float> values, int64_t m, FillBuffers& buffers, const SolveLimits& limits);
-
 namespace {
 
 // lap[w] = (L x)_w for every w in F (queue[0, m)) and in the ring.
+template <int R>
 void laplacian_on_support(const BlockStencil& stencil, const float* x, const int32_t* q, int64_t m,
                           const std::vector<int32_t>& ring, float* lap) {
-  for (int64_t k = 0; k < m; ++k) lap[q[k]] = static_cast<float>(stencil.laplacian(x, q[k]));
-  for (int32_t w : ring) lap[w] = static_cast<float>(stencil.laplacian(x, w));
+  for (int64_t k = 0; k < m; ++k) lap[q[k]] = static_cast<float>(stencil.laplacian<R>(x, q[k]));
+  for (int32_t w : ring) lap[w] = static_cast<float>(stencil.laplacian<R>(x, w));
+}
+
+// CG on (L L) over the forbidden voxels; buffers.ring lists the ring.
+template <int R>
+SolveReport solve_biharmonic(std::span<float> values, int64_t m, FillBuffers& buffers, const SolveLimits& limits) {
+  const BlockStencil& stencil = buffers.stencil;
+  const int32_t* q = buffers.queue.data();
+  buffers.laplacian.resize(values.size());
+  float* lap = buffers.laplacian.data();
+  laplacian_on_support<R>(stencil, values.data(), q, m, buffers.ring, lap);
+  buffers.residual.resize(static_cast<size_t>(m));
+  for (int64_t k = 0; k < m; ++k) buffers.residual[k] = static_cast<float>(-stencil.laplacian<R>(lap, q[k]));
+  const auto diagonal = [&](int64_t k) {
+    const double d = stencil.degree(q[k]);
+    return d * d + d;
+  };
+  const auto apply = [&](const float* p, float* ap) {
+    laplacian_on_support<R>(stencil, p, q, m, buffers.ring, lap);
+    for (int64_t k = 0; k < m; ++k) ap[k] = static_cast<float>(stencil.laplacian<R>(lap, q[k]));
+  };
+  return conjugate_gradients(values, m, buffers, apply, diagonal, limits);
 }
 
 }  // namespace
@@ -43,22 +63,11 @@ void fill_biharmonic(std::span<float> values, std::span<const uint8_t> forbidden
       buffers.ring.push_back(static_cast<int32_t>(u));
     });
   }
-  buffers.laplacian.resize(values.size());
-  float* lap = buffers.laplacian.data();
-  laplacian_on_support(stencil, values.data(), q, m, buffers.ring, lap);
-  buffers.residual.resize(static_cast<size_t>(m));
-  for (int64_t k = 0; k < m; ++k) buffers.residual[k] = static_cast<float>(-stencil.laplacian(lap, q[k]));
-  const auto diagonal = [&](int64_t k) {
-    const double d = stencil.degree(q[k]);
-    return d * d + d;
-  };
-  const auto apply = [&](const float* p, float* ap) {
-    laplacian_on_support(stencil, p, q, m, buffers.ring, lap);
-    for (int64_t k = 0; k < m; ++k) ap[k] = static_cast<float>(stencil.laplacian(lap, q[k]));
-  };
   SolveLimits second_limits = limits;
   second_limits.max_iterations = kBiharmonicIterationsPerEdge * (limits.max_iterations / kHarmonicIterationsPerEdge);
-  const SolveReport second = conjugate_gradients(values, m, buffers, apply, diagonal, second_limits);
+  const SolveReport second = with_static_rank(stencil.rank(), [&](auto rank) {
+    return solve_biharmonic<decltype(rank)::value>(values, m, buffers, second_limits);
+  });
   buffers.last_iterations = first.iterations + second.iterations;
   buffers.last_relative_residual = limits.range > 0.0 ? second.worst / limits.range : 0.0;
 }

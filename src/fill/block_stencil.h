@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 #include "cspz/grid.h"
@@ -30,12 +31,14 @@ class BlockStencil {
   // The sum of x over the 2 * rank axis neighbours of `voxel`, where a neighbour beyond a block
   // face is the mirror image of `voxel` across it (x[voxel] itself). So the Laplacian with
   // reflective faces is mirrored_neighbour_sum(x, v) - 2 * rank * x[v]. Branch-free: faces
-  // are common in small blocks.
-  template <typename T>
+  // are common in small blocks. R, when not 0, is rank() known at compile time.
+  template <int R = 0, typename T>
   double mirrored_neighbour_sum(const T* x, int64_t voxel) const {
     const uint32_t m = masks_[voxel];
+    const int rank = R > 0 ? R : rank_;
     double sum = 0.0;
-    for (int a = 0; a < rank_; ++a) {
+#pragma GCC unroll 8
+    for (int a = 0; a < rank; ++a) {
       const int64_t down = strides_[a] & -static_cast<int64_t>((m >> (2 * a)) & 1u);
       const int64_t up = strides_[a] & -static_cast<int64_t>((m >> (2 * a + 1)) & 1u);
       sum += static_cast<double>(x[voxel - down]) + static_cast<double>(x[voxel + up]);
@@ -43,9 +46,9 @@ class BlockStencil {
     return sum;
   }
   // The Laplacian with reflective faces at `voxel`.
-  template <typename T>
+  template <int R = 0, typename T>
   double laplacian(const T* x, int64_t voxel) const {
-    return mirrored_neighbour_sum(x, voxel) - 2.0 * rank_ * static_cast<double>(x[voxel]);
+    return mirrored_neighbour_sum<R>(x, voxel) - 2.0 * (R > 0 ? R : rank_) * static_cast<double>(x[voxel]);
   }
 
   // Calls fn(neighbour) for each axis neighbour of `voxel` inside the block, in a fixed order:
@@ -67,5 +70,23 @@ class BlockStencil {
   std::vector<NeighbourMask> masks_;
   std::vector<uint8_t> degrees_;
 };
+
+// Calls fn(std::integral_constant<int, rank>{}), so that fn can hand the rank to the stencil's
+// templates as a compile-time constant (the loops over axes unroll).
+// REQUIRES: 1 <= rank <= kMaxRank.
+template <typename Fn>
+decltype(auto) with_static_rank(int rank, Fn&& fn) {
+  static_assert(kMaxRank == 8);
+  switch (rank) {
+    case 1: return fn(std::integral_constant<int, 1>{});
+    case 2: return fn(std::integral_constant<int, 2>{});
+    case 3: return fn(std::integral_constant<int, 3>{});
+    case 4: return fn(std::integral_constant<int, 4>{});
+    case 5: return fn(std::integral_constant<int, 5>{});
+    case 6: return fn(std::integral_constant<int, 6>{});
+    case 7: return fn(std::integral_constant<int, 7>{});
+    default: return fn(std::integral_constant<int, 8>{});
+  }
+}
 
 }  // namespace cspz::detail

@@ -78,4 +78,9 @@ SolveReport conjugate_gradients(std::span<float> values, int64_t m, FillBuffers&
   return report;
 }
 
+// The harmonic system's solve (harmonic_fill.cpp), from the fill that `values` holds; the
+// biharmonic fill starts from its result. REQUIRES: buffers.queue[0, m) lists the forbidden
+// voxels.
+SolveReport solve_harmonic(std::span<float> values, int64_t m, FillBuffers& buffers, const SolveLimits& limits);
+
 }  // namespace cspz::detail

@@ -13,13 +13,16 @@ namespace cspz::detail {
 SolveReport solve_harmonic(std::span<float> values, int64_t m, FillBuffers& buffers, const SolveLimits& limits) {
   const BlockStencil& stencil = buffers.stencil;
   const int32_t* q = buffers.queue.data();
-  buffers.residual.resize(static_cast<size_t>(m));
-  for (int64_t k = 0; k < m; ++k) buffers.residual[k] = static_cast<float>(stencil.laplacian(values.data(), q[k]));
-  const auto diagonal = [&](int64_t k) { return static_cast<double>(stencil.degree(q[k])); };
-  const auto apply = [&](const float* p, float* ap) {
-    for (int64_t k = 0; k < m; ++k) ap[k] = static_cast<float>(-stencil.laplacian(p, q[k]));
-  };
-  return conjugate_gradients(values, m, buffers, apply, diagonal, limits);
+  return with_static_rank(stencil.rank(), [&](auto rank) {
+    constexpr int R = decltype(rank)::value;
+    buffers.residual.resize(static_cast<size_t>(m));
+    for (int64_t k = 0; k < m; ++k) buffers.residual[k] = static_cast<float>(stencil.laplacian<R>(values.data(), q[k]));
+    const auto diagonal = [&](int64_t k) { return static_cast<double>(stencil.degree(q[k])); };
+    const auto apply = [&](const float* p, float* ap) {
+      for (int64_t k = 0; k < m; ++k) ap[k] = static_cast<float>(-stencil.laplacian<R>(p, q[k]));
+    };
+    return conjugate_gradients(values, m, buffers, apply, diagonal, limits);
+  });
 }
 
 void fill_harmonic(std::span<float> values, std::span<const uint8_t> forbidden, FillBuffers& buffers) {

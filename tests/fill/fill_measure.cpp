@@ -17,7 +17,6 @@ using cspz::Coord;
 
 struct Totals {
   double high_energy = 0.0;  // sum of c_k^2 over k with max_a k_a >= block/2
-  double ac_energy = 0.0;    // sum of c_k^2 over k != 0
   int64_t nonzero_coarse = 0, nonzero_fine = 0;  // |c| >= step/2 at two steps
   double bits_coarse = 0.0, bits_fine = 0.0;     // sum of log2(1 + |round(c / step)|)
   double seconds = 0.0;
@@ -43,8 +42,9 @@ bool forbidden_at(const Coord& c, int rank, int64_t edge) {
     d2 += (x - 0.6) * (x - 0.6);
     slab += (a % 2 ? -1.0 : 1.0) * x;
   }
-  const bool crescent = d1 < 0.16 && d2 > 0.09;
-  return crescent || std::abs(slab - 0.15 * rank) < 0.08;
+  // Mean squared distances per axis, so that the region keeps its share of the grid in any rank.
+  const bool crescent = d1 / rank < 0.07 && d2 / rank > 0.03;
+  return crescent || std::abs(slab / rank - 0.05) < 0.03;
 }
 
 }  // namespace
@@ -86,7 +86,7 @@ int main(int argc, char** argv) {
   }
 
   double max_abs = 0.0;
-  int64_t mixed = 0;
+  int64_t mixed = 0, mixed_forbidden = 0, forbidden_total = 0;
   const char* names[] = {"zero", "mean", "neighbour", "harmonic", "biharmonic"};
   Totals totals[5];
   std::vector<float> values(in.size());
@@ -111,10 +111,12 @@ int main(int argc, char** argv) {
         forbidden[i] = forbidden_at(c, rank, edge);
         values[i] = static_cast<float>(field_at(c, rank, edge));
         forbidden_count += forbidden[i];
+        if (pass == 0) forbidden_total += forbidden[i];
         if (pass == 0 && !forbidden[i]) max_abs = std::max(max_abs, std::abs(static_cast<double>(values[i])));
       }
       if (pass == 0 || forbidden_count == 0 || forbidden_count == voxels_per_block) continue;
       ++mixed;
+      mixed_forbidden += forbidden_count;
       const std::vector<float> original = values;
       for (int m = 0; m < 5; ++m) {
         values = original;
@@ -136,7 +138,6 @@ int main(int argc, char** argv) {
         fftw_execute(plan);
         for (int64_t k = 1; k < voxels_per_block; ++k) {
           const double c = out[k] * scale[k];
-          totals[m].ac_energy += c * c;
           if (high[k]) totals[m].high_energy += c * c;
           const double qc = std::round(c / (2e-3 * max_abs)), qf = std::round(c / (2e-4 * max_abs));
           totals[m].nonzero_coarse += qc != 0.0;
@@ -148,18 +149,21 @@ int main(int argc, char** argv) {
     }
   }
   fftw_destroy_plan(plan);
-  std::printf("rank %d, grid %lld^%d, blocks %lld^%d: %lld mixed of %lld blocks\n", rank,
-              static_cast<long long>(edge), rank, static_cast<long long>(block), rank,
-              static_cast<long long>(mixed), static_cast<long long>(blocks));
+  std::printf("rank %d, grid %lld^%d, blocks %lld^%d: %lld mixed of %lld blocks, %.1f%% of their voxels forbidden\n",
+              rank, static_cast<long long>(edge), rank, static_cast<long long>(block), rank,
+              static_cast<long long>(mixed), static_cast<long long>(blocks),
+              100.0 * static_cast<double>(mixed_forbidden) / static_cast<double>(mixed * voxels_per_block));
+  std::printf("%.1f%% of the grid forbidden; ", 100.0 * static_cast<double>(forbidden_total) / static_cast<double>(blocks * voxels_per_block));
   std::printf("steps: coarse 2e-3, fine 2e-4 of max|field| = %.4g\n", max_abs);
-  std::printf("| fill | high-freq energy | AC energy | nonzero coarse | log2 bits coarse | nonzero fine | log2 bits fine | ns/voxel | CG iters mean/max |\n");
-  std::printf("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n");
+  std::printf("| fill | high-freq energy | nonzero coarse | log2 bits coarse (vs neighbour) | nonzero fine | log2 bits fine (vs neighbour) | ns/voxel (vs neighbour) | CG iters mean/max |\n");
+  std::printf("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n");
+  const Totals& peer = totals[2];
   for (int m = 0; m < 5; ++m) {
     const Totals& t = totals[m];
-    std::printf("| %s | %.4g | %.4g | %lld | %.0f | %lld | %.0f | %.1f | %.1f / %lld |\n", names[m], t.high_energy,
-                t.ac_energy, static_cast<long long>(t.nonzero_coarse), t.bits_coarse,
-                static_cast<long long>(t.nonzero_fine), t.bits_fine,
-                1e9 * t.seconds / static_cast<double>(mixed * voxels_per_block),
+    std::printf("| %s | %.4g | %lld | %.0f (%.3f) | %lld | %.0f (%.3f) | %.1f (%.2f) | %.1f / %lld |\n", names[m],
+                t.high_energy, static_cast<long long>(t.nonzero_coarse), t.bits_coarse, t.bits_coarse / peer.bits_coarse,
+                static_cast<long long>(t.nonzero_fine), t.bits_fine, t.bits_fine / peer.bits_fine,
+                1e9 * t.seconds / static_cast<double>(mixed * voxels_per_block), t.seconds / peer.seconds,
                 static_cast<double>(t.iterations) / static_cast<double>(mixed),
                 static_cast<long long>(t.max_iterations));
   }
