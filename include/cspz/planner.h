@@ -97,6 +97,10 @@ Result<RoadmapComparison> compare_roadmaps(const SpaceView& raw, const SpaceView
 struct GridPlannerOptions {
   // Give up (stopped_early) after expanding this many voxels; 0: no limit.
   int64_t max_expansions = 0;
+  // lambda >= 0, in field units: the search minimises cost + lambda * path length (radians).
+  // With lambda > 0 it is A* with the heuristic lambda * distance to the goal, which expands
+  // far fewer voxels; 0 gives the cheapest path under the cost alone (plain Dijkstra).
+  double length_cost = 0.0;
 };
 
 // What a grid search touched.
@@ -109,10 +113,11 @@ struct GridSearchStats {
 struct GridPlan {
   bool found = false;
   bool stopped_early = false;  // max_expansions reached before the goal (found is false)
-  VoxelPath path;              // the cheapest path under the cost above
+  VoxelPath path;              // path.cost is the cost above, without the length term
 };
 
-// Dijkstra over the free voxels in the 3^n - 1 neighbourhood, minimising the path cost above.
+// A* over the free voxels in the 3^n - 1 neighbourhood, minimising the path cost above plus
+// length_cost times the path's length (Dijkstra when length_cost is 0).
 // Voxels are read lazily (only neighbours of expanded voxels) and each at most once; memory
 // grows with the voxels touched, not with the grid. Ties are broken by the smaller flat index,
 // so the result is deterministic. `stats` may be null.

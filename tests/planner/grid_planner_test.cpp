@@ -71,6 +71,35 @@ TEST(GridPlanner, MatchesFloydWarshallOnRandomGrids) {
   EXPECT_GT(unreachable, 5);
 }
 
+TEST(GridPlanner, WithALengthCostMatchesFloydWarshallOnTheLongerCost) {
+  int found = 0;
+  for (uint32_t seed = 1; seed <= 6; ++seed) {
+    const SampledSpace s = random_space(3, 5, 0.3, seed);
+    const InMemorySpace view(s);
+    const double lambda = 0.7;
+    const std::vector<double> best = testing::floyd_warshall(s, lambda);
+    const auto n = static_cast<size_t>(s.grid.size());
+    for (size_t i = 0; i < n; i += 9) {
+      for (size_t j = 2; j < n; j += 11) {
+        if (s.forbidden[i] || s.forbidden[j]) continue;
+        const Coord a = s.grid.voxel_of(static_cast<int64_t>(i));
+        const Coord b = s.grid.voxel_of(static_cast<int64_t>(j));
+        const GridPlan plan = plan_grid(view, a, b, GridPlannerOptions{0, lambda}, nullptr).value();
+        ASSERT_EQ(plan.found, best[i * n + j] != INFINITY);
+        if (!plan.found) continue;
+        ++found;
+        double length = 0.0;
+        for (size_t k = 1; k < plan.path.voxels.size(); ++k) {
+          length += testing::angle_distance(s.grid, plan.path.voxels[k - 1], plan.path.voxels[k]);
+        }
+        EXPECT_NEAR(testing::reference_path_cost(s, plan.path.voxels), plan.path.cost, 1e-9);
+        EXPECT_NEAR(plan.path.cost + lambda * length, best[i * n + j], 1e-9);
+      }
+    }
+  }
+  EXPECT_GT(found, 50);
+}
+
 TEST(GridPlanner, ReadsEachVoxelOnceAndReportsIt) {
   SampledSpace s = random_space(3, 9, 0.2, 4);
   const Coord start{0, 0, 0}, goal{2, 3, 2};
@@ -119,6 +148,8 @@ TEST(GridPlanner, StartEqualsGoalAndBadEndpoints) {
   EXPECT_EQ(same.path.voxels, (std::vector<Coord>{Coord{2, 2}}));
   EXPECT_EQ(same.path.cost, 0.0);
   EXPECT_EQ(plan_grid(view, Coord{5, 0}, Coord{2, 2}, {}, nullptr).status().code(), StatusCode::kInvalidArgument);
+  EXPECT_EQ(plan_grid(view, Coord{0, 0}, Coord{2, 2}, GridPlannerOptions{0, -1.0}, nullptr).status().code(),
+            StatusCode::kInvalidArgument);
 }
 
 }  // namespace

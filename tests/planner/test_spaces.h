@@ -68,8 +68,9 @@ inline double reference_path_cost(const SampledSpace& s, const std::vector<Coord
   return c;
 }
 
-// All-pairs cheapest path costs over free voxels (Floyd-Warshall on the neighbour graph).
-inline std::vector<double> floyd_warshall(const SampledSpace& s) {
+// All-pairs cheapest path costs over free voxels (Floyd-Warshall on the neighbour graph), a
+// move costing its cost plus length_cost times its length.
+inline std::vector<double> floyd_warshall(const SampledSpace& s, double length_cost = 0.0) {
   const auto n = static_cast<size_t>(s.grid.size());
   const double inf = std::numeric_limits<double>::infinity();
   std::vector<double> d(n * n, inf);
@@ -80,7 +81,9 @@ inline std::vector<double> floyd_warshall(const SampledSpace& s) {
       if (s.forbidden[j]) continue;
       const Coord a = s.grid.voxel_of(static_cast<int64_t>(i));
       const Coord b = s.grid.voxel_of(static_cast<int64_t>(j));
-      if (are_neighbours(s.grid, a, b)) d[i * n + j] = reference_path_cost(s, {a, b});
+      if (are_neighbours(s.grid, a, b)) {
+        d[i * n + j] = reference_path_cost(s, {a, b}) + length_cost * angle_distance(s.grid, a, b);
+      }
     }
   }
   for (size_t k = 0; k < n; ++k)

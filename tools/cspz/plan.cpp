@@ -36,7 +36,8 @@ struct PlanArgs {
   std::string compare;
   bool json = false;
   double time_seconds = 1.0;
-  int64_t max_expansions = 0;
+  int64_t max_expansions = 1000000;
+  double length_cost = 0.0;
 };
 
 // A configuration space opened from a file, and what travels with it.
@@ -136,10 +137,11 @@ PlanReport report_of(const Grid& grid, const RoadmapPlan& plan) {
 
 Result<PlanReport> run_grid(const SpaceView& view, const Coord& start, const Coord& goal, const PlanArgs& args) {
   GridSearchStats stats;
-  CSPZ_ASSIGN_OR_RETURN(const GridPlan plan, plan_grid(view, start, goal, GridPlannerOptions{args.max_expansions}, &stats));
+  CSPZ_ASSIGN_OR_RETURN(const GridPlan plan, plan_grid(view, start, goal, GridPlannerOptions{args.max_expansions, args.length_cost}, &stats));
   if (plan.stopped_early) {
     return Status::internal("the grid search stopped after " + std::to_string(args.max_expansions) +
-                            " expansions (--max-expansions) without reaching the goal");
+                            " expansions (--max-expansions) without reaching the goal; a --length-cost above 0 "
+                            "focuses the search");
   }
   PlanReport r;
   r.found = plan.found;
@@ -300,6 +302,9 @@ CommandRegistration registration{"plan", 70, [](CLI::App& root, int& exit_code) 
   cmd->add_option("--compare", args->compare, "RAW.h5: plan on it too (same anchors) and compare the paths");
   cmd->add_option("--time", args->time_seconds, "OMPL planners: time budget in seconds")->capture_default_str();
   cmd->add_option("--max-expansions", args->max_expansions, "grid: give up after this many expansions (0: never)")
+      ->capture_default_str();
+  cmd->add_option("--length-cost", args->length_cost,
+                  "grid: also minimise this many field units per radian of path (A*; 0: Dijkstra)")
       ->capture_default_str();
   cmd->add_flag("--json", args->json, "print one JSON object");
   cmd->callback([args, &exit_code] { exit_code = run_plan(*args); });
