@@ -1,5 +1,6 @@
 // The inchworm written as URDF (see robot.h for the frame conventions).
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include "cspz/robot.h"
@@ -7,9 +8,13 @@
 namespace cspz {
 namespace {
 
+// The shortest decimal that reads back as exactly v.
 std::string num(double v) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
+  for (int precision = 15; precision <= 17; ++precision) {
+    std::snprintf(buf, sizeof buf, "%.*g", precision, v);
+    if (std::strtod(buf, nullptr) == v) break;
+  }
   return buf;
 }
 
