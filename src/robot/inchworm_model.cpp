@@ -1,12 +1,12 @@
 #include "robot/inchworm_model.h"
 
 #include <cmath>
-#include <numbers>
 #include <string>
 
 #include "robot/box_walk.h"
 #include "robot/inchworm_chain.h"
 #include "robot/json_fields.h"
+#include "robot/sample_table.h"
 
 namespace cspz {
 
@@ -33,8 +33,6 @@ Status InchwormParams::validate() const {
 namespace detail {
 namespace {
 
-double radians(double deg) { return deg * (std::numbers::pi / 180.0); }
-
 class InchwormEvaluator final : public ConfigEvaluator {
  public:
   InchwormEvaluator(const InchwormParams& params, const Scene& scene, FieldKind kind)
@@ -55,24 +53,15 @@ class InchwormEvaluator final : public ConfigEvaluator {
   Status evaluate_box(const Grid& grid, const IndexBox& box, std::span<float> field,
                       std::span<uint8_t> forbidden) override {
     // cos/sin of every sample of every axis, computed as evaluate() computes them.
-    cos_.clear();
-    sin_.clear();
-    for (int a = 0; a < grid.rank(); ++a) {
-      offset_[a] = static_cast<int64_t>(cos_.size());
-      for (int64_t i = 0; i < grid.axis(a).samples; ++i) {
-        const double q = radians(grid.axis(a).angle_deg(i));
-        cos_.push_back(std::cos(q));
-        sin_.push_back(std::sin(q));
-      }
-    }
+    turns_.build(grid, [](double q) { return Vec2{std::cos(q), std::sin(q)}; });
     walk_box(grid.rank(), box, *this, field.data(), forbidden.data());
     return Status::ok();
   }
 
   // The BoxWalk walker.
   bool place(int joint, int64_t sample, bool prefix_forbidden) {
-    const size_t t = static_cast<size_t>(offset_[joint] + sample);
-    chain_.place(joint, cos_[t], sin_[t]);
+    const Vec2& turn = turns_.at(joint, sample);
+    chain_.place(joint, turn.x, turn.y);
     return prefix_forbidden || chain_.link_collides(joint);
   }
   float leaf_value() const { return static_cast<float>(chain_.value(kind_)); }
@@ -80,8 +69,7 @@ class InchwormEvaluator final : public ConfigEvaluator {
  private:
   InchwormChain chain_;
   FieldKind kind_;
-  std::vector<double> cos_, sin_;
-  int64_t offset_[kMaxRank] = {};
+  SampleTable<Vec2> turns_;
 };
 
 }  // namespace

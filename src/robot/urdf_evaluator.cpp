@@ -3,7 +3,6 @@
 #include <cmath>
 #include <fcl/narrowphase/collision.h>
 #include <limits>
-#include <numbers>
 
 #include "robot/box_walk.h"
 
@@ -18,8 +17,6 @@ fcl::Transform3d to_fcl(const KDL::Frame& f) {
   }
   return t;
 }
-
-double radians(double deg) { return deg * (std::numbers::pi / 180.0); }
 
 }  // namespace
 
@@ -133,11 +130,7 @@ Status UrdfEvaluator::evaluate(std::span<const double> q_deg, double* value_out,
 
 Status UrdfEvaluator::evaluate_box(const Grid& grid, const IndexBox& box, std::span<float> field,
                                    std::span<uint8_t> forbidden) {
-  radians_.clear();
-  for (int a = 0; a < grid.rank(); ++a) {
-    offset_[a] = static_cast<int64_t>(radians_.size());
-    for (int64_t i = 0; i < grid.axis(a).samples; ++i) radians_.push_back(radians(grid.axis(a).angle_deg(i)));
-  }
+  radians_.build(grid, [](double q) { return q; });
   walk_box(grid.rank(), box, *this, field.data(), forbidden.data());
   return status_;
 }

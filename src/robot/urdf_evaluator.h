@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cspz/robot.h"
+#include "robot/sample_table.h"
 #include "robot/urdf_model.h"
 
 namespace cspz::detail {
@@ -22,7 +23,7 @@ class UrdfEvaluator final : public ConfigEvaluator {
 
   // The BoxWalk walker.
   bool place(int joint, int64_t sample, bool prefix_forbidden) {
-    return place_radians(joint, radians_[static_cast<size_t>(offset_[joint] + sample)], prefix_forbidden);
+    return place_radians(joint, radians_.at(joint, sample), prefix_forbidden);
   }
   float leaf_value();
 
@@ -47,8 +48,7 @@ class UrdfEvaluator final : public ConfigEvaluator {
   std::vector<std::vector<int>> shapes_of_link_;
   std::vector<fcl::CollisionObjectd> shapes_, scene_;
   bool static_forbidden_ = false;
-  std::vector<double> radians_;
-  int64_t offset_[kMaxRank] = {};
+  SampleTable<double> radians_;
 };
 
 }  // namespace cspz::detail

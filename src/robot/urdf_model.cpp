@@ -2,9 +2,9 @@
 
 #include <cmath>
 #include <kdl/chaindynparam.hpp>
-#include <numbers>
 
 #include "robot/json_fields.h"
+#include "robot/sample_table.h"
 #include "robot/urdf_evaluator.h"
 
 namespace cspz {
@@ -24,7 +24,7 @@ int first_loaded_joint(const UrdfChain& chain) {
       // A low-discrepancy walk through each joint's range, different per joint.
       const double t = std::fmod(0.5 + (p + 1) * (0.6180339887498949 + 0.1 * j), 1.0);
       const MovableJoint& mj = chain.joints[j];
-      q(j) = (mj.min_deg + t * (mj.max_deg - mj.min_deg)) * (std::numbers::pi / 180.0);
+      q(j) = radians(mj.min_deg + t * (mj.max_deg - mj.min_deg));
     }
     if (dynamics.JntToGravity(q, g) < 0) continue;
     for (unsigned j = 0; j < n; ++j) peak[j] = std::max(peak[j], std::abs(g(j)));
