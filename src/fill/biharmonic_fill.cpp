@@ -55,6 +55,7 @@ void fill_biharmonic(std::span<float> values, std::span<const uint8_t> forbidden
   const int32_t* q = buffers.queue.data();
   // The ring: free voxels with a forbidden neighbour; label -2 marks those already listed.
   int32_t* label = buffers.label.data();
+  buffers.ring.reserve(values.size());  // the ring never exceeds the block: no growth later
   buffers.ring.clear();
   for (int64_t k = 0; k < m; ++k) {
     stencil.for_each_neighbour(q[k], [&](int64_t u) {

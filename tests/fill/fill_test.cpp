@@ -7,6 +7,7 @@
 #include <cstring>
 #include <random>
 
+#include "fill/fill_buffers.h"
 #include "fill_reference.h"
 
 namespace cspz {
@@ -257,6 +258,45 @@ TEST(FillScratch, ReuseAcrossShapesGivesSameResult) {
       const std::vector<float> c = filled(m, b, &fresh);
       ASSERT_EQ(std::memcmp(a.data(), c.data(), a.size() * sizeof(float)), 0) << fill_method_name(m);
     }
+  }
+}
+
+// Once a scratch has filled the largest block, smaller blocks reuse its buffers: no vector
+// moves (a move would mean a fresh allocation).
+TEST(FillScratch, NoAllocationAfterTheLargestBlock) {
+  std::mt19937 rng(7);
+  FillScratch scratch;
+  const Block largest = random_block(4, Coord{6, 6, 6, 6, 1, 1, 1, 1}, 0.5, 0.3, rng);
+  for (FillMethod m : kAllMethods) filled(m, largest, &scratch);
+  const detail::FillBuffers& b = scratch.buffers();
+  const std::vector<const void*> before{b.label.data(), b.queue.data(), b.direction.data(), b.residual.data(),
+                                        b.inverse_diagonal.data(), b.product.data(), b.laplacian.data(),
+                                        b.ring.data()};
+  for (int trial = 0; trial < 20; ++trial) {
+    const Block small = random_block(4, random_shape(4, 6, rng), 0.5, 0.3, rng);
+    for (FillMethod m : kAllMethods) filled(m, small, &scratch);
+  }
+  const std::vector<const void*> after{b.label.data(), b.queue.data(), b.direction.data(), b.residual.data(),
+                                       b.inverse_diagonal.data(), b.product.data(), b.laplacian.data(),
+                                       b.ring.data()};
+  EXPECT_EQ(before, after);
+}
+
+// Free values near the float limit: the fills stay finite (the solved fills keep the neighbour
+// fill when the range could overflow their float sums).
+TEST(FillForbidden, HugeValuesStayFinite) {
+  Block b;
+  b.rank = 2;
+  b.shape[0] = 4;
+  b.shape[1] = 4;
+  b.values.assign(16, NAN);
+  b.forbidden.assign(16, 1);
+  for (int i : {0, 5, 10}) b.forbidden[i] = 0;
+  b.values[0] = 3e38f;
+  b.values[5] = -3e38f;
+  b.values[10] = 3e38f;
+  for (FillMethod m : kAllMethods) {
+    for (float x : filled(m, b, nullptr)) EXPECT_TRUE(std::isfinite(x)) << fill_method_name(m);
   }
 }
 
