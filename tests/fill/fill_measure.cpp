@@ -5,7 +5,8 @@
 //   fill_measure inchworm JOINTS BLOCK       the default inchworm map (19 samples a joint)
 #include <fftw3.h>
 
-#include <chrono>
+#include <time.h>
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -67,6 +68,13 @@ struct BlockDct {
   ~BlockDct() { fftw_destroy_plan(plan); }
 };
 
+// CPU time of this thread: on a shared machine, wall time would count other jobs' turns.
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 cspz::SampledSpace synthetic(int rank, int64_t edge) {
   std::vector<cspz::Axis> axes(static_cast<size_t>(rank), cspz::Axis{0.0, static_cast<double>(edge - 1), edge});
   cspz::SampledSpace s;
@@ -121,7 +129,7 @@ void measure(const cspz::SampledSpace& space, int64_t block_edge) {
     if (!dct) dct = std::make_unique<BlockDct>(rank, shape);
     for (int m = 0; m < kMethods; ++m) {
       values = original;
-      const auto t0 = std::chrono::steady_clock::now();
+      const double t0 = thread_cpu_seconds();
       if (m == 0) {
         for (size_t i = 0; i < n; ++i) values[i] = forbidden[i] ? 0.0f : values[i];
       } else {
@@ -129,7 +137,7 @@ void measure(const cspz::SampledSpace& space, int64_t block_edge) {
         totals[m].iterations += scratch.last_iterations();
         totals[m].max_iterations = std::max<int64_t>(totals[m].max_iterations, scratch.last_iterations());
       }
-      totals[m].seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      totals[m].seconds += thread_cpu_seconds() - t0;
       double mean = 0.0;
       for (float v : values) mean += v;
       mean /= static_cast<double>(n);
@@ -153,7 +161,7 @@ void measure(const cspz::SampledSpace& space, int64_t block_edge) {
   std::printf("%.1f%% of the grid forbidden; steps: coarse 2e-3, fine 2e-4 of max|field| = %.4g\n",
               100.0 * space.forbidden_fraction(), max_abs);
   std::printf("| fill | high-freq energy | nonzero coarse | log2 bits coarse (vs neighbour) | nonzero fine | "
-              "log2 bits fine (vs neighbour) | ns/voxel (vs neighbour) | CG iters mean/max |\n");
+              "log2 bits fine (vs neighbour) | CPU ns/voxel (vs neighbour) | CG iters mean/max |\n");
   std::printf("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n");
   const Totals& peer = totals[2];
   for (int m = 0; m < kMethods; ++m) {
