@@ -59,6 +59,7 @@ class FillScratch {
   // range of the block's free values; 0 when that range is 0 or after the other methods.
   double last_relative_residual() const;
 
+  // The buffers themselves (src/fill/fill_buffers.h), for the fills and their tests.
   detail::FillBuffers& buffers() { return *buffers_; }
 
  private:

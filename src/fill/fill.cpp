@@ -44,13 +44,13 @@ void fill_forbidden(FillMethod method, int rank, const Coord& shape, std::span<f
   assert(rank >= 1 && rank <= kMaxRank);
   assert(values.size() == forbidden.size());
   assert(values.size() < (size_t{1} << 31));
-  const size_t forbidden_count =
-      static_cast<size_t>(std::count_if(forbidden.begin(), forbidden.end(), [](uint8_t f) { return f != 0; }));
   if (scratch == nullptr) {
     FillScratch local;
     fill_forbidden(method, rank, shape, values, forbidden, &local);
     return;
   }
+  const size_t forbidden_count =
+      static_cast<size_t>(std::count_if(forbidden.begin(), forbidden.end(), [](uint8_t f) { return f != 0; }));
   detail::FillBuffers& buffers = scratch->buffers();
   buffers.last_iterations = 0;
   buffers.last_relative_residual = 0.0;
