@@ -174,6 +174,13 @@ struct ClimbingTask {
   std::array<double, 2> goal_foot{};
 };
 
+// The default task for a space sampled from the built-in inchworm, whose model and scene are
+// `robot_json` (as stored with the space): the foot from the model's forward kinematics, the
+// truss face from the scene, contact_band = two capsule radii, and obstacle_top_y = the highest
+// top of the scene's boxes. An error (naming --from/--to) for another robot, or a scene
+// without a truss or a box.
+Result<ClimbingTask> default_climbing_task(const SpaceView& space, const std::string& robot_json);
+
 // Scans every free voxel once. Start: among free voxels whose foot x lies within
 // [truss_face_x, truss_face_x + contact_band], the one with the lowest foot y. Goal: among those
 // with foot y > obstacle_top_y, the one with the lowest foot y. Ties go to the smaller flat

@@ -2,6 +2,10 @@
 #include <gtest/gtest.h>
 
 #include "cspz/planner.h"
+#include "cspz/robot.h"
+#include "cspz/sampler.h"
+
+#include <cmath>
 
 namespace cspz {
 namespace {
@@ -38,6 +42,56 @@ TEST(ClimbingTask, NoFootholdIsAnError) {
   const InMemorySpace view(s);
   EXPECT_FALSE(choose_climbing_task(view, foot, ClimbingScene{0.5, 0.03, 0.25}).is_ok());  // truss beyond reach
   EXPECT_FALSE(choose_climbing_task(view, foot, ClimbingScene{0.0, 0.03, 2.0}).is_ok());   // obstacle too high
+}
+
+}  // namespace
+}  // namespace cspz
+
+namespace cspz {
+namespace {
+
+TEST(DefaultClimbingTask, InchwormStepMatchesAScanWithThePublicKinematics) {
+  InchwormParams params;
+  params.links = 4;
+  const Scene scene = Scene::default_scene();
+  const auto model = make_inchworm(params, scene).value();
+  const Grid grid = Grid::make(model->default_axes(19)).value();
+  const SampledSpace s = sample_in_memory(*model, grid, SampleOptions{}).value();
+  const InMemorySpace view(s);
+  const ClimbingTask task = default_climbing_task(view, model->to_json().dump()).value();
+
+  // The same choice, written out with inchworm_joint_positions.
+  double best_start = INFINITY, best_goal = INFINITY;
+  Coord start{}, goal{};
+  std::vector<double> q(4);
+  for (int64_t f = 0; f < grid.size(); ++f) {
+    if (s.forbidden[static_cast<size_t>(f)]) continue;
+    const Coord v = grid.voxel_of(f);
+    grid.angles_of(v, q);
+    const PlanarPoint tip = inchworm_joint_positions(params, q).back();
+    if (tip.x < 0.0 || tip.x > 2 * params.radius) continue;
+    if (tip.y < best_start) best_start = tip.y, start = v;
+    if (tip.y > 0.24 && tip.y < best_goal) best_goal = tip.y, goal = v;
+  }
+  EXPECT_EQ(task.start, start);
+  EXPECT_EQ(task.goal, goal);
+  EXPECT_NEAR(task.start_foot[1], best_start, 1e-12);
+  EXPECT_NEAR(task.goal_foot[1], best_goal, 1e-12);
+  EXPECT_GT(task.goal_foot[1], 0.24);
+
+  // The roadmap plans this step.
+  const SpaceView* views[] = {&view};
+  const RoadmapPlan plan = plan_roadmap(view, task.start, task.goal, draw_anchors(views, 20, 1).value()).value();
+  EXPECT_TRUE(plan.found);
+}
+
+TEST(DefaultClimbingTask, NeedsTheInchworm) {
+  const SampledSpace s = plane();
+  const InMemorySpace view(s);
+  EXPECT_NE(default_climbing_task(view, "").status().message().find("--from"), std::string::npos);
+  EXPECT_EQ(default_climbing_task(view, "{not json").status().code(), StatusCode::kInvalidArgument);
+  const std::string six = make_inchworm(InchwormParams{}, Scene::default_scene()).value()->to_json().dump();
+  EXPECT_NE(default_climbing_task(view, six).status().message().find("joints"), std::string::npos);
 }
 
 }  // namespace

@@ -83,12 +83,25 @@ Result<std::vector<double>> parse_angles(const std::string& text, const std::str
   return deg;
 }
 
+std::vector<double> degrees_of(const Grid& grid, const Coord& voxel) {
+  std::vector<double> deg(static_cast<size_t>(grid.rank()));
+  grid.angles_of(voxel, deg);
+  return deg;
+}
+
+nlohmann::json degrees_of(const Grid& grid, const std::vector<Coord>& voxels) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const Coord& v : voxels) list.push_back(degrees_of(grid, v));
+  return list;
+}
+
 // The start and goal in degrees: from the flags, or the default climbing task.
 Result<std::pair<std::vector<double>, std::vector<double>>> endpoints_deg(const PlanArgs& args, const OpenedSpace& space) {
   const Grid& grid = space.view->grid();
   if (args.from.empty() != args.to.empty()) return Status::invalid_argument("give both --from and --to, or neither");
   if (args.from.empty()) {
-    return Status::unsupported("the default climbing task needs the robot model, not yet in this build; give --from and --to");
+    CSPZ_ASSIGN_OR_RETURN(const ClimbingTask task, default_climbing_task(*space.view, space.robot_json));
+    return std::pair{degrees_of(grid, task.start), degrees_of(grid, task.goal)};
   }
   CSPZ_ASSIGN_OR_RETURN(auto from, parse_angles(args.from, "--from", grid.rank()));
   CSPZ_ASSIGN_OR_RETURN(auto to, parse_angles(args.to, "--to", grid.rank()));
@@ -102,18 +115,6 @@ Result<std::pair<std::vector<double>, std::vector<double>>> endpoints_deg(const 
     }
   }
   return std::pair{std::move(from), std::move(to)};
-}
-
-std::vector<double> degrees_of(const Grid& grid, const Coord& voxel) {
-  std::vector<double> deg(static_cast<size_t>(grid.rank()));
-  grid.angles_of(voxel, deg);
-  return deg;
-}
-
-nlohmann::json degrees_of(const Grid& grid, const std::vector<Coord>& voxels) {
-  nlohmann::json list = nlohmann::json::array();
-  for (const Coord& v : voxels) list.push_back(degrees_of(grid, v));
-  return list;
 }
 
 // What one planner run produced, in the form the output needs.

@@ -1,0 +1,51 @@
+// The default climbing task of the built-in inchworm: the model's kinematics and scene, read
+// from the robot JSON that travels with a sampled space.
+#include <algorithm>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <numbers>
+
+#include "cspz/planner.h"
+#include "cspz/robot.h"
+#include "robot/inchworm_chain.h"
+#include "robot/inchworm_model.h"
+
+namespace cspz {
+
+Result<ClimbingTask> default_climbing_task(const SpaceView& space, const std::string& robot_json) {
+  const std::string give_ends = "; give --from and --to";
+  if (robot_json.empty()) return Status::invalid_argument("the space names no robot, so there is no default task" + give_ends);
+  const nlohmann::json j = nlohmann::json::parse(robot_json, nullptr, false);
+  if (j.is_discarded()) return Status::invalid_argument("the space's robot description is not JSON" + give_ends);
+  CSPZ_ASSIGN_OR_RETURN(const std::unique_ptr<RobotModel> model, robot_from_json(j));
+  const auto* inchworm = dynamic_cast<const detail::InchwormModel*>(model.get());
+  if (inchworm == nullptr) return Status::invalid_argument("the default task is the inchworm's climbing step" + give_ends);
+  const InchwormParams& params = inchworm->params();
+  const Scene& scene = inchworm->scene();
+  if (params.links != space.grid().rank()) {
+    return Status::invalid_argument("the robot has " + std::to_string(params.links) + " joints, the space " +
+                                    std::to_string(space.grid().rank()));
+  }
+  if (!scene.truss_x || scene.boxes.empty()) {
+    return Status::invalid_argument("the default task needs a truss and an obstacle box in the scene" + give_ends);
+  }
+  ClimbingScene climbing;
+  climbing.truss_face_x = *scene.truss_x;
+  climbing.contact_band = 2.0 * params.radius;
+  climbing.obstacle_top_y = scene.boxes.front().y_max;
+  for (const SceneBox& b : scene.boxes) climbing.obstacle_top_y = std::max(climbing.obstacle_top_y, b.y_max);
+
+  // The chain is placed link by link without allocating (inchworm_joint_positions allocates).
+  detail::InchwormChain chain(params, Scene{});
+  const FootPosition foot = [&chain](std::span<const double> q_deg) {
+    for (int k = 0; k < chain.links(); ++k) {
+      const double q = q_deg[static_cast<size_t>(k)] * std::numbers::pi / 180.0;
+      chain.place(k, std::cos(q), std::sin(q));
+    }
+    const auto tip = chain.joint(chain.links());
+    return std::array<double, 2>{tip.x, tip.y};
+  };
+  return choose_climbing_task(space, foot, climbing);
+}
+
+}  // namespace cspz
