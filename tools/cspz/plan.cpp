@@ -10,6 +10,7 @@
 
 #include "command.h"
 #include "cspz/planner.h"
+#include "cspz/raw_io.h"
 
 namespace cspz::tool {
 namespace {
@@ -56,7 +57,13 @@ Result<OpenedSpace> open_space(const std::string& path) {
   if (ends_with(path, ".cspz")) {
     return Status::unsupported(path + ": reading .cspz files is not yet supported by this build; plan on the raw .h5 file");
   }
-  return Status::unsupported(path + ": reading raw HDF5 files is not yet supported by this build");
+  OpenedSpace opened;
+  CSPZ_ASSIGN_OR_RETURN(SampledSpace raw, read_space(path));
+  opened.raw = std::make_unique<SampledSpace>(std::move(raw));
+  opened.view = std::make_unique<InMemorySpace>(*opened.raw);
+  opened.info = opened.raw->info;
+  opened.robot_json = opened.raw->robot_json;
+  return opened;
 }
 
 Result<std::vector<double>> parse_angles(const std::string& text, const std::string& flag, int rank) {
@@ -293,7 +300,7 @@ CommandRegistration registration{"plan", 70, [](CLI::App& root, int& exit_code) 
   auto args = std::make_shared<PlanArgs>();
   CLI::App* cmd = root.add_subcommand("plan", "Plan a motion on a configuration space (raw .h5 or compressed .cspz)");
   cmd->footer(kPlanFooter);
-  cmd->add_option("input", args->input, "MAP.cspz or RAW.h5")->required();
+  cmd->add_option("input", args->input, "MAP.cspz, RAW.h5 or X.npy")->required();
   cmd->add_option("--from", args->from, "start configuration, degrees (default: the climbing step's start)");
   cmd->add_option("--to", args->to, "goal configuration, degrees (default: the climbing step's goal)");
   cmd->add_option("--planner", args->planner, "roadmap | grid | prm-star | lazy-prm-star | rrt-connect")
