@@ -10,6 +10,7 @@
 
 #include "command.h"
 #include "cspz/planner.h"
+#include "cspz/raw_io.h"
 
 namespace cspz::tool {
 namespace {
@@ -56,7 +57,13 @@ Result<OpenedSpace> open_space(const std::string& path) {
   if (ends_with(path, ".cspz")) {
     return Status::unsupported(path + ": reading .cspz files is not yet supported by this build; plan on the raw .h5 file");
   }
-  return Status::unsupported(path + ": reading raw HDF5 files is not yet supported by this build");
+  OpenedSpace opened;
+  CSPZ_ASSIGN_OR_RETURN(SampledSpace raw, read_space(path));
+  opened.raw = std::make_unique<SampledSpace>(std::move(raw));
+  opened.view = std::make_unique<InMemorySpace>(*opened.raw);
+  opened.info = opened.raw->info;
+  opened.robot_json = opened.raw->robot_json;
+  return opened;
 }
 
 Result<std::vector<double>> parse_angles(const std::string& text, const std::string& flag, int rank) {
@@ -83,12 +90,25 @@ Result<std::vector<double>> parse_angles(const std::string& text, const std::str
   return deg;
 }
 
+std::vector<double> degrees_of(const Grid& grid, const Coord& voxel) {
+  std::vector<double> deg(static_cast<size_t>(grid.rank()));
+  grid.angles_of(voxel, deg);
+  return deg;
+}
+
+nlohmann::json degrees_of(const Grid& grid, const std::vector<Coord>& voxels) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const Coord& v : voxels) list.push_back(degrees_of(grid, v));
+  return list;
+}
+
 // The start and goal in degrees: from the flags, or the default climbing task.
 Result<std::pair<std::vector<double>, std::vector<double>>> endpoints_deg(const PlanArgs& args, const OpenedSpace& space) {
   const Grid& grid = space.view->grid();
   if (args.from.empty() != args.to.empty()) return Status::invalid_argument("give both --from and --to, or neither");
   if (args.from.empty()) {
-    return Status::unsupported("the default climbing task needs the robot model, not yet in this build; give --from and --to");
+    CSPZ_ASSIGN_OR_RETURN(const ClimbingTask task, default_climbing_task(*space.view, space.robot_json));
+    return std::pair{degrees_of(grid, task.start), degrees_of(grid, task.goal)};
   }
   CSPZ_ASSIGN_OR_RETURN(auto from, parse_angles(args.from, "--from", grid.rank()));
   CSPZ_ASSIGN_OR_RETURN(auto to, parse_angles(args.to, "--to", grid.rank()));
@@ -102,18 +122,6 @@ Result<std::pair<std::vector<double>, std::vector<double>>> endpoints_deg(const 
     }
   }
   return std::pair{std::move(from), std::move(to)};
-}
-
-std::vector<double> degrees_of(const Grid& grid, const Coord& voxel) {
-  std::vector<double> deg(static_cast<size_t>(grid.rank()));
-  grid.angles_of(voxel, deg);
-  return deg;
-}
-
-nlohmann::json degrees_of(const Grid& grid, const std::vector<Coord>& voxels) {
-  nlohmann::json list = nlohmann::json::array();
-  for (const Coord& v : voxels) list.push_back(degrees_of(grid, v));
-  return list;
 }
 
 // What one planner run produced, in the form the output needs.
@@ -292,7 +300,7 @@ CommandRegistration registration{"plan", 70, [](CLI::App& root, int& exit_code) 
   auto args = std::make_shared<PlanArgs>();
   CLI::App* cmd = root.add_subcommand("plan", "Plan a motion on a configuration space (raw .h5 or compressed .cspz)");
   cmd->footer(kPlanFooter);
-  cmd->add_option("input", args->input, "MAP.cspz or RAW.h5")->required();
+  cmd->add_option("input", args->input, "MAP.cspz, RAW.h5 or X.npy")->required();
   cmd->add_option("--from", args->from, "start configuration, degrees (default: the climbing step's start)");
   cmd->add_option("--to", args->to, "goal configuration, degrees (default: the climbing step's goal)");
   cmd->add_option("--planner", args->planner, "roadmap | grid | prm-star | lazy-prm-star | rrt-connect")
