@@ -1,0 +1,39 @@
+// The bytes of one field block (doc/codec.md, "The bitstream of one block"), and the quantised
+// block they describe.
+//
+//   size 0           the block has no free voxel; it decodes to 0 everywhere
+//   u8 kind = 1      kMeanOnly:     f32 mean                       every voxel decodes to mean
+//   u8 kind = 2      kCoefficients: f32 mean, f32 step, rank x varint K_a (1 <= K_a <= edge),
+//                                   then the range-coded coefficients of the box (coefficient_coder.h)
+//   u8 kind = 3      kRaw:          f32 value of every voxel, C order (when no step meets the bound)
+// Floats are IEEE-754 binary32 little-endian; varints are LEB128 (7 bits a byte, low first).
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "cspz/grid.h"
+#include "cspz/status.h"
+
+namespace cspz::detail {
+
+enum class BlockKind : uint8_t { kEmpty = 0, kMeanOnly = 1, kCoefficients = 2, kRaw = 3 };
+
+struct QuantizedBlock {
+  BlockKind kind = BlockKind::kEmpty;
+  float mean = 0.0f;
+  float step = 0.0f;
+  Coord box{};                // kCoefficients: the box of coded coefficients
+  std::vector<int32_t> q;     // kCoefficients: box voxels, C order
+  std::vector<float> raw;     // kRaw: the block's voxels, C order
+};
+
+// Appends the payload of `block` (a block of `rank` axes) to *out.
+void write_block_payload(int rank, const QuantizedBlock& block, std::vector<uint8_t>* out);
+
+// Parses a payload of a block of true shape `shape`. Reuses block->q and block->raw's storage.
+// A corruption error names what is wrong (unknown kind, box larger than the block, short data).
+Status read_block_payload(int rank, const Coord& shape, std::span<const uint8_t> bytes, QuantizedBlock* block);
+
+}  // namespace cspz::detail

@@ -1,0 +1,24 @@
+// From a parsed block to its voxel values: dequantise, pruned inverse DCT, add the mean. The
+// one path by which both the decoder and the encoder's verification compute decoded values.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "codec/block_payload.h"
+#include "codec/quantizer.h"
+
+namespace cspz::detail {
+
+// Buffers that grow to the largest block seen, so that decoding allocates only at first use.
+struct ReconstructScratch {
+  std::vector<float> coefs;
+  std::vector<float> pass;
+};
+
+// Writes the block's voxels (dense C order over `shape`) into out.
+// REQUIRES: out.size() == voxels of shape; block parsed for this shape.
+void reconstruct_block(const QuantizerShape& qs, int rank, const Coord& shape, const QuantizedBlock& block,
+                       std::span<float> out, ReconstructScratch* scratch);
+
+}  // namespace cspz::detail
