@@ -119,6 +119,7 @@ Status BlockEncoder::encode(const QuantizerShape& qs, int rank, const Coord& sha
     // Start where plain rounding of every coefficient would just meet the bound.
     double lo = 0.0, hi = 0.0;
     double s = as_float(target.bound == BlockBound::kMaxAbsError ? target.value : std::sqrt(12.0 * target.value));
+    if (!(s > 0.0)) s = 1.0;  // a zero bound: only an exact block passes, whatever the step
     for (int i = 0; i < kMaxBracketSteps && s > 0.0 && std::isfinite(s); ++i) {
       const bool ok = try_step(s, target.dead_zone) && meets(target);
       if (ok) {

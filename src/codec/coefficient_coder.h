@@ -1,13 +1,15 @@
 // Entropy coding of a block's quantised coefficients with the adaptive binary range coder.
 //
-// The coefficients of the box [0, K_a) are visited in C order, so that the lower neighbours
-// k - e_a and k - 2 e_a of a coefficient k on every axis are already known to both sides. Each
-// coefficient costs a "nonzero" flag whose context is (band, neighbourhood): band = min(|k|_1,
-// 12), neighbourhood = a logarithmic bucket of 2 * sum_a |q(k - e_a)| + sum_a |q(k - 2 e_a)|.
-// A nonzero coefficient then codes its sign (context: the sign of the nearest nonzero lower
-// neighbour along the last axes first: none, +, -) and |q| - 1 as an adaptive Elias-gamma code
-// per (neighbourhood bucket, band group). Every block starts from fresh models, so any block
-// decodes alone.
+// A significance tree over the box [0, K_a): level d < rank - 1 has one entry per prefix
+// (k_0..k_d), nonzero when any coefficient with that prefix is; the last level is the
+// coefficients. The walk is depth first in C order and codes a level's entries only below a
+// nonzero parent, so empty regions of the box cost one flag high up. Each flag's context is
+// (level, band = min(|prefix|_1, 12), near bucket, far bucket): near/far = logarithmic buckets
+// of the sum over axes a <= d of the largest |q| under the entries prefix - e_a and
+// prefix - 2 e_a (distance 2 matters: smooth even/odd factors leave every other frequency
+// empty). A nonzero coefficient codes its sign (context: the signs of the first nonzero near
+// and far neighbours) and |q| - 1 as an adaptive Elias-gamma code per (bucket of near + 2 far,
+// band group). Every block starts from fresh models, so any block decodes alone.
 #pragma once
 
 #include <cstdint>

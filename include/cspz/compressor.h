@@ -1,0 +1,132 @@
+// Compressing a field with the block DCT codec (doc/codec.md): the options, the rate control
+// modes, and the two ways in: a whole SampledSpace in memory, or a stream of blocks in
+// ascending order (from the sampler or a raw file) with memory bounded by the blocks in flight.
+//
+// Output goes to a BlockSink one block at a time, in ascending block order, and is
+// byte-identical for any thread count. The section parameters a decoder needs travel as
+// FieldCodecParams (stored as JSON in the container's section metadata).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "cspz/field.h"
+#include "cspz/grid.h"
+#include "cspz/status.h"
+
+namespace cspz {
+
+// The field codec's name and bitstream version, kept apart from the library version.
+inline constexpr const char* kDctCodecName = "dct";
+inline constexpr int kDctCodecVersion = 1;
+
+enum class RateMode {
+  kThreshold,    // value T: the paper's knob, in 1/255ths of max|field| (doc/codec.md)
+  kMaxError,     // value E: max |error| / max|field| <= E on every free voxel (a guarantee)
+  kMaxAbsError,  // value A: max |error| <= A on every free voxel, in field units (a guarantee)
+  kRmse,         // value R: sqrt(mean error^2 over free voxels) / max|field| <= R (a guarantee)
+  kTargetBytes,  // value N: the largest uniform step whose blocks fit in N bytes (in memory only)
+};
+
+struct RateControl {
+  RateMode mode = RateMode::kMaxError;
+  double value = 1e-3;
+};
+
+enum class QuantizerNorm { kL1, kL2, kLInf };
+
+// The frequency norm's name on the command line: "1", "2", "inf".
+Result<QuantizerNorm> parse_quantizer_norm(const std::string& name);
+const char* quantizer_norm_name(QuantizerNorm norm);
+
+// What a decoder needs besides the tiling: fixed for the whole field.
+struct FieldCodecParams {
+  int codec_version = kDctCodecVersion;
+  double slope = 0.0;                      // Q(k) = step * (1 + slope * ||k||_p)
+  QuantizerNorm norm = QuantizerNorm::kL2;
+  double normalisation = 0.0;              // max |field| over free voxels (errors are relative to it)
+
+  // {"codec_version":1,"slope":0,"norm":"2","normalisation":12.5}
+  std::string to_json() const;
+  static Result<FieldCodecParams> from_json(const std::string& json);
+};
+
+// Block edges used when none is given (chosen from bench/codec_vs_zfp's block-edge table).
+// 0 means "the whole axis".
+inline constexpr int64_t kDefaultBlockEdge = 0;
+
+struct CompressOptions {
+  // One edge per axis, or one edge for every axis; 0 stands for the whole axis. Empty: the
+  // default (kDefaultBlockEdge).
+  std::vector<int64_t> block_edge;
+  double slope = 0.0;
+  QuantizerNorm norm = QuantizerNorm::kL2;
+  // A coefficient whose |c| / Q(k) is below this rounds to 0 (0.5: plain rounding).
+  double dead_zone = 0.5;
+  RateControl rate;
+  int threads = 0;  // 0: every core
+};
+
+// Checks the options against a grid: rate value > 0 (an integer >= 1 for target bytes), block
+// edges in [0, samples] (0 = whole axis) and one or rank of them, dead zone in [0.5, 4], slope
+// in [0, 1e6]. The message names the bad option.
+Status validate_options(const Grid& grid, const CompressOptions& options);
+// The tiling the options ask for. REQUIRES: validate_options(grid, options) is ok.
+Result<BlockTiling> tiling_for(const Grid& grid, const CompressOptions& options);
+
+class BlockSink {
+ public:
+  virtual ~BlockSink() = default;
+  // Receives each block's bytes once, in ascending block order (empty for a block without a
+  // free voxel).
+  virtual Status put_block(int64_t block, std::span<const uint8_t> bytes) = 0;
+};
+
+struct CompressStats {
+  int64_t blocks = 0;
+  int64_t empty_blocks = 0;  // no free voxel
+  int64_t raw_blocks = 0;    // stored as floats: no step met the bound
+  int64_t payload_bytes = 0;  // the sum of the blocks' bytes
+  int64_t free_voxels = 0;
+  double max_abs_error = 0.0;  // over free voxels, measured by decoding every block
+  double rmse = 0.0;
+  double max_abs_free = 0.0;  // max |field| over free voxels
+};
+
+struct CompressResult {
+  BlockTiling tiling;
+  FieldCodecParams params;
+  CompressStats stats;
+};
+
+// Compresses the field of `space` (validated); the forbidden voxels' values are don't-care.
+Result<CompressResult> compress_field(const SampledSpace& space, const CompressOptions& options, BlockSink& sink);
+
+// Compresses blocks handed over one by one in ascending order, on `threads` workers.
+// Normalisation when streaming: block b's tolerance for kMaxError / kRmse / kThreshold uses the
+// largest max|field| over free voxels of blocks 0..b, a lower bound of the global one, so the
+// guarantee holds against the global figure (doc/codec.md). kTargetBytes is not available.
+class StreamingFieldCompressor {
+ public:
+  static Result<std::unique_ptr<StreamingFieldCompressor>> make(const Grid& grid, const CompressOptions& options,
+                                                                BlockSink& sink);
+  ~StreamingFieldCompressor();
+
+  const BlockTiling& tiling() const;
+  // One block's voxels (block-local C order) and forbidden flags (1 = forbidden). Blocks must
+  // come in ascending order, each once. May wait while `threads` blocks are in flight.
+  Status consume(int64_t block, std::span<const float> values, std::span<const uint8_t> forbidden);
+  // Waits for every block; an error when a block is missing.
+  Result<CompressResult> finish();
+
+  class Impl;
+
+ private:
+  explicit StreamingFieldCompressor(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace cspz
