@@ -118,7 +118,7 @@ class TreeWalk {
   uint32_t visit(int d, int64_t parent) {
     uint32_t largest = 0;
     if (side_.failed()) return 0;
-    if (d == rank_ - 1) {
+    if (d >= rank_ - 1 || d >= kMaxRank - 1) {  // the coefficients (d == rank - 1)
       for (int64_t k = 0; k < box_[d]; ++k) {
         k_[d] = k;
         largest = std::max(largest, code_coefficient(parent * box_[d] + k));
