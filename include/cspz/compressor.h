@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "cspz/field.h"
+#include "cspz/fill.h"
 #include "cspz/grid.h"
 #include "cspz/status.h"
 
@@ -67,6 +68,8 @@ struct CompressOptions {
   // A coefficient whose |c| / Q(k) is below this rounds to 0 (0.5: plain rounding).
   double dead_zone = 0.5;
   RateControl rate;
+  // How forbidden voxels of mixed blocks are filled before the transform (cspz/fill.h).
+  FillMethod fill = FillMethod::kHarmonic;
   int threads = 0;  // 0: every core
 };
 

@@ -2,7 +2,10 @@
 # rate control, sparse evaluation) and the compress API of include/cspz/compressor.h.
 file(GLOB codec_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(cspz_codec STATIC ${codec_sources})
-target_link_libraries(cspz_codec PUBLIC cspz_core cspz_entropy PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(cspz_codec PUBLIC cspz_core cspz_entropy cspz_fill nlohmann_json::nlohmann_json)
 target_link_libraries(cspz_all INTERFACE cspz_codec)
 # The transform and the entropy coder are the decoder's hot loops.
 target_compile_options(cspz_codec PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O3>)
+# The container's codec registry (src/container/codec_registry.cpp) names this codec's decoder.
+# cspz_container is defined after this directory, so the link is added at the end of configuring.
+cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL target_link_libraries cspz_container PUBLIC cspz_codec)

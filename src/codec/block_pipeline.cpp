@@ -2,8 +2,8 @@
 
 namespace cspz::detail {
 
-BlockPipeline::BlockPipeline(const QuantizerShape& qs, int rank, int threads, Emit emit)
-    : qs_(qs), rank_(rank), emit_(std::move(emit)), capacity_(threads <= 1 ? 1 : 2 * static_cast<size_t>(threads)) {
+BlockPipeline::BlockPipeline(const QuantizerShape& qs, FillMethod fill, int rank, int threads, Emit emit)
+    : qs_(qs), fill_(fill), rank_(rank), emit_(std::move(emit)), capacity_(threads <= 1 ? 1 : 2 * static_cast<size_t>(threads)) {
   if (threads > 1) {
     for (int i = 0; i < threads; ++i) workers_.emplace_back([this] { work(); });
   }
@@ -18,15 +18,15 @@ BlockPipeline::~BlockPipeline() {
   for (auto& t : workers_) t.join();
 }
 
-void BlockPipeline::encode(const QuantizerShape& qs, int rank, BlockEncoder& encoder, const BlockJob& job,
-                           BlockOutcome* outcome) {
-  outcome->status = encoder.encode(qs, rank, job.shape, job.values, job.forbidden, job.target, &outcome->bytes,
-                                   &outcome->stats);
+void BlockPipeline::encode(Worker& worker, BlockJob& job, BlockOutcome* outcome) const {
+  fill_forbidden(fill_, rank_, job.shape, job.values, job.forbidden, &worker.fill);
+  outcome->status = worker.encoder.encode(qs_, rank_, job.shape, job.values, job.forbidden, job.target,
+                                          &outcome->bytes, &outcome->stats);
   if (!outcome->status.is_ok()) outcome->status = outcome->status.with_context("field block " + std::to_string(job.block));
 }
 
 void BlockPipeline::work() {
-  BlockEncoder encoder;
+  Worker worker;
   std::unique_lock<std::mutex> lock(mu_);
   for (;;) {
     work_ready_.wait(lock, [this] { return stopping_ || !queue_.empty(); });
@@ -36,7 +36,7 @@ void BlockPipeline::work() {
     lock.unlock();
     const int64_t block = job.block;
     BlockOutcome outcome;
-    encode(qs_, rank_, encoder, job, &outcome);
+    encode(worker, job, &outcome);
     job = BlockJob{};  // frees the block's arrays before its outcome waits for its turn
     lock.lock();
     done_.emplace(block, std::move(outcome));
@@ -71,7 +71,7 @@ Status BlockPipeline::submit(BlockJob job) {
   if (workers_.empty()) {
     BlockOutcome outcome;
     lock.unlock();
-    encode(qs_, rank_, inline_encoder_, job, &outcome);
+    encode(inline_worker_, job, &outcome);
     Status s = outcome.status.is_ok() ? emit_(job.block, outcome) : outcome.status;
     lock.lock();
     ++next_emit_;

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "codec/block_encoder.h"
+#include "cspz/fill.h"
 
 namespace cspz::detail {
 
@@ -34,8 +35,9 @@ class BlockPipeline {
  public:
   using Emit = std::function<Status(int64_t block, const BlockOutcome& outcome)>;
 
-  // threads <= 1 encodes on the submitting thread.
-  BlockPipeline(const QuantizerShape& qs, int rank, int threads, Emit emit);
+  // threads <= 1 encodes on the submitting thread. Each job's forbidden voxels are filled
+  // with `fill` before it is encoded.
+  BlockPipeline(const QuantizerShape& qs, FillMethod fill, int rank, int threads, Emit emit);
   ~BlockPipeline();
   BlockPipeline(const BlockPipeline&) = delete;
   BlockPipeline& operator=(const BlockPipeline&) = delete;
@@ -48,17 +50,21 @@ class BlockPipeline {
 
  private:
   void work();
-  static void encode(const QuantizerShape& qs, int rank, BlockEncoder& encoder, const BlockJob& job,
-                     BlockOutcome* outcome);
+  struct Worker {
+    BlockEncoder encoder;
+    FillScratch fill;
+  };
+  void encode(Worker& worker, BlockJob& job, BlockOutcome* outcome) const;
   // Hands on finished blocks in order; with `all`, waits until none is in flight.
   Status drain(std::unique_lock<std::mutex>& lock, bool all);
 
   QuantizerShape qs_;
+  FillMethod fill_;
   int rank_;
   Emit emit_;
   size_t capacity_;
   std::vector<std::thread> workers_;
-  BlockEncoder inline_encoder_;
+  Worker inline_worker_;
 
   std::mutex mu_;
   std::condition_variable work_ready_;

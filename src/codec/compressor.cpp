@@ -74,7 +74,7 @@ class StreamingFieldCompressor::Impl {
         sink_(sink),
         fixed_normalisation_(fixed_normalisation),
         fixed_step_(fixed_step),
-        pipeline_(detail::quantizer_shape(options), grid.rank(), resolved_threads(options.threads),
+        pipeline_(detail::quantizer_shape(options), options.fill, grid.rank(), resolved_threads(options.threads),
                   [this](int64_t block, const detail::BlockOutcome& o) { return emit(block, o); }) {
     result_.tiling = tiling_;
     result_.params.slope = options.slope;

@@ -1,6 +1,7 @@
 // The codec registry: one line per codec and section. A new codec adds its line here.
 #include <string>
 
+#include "codec/dct_field_decoder.h"
 #include "container/raw_codec.h"
 #include "cspz/codec.h"
 
@@ -17,6 +18,7 @@ struct CodecEntry {
 
 constexpr CodecEntry<FieldDecoder> kFieldCodecs[] = {
     {detail::kRawCodecName, detail::kRawFieldCodecId, &detail::make_raw_field_decoder},
+    {kDctCodecName, detail::kDctFieldCodecId, &detail::make_dct_field_decoder},
 };
 
 constexpr CodecEntry<MaskDecoder> kMaskCodecs[] = {

@@ -1,0 +1,44 @@
+// The field decoder of the "dct" codec for the container's registry, with sparse evaluation:
+// values at a few voxels of a block straight from its nonzero coefficients, for a reader whose
+// query is small against the block.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+
+#include "codec/quantizer.h"
+#include "codec/sparse_block.h"
+#include "cspz/codec.h"
+#include "cspz/compressor.h"
+
+namespace cspz::detail {
+
+inline constexpr uint32_t kDctFieldCodecId = 2;
+
+class DctFieldDecoder final : public FieldDecoder {
+ public:
+  DctFieldDecoder(const FieldCodecParams& params, const BlockTiling& tiling);
+
+  // Safe from many threads; allocates only the first time a thread sees a block this large.
+  Status decode_block(int64_t block, std::span<const uint8_t> bytes, std::span<float> out) const override;
+
+  // Parses block `block` into *sparse, whose value_at(local) then gives single voxels.
+  Status sparse_block(int64_t block, std::span<const uint8_t> bytes, SparseBlock* sparse) const;
+  // values[i] = the decoded value at block-local voxel local[i] (sparse_block + value_at).
+  Status evaluate(int64_t block, std::span<const uint8_t> bytes, std::span<const Coord> local,
+                  std::span<double> values) const;
+
+  const FieldCodecParams& params() const { return params_; }
+
+ private:
+  FieldCodecParams params_;
+  QuantizerShape qs_;
+  BlockTiling tiling_;
+};
+
+// The registry's factory: parses the section's params (FieldCodecParams JSON) and checks the
+// tiling's rank.
+Result<std::unique_ptr<FieldDecoder>> make_dct_field_decoder(const DecoderContext& ctx);
+
+}  // namespace cspz::detail
