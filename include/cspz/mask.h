@@ -1,0 +1,104 @@
+// The forbidden-mask codec: how a section of a cspz file stores which voxels are forbidden.
+//
+// A mask section has its own block tiling (its edge chosen for access speed, independent of the
+// field's). The encoder turns a SampledSpace's mask into one byte string per block plus a JSON
+// metadata object for the section; a MaskSectionDecoder built from that metadata (and the
+// tiling) decodes any one block from that block's bytes alone. Schemes (doc/mask.md):
+//   lossless      exact; per block all-free / all-forbidden / mixed, mixed blocks coded with an
+//                 adaptive binary range coder in an n-D context chosen per section;
+//   conservative  may call a free voxel forbidden, never a forbidden voxel free; a byte budget
+//                 or a tolerance on the fraction of free space lost;
+//   hull          the paper's scheme: a few convex hulls of sampled forbidden voxels (qhull),
+//                 refined by a genetic algorithm; errs both ways; the metadata holds the hulls;
+//   analytic      no mask bytes: the reader reruns the robot model's collision check.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cspz/field.h"
+#include "cspz/grid.h"
+#include "cspz/status.h"
+
+namespace cspz {
+
+enum class MaskScheme { kLossless, kConservative, kHull, kAnalytic };
+
+std::string_view mask_scheme_name(MaskScheme scheme);
+// "lossless", "conservative", "hull" or "analytic"; anything else is an invalid argument.
+Result<MaskScheme> mask_scheme_from_name(std::string_view name);
+
+struct MaskHullOptions {
+  int samples = 500;     // forbidden voxels drawn at random
+  int population = 5;    // genetic algorithm population
+  int generations = 10;  // genetic algorithm generations
+  int max_hulls = 8;     // the forbidden region is covered by up to this many convex hulls
+  uint64_t seed = 1;     // the same seed gives the same hulls
+};
+
+struct MaskOptions {
+  MaskScheme scheme = MaskScheme::kLossless;
+  // One edge per axis, or one for all; empty: default_mask_block_edge(grid).
+  std::vector<int64_t> block_edge;
+  // conservative: the largest total of block bytes (0: no budget, use max_free_loss).
+  int64_t budget_bytes = 0;
+  // conservative: the largest fraction of free voxels that may be called forbidden.
+  double max_free_loss = 0.0;
+  MaskHullOptions hull;
+};
+
+// Blocks of about a million voxels, each axis cut into near-equal blocks (19 samples with
+// edge 10 at rank 6 rather than 8 + 8 + 3: thin blocks code badly).
+std::vector<int64_t> default_mask_block_edge(const Grid& grid);
+
+// What a block holds, readable from its first byte without decoding (mask_block_class).
+enum class MaskBlockClass : uint8_t { kAllFree = 0, kAllForbidden = 1, kMixed = 2 };
+
+// How a decoded mask differs from the true one (all counts are voxels).
+struct MaskErrors {
+  int64_t free_voxels = 0;       // free in the true mask
+  int64_t forbidden_voxels = 0;  // forbidden in the true mask
+  int64_t false_free = 0;        // forbidden but decoded free: must be 0 except for "hull"
+  int64_t false_forbidden = 0;   // free but decoded forbidden: the free space lost
+  double false_free_fraction() const;       // of forbidden voxels
+  double false_forbidden_fraction() const;  // of free voxels ("fraction of free space lost")
+};
+
+struct EncodedMask {
+  MaskScheme scheme = MaskScheme::kLossless;
+  BlockTiling tiling;
+  nlohmann::json metadata;                   // the section's metadata; holds "scheme"
+  std::vector<std::vector<uint8_t>> blocks;  // one per block of `tiling`; none for "analytic"
+  MaskErrors errors;                         // measured by the encoder against the input
+
+  int64_t block_bytes() const;
+  // block_bytes() plus the metadata's compact JSON text: what the mask costs in the file.
+  int64_t total_bytes() const;
+};
+
+// Encodes `space.forbidden` (analytic needs `space.robot_json`). REQUIRES nothing of the
+// options: bad ones are an invalid-argument error.
+Result<EncodedMask> encode_mask(const SampledSpace& space, const MaskOptions& options);
+
+// Reads one mask section. Safe to share between threads: decode_block keeps no state.
+class MaskSectionDecoder {
+ public:
+  // Corruption or unsupported when the metadata is malformed or from a newer codec.
+  static Result<std::unique_ptr<MaskSectionDecoder>> make(const nlohmann::json& metadata, const BlockTiling& tiling);
+  virtual ~MaskSectionDecoder() = default;
+
+  virtual MaskScheme scheme() const = 0;
+  // The block's class without decoding it (analytic: always kMixed).
+  virtual Result<MaskBlockClass> block_class(int64_t block, std::span<const uint8_t> bytes) const = 0;
+  // Writes the block's voxels into `out` (C order over the block's shape, 1 = forbidden).
+  // REQUIRES: out.size() >= tiling.block_voxels(block). Corruption when the bytes are bad.
+  virtual Status decode_block(int64_t block, std::span<const uint8_t> bytes, std::span<uint8_t> out) const = 0;
+};
+
+}  // namespace cspz

@@ -1,0 +1,135 @@
+#include "mask/context_search.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace cspz::detail {
+
+namespace {
+
+// Bits spent coding the samples with a static model per context (counts[2c + bit]).
+double conditional_bits(const std::vector<uint64_t>& counts) {
+  double bits = 0;
+  for (size_t c = 0; c + 1 < counts.size(); c += 2) {
+    const double n0 = static_cast<double>(counts[c]), n1 = static_cast<double>(counts[c + 1]);
+    if (n0 > 0) bits -= n0 * std::log2(n0 / (n0 + n1));
+    if (n1 > 0) bits -= n1 * std::log2(n1 / (n0 + n1));
+  }
+  return bits;
+}
+
+constexpr int64_t kSearchWork = int64_t{200} << 20;
+
+int used_contexts(const std::vector<uint64_t>& counts) {
+  int used = 0;
+  for (size_t c = 0; c + 1 < counts.size(); c += 2) used += (counts[c] + counts[c + 1]) > 0;
+  return used;
+}
+
+// A sampled voxel: its bit and the bits of every candidate neighbour.
+struct SampledVoxel {
+  std::vector<uint64_t> neighbours;  // bit j = candidate j
+  int bit = 0;
+};
+
+}  // namespace
+
+std::vector<MaskOffset> mask_offset_candidates(int rank) {
+  std::vector<MaskOffset> out;
+  const int max_nonzero = rank <= 7 ? rank : 4;
+  int64_t combos = 1;
+  for (int a = 0; a < rank; ++a) combos *= 3;
+  for (int64_t t = 0; t < combos; ++t) {
+    MaskOffset o{};
+    int64_t rest = t;
+    int nonzero = 0;
+    for (int a = rank - 1; a >= 0; --a) {
+      o[a] = static_cast<int8_t>(rest % 3 - 1);
+      rest /= 3;
+      nonzero += o[a] != 0;
+    }
+    if (nonzero <= max_nonzero && mask_offset_is_causal(o, rank)) out.push_back(o);
+  }
+  for (int a = 0; a < rank; ++a) {
+    MaskOffset o{};
+    o[a] = -2;
+    out.push_back(o);
+  }
+  return out;
+}
+
+MaskContextTemplate choose_mask_context_template(int rank, std::span<const MaskBlockSample> blocks,
+                                                 int64_t max_sampled_voxels) {
+  const std::vector<MaskOffset> pool = mask_offset_candidates(rank);
+  const size_t words = (pool.size() + 63) / 64;
+  int64_t total = 0;
+  for (const MaskBlockSample& b : blocks) total += static_cast<int64_t>(b.voxels.size());
+  // The search costs about (sample size) x (pool size) per added offset: keep that bounded.
+  const int64_t budget = std::max<int64_t>(20000, std::min<int64_t>(max_sampled_voxels, kSearchWork / static_cast<int64_t>(pool.size())));
+  const int64_t step = std::max<int64_t>(1, (total + budget - 1) / budget);
+
+  std::vector<SampledVoxel> sample;
+  int64_t seen = 0;
+  for (const MaskBlockSample& b : blocks) {
+    for (int64_t v = 0; v < static_cast<int64_t>(b.voxels.size()); ++v, ++seen) {
+      if (seen % step != 0) continue;
+      Coord c{};
+      int64_t rest = v;
+      for (int a = rank - 1; a >= 0; --a) {
+        c[a] = rest % b.shape[a];
+        rest /= b.shape[a];
+      }
+      SampledVoxel sv;
+      sv.bit = b.voxels[static_cast<size_t>(v)];
+      sv.neighbours.assign(words, 0);
+      for (size_t j = 0; j < pool.size(); ++j) {
+        const int64_t delta = mask_neighbour_delta(pool[j], c, b.shape, rank);
+        if (delta != 0 && b.voxels[static_cast<size_t>(v + delta)]) sv.neighbours[j / 64] |= uint64_t{1} << (j % 64);
+      }
+      sample.push_back(std::move(sv));
+    }
+  }
+
+  MaskContextTemplate tmpl;
+  tmpl.rank = rank;
+  std::vector<uint32_t> context(sample.size(), 0);
+  std::vector<bool> taken(pool.size(), false);
+  std::vector<uint64_t> counts(2, 0);
+  for (const SampledVoxel& sv : sample) ++counts[static_cast<size_t>(sv.bit)];
+  double bits_now = conditional_bits(counts);
+  int used_now = used_contexts(counts);
+  const double scale = static_cast<double>(step) / 8.0;  // sample bits -> section bytes
+  while (static_cast<int>(tmpl.offsets.size()) < kMaskTemplateMax) {
+    const int k = static_cast<int>(tmpl.offsets.size());
+    double best_bits = bits_now;
+    int best_used = used_now;
+    int best = -1;
+    for (size_t j = 0; j < pool.size(); ++j) {
+      if (taken[j]) continue;
+      std::vector<uint64_t> c(size_t{4} << k, 0);
+      for (size_t i = 0; i < sample.size(); ++i) {
+        const uint32_t nb = static_cast<uint32_t>((sample[i].neighbours[j / 64] >> (j % 64)) & 1u);
+        ++c[2 * (context[i] | (nb << k)) + static_cast<size_t>(sample[i].bit)];
+      }
+      const double bits = conditional_bits(c);
+      if (bits < best_bits) {
+        best_bits = bits;
+        best_used = used_contexts(c);
+        best = static_cast<int>(j);
+      }
+    }
+    // One prior byte per newly used context, about 4/3 of that once base64-coded in JSON.
+    if (best < 0 || (bits_now - best_bits) * scale <= (best_used - used_now) * 4.0 / 3.0) break;
+    taken[static_cast<size_t>(best)] = true;
+    tmpl.offsets.push_back(pool[static_cast<size_t>(best)]);
+    for (size_t i = 0; i < sample.size(); ++i) {
+      const auto j = static_cast<size_t>(best);
+      context[i] |= static_cast<uint32_t>((sample[i].neighbours[j / 64] >> (j % 64)) & 1u) << k;
+    }
+    bits_now = best_bits;
+    used_now = best_used;
+  }
+  return tmpl;
+}
+
+}  // namespace cspz::detail

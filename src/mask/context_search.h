@@ -1,0 +1,35 @@
+// Chooses a section's context template from its own data (greedy forward selection).
+//
+// The candidates are every causal offset with entries in {-1, 0, 1} (at most 4 non-zero
+// entries at rank 8, to bound the search) and two steps back along each axis. Diagonal
+// offsets matter: for a serial chain, q + (-1 along joint a, +1 along joint a+1) keeps every
+// later link's absolute angle, so such neighbours predict far better than axis neighbours. Starting from the empty template, each step adds the
+// candidate that most lowers the conditional entropy H(voxel | context) measured on a sample of
+// the mixed blocks' voxels (with the block-local rule that a neighbour outside the block is
+// free); it stops at kMaskTemplateMax offsets or when the saving, scaled to all mixed voxels,
+// no longer pays for the prior bytes the larger context table adds.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "cspz/grid.h"
+#include "mask/mixed_block_context.h"
+
+namespace cspz::detail {
+
+// One mixed block as the search sees it.
+struct MaskBlockSample {
+  Coord shape{};
+  std::span<const uint8_t> voxels;  // C order over shape, 0 or 1
+};
+
+// The candidate offsets for `rank`, in a fixed order.
+std::vector<MaskOffset> mask_offset_candidates(int rank);
+
+// REQUIRES: rank in 1..kMaxRank; every block's shape has that rank.
+MaskContextTemplate choose_mask_context_template(int rank, std::span<const MaskBlockSample> blocks,
+                                                 int64_t max_sampled_voxels = 1 << 20);
+
+}  // namespace cspz::detail

@@ -1,0 +1,141 @@
+// The public face of the mask codec: scheme names, defaults, and dispatch to the schemes.
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "cspz/mask.h"
+#include "mask/coded_mask_scheme.h"
+
+namespace cspz {
+
+namespace {
+
+constexpr int64_t kDefaultBlockVoxels = int64_t{1} << 20;
+
+Result<BlockTiling> mask_tiling(const Grid& grid, const MaskOptions& options) {
+  const std::vector<int64_t> edge = options.block_edge.empty() ? default_mask_block_edge(grid) : options.block_edge;
+  if (edge.size() != 1 && edge.size() != static_cast<size_t>(grid.rank())) {
+    return Status::invalid_argument("mask block edge needs 1 or " + std::to_string(grid.rank()) + " values, got " +
+                                    std::to_string(edge.size()));
+  }
+  // An edge larger than an axis makes that axis one block.
+  std::vector<int64_t> clamped(static_cast<size_t>(grid.rank()));
+  for (int a = 0; a < grid.rank(); ++a) {
+    const int64_t e = edge.size() == 1 ? edge[0] : edge[static_cast<size_t>(a)];
+    if (e < 1) return Status::invalid_argument("mask block edge must be at least 1");
+    clamped[static_cast<size_t>(a)] = std::min(e, grid.axis(a).samples);
+  }
+  return BlockTiling::make(grid, clamped);
+}
+
+// Decodes every block and counts where the result differs from the true mask.
+Status measure_errors(const SampledSpace& space, EncodedMask* enc) {
+  MaskErrors& e = enc->errors;
+  e = MaskErrors{};
+  e.forbidden_voxels = std::count(space.forbidden.begin(), space.forbidden.end(), uint8_t{1});
+  e.free_voxels = static_cast<int64_t>(space.forbidden.size()) - e.forbidden_voxels;
+  CSPZ_ASSIGN_OR_RETURN(auto decoder, MaskSectionDecoder::make(enc->metadata, enc->tiling));
+  std::vector<uint8_t> truth(static_cast<size_t>(enc->tiling.max_block_voxels()));
+  std::vector<uint8_t> decoded(truth.size());
+  const std::vector<uint8_t> none;
+  for (int64_t b = 0; b < enc->tiling.block_count(); ++b) {
+    const IndexBox box = enc->tiling.block_box(b);
+    copy_box_out(space.grid, box, space.forbidden.data(), truth.data());
+    const auto& bytes = enc->blocks.empty() ? none : enc->blocks[static_cast<size_t>(b)];
+    CSPZ_RETURN_IF_ERROR(decoder->decode_block(b, bytes, decoded));
+    const int64_t n = box.voxels(space.grid.rank());
+    for (int64_t i = 0; i < n; ++i) {
+      e.false_free += truth[static_cast<size_t>(i)] > decoded[static_cast<size_t>(i)];
+      e.false_forbidden += truth[static_cast<size_t>(i)] < decoded[static_cast<size_t>(i)];
+    }
+  }
+  return Status::ok();
+}
+
+}  // namespace
+
+std::string_view mask_scheme_name(MaskScheme scheme) {
+  switch (scheme) {
+    case MaskScheme::kLossless: return "lossless";
+    case MaskScheme::kConservative: return "conservative";
+    case MaskScheme::kHull: return "hull";
+    case MaskScheme::kAnalytic: return "analytic";
+  }
+  return "unknown";
+}
+
+Result<MaskScheme> mask_scheme_from_name(std::string_view name) {
+  for (MaskScheme s : {MaskScheme::kLossless, MaskScheme::kConservative, MaskScheme::kHull, MaskScheme::kAnalytic}) {
+    if (name == mask_scheme_name(s)) return s;
+  }
+  return Status::invalid_argument("unknown mask scheme '" + std::string(name) + "' (lossless, conservative, hull, analytic)");
+}
+
+std::vector<int64_t> default_mask_block_edge(const Grid& grid) {
+  const int rank = grid.rank();
+  const auto target = static_cast<int64_t>(std::floor(std::pow(static_cast<double>(kDefaultBlockVoxels), 1.0 / rank) + 1e-9));
+  std::vector<int64_t> edge(static_cast<size_t>(rank));
+  for (int a = 0; a < rank; ++a) {
+    const int64_t s = grid.axis(a).samples;
+    const int64_t blocks = (s + target - 1) / std::max<int64_t>(target, 1);
+    edge[static_cast<size_t>(a)] = (s + blocks - 1) / blocks;
+  }
+  return edge;
+}
+
+double MaskErrors::false_free_fraction() const {
+  return forbidden_voxels > 0 ? static_cast<double>(false_free) / static_cast<double>(forbidden_voxels) : 0.0;
+}
+double MaskErrors::false_forbidden_fraction() const {
+  return free_voxels > 0 ? static_cast<double>(false_forbidden) / static_cast<double>(free_voxels) : 0.0;
+}
+
+int64_t EncodedMask::block_bytes() const {
+  int64_t n = 0;
+  for (const auto& b : blocks) n += static_cast<int64_t>(b.size());
+  return n;
+}
+
+int64_t EncodedMask::total_bytes() const { return block_bytes() + static_cast<int64_t>(metadata.dump().size()); }
+
+Result<EncodedMask> encode_mask(const SampledSpace& space, const MaskOptions& options) {
+  CSPZ_RETURN_IF_ERROR(space.validate());
+  if (options.budget_bytes < 0) return Status::invalid_argument("mask budget must not be negative");
+  if (!(options.max_free_loss >= 0.0 && options.max_free_loss <= 1.0)) {
+    return Status::invalid_argument("mask tolerance (fraction of free space lost) must lie in [0, 1]");
+  }
+  CSPZ_ASSIGN_OR_RETURN(const BlockTiling tiling, mask_tiling(space.grid, options));
+  Result<EncodedMask> enc = Status::internal("mask scheme not dispatched");
+  switch (options.scheme) {
+    case MaskScheme::kLossless:
+    case MaskScheme::kConservative: enc = detail::encode_coded_mask(space, tiling, options); break;
+    case MaskScheme::kHull:
+    case MaskScheme::kAnalytic: return Status::unsupported("mask scheme " + std::string(mask_scheme_name(options.scheme)) + " is not built yet");
+  }
+  if (!enc) return enc.status();
+  CSPZ_RETURN_IF_ERROR(measure_errors(space, &enc.value()));
+  if (options.scheme != MaskScheme::kHull && enc->errors.false_free != 0) {
+    return Status::internal("mask scheme " + std::string(mask_scheme_name(options.scheme)) + " called a forbidden voxel free");
+  }
+  if (options.scheme == MaskScheme::kLossless && enc->errors.false_forbidden != 0) {
+    return Status::internal("lossless mask did not round-trip");
+  }
+  return enc;
+}
+
+Result<std::unique_ptr<MaskSectionDecoder>> MaskSectionDecoder::make(const nlohmann::json& metadata, const BlockTiling& tiling) {
+  if (!metadata.is_object() || !metadata.contains("scheme") || !metadata["scheme"].is_string()) {
+    return Status::corruption("mask metadata lacks a scheme name");
+  }
+  Result<MaskScheme> scheme = mask_scheme_from_name(metadata["scheme"].get<std::string>());
+  if (!scheme) return Status::unsupported("mask section: " + scheme.status().message());
+  switch (*scheme) {
+    case MaskScheme::kLossless:
+    case MaskScheme::kConservative: return detail::make_coded_mask_decoder(*scheme, metadata, tiling);
+    case MaskScheme::kHull:
+    case MaskScheme::kAnalytic: break;
+  }
+  return Status::unsupported("mask scheme " + metadata["scheme"].get<std::string>() + " is not built yet");
+}
+
+}  // namespace cspz

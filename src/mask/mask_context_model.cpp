@@ -1,0 +1,66 @@
+#include "mask/mask_context_model.h"
+
+#include <string>
+
+#include "mask/base64.h"
+#include "mask/context_prior.h"
+#include "mask/mixed_block_coder.h"
+
+namespace cspz::detail {
+
+MaskContextModel MaskContextModel::train(int rank, std::span<const MaskBlockSample> blocks) {
+  MaskContextModel m;
+  m.tmpl = choose_mask_context_template(rank, blocks);
+  std::vector<uint64_t> counts(2 * static_cast<size_t>(m.tmpl.contexts()), 0);
+  for (const MaskBlockSample& b : blocks) count_mixed_block_contexts(m.tmpl, b.shape, b.voxels, counts);
+  m.prior_codes.resize(static_cast<size_t>(m.tmpl.contexts()));
+  for (size_t c = 0; c < m.prior_codes.size(); ++c) m.prior_codes[c] = prior_code_from_counts(counts[2 * c], counts[2 * c + 1]);
+  m.models = primed_models(m.prior_codes);
+  return m;
+}
+
+nlohmann::json MaskContextModel::to_json() const {
+  nlohmann::json offsets = nlohmann::json::array();
+  for (const MaskOffset& o : tmpl.offsets) {
+    nlohmann::json row = nlohmann::json::array();
+    for (int a = 0; a < tmpl.rank; ++a) row.push_back(static_cast<int>(o[a]));
+    offsets.push_back(std::move(row));
+  }
+  return {{"template", std::move(offsets)}, {"priors", base64_encode(prior_codes)}};
+}
+
+Result<MaskContextModel> MaskContextModel::from_json(const nlohmann::json& j, int rank) {
+  if (!j.is_object() || !j.contains("template") || !j["template"].is_array() || !j.contains("priors") ||
+      !j["priors"].is_string()) {
+    return Status::corruption("mask metadata lacks a context template or priors");
+  }
+  MaskContextModel m;
+  m.tmpl.rank = rank;
+  for (const nlohmann::json& row : j["template"]) {
+    if (!row.is_array() || row.size() != static_cast<size_t>(rank)) {
+      return Status::corruption("mask context offset does not have one entry per axis");
+    }
+    MaskOffset o{};
+    for (int a = 0; a < rank; ++a) {
+      if (!row[static_cast<size_t>(a)].is_number_integer()) return Status::corruption("mask context offset entry is not an integer");
+      const int v = row[static_cast<size_t>(a)].get<int>();
+      if (v < -kMaskOffsetReach || v > kMaskOffsetReach) return Status::corruption("mask context offset reaches beyond 2 voxels");
+      o[a] = static_cast<int8_t>(v);
+    }
+    m.tmpl.offsets.push_back(o);
+    if (m.tmpl.offsets.size() > static_cast<size_t>(kMaskTemplateMax)) return Status::corruption("mask context template is too long");
+  }
+  if (Status s = m.tmpl.validate(); !s) return Status::corruption(s.message());
+  CSPZ_ASSIGN_OR_RETURN(m.prior_codes, base64_decode(j["priors"].get<std::string>()));
+  if (m.prior_codes.size() != static_cast<size_t>(m.tmpl.contexts())) {
+    return Status::corruption("mask priors hold " + std::to_string(m.prior_codes.size()) + " codes for " +
+                              std::to_string(m.tmpl.contexts()) + " contexts");
+  }
+  for (uint8_t c : m.prior_codes) {
+    if (c > kPriorCodeMax && c != kPriorUnused) return Status::corruption("mask prior code " + std::to_string(c) + " is unknown");
+  }
+  m.models = primed_models(m.prior_codes);
+  return m;
+}
+
+}  // namespace cspz::detail

@@ -1,0 +1,57 @@
+#include "mask/mixed_block_coder.h"
+
+#include <algorithm>
+#include <array>
+
+
+namespace cspz::detail {
+
+namespace {
+int64_t voxel_count(int rank, const Coord& shape) {
+  int64_t n = 1;
+  for (int a = 0; a < rank; ++a) n *= shape[a];
+  return n;
+}
+}  // namespace
+
+void count_mixed_block_contexts(const MaskContextTemplate& tmpl, const Coord& shape, std::span<const uint8_t> voxels,
+                                std::span<uint64_t> counts) {
+  std::vector<uint8_t> scratch(voxels.begin(), voxels.end());
+  walk_mixed_block(tmpl, shape, scratch.data(), [&](uint32_t ctx, int64_t i) {
+    const int bit = voxels[static_cast<size_t>(i)];
+    ++counts[2 * ctx + bit];
+    return bit;
+  });
+}
+
+void encode_mixed_block(const MaskContextTemplate& tmpl, const Coord& shape, std::span<const uint8_t> voxels,
+                        std::span<const AdaptiveBit> models, std::vector<uint8_t>* out) {
+  std::vector<AdaptiveBit> m(models.begin(), models.end());
+  std::vector<uint8_t> scratch(voxels.begin(), voxels.end());
+  const size_t start = out->size();
+  BinaryRangeEncoder enc(out);
+  walk_mixed_block(tmpl, shape, scratch.data(), [&](uint32_t ctx, int64_t i) {
+    const int bit = voxels[static_cast<size_t>(i)];
+    enc.encode(m[ctx], bit);
+    return bit;
+  });
+  enc.finish();
+  // The decoder reads missing trailing bytes as zeros, so up to 4 trailing zero bytes of the
+  // flush need not be stored.
+  for (int k = 0; k < 4 && out->size() > start && out->back() == 0; ++k) out->pop_back();
+}
+
+Status decode_mixed_block(const MaskContextTemplate& tmpl, const Coord& shape, std::span<const uint8_t> bytes,
+                          std::span<const AdaptiveBit> models, std::span<uint8_t> out) {
+  if (static_cast<int64_t>(out.size()) < voxel_count(tmpl.rank, shape)) {
+    return Status::invalid_argument("mask block output holds fewer voxels than the block");
+  }
+  std::array<AdaptiveBit, kMaskContextsMax> m;
+  std::copy(models.begin(), models.end(), m.begin());
+  BinaryRangeDecoder dec(bytes);
+  walk_mixed_block(tmpl, shape, out.data(), [&](uint32_t ctx, int64_t) { return dec.decode(m[ctx]); });
+  if (dec.overrun()) return Status::corruption("mask block code ends before the block");
+  return Status::ok();
+}
+
+}  // namespace cspz::detail

@@ -1,0 +1,133 @@
+// The context of a voxel in a mixed mask block: JBIG's template carried to n dimensions.
+//
+// A block is walked in C order (the last axis, the "row" axis, fastest). A voxel's context is
+// the bits of up to kMaskTemplateMax neighbours at fixed offsets that come before it in that
+// order (the "template"); bit k of the context is the neighbour at offsets[k]. A neighbour
+// outside the block is replaced by the nearest voxel inside it (mask_neighbour_delta), so a
+// block decodes from its own bytes only. The encoder
+// chooses the template per section (context_search.h) and stores it in the section metadata.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "cspz/grid.h"
+#include "cspz/status.h"
+
+namespace cspz::detail {
+
+inline constexpr int kMaskTemplateMax = 12;
+inline constexpr int kMaskContextsMax = 1 << kMaskTemplateMax;
+inline constexpr int kMaskOffsetReach = 2;  // |offset| <= 2 on every axis
+
+using MaskOffset = std::array<int8_t, kMaxRank>;
+
+struct MaskContextTemplate {
+  int rank = 0;
+  std::vector<MaskOffset> offsets;
+
+  int contexts() const { return 1 << offsets.size(); }
+  // Rank 1..kMaxRank, at most kMaskTemplateMax offsets, each within kMaskOffsetReach, zero past
+  // the rank, distinct, and causal (before the voxel in C order).
+  Status validate() const;
+};
+
+// True when `o` precedes the origin in C order (its first non-zero entry is negative).
+bool mask_offset_is_causal(const MaskOffset& o, int rank);
+
+// Where the neighbour at offset `o` of voxel `c` (in a block of `shape`) is read from: the
+// voxel at c + o with each coordinate clamped into the block (so at a face the nearest voxel
+// inside stands in, as for a replicated border), provided that voxel precedes c in C order.
+// Returns its flat distance from c (negative), or 0 when no such voxel exists and the neighbour
+// counts as free. The walk below applies exactly this rule, row by row.
+int64_t mask_neighbour_delta(const MaskOffset& o, const Coord& c, const Coord& shape, int rank);
+
+// Walks the voxels of a block of `shape` in C order. For each voxel calls
+// `int bit = next_bit(context, flat_offset)` and stores it in voxels[flat_offset]; the context
+// reads only voxels stored before. Encoders return the voxel's known bit, decoders the decoded
+// one, statistics passes count. REQUIRES: tmpl.validate() is ok, tmpl.rank is the block's
+// rank, voxels holds the block's voxel count.
+template <int kCount, typename NextBit>
+void walk_mixed_block_fixed(const MaskContextTemplate& tmpl, const Coord& shape, uint8_t* voxels, NextBit&& next_bit) {
+  const int rank = tmpl.rank;
+  constexpr int k_count = kCount;
+  const int row_axis = rank - 1;
+  const int64_t row_len = shape[row_axis];
+  Coord stride{};
+  int64_t rows = 1;
+  stride[row_axis] = 1;
+  for (int a = row_axis - 1; a >= 0; --a) {
+    stride[a] = rows * row_len;
+    rows *= shape[a];
+  }
+  Coord c{};  // the current row's coordinates on the slow axes
+  // Per offset, for the current row: the flat distance to the neighbour's row (clamped), the
+  // sign of that row relative to the current one (-1 before, 0 same, +1 after).
+  int64_t row_delta[kMaskTemplateMax + 1];
+  int row_order[kMaskTemplateMax + 1];
+  int row_shift[kMaskTemplateMax + 1];
+  for (int k = 0; k < k_count; ++k) row_shift[k] = tmpl.offsets[k][row_axis];
+  const uint8_t* src[kMaskTemplateMax + 1];
+  uint8_t keep[kMaskTemplateMax + 1];
+  for (int64_t r = 0; r < rows; ++r) {
+    const int64_t base = r * row_len;
+    uint8_t* row = voxels + base;
+    int64_t lo = 0, hi = row_len;  // on [lo, hi) no kept offset needs clamping along the row
+    for (int k = 0; k < k_count; ++k) {
+      row_delta[k] = 0;
+      row_order[k] = 0;
+      for (int a = 0; a < row_axis; ++a) {
+        const int64_t v = std::clamp<int64_t>(c[a] + tmpl.offsets[k][a], 0, shape[a] - 1);
+        row_delta[k] += (v - c[a]) * stride[a];
+        if (row_order[k] == 0 && v != c[a]) row_order[k] = v < c[a] ? -1 : 1;
+      }
+      const bool usable = row_order[k] < 0 || (row_order[k] == 0 && row_shift[k] < 0);
+      keep[k] = usable ? 1 : 0;
+      src[k] = usable ? row + row_delta[k] + row_shift[k] : row;
+      if (usable) {
+        lo = std::max<int64_t>(lo, -row_shift[k]);
+        hi = std::min<int64_t>(hi, row_len - row_shift[k]);
+      }
+    }
+    auto context_checked = [&](int64_t i) {
+      uint32_t ctx = 0;
+      for (int k = 0; k < k_count; ++k) {
+        if (row_order[k] > 0) continue;
+        const int64_t j = std::clamp<int64_t>(i + row_shift[k], 0, row_len - 1);
+        if (row_order[k] < 0 || j < i) ctx |= static_cast<uint32_t>(row[row_delta[k] + j]) << k;
+      }
+      return ctx;
+    };
+    const int64_t mid_end = std::min(row_len, std::max(lo, hi));
+    int64_t i = 0;
+    for (; i < lo && i < row_len; ++i) row[i] = static_cast<uint8_t>(next_bit(context_checked(i), base + i));
+    for (; i < mid_end; ++i) {
+      uint32_t ctx = 0;
+      for (int k = 0; k < k_count; ++k) ctx |= static_cast<uint32_t>(src[k][i] & keep[k]) << k;
+      row[i] = static_cast<uint8_t>(next_bit(ctx, base + i));
+    }
+    for (; i < row_len; ++i) row[i] = static_cast<uint8_t>(next_bit(context_checked(i), base + i));
+    for (int a = row_axis - 1; a >= 0; --a) {
+      if (++c[a] < shape[a]) break;
+      c[a] = 0;
+    }
+  }
+}
+
+template <typename NextBit, int... kCounts>
+void walk_mixed_block_dispatch(const MaskContextTemplate& tmpl, const Coord& shape, uint8_t* voxels, NextBit& next_bit,
+                               std::integer_sequence<int, kCounts...>) {
+  const int k = static_cast<int>(tmpl.offsets.size());
+  ((k == kCounts ? walk_mixed_block_fixed<kCounts>(tmpl, shape, voxels, next_bit) : void()), ...);
+}
+
+// The walk with the template's size fixed at compile time, so that the context loops unroll.
+template <typename NextBit>
+void walk_mixed_block(const MaskContextTemplate& tmpl, const Coord& shape, uint8_t* voxels, NextBit&& next_bit) {
+  walk_mixed_block_dispatch(tmpl, shape, voxels, next_bit, std::make_integer_sequence<int, kMaskTemplateMax + 1>{});
+}
+
+}  // namespace cspz::detail

@@ -1,0 +1,120 @@
+// The mixed-block context walk against a brute-force evaluation of its documented rule, and
+// the pieces the context model is made of.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "mask/base64.h"
+#include "mask/context_prior.h"
+#include "mask/context_search.h"
+#include "mask/mixed_block_context.h"
+
+namespace cspz::detail {
+namespace {
+
+TEST(MaskContext, WalkMatchesTheNeighbourRuleAtEveryVoxel) {
+  std::mt19937 rng(5);
+  for (int rank = 1; rank <= 6; ++rank) {
+    const std::vector<MaskOffset> pool = mask_offset_candidates(rank);
+    for (int trial = 0; trial < 4; ++trial) {
+      MaskContextTemplate tmpl;
+      tmpl.rank = rank;
+      std::vector<MaskOffset> shuffled = pool;
+      std::shuffle(shuffled.begin(), shuffled.end(), rng);
+      shuffled.resize(std::min<size_t>(shuffled.size(), kMaskTemplateMax));
+      tmpl.offsets = shuffled;
+      ASSERT_TRUE(tmpl.validate().is_ok());
+      Coord shape{};
+      int64_t n = 1;
+      for (int a = 0; a < rank; ++a) {
+        shape[a] = 1 + static_cast<int64_t>(rng() % (rank <= 3 ? 7 : 4));
+        n *= shape[a];
+      }
+      std::vector<uint8_t> truth(static_cast<size_t>(n));
+      for (auto& v : truth) v = rng() % 2;
+      std::vector<uint8_t> walked(truth.size(), 0);
+      int64_t visited = 0;
+      walk_mixed_block(tmpl, shape, walked.data(), [&](uint32_t ctx, int64_t i) {
+        EXPECT_EQ(i, visited) << "C order";
+        Coord c{};
+        int64_t rest = i;
+        for (int a = rank - 1; a >= 0; --a) {
+          c[a] = rest % shape[a];
+          rest /= shape[a];
+        }
+        uint32_t want = 0;
+        for (size_t k = 0; k < tmpl.offsets.size(); ++k) {
+          const int64_t d = mask_neighbour_delta(tmpl.offsets[k], c, shape, rank);
+          if (d != 0) want |= static_cast<uint32_t>(truth[static_cast<size_t>(i + d)]) << k;
+        }
+        EXPECT_EQ(ctx, want) << "rank " << rank << " voxel " << i;
+        ++visited;
+        return truth[static_cast<size_t>(i)];
+      });
+      EXPECT_EQ(visited, n);
+      EXPECT_EQ(walked, truth);
+    }
+  }
+}
+
+TEST(MaskContext, NeighbourRuleClampsIntoTheBlockAndKeepsOrder) {
+  const Coord shape{4, 4};
+  // Inside: plain offset.
+  EXPECT_EQ(mask_neighbour_delta(MaskOffset{-1, 1}, Coord{2, 1}, shape, 2), -4 + 1);
+  // Past the upper face along axis 1: clamped to (-1, 0).
+  EXPECT_EQ(mask_neighbour_delta(MaskOffset{-1, 1}, Coord{2, 3}, shape, 2), -4);
+  // Past the lower face along axis 0: clamped to (0, +1), which follows the voxel: free.
+  EXPECT_EQ(mask_neighbour_delta(MaskOffset{-1, 1}, Coord{0, 1}, shape, 2), 0);
+  // Two back from coordinate 1: one back.
+  EXPECT_EQ(mask_neighbour_delta(MaskOffset{0, -2}, Coord{3, 1}, shape, 2), -1);
+}
+
+TEST(MaskContext, TemplateValidationRejectsBadOffsets) {
+  MaskContextTemplate t;
+  t.rank = 2;
+  t.offsets = {MaskOffset{0, 1}};
+  EXPECT_FALSE(t.validate().is_ok());  // follows the voxel
+  t.offsets = {MaskOffset{0, -1}, MaskOffset{0, -1}};
+  EXPECT_FALSE(t.validate().is_ok());  // repeated
+  t.offsets = {MaskOffset{0, -3}};
+  EXPECT_FALSE(t.validate().is_ok());  // too far
+  t.offsets = {MaskOffset{0, 0, -1}};
+  EXPECT_FALSE(t.validate().is_ok());  // past the rank
+  t.offsets = {MaskOffset{-1, 1}, MaskOffset{0, -1}};
+  EXPECT_TRUE(t.validate().is_ok());
+}
+
+TEST(MaskContext, PrimedModelsMatchTheirPriorWithinTwoPercent) {
+  for (int c = 0; c <= kPriorCodeMax; c += 7) {
+    const uint32_t want = prior_code_q1(static_cast<uint8_t>(c));
+    const uint32_t got = 65536u - primed_model(static_cast<uint8_t>(c)).p0();
+    EXPECT_LE(std::max(want, got) * 50.0, std::min(want, got) * 51.0 + 50.0) << "code " << c;
+  }
+  EXPECT_EQ(primed_model(kPriorUnused).p0(), AdaptiveBit().p0());
+}
+
+TEST(MaskContext, PriorCodesFollowTheCounts) {
+  EXPECT_EQ(prior_code_from_counts(0, 0), kPriorUnused);
+  EXPECT_EQ(prior_code_q1(prior_code_from_counts(500, 500)), 32768u);
+  const double p = prior_code_q1(prior_code_from_counts(999, 1)) / 65536.0;
+  EXPECT_NEAR(p, 1.5 / 1001.0, 1.5 / 1001.0 * 0.1);
+  EXPECT_GT(prior_code_q1(prior_code_from_counts(1, 999)), 65000u);
+}
+
+TEST(MaskContext, Base64RoundTripsAndRejectsJunk) {
+  std::mt19937 rng(2);
+  for (size_t n = 0; n < 10; ++n) {
+    std::vector<uint8_t> b(n);
+    for (auto& v : b) v = static_cast<uint8_t>(rng());
+    auto back = base64_decode(base64_encode(b));
+    ASSERT_TRUE(back.is_ok());
+    EXPECT_EQ(*back, b);
+  }
+  EXPECT_EQ(base64_encode(std::vector<uint8_t>{'M', 'a'}), "TWE=");
+  EXPECT_FALSE(base64_decode("TW=E").is_ok());
+  EXPECT_FALSE(base64_decode("T!E=").is_ok());
+  EXPECT_FALSE(base64_decode("TWE").is_ok());
+}
+
+}  // namespace
+}  // namespace cspz::detail
