@@ -22,6 +22,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cspz/codec.h"
 #include "cspz/field.h"
 #include "cspz/grid.h"
 #include "cspz/status.h"
@@ -82,23 +83,29 @@ struct EncodedMask {
   int64_t total_bytes() const;
 };
 
-// Encodes `space.forbidden` (analytic needs `space.robot_json`). REQUIRES nothing of the
-// options: bad ones are an invalid-argument error.
+// Encodes `space.forbidden` (analytic needs `space.robot_json`). Bad options are an
+// invalid-argument error.
 Result<EncodedMask> encode_mask(const SampledSpace& space, const MaskOptions& options);
 
+// The container codec name of a scheme's mask section: "mask-lossless", "mask-conservative",
+// "mask-hull", "mask-analytic". A writer stores EncodedMask::metadata as the section's params
+// and the blocks in order (none for analytic); the registry maps the name back to a decoder.
+std::string_view mask_codec_name(MaskScheme scheme);
+
 // Reads one mask section. Safe to share between threads: decode_block keeps no state.
-class MaskSectionDecoder {
+class MaskSectionDecoder : public MaskDecoder {
  public:
+  // `grid` and `robot_json` are the file's (analytic rebuilds the robot from robot_json).
   // Corruption or unsupported when the metadata is malformed or from a newer codec.
-  static Result<std::unique_ptr<MaskSectionDecoder>> make(const nlohmann::json& metadata, const BlockTiling& tiling);
-  virtual ~MaskSectionDecoder() = default;
+  static Result<std::unique_ptr<MaskSectionDecoder>> make(const nlohmann::json& metadata, const BlockTiling& tiling,
+                                                          const Grid& grid, std::string_view robot_json);
 
   virtual MaskScheme scheme() const = 0;
   // The block's class without decoding it (analytic: always kMixed).
   virtual Result<MaskBlockClass> block_class(int64_t block, std::span<const uint8_t> bytes) const = 0;
   // Writes the block's voxels into `out` (C order over the block's shape, 1 = forbidden).
   // REQUIRES: out.size() >= tiling.block_voxels(block). Corruption when the bytes are bad.
-  virtual Status decode_block(int64_t block, std::span<const uint8_t> bytes, std::span<uint8_t> out) const = 0;
+  Status decode_block(int64_t block, std::span<const uint8_t> bytes, std::span<uint8_t> out) const override = 0;
 };
 
 }  // namespace cspz

@@ -3,6 +3,7 @@
 
 #include "container/raw_codec.h"
 #include "cspz/codec.h"
+#include "mask/mask_codec_entries.h"
 
 namespace cspz {
 
@@ -21,6 +22,10 @@ constexpr CodecEntry<FieldDecoder> kFieldCodecs[] = {
 
 constexpr CodecEntry<MaskDecoder> kMaskCodecs[] = {
     {detail::kRawCodecName, detail::kRawMaskCodecId, &detail::make_raw_mask_decoder},
+    {"mask-lossless", detail::kLosslessMaskCodecId, &detail::make_lossless_mask_decoder},
+    {"mask-conservative", detail::kConservativeMaskCodecId, &detail::make_conservative_mask_decoder},
+    {"mask-hull", detail::kHullMaskCodecId, &detail::make_hull_mask_decoder},
+    {"mask-analytic", detail::kAnalyticMaskCodecId, &detail::make_analytic_mask_decoder},
 };
 
 template <typename Decoder, size_t N>

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "cspz/mask.h"
+#include "mask/analytic_mask_scheme.h"
 #include "mask/coded_mask_scheme.h"
 
 namespace cspz {
@@ -34,7 +35,7 @@ Status measure_errors(const SampledSpace& space, EncodedMask* enc) {
   e = MaskErrors{};
   e.forbidden_voxels = std::count(space.forbidden.begin(), space.forbidden.end(), uint8_t{1});
   e.free_voxels = static_cast<int64_t>(space.forbidden.size()) - e.forbidden_voxels;
-  CSPZ_ASSIGN_OR_RETURN(auto decoder, MaskSectionDecoder::make(enc->metadata, enc->tiling));
+  CSPZ_ASSIGN_OR_RETURN(auto decoder, MaskSectionDecoder::make(enc->metadata, enc->tiling, space.grid, space.robot_json));
   std::vector<uint8_t> truth(static_cast<size_t>(enc->tiling.max_block_voxels()));
   std::vector<uint8_t> decoded(truth.size());
   const std::vector<uint8_t> none;
@@ -60,6 +61,16 @@ std::string_view mask_scheme_name(MaskScheme scheme) {
     case MaskScheme::kConservative: return "conservative";
     case MaskScheme::kHull: return "hull";
     case MaskScheme::kAnalytic: return "analytic";
+  }
+  return "unknown";
+}
+
+std::string_view mask_codec_name(MaskScheme scheme) {
+  switch (scheme) {
+    case MaskScheme::kLossless: return "mask-lossless";
+    case MaskScheme::kConservative: return "mask-conservative";
+    case MaskScheme::kHull: return "mask-hull";
+    case MaskScheme::kAnalytic: return "mask-analytic";
   }
   return "unknown";
 }
@@ -109,8 +120,8 @@ Result<EncodedMask> encode_mask(const SampledSpace& space, const MaskOptions& op
   switch (options.scheme) {
     case MaskScheme::kLossless:
     case MaskScheme::kConservative: enc = detail::encode_coded_mask(space, tiling, options); break;
-    case MaskScheme::kHull:
-    case MaskScheme::kAnalytic: return Status::unsupported("mask scheme " + std::string(mask_scheme_name(options.scheme)) + " is not built yet");
+    case MaskScheme::kAnalytic: enc = detail::encode_analytic_mask(space, tiling); break;
+    case MaskScheme::kHull: return Status::unsupported("mask scheme hull is not built yet");
   }
   if (!enc) return enc.status();
   CSPZ_RETURN_IF_ERROR(measure_errors(space, &enc.value()));
@@ -123,7 +134,8 @@ Result<EncodedMask> encode_mask(const SampledSpace& space, const MaskOptions& op
   return enc;
 }
 
-Result<std::unique_ptr<MaskSectionDecoder>> MaskSectionDecoder::make(const nlohmann::json& metadata, const BlockTiling& tiling) {
+Result<std::unique_ptr<MaskSectionDecoder>> MaskSectionDecoder::make(const nlohmann::json& metadata, const BlockTiling& tiling,
+                                                                     const Grid& grid, std::string_view robot_json) {
   if (!metadata.is_object() || !metadata.contains("scheme") || !metadata["scheme"].is_string()) {
     return Status::corruption("mask metadata lacks a scheme name");
   }
@@ -132,8 +144,8 @@ Result<std::unique_ptr<MaskSectionDecoder>> MaskSectionDecoder::make(const nlohm
   switch (*scheme) {
     case MaskScheme::kLossless:
     case MaskScheme::kConservative: return detail::make_coded_mask_decoder(*scheme, metadata, tiling);
-    case MaskScheme::kHull:
-    case MaskScheme::kAnalytic: break;
+    case MaskScheme::kAnalytic: return detail::make_analytic_mask_decoder(metadata, tiling, grid, robot_json);
+    case MaskScheme::kHull: break;
   }
   return Status::unsupported("mask scheme " + metadata["scheme"].get<std::string>() + " is not built yet");
 }

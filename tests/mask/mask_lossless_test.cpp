@@ -13,7 +13,7 @@ using testing::all_test_masks;
 
 // Decodes the whole mask block by block, each from a buffer holding only that block's bytes.
 std::vector<uint8_t> decode_all(const EncodedMask& enc, const Grid& grid) {
-  auto decoder = MaskSectionDecoder::make(enc.metadata, enc.tiling);
+  auto decoder = MaskSectionDecoder::make(enc.metadata, enc.tiling, grid, "");
   EXPECT_TRUE(decoder.is_ok()) << decoder.status().to_string();
   std::vector<uint8_t> full(static_cast<size_t>(grid.size()), 7);
   for (int64_t b = 0; b < enc.tiling.block_count(); ++b) {
@@ -48,7 +48,7 @@ TEST(MaskLossless, UniformBlocksAreOneByteAndAnswerWithoutDecoding) {
   opt.block_edge = {4};
   auto enc = encode_mask(sp, opt);
   ASSERT_TRUE(enc.is_ok());
-  auto dec = MaskSectionDecoder::make(enc->metadata, enc->tiling);
+  auto dec = MaskSectionDecoder::make(enc->metadata, enc->tiling, sp.grid, "");
   ASSERT_TRUE(dec.is_ok());
   for (int64_t b = 0; b < enc->tiling.block_count(); ++b) {
     const Coord bc = enc->tiling.block_coord(b);
@@ -83,7 +83,7 @@ TEST(MaskLossless, CorruptBlocksAreRejectedOrDecodeWithoutCrashing) {
   opt.block_edge = {9};
   auto enc = encode_mask(sp, opt);
   ASSERT_TRUE(enc.is_ok());
-  auto dec = MaskSectionDecoder::make(enc->metadata, enc->tiling);
+  auto dec = MaskSectionDecoder::make(enc->metadata, enc->tiling, sp.grid, "");
   ASSERT_TRUE(dec.is_ok());
   std::mt19937 rng(1);
   int checked = 0;
@@ -114,16 +114,16 @@ TEST(MaskLossless, MalformedMetadataIsRejected) {
   ASSERT_TRUE(enc.is_ok());
   nlohmann::json j = enc->metadata;
   j["codec_version"] = 2;
-  EXPECT_EQ(MaskSectionDecoder::make(j, enc->tiling).status().code(), StatusCode::kUnsupported);
+  EXPECT_EQ(MaskSectionDecoder::make(j, enc->tiling, sp.grid, "").status().code(), StatusCode::kUnsupported);
   j = enc->metadata;
   j["scheme"] = "zip";
-  EXPECT_EQ(MaskSectionDecoder::make(j, enc->tiling).status().code(), StatusCode::kUnsupported);
+  EXPECT_EQ(MaskSectionDecoder::make(j, enc->tiling, sp.grid, "").status().code(), StatusCode::kUnsupported);
   j = enc->metadata;
   j["context"]["priors"] = "AAA";
-  EXPECT_EQ(MaskSectionDecoder::make(j, enc->tiling).status().code(), StatusCode::kCorruption);
+  EXPECT_EQ(MaskSectionDecoder::make(j, enc->tiling, sp.grid, "").status().code(), StatusCode::kCorruption);
   j = enc->metadata;
   j["context"]["template"] = nlohmann::json::array({nlohmann::json::array({1, 0})});
-  EXPECT_EQ(MaskSectionDecoder::make(j, enc->tiling).status().code(), StatusCode::kCorruption);
+  EXPECT_EQ(MaskSectionDecoder::make(j, enc->tiling, sp.grid, "").status().code(), StatusCode::kCorruption);
 }
 
 TEST(MaskLossless, BadOptionsAreInvalidArguments) {
