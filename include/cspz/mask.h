@@ -67,6 +67,9 @@ struct MaskErrors {
   int64_t forbidden_voxels = 0;  // forbidden in the true mask
   int64_t false_free = 0;        // forbidden but decoded free: must be 0 except for "hull"
   int64_t false_forbidden = 0;   // free but decoded forbidden: the free space lost
+  // Voxels compared: the whole grid, except for "hull" on grids over 2^21 voxels, whose
+  // errors are measured on 200,000 random voxels (the counts above are then over that sample).
+  int64_t measured_voxels = 0;
   double false_free_fraction() const;       // of forbidden voxels
   double false_forbidden_fraction() const;  // of free voxels ("fraction of free space lost")
 };

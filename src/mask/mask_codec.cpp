@@ -6,6 +6,7 @@
 #include "cspz/mask.h"
 #include "mask/analytic_mask_scheme.h"
 #include "mask/coded_mask_scheme.h"
+#include "mask/hull_mask_scheme.h"
 
 namespace cspz {
 
@@ -45,6 +46,7 @@ Status measure_errors(const SampledSpace& space, EncodedMask* enc) {
     const auto& bytes = enc->blocks.empty() ? none : enc->blocks[static_cast<size_t>(b)];
     CSPZ_RETURN_IF_ERROR(decoder->decode_block(b, bytes, decoded));
     const int64_t n = box.voxels(space.grid.rank());
+    e.measured_voxels += n;
     for (int64_t i = 0; i < n; ++i) {
       e.false_free += truth[static_cast<size_t>(i)] > decoded[static_cast<size_t>(i)];
       e.false_forbidden += truth[static_cast<size_t>(i)] < decoded[static_cast<size_t>(i)];
@@ -121,10 +123,11 @@ Result<EncodedMask> encode_mask(const SampledSpace& space, const MaskOptions& op
     case MaskScheme::kLossless:
     case MaskScheme::kConservative: enc = detail::encode_coded_mask(space, tiling, options); break;
     case MaskScheme::kAnalytic: enc = detail::encode_analytic_mask(space, tiling); break;
-    case MaskScheme::kHull: return Status::unsupported("mask scheme hull is not built yet");
+    case MaskScheme::kHull: return detail::encode_hull_mask(space, tiling, options.hull);
   }
   if (!enc) return enc.status();
-  CSPZ_RETURN_IF_ERROR(measure_errors(space, &enc.value()));
+  // The hull encoder measures its own errors (on a sample for large grids: its decode is slow).
+  if (options.scheme != MaskScheme::kHull) CSPZ_RETURN_IF_ERROR(measure_errors(space, &enc.value()));
   if (options.scheme != MaskScheme::kHull && enc->errors.false_free != 0) {
     return Status::internal("mask scheme " + std::string(mask_scheme_name(options.scheme)) + " called a forbidden voxel free");
   }
@@ -145,9 +148,9 @@ Result<std::unique_ptr<MaskSectionDecoder>> MaskSectionDecoder::make(const nlohm
     case MaskScheme::kLossless:
     case MaskScheme::kConservative: return detail::make_coded_mask_decoder(*scheme, metadata, tiling);
     case MaskScheme::kAnalytic: return detail::make_analytic_mask_decoder(metadata, tiling, grid, robot_json);
-    case MaskScheme::kHull: break;
+    case MaskScheme::kHull: return detail::make_hull_mask_decoder(metadata, tiling);
   }
-  return Status::unsupported("mask scheme " + metadata["scheme"].get<std::string>() + " is not built yet");
+  return Status::internal("mask scheme not dispatched");
 }
 
 }  // namespace cspz
