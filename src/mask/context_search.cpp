@@ -18,7 +18,7 @@ double conditional_bits(const std::vector<uint64_t>& counts) {
   return bits;
 }
 
-constexpr int64_t kSearchWork = int64_t{64} << 20;
+constexpr int64_t kSearchWork = int64_t{200} << 20;
 
 int used_contexts(const std::vector<uint64_t>& counts) {
   int used = 0;

@@ -30,6 +30,6 @@ std::vector<MaskOffset> mask_offset_candidates(int rank);
 
 // REQUIRES: rank in 1..kMaxRank; every block's shape has that rank.
 MaskContextTemplate choose_mask_context_template(int rank, std::span<const MaskBlockSample> blocks,
-                                                 int64_t max_sampled_voxels = 1 << 18);
+                                                 int64_t max_sampled_voxels = 1 << 20);
 
 }  // namespace cspz::detail
