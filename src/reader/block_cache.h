@@ -1,0 +1,157 @@
+// A fixed set of slots holding decoded blocks of one section, shared by the threads of a reader.
+//
+// The budget is fixed when the cache is made: slot_count slots of slot_bytes each, allocated
+// once, together with a map from block number to slot; after that no call allocates. A thread
+// pins a block (loading it into a slot on a miss), reads the slot's bytes, and unpins it.
+// Eviction is CLOCK: a hit sets the slot's reference bit; the hand clears set bits and takes
+// the first unpinned slot whose bit is clear.
+//
+// Concurrency: pin/unpin of a cached block is lock-free (one compare-and-swap on the slot's
+// state word). A miss takes the cache's mutex only to claim a victim slot; the block is then
+// loaded outside the mutex while the slot is marked busy, so loads of different blocks run in
+// parallel and other threads wanting the same block wait for it rather than load it twice.
+//
+// Invariant: a slot's state word packs (block + 1, or 0 when empty) << 24 | busy << 23 | pins.
+// A slot's bytes are written only while it is busy and unpinned (by the one thread that
+// claimed it), and read only while pinned and not busy.
+// REQUIRES (of callers): a thread holds at most one pin of a cache at a time. pin() releases
+// the Pin it is given before it waits, so a thread never waits on itself.
+#pragma once
+
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+#include <memory_resource>
+#include <mutex>
+#include <span>
+#include <thread>
+#include <vector>
+
+#include "cspz/status.h"
+
+namespace cspz::detail {
+
+struct BlockCacheStats {
+  uint64_t hits = 0;       // pins answered from a slot
+  uint64_t loads = 0;      // blocks loaded (decoded) into a slot
+  uint64_t evictions = 0;  // loaded blocks pushed out for another
+};
+
+class BlockCache {
+ public:
+  // Slot bytes are rounded up to this, and slots start at multiples of it.
+  static constexpr size_t kSlotAlignment = 64;
+
+  // The number of slots a byte budget buys: budget / slot size, but at least one.
+  static size_t slots_for_budget(size_t budget_bytes, size_t slot_bytes);
+  // An upper bound on what a cache allocates from its memory resource (for callers that hand
+  // it a fixed buffer).
+  static size_t memory_bytes(int64_t block_count, size_t slot_bytes, size_t slot_count);
+
+  // REQUIRES: block_count >= 1, slot_bytes >= 1, slot_count >= 1.
+  BlockCache(int64_t block_count, size_t slot_bytes, size_t slot_count,
+             std::pmr::memory_resource* memory = std::pmr::get_default_resource());
+  BlockCache(const BlockCache&) = delete;
+  BlockCache& operator=(const BlockCache&) = delete;
+
+  // A pinned slot. While a Pin holds a block, its bytes stay put. Destroying or re-pinning
+  // releases it.
+  class Pin {
+   public:
+    Pin() = default;
+    Pin(const Pin&) = delete;
+    Pin& operator=(const Pin&) = delete;
+    ~Pin() { release(); }
+    void release();
+    bool holds(const BlockCache* cache, int64_t block) const { return cache_ == cache && block_ == block; }
+    // REQUIRES: holds a block.
+    const uint8_t* data() const { return data_; }
+
+   private:
+    friend class BlockCache;
+    BlockCache* cache_ = nullptr;
+    uint32_t slot_ = 0;
+    int64_t block_ = -1;
+    const uint8_t* data_ = nullptr;
+  };
+
+  // Makes *pin hold `block`, calling load(std::span<uint8_t> slot) -> Status to fill a slot
+  // on a miss. If load fails, the slot is given back, *pin holds nothing, and its Status is
+  // returned (the next pin of that block loads again).
+  // REQUIRES: 0 <= block < block_count().
+  template <typename Load>
+  Status pin(int64_t block, Load&& load, Pin* pin);
+
+  int64_t block_count() const { return block_count_; }
+  size_t slot_bytes() const { return slot_bytes_; }
+  size_t slot_count() const { return slot_count_; }
+  BlockCacheStats stats() const;
+
+ private:
+  struct alignas(kSlotAlignment) Slot {
+    std::atomic<uint64_t> state{0};
+    std::atomic<uint8_t> referenced{0};
+  };
+  static constexpr uint64_t kBusy = uint64_t{1} << 23;
+  static constexpr uint64_t kPinMask = kBusy - 1;
+  static constexpr int kKeyShift = 24;
+  static uint64_t key_of(int64_t block) { return static_cast<uint64_t>(block + 1) << kKeyShift; }
+  static uint64_t key_bits(uint64_t state) { return state & ~((uint64_t{1} << kKeyShift) - 1); }
+
+  // What a miss should do: load into `slot`, or wait for a block another thread is loading
+  // (or for a slot to become unpinned).
+  struct Claim {
+    bool load;
+    uint32_t slot;
+  };
+
+  bool try_pin(int64_t block, Pin* pin);
+  Claim claim(int64_t block);
+  void publish(uint32_t slot, int64_t block, Pin* pin);
+  void abandon(uint32_t slot, int64_t block);
+  void unpin(uint32_t slot);
+  uint8_t* slot_data(uint32_t slot) { return arena_.data() + arena_offset_ + static_cast<size_t>(slot) * slot_bytes_; }
+
+  int64_t block_count_;
+  size_t slot_bytes_;
+  size_t slot_count_;
+  std::pmr::vector<std::atomic<int32_t>> slot_of_block_;  // a hint; the slot's state decides
+  std::pmr::vector<Slot> slots_;
+  std::pmr::vector<uint8_t> arena_;
+  size_t arena_offset_ = 0;  // from arena_.data() to the first slot, which is aligned
+  std::mutex claim_mutex_;
+  size_t clock_hand_ = 0;  // guarded by claim_mutex_
+  std::atomic<uint64_t> hits_{0};
+  std::atomic<uint64_t> loads_{0};
+  std::atomic<uint64_t> evictions_{0};
+};
+
+template <typename Load>
+Status BlockCache::pin(int64_t block, Load&& load, Pin* pin) {
+  if (pin->holds(this, block)) {
+    hits_.fetch_add(1, std::memory_order_relaxed);
+    return Status::ok();
+  }
+  pin->release();
+  for (;;) {
+    if (try_pin(block, pin)) {
+      hits_.fetch_add(1, std::memory_order_relaxed);
+      return Status::ok();
+    }
+    const Claim c = claim(block);
+    if (!c.load) {
+      std::this_thread::yield();
+      continue;
+    }
+    Status loaded = load(std::span<uint8_t>(slot_data(c.slot), slot_bytes_));
+    if (!loaded.is_ok()) {
+      abandon(c.slot, block);
+      return loaded;
+    }
+    publish(c.slot, block, pin);
+    loads_.fetch_add(1, std::memory_order_relaxed);
+    return Status::ok();
+  }
+}
+
+}  // namespace cspz::detail
