@@ -1,14 +1,16 @@
 #include "reader/block_cache.h"
 
+#include <algorithm>
+
 namespace cspz::detail {
 
 namespace {
 size_t round_up(size_t n, size_t to) { return (n + to - 1) / to * to; }
 }  // namespace
 
-size_t BlockCache::slots_for_budget(size_t budget_bytes, size_t slot_bytes) {
+size_t BlockCache::slots_for_budget(size_t budget_bytes, size_t slot_bytes, int64_t block_count) {
   const size_t slot = round_up(slot_bytes, kSlotAlignment);
-  const size_t n = budget_bytes / slot;
+  const size_t n = std::min(budget_bytes / slot, static_cast<size_t>(block_count));
   return n == 0 ? 1 : n;
 }
 
@@ -24,13 +26,12 @@ BlockCache::BlockCache(int64_t block_count, size_t slot_bytes, size_t slot_count
       slot_count_(slot_count),
       slot_of_block_(static_cast<size_t>(block_count), memory),
       slots_(slot_count, memory),
-      arena_(memory) {
+      memory_(memory),
+      arena_(static_cast<uint8_t*>(memory->allocate(slot_count * slot_bytes_, kSlotAlignment))) {
   for (auto& s : slot_of_block_) s.store(-1, std::memory_order_relaxed);
-  // The arena's first slot is aligned by over-allocating one alignment and never resizing.
-  arena_.resize(slot_count_ * slot_bytes_ + kSlotAlignment);
-  const auto base = reinterpret_cast<uintptr_t>(arena_.data());
-  arena_offset_ = round_up(base, kSlotAlignment) - base;
 }
+
+BlockCache::~BlockCache() { memory_->deallocate(arena_, slot_count_ * slot_bytes_, kSlotAlignment); }
 
 bool BlockCache::try_pin(int64_t block, Pin* pin) {
   const int32_t s = slot_of_block_[static_cast<size_t>(block)].load(std::memory_order_relaxed);

@@ -42,8 +42,9 @@ class BlockCache {
   // Slot bytes are rounded up to this, and slots start at multiples of it.
   static constexpr size_t kSlotAlignment = 64;
 
-  // The number of slots a byte budget buys: budget / slot size, but at least one.
-  static size_t slots_for_budget(size_t budget_bytes, size_t slot_bytes);
+  // The number of slots a byte budget buys: budget / slot size, but at least one, and no more
+  // than there are blocks.
+  static size_t slots_for_budget(size_t budget_bytes, size_t slot_bytes, int64_t block_count);
   // An upper bound on what a cache allocates from its memory resource (for callers that hand
   // it a fixed buffer).
   static size_t memory_bytes(int64_t block_count, size_t slot_bytes, size_t slot_count);
@@ -51,6 +52,7 @@ class BlockCache {
   // REQUIRES: block_count >= 1, slot_bytes >= 1, slot_count >= 1.
   BlockCache(int64_t block_count, size_t slot_bytes, size_t slot_count,
              std::pmr::memory_resource* memory = std::pmr::get_default_resource());
+  ~BlockCache();
   BlockCache(const BlockCache&) = delete;
   BlockCache& operator=(const BlockCache&) = delete;
 
@@ -110,15 +112,17 @@ class BlockCache {
   void publish(uint32_t slot, int64_t block, Pin* pin);
   void abandon(uint32_t slot, int64_t block);
   void unpin(uint32_t slot);
-  uint8_t* slot_data(uint32_t slot) { return arena_.data() + arena_offset_ + static_cast<size_t>(slot) * slot_bytes_; }
+  uint8_t* slot_data(uint32_t slot) { return arena_ + static_cast<size_t>(slot) * slot_bytes_; }
 
   int64_t block_count_;
   size_t slot_bytes_;
   size_t slot_count_;
   std::pmr::vector<std::atomic<int32_t>> slot_of_block_;  // a hint; the slot's state decides
   std::pmr::vector<Slot> slots_;
-  std::pmr::vector<uint8_t> arena_;
-  size_t arena_offset_ = 0;  // from arena_.data() to the first slot, which is aligned
+  // The slots' bytes, left untouched until a block is loaded (so an unused budget costs no
+  // resident memory).
+  std::pmr::memory_resource* memory_;
+  uint8_t* arena_;
   std::mutex claim_mutex_;
   size_t clock_hand_ = 0;  // guarded by claim_mutex_
   std::atomic<uint64_t> hits_{0};

@@ -33,10 +33,11 @@ bool holds_block(const BlockCache::Pin& pin, int64_t block, size_t words) {
 }
 
 TEST(BlockCache, BudgetBuysWholeSlotsAndAtLeastOne) {
-  EXPECT_EQ(BlockCache::slots_for_budget(0, 100), 1u);
-  EXPECT_EQ(BlockCache::slots_for_budget(127, 100), 1u);  // slots round up to 128 bytes
-  EXPECT_EQ(BlockCache::slots_for_budget(256, 100), 2u);
-  EXPECT_EQ(BlockCache::slots_for_budget(64u << 20, 1u << 20), 64u);
+  EXPECT_EQ(BlockCache::slots_for_budget(0, 100, 10), 1u);
+  EXPECT_EQ(BlockCache::slots_for_budget(127, 100, 10), 1u);  // slots round up to 128 bytes
+  EXPECT_EQ(BlockCache::slots_for_budget(256, 100, 10), 2u);
+  EXPECT_EQ(BlockCache::slots_for_budget(64u << 20, 1u << 20, 1000), 64u);
+  EXPECT_EQ(BlockCache::slots_for_budget(64u << 20, 1u << 20, 9), 9u);  // no slot without a block
 }
 
 TEST(BlockCache, LoadsOnMissAndHitsAfter) {

@@ -5,7 +5,9 @@
 #include <random>
 
 #include "alloc_counter.h"
+#include "cspz/reader.h"
 #include "reader/block_cache.h"
+#include "test_space.h"
 
 namespace cspz {
 namespace {
@@ -32,6 +34,43 @@ TEST(NoAllocation, AMillionCachePinsWithMissesAndEvictions) {
   EXPECT_EQ(after - before, 0u);
   EXPECT_GT(cache.stats().evictions, 1000u);  // misses were exercised
   EXPECT_GT(sum, 0u);
+}
+
+TEST(NoAllocation, AMillionReaderQueriesOnceOpen) {
+  const SampledSpace space = test::irregular_space({{-90, 90, 9}, {-90, 90, 8}, {-45, 45, 7}, {0, 60, 11}});
+  const auto bytes = test::pack(space, {3, 3, 3, 3}, {4, 2, 7, 5});
+  // A budget of about half the blocks, so that queries keep loading and evicting.
+  auto r = Reader::open_memory(bytes, {.cache_bytes = 40000}).value();
+  std::mt19937_64 rng(6);
+  std::vector<std::vector<double>> qs(4096, std::vector<double>(4));
+  for (auto& q : qs) {
+    for (int a = 0; a < 4; ++a) {
+      const Axis& ax = space.grid.axis(a);
+      q[static_cast<size_t>(a)] = std::uniform_real_distribution<double>(ax.min_deg, ax.max_deg)(rng);
+    }
+  }
+  Region region;
+  ASSERT_TRUE(r->neighbourhood(qs[0], 1, &region).is_ok());  // sizes the region's storage
+  double sum = 0;
+  int failures = 0;
+  const uint64_t before = g_allocations.load();
+  for (int i = 0; i < 1000000; ++i) {
+    const auto& q = qs[static_cast<size_t>(i) % qs.size()];
+    float v = 0;
+    bool free = false;
+    switch (i % 16 == 15 ? 3 : i % 3) {
+      case 0: failures += !r->value(q, Interpolation::kNearest, &v).is_ok(); break;
+      case 1: failures += !r->value(q, Interpolation::kLinear, &v).is_ok(); break;
+      case 2: failures += !r->is_free(q, &free).is_ok(); break;
+      default: failures += !r->neighbourhood(q, 1, &region).is_ok() || region.field.size() > 81; break;
+    }
+    sum += v + free;
+  }
+  const uint64_t after = g_allocations.load();
+  EXPECT_EQ(after - before, 0u);
+  EXPECT_EQ(failures, 0);
+  EXPECT_GT(r->stats().evictions, 1000u);
+  EXPECT_NE(sum, 0.0);
 }
 
 }  // namespace

@@ -1,0 +1,131 @@
+// The region-of-interest reader: answers a planner's questions about a .cspz file by reading,
+// checking and decoding only the blocks a question touches, through a bounded cache.
+//
+//   auto reader = cspz::Reader::open("map.cspz").value();
+//   float v;  bool free;
+//   reader->value(angles, cspz::Interpolation::kLinear, &v);
+//   reader->is_free(angles, &free);
+//
+// A Reader is a SpaceView, so the planners run on a compressed file as on an array in memory.
+// Every query is const and safe to call from many threads at once; they share the cache.
+// Once open, queries do not allocate (region() and neighbourhood() reuse the Region's
+// storage, so they allocate only when it must grow).
+//
+// Errors: a query's Status names what was wrong: the number of angles, a NaN or out-of-range
+// angle, or the file, section and block whose bytes failed their checksum or their codec. A
+// damaged block fails exactly the queries that touch it.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <memory_resource>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "cspz/container.h"
+#include "cspz/file.h"
+#include "cspz/grid.h"
+#include "cspz/space.h"
+#include "cspz/status.h"
+
+namespace cspz {
+
+enum class Interpolation {
+  // The value of the voxel nearest to the angles.
+  kNearest,
+  // Multilinear interpolation over the 2^n corners of the grid cell holding the angles, using
+  // only the free corners, their weights renormalised to sum to 1; when no corner of nonzero
+  // weight is free, the value of the nearest voxel (a forbidden voxel's value is what the
+  // codec filled in, and carries no meaning).
+  kLinear,
+};
+
+struct ReaderOptions {
+  // Bytes of decoded blocks the cache keeps, shared by the field and the mask in proportion to
+  // their decoded block sizes. Whatever the budget, at least one block of each is kept.
+  size_t cache_bytes = size_t{64} << 20;
+  // Angles outside an axis's range are an error, or, when clamp is set, moved to its nearer end.
+  bool clamp = false;
+};
+
+struct ReaderStats {
+  uint64_t blocks_decoded = 0;  // blocks read, checked and decoded into the cache
+  uint64_t cache_hits = 0;      // block lookups answered from the cache
+  uint64_t evictions = 0;       // decoded blocks dropped to make room
+  uint64_t bytes_read = 0;      // stored (compressed) bytes read from the file and checksummed
+};
+
+// A dense box of the space, C order over the box.
+struct Region {
+  IndexBox box;
+  Coord shape{};                   // box.hi - box.lo on each axis (1 past the rank)
+  std::vector<float> field;
+  std::vector<uint8_t> forbidden;  // 1 = forbidden, 0 = free
+};
+
+namespace detail {
+class SectionCaches;
+}
+
+class Reader final : public SpaceView {
+ public:
+  // Maps a file (kNotFound, kInvalidArgument for a directory, kCorruption for a damaged or
+  // truncated file, kUnsupported for a newer format or an unknown codec).
+  static Result<std::unique_ptr<Reader>> open(const std::string& path, const ReaderOptions& options = {});
+  // A file in memory. REQUIRES: bytes outlive the reader.
+  static Result<std::unique_ptr<Reader>> open_memory(std::span<const uint8_t> bytes, const ReaderOptions& options = {},
+                                                     std::string name = "<memory>");
+  // Any file that reads in place (file.reads_in_place()); kUnsupported otherwise. The cache's
+  // slots and map are taken from `memory` (the C API hands in the caller's work memory).
+  static Result<std::unique_ptr<Reader>> open(std::shared_ptr<RandomAccessFile> file, const ReaderOptions& options,
+                                              std::pmr::memory_resource* memory = std::pmr::get_default_resource());
+  // What open() will take from `memory` for this container and options.
+  static size_t cache_memory_bytes(const ContainerReader& container, const ReaderOptions& options);
+
+  ~Reader() override;
+  Reader(const Reader&) = delete;
+  Reader& operator=(const Reader&) = delete;
+
+  const Grid& grid() const override;
+  const ContainerMetadata& metadata() const { return container_->metadata(); }
+  const ContainerReader& container() const { return *container_; }
+  const ReaderOptions& options() const { return options_; }
+
+  // SpaceView. REQUIRES: grid().contains(voxel).
+  Status value_at(const Coord& voxel, float* value) const override;
+  Status is_free_at(const Coord& voxel, bool* free) const override;
+
+  // The voxel nearest to `deg` (grid().rank() angles in degrees).
+  Status voxel(std::span<const double> deg, Coord* voxel) const;
+  // The field at `deg`, by nearest sample or multilinear interpolation (see Interpolation).
+  Status value(std::span<const double> deg, Interpolation interpolation, float* value) const;
+  // Whether the voxel nearest to `deg` is free.
+  Status is_free(std::span<const double> deg, bool* free) const;
+
+  // The voxels of `box` into dense arrays. kInvalidArgument when the box is empty or leaves the
+  // grid, or a span's size is not box.voxels(rank).
+  Status read_box(const IndexBox& box, std::span<float> field, std::span<uint8_t> forbidden) const;
+  // The same into *out, resizing its arrays.
+  Status region(const IndexBox& box, Region* out) const;
+  // Every voxel whose angles lie in [lo_deg, hi_deg] on each axis.
+  Status region(std::span<const double> lo_deg, std::span<const double> hi_deg, Region* out) const;
+  // The voxels within `radius` index steps on every axis (a box of edge 2 radius + 1, cut at the
+  // grid's edges) of the voxel nearest to `deg`.
+  Status neighbourhood(std::span<const double> deg, int64_t radius, Region* out) const;
+
+  ReaderStats stats() const;
+  // The bytes the cache holds decoded blocks in (the budget rounded to whole blocks).
+  size_t cache_bytes() const;
+
+  Reader(std::unique_ptr<ContainerReader> container, ReaderOptions options,
+         std::unique_ptr<detail::SectionCaches> caches);
+
+ private:
+  std::unique_ptr<ContainerReader> container_;
+  ReaderOptions options_;
+  std::unique_ptr<detail::SectionCaches> caches_;
+};
+
+}  // namespace cspz

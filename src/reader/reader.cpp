@@ -1,0 +1,241 @@
+#include "cspz/reader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "reader/block_locator.h"
+#include "reader/section_caches.h"
+
+namespace cspz {
+
+using detail::BlockCache;
+using detail::locate_voxel;
+
+Reader::Reader(std::unique_ptr<ContainerReader> container, ReaderOptions options,
+               std::unique_ptr<detail::SectionCaches> caches)
+    : container_(std::move(container)), options_(options), caches_(std::move(caches)) {}
+
+Reader::~Reader() = default;
+
+Result<std::unique_ptr<Reader>> Reader::open(const std::string& path, const ReaderOptions& options) {
+  CSPZ_ASSIGN_OR_RETURN(auto file, PosixFile::open(path));
+  return open(std::move(file), options);
+}
+
+Result<std::unique_ptr<Reader>> Reader::open_memory(std::span<const uint8_t> bytes, const ReaderOptions& options,
+                                                    std::string name) {
+  return open(MemoryFile::borrowing(bytes, std::move(name)), options);
+}
+
+Result<std::unique_ptr<Reader>> Reader::open(std::shared_ptr<RandomAccessFile> file, const ReaderOptions& options,
+                                             std::pmr::memory_resource* memory) {
+  if (!file->reads_in_place()) {
+    return Status::unsupported(file->name() + ": the reader needs a file that reads in place (mapped or in memory)");
+  }
+  CSPZ_ASSIGN_OR_RETURN(auto container, ContainerReader::open(std::move(file)));
+  CSPZ_ASSIGN_OR_RETURN(auto caches, detail::SectionCaches::make(*container, options.cache_bytes, memory));
+  return std::make_unique<Reader>(std::move(container), options, std::move(caches));
+}
+
+size_t Reader::cache_memory_bytes(const ContainerReader& container, const ReaderOptions& options) {
+  return detail::SectionCaches::memory_bytes(container, options.cache_bytes);
+}
+
+const Grid& Reader::grid() const { return container_->metadata().grid; }
+
+Status Reader::value_at(const Coord& voxel, float* value) const {
+  const auto spot = locate_voxel(caches_->field_tiling(), voxel);
+  BlockCache::Pin pin;
+  CSPZ_RETURN_IF_ERROR(caches_->pin_field(spot.block, &pin));
+  *value = reinterpret_cast<const float*>(pin.data())[spot.offset];
+  return Status::ok();
+}
+
+Status Reader::is_free_at(const Coord& voxel, bool* free) const {
+  const auto spot = locate_voxel(caches_->mask_tiling(), voxel);
+  BlockCache::Pin pin;
+  CSPZ_RETURN_IF_ERROR(caches_->pin_mask(spot.block, &pin));
+  *free = pin.data()[spot.offset] == 0;
+  return Status::ok();
+}
+
+Status Reader::voxel(std::span<const double> deg, Coord* voxel) const {
+  CSPZ_ASSIGN_OR_RETURN(*voxel, grid().nearest_voxel(deg, options_.clamp));
+  return Status::ok();
+}
+
+Status Reader::is_free(std::span<const double> deg, bool* free) const {
+  Coord v;
+  CSPZ_RETURN_IF_ERROR(voxel(deg, &v));
+  return is_free_at(v, free);
+}
+
+namespace {
+
+// The grid cell holding a point: its lowest corner and, for each axis where the point lies
+// strictly between two samples, that axis and the fraction of the way to the upper sample.
+// Axes where the point sits on a sample contribute one corner, so a cell has 2^active corners.
+struct Cell {
+  Coord base{};
+  int active = 0;
+  int axis[kMaxRank] = {};
+  double fraction[kMaxRank] = {};
+
+  Coord corner(unsigned c) const {
+    Coord v = base;
+    for (int k = 0; k < active; ++k) v[axis[k]] += (c >> k) & 1;
+    return v;
+  }
+  double weight(unsigned c) const {
+    double w = 1.0;
+    for (int k = 0; k < active; ++k) w *= ((c >> k) & 1) ? fraction[k] : 1.0 - fraction[k];
+    return w;
+  }
+};
+
+// REQUIRES: deg holds grid.rank() angles, none NaN, each within its axis (or to be clamped).
+Cell cell_of(const Grid& grid, std::span<const double> deg) {
+  Cell cell;
+  for (int a = 0; a < grid.rank(); ++a) {
+    const Axis& ax = grid.axis(a);
+    if (ax.samples == 1) continue;
+    const double t = (std::clamp(deg[a], ax.min_deg, ax.max_deg) - ax.min_deg) / ax.step_deg();
+    const double lower = std::floor(t);
+    const auto i = static_cast<int64_t>(lower);
+    if (i >= ax.samples - 1) {
+      cell.base[a] = ax.samples - 1;
+      continue;
+    }
+    cell.base[a] = i;
+    const double f = t - lower;
+    if (f > 0.0) {
+      cell.axis[cell.active] = a;
+      cell.fraction[cell.active] = f;
+      ++cell.active;
+    }
+  }
+  return cell;
+}
+
+}  // namespace
+
+Status Reader::value(std::span<const double> deg, Interpolation interpolation, float* value) const {
+  Coord nearest;
+  CSPZ_RETURN_IF_ERROR(voxel(deg, &nearest));
+  if (interpolation == Interpolation::kNearest) return value_at(nearest, value);
+
+  const Cell cell = cell_of(grid(), deg);
+  const unsigned corners = 1u << cell.active;
+  uint64_t free_corner[(1u << kMaxRank) / 64] = {};
+  {
+    // One pass over the mask, then one over the field: a thread holds one pin at a time.
+    BlockCache::Pin pin;
+    for (unsigned c = 0; c < corners; ++c) {
+      const auto spot = locate_voxel(caches_->mask_tiling(), cell.corner(c));
+      CSPZ_RETURN_IF_ERROR(caches_->pin_mask(spot.block, &pin));
+      if (pin.data()[spot.offset] == 0) free_corner[c / 64] |= uint64_t{1} << (c % 64);
+    }
+  }
+  double sum = 0.0, weights = 0.0;
+  {
+    BlockCache::Pin pin;
+    for (unsigned c = 0; c < corners; ++c) {
+      if (((free_corner[c / 64] >> (c % 64)) & 1) == 0) continue;
+      const auto spot = locate_voxel(caches_->field_tiling(), cell.corner(c));
+      CSPZ_RETURN_IF_ERROR(caches_->pin_field(spot.block, &pin));
+      const double w = cell.weight(c);
+      sum += w * static_cast<double>(reinterpret_cast<const float*>(pin.data())[spot.offset]);
+      weights += w;
+    }
+  }
+  if (weights == 0.0) return value_at(nearest, value);
+  *value = static_cast<float>(sum / weights);
+  return Status::ok();
+}
+
+namespace {
+
+Status check_box(const Grid& grid, const IndexBox& box, size_t field_size, size_t forbidden_size) {
+  for (int a = 0; a < grid.rank(); ++a) {
+    if (box.lo[a] < 0 || box.hi[a] > grid.shape()[a] || box.lo[a] >= box.hi[a]) {
+      return Status::invalid_argument("box axis " + std::to_string(a + 1) + " [" + std::to_string(box.lo[a]) + ", " +
+                                      std::to_string(box.hi[a]) + ") is empty or leaves the grid [0, " +
+                                      std::to_string(grid.shape()[a]) + ")");
+    }
+  }
+  const auto n = static_cast<size_t>(box.voxels(grid.rank()));
+  if (field_size != n || forbidden_size != n) {
+    return Status::invalid_argument("box of " + std::to_string(n) + " voxels needs arrays of that size");
+  }
+  return Status::ok();
+}
+
+IndexBox intersection(int rank, const IndexBox& a, const IndexBox& b) {
+  IndexBox r;
+  for (int i = 0; i < rank; ++i) {
+    r.lo[i] = std::max(a.lo[i], b.lo[i]);
+    r.hi[i] = std::min(a.hi[i], b.hi[i]);
+  }
+  return r;
+}
+
+}  // namespace
+
+Status Reader::read_box(const IndexBox& box, std::span<float> field, std::span<uint8_t> forbidden) const {
+  CSPZ_RETURN_IF_ERROR(check_box(grid(), box, field.size(), forbidden.size()));
+  const int rank = grid().rank();
+  BlockCache::Pin pin;
+  CSPZ_RETURN_IF_ERROR(detail::for_each_block_in_box(caches_->field_tiling(), box, [&](int64_t b) {
+    CSPZ_RETURN_IF_ERROR(caches_->pin_field(b, &pin));
+    const IndexBox block_box = caches_->field_tiling().block_box(b);
+    detail::copy_block_part(rank, intersection(rank, box, block_box), block_box,
+                            reinterpret_cast<const float*>(pin.data()), box, field.data());
+    return Status::ok();
+  }));
+  pin.release();
+  return detail::for_each_block_in_box(caches_->mask_tiling(), box, [&](int64_t b) {
+    CSPZ_RETURN_IF_ERROR(caches_->pin_mask(b, &pin));
+    const IndexBox block_box = caches_->mask_tiling().block_box(b);
+    detail::copy_block_part(rank, intersection(rank, box, block_box), block_box, pin.data(), box, forbidden.data());
+    return Status::ok();
+  });
+}
+
+Status Reader::region(const IndexBox& box, Region* out) const {
+  const int rank = grid().rank();
+  out->box = box;
+  out->shape.fill(1);
+  for (int a = 0; a < rank; ++a) out->shape[a] = std::max<int64_t>(0, box.hi[a] - box.lo[a]);
+  const auto n = static_cast<size_t>(box.voxels(rank));
+  out->field.resize(n);
+  out->forbidden.resize(n);
+  return read_box(box, out->field, out->forbidden);
+}
+
+Status Reader::region(std::span<const double> lo_deg, std::span<const double> hi_deg, Region* out) const {
+  CSPZ_ASSIGN_OR_RETURN(const IndexBox box, grid().box_from_degrees(lo_deg, hi_deg));
+  if (box.empty(grid().rank())) return Status::invalid_argument("no sample lies inside the box of angles");
+  return region(box, out);
+}
+
+Status Reader::neighbourhood(std::span<const double> deg, int64_t radius, Region* out) const {
+  if (radius < 0) return Status::invalid_argument("neighbourhood radius " + std::to_string(radius) + " is negative");
+  Coord centre;
+  CSPZ_RETURN_IF_ERROR(voxel(deg, &centre));
+  IndexBox box;
+  for (int a = 0; a < grid().rank(); ++a) {
+    box.lo[a] = std::max<int64_t>(0, centre[a] - radius);
+    box.hi[a] = std::min<int64_t>(grid().shape()[a], centre[a] + radius + 1);
+  }
+  return region(box, out);
+}
+
+ReaderStats Reader::stats() const {
+  const auto f = caches_->field_stats(), m = caches_->mask_stats();
+  return {f.loads + m.loads, f.hits + m.hits, f.evictions + m.evictions, caches_->bytes_read()};
+}
+
+size_t Reader::cache_bytes() const { return caches_->cache_bytes(); }
+
+}  // namespace cspz
