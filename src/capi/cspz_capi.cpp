@@ -1,0 +1,151 @@
+// The C API (include/cspz/cspz.h) over cspz::Reader. The reader's cache takes its memory from
+// a monotonic arena over the caller's work memory that cannot grow past it.
+#include "cspz/cspz.h"
+
+#include <cstdio>
+#include <cstring>
+#include <memory_resource>
+#include <new>
+
+#include "cspz/reader.h"
+
+struct cspz_reader {
+  explicit cspz_reader(void* arena, size_t arena_bytes)
+      : memory(arena, arena_bytes, std::pmr::null_memory_resource()) {}
+  std::pmr::monotonic_buffer_resource memory;  // over the work memory past this struct
+  std::unique_ptr<cspz::Reader> reader;
+};
+
+namespace {
+
+constexpr size_t kWorkAlignment = 64;
+constexpr size_t kHeadBytes = (sizeof(cspz_reader) + kWorkAlignment - 1) / kWorkAlignment * kWorkAlignment;
+
+cspz_status status_of(cspz::StatusCode code) {
+  switch (code) {
+    case cspz::StatusCode::kOk: return CSPZ_OK;
+    case cspz::StatusCode::kInvalidArgument: return CSPZ_INVALID_ARGUMENT;
+    case cspz::StatusCode::kNotFound: return CSPZ_NOT_FOUND;
+    case cspz::StatusCode::kCorruption: return CSPZ_CORRUPTION;
+    case cspz::StatusCode::kUnsupported: return CSPZ_UNSUPPORTED;
+    case cspz::StatusCode::kIOError: return CSPZ_IO_ERROR;
+    case cspz::StatusCode::kInternal: return CSPZ_INTERNAL;
+  }
+  return CSPZ_INTERNAL;
+}
+
+cspz_status fail(cspz_error* error, cspz_status status, const char* message) {
+  if (error != nullptr) std::snprintf(error->message, CSPZ_ERROR_CAPACITY, "%s", message);
+  return status;
+}
+
+cspz_status report(const cspz::Status& st, cspz_error* error) {
+  if (st.is_ok()) {
+    if (error != nullptr) error->message[0] = '\0';
+    return CSPZ_OK;
+  }
+  return fail(error, status_of(st.code()), st.to_string().c_str());
+}
+
+std::span<const uint8_t> bytes_of(const void* file, size_t size) {
+  return {static_cast<const uint8_t*>(file), size};
+}
+
+}  // namespace
+
+extern "C" {
+
+cspz_status cspz_work_size(const void* file, size_t file_size, size_t cache_bytes, size_t* work_size,
+                           cspz_error* error) {
+  if (file == nullptr || work_size == nullptr) return fail(error, CSPZ_INVALID_ARGUMENT, "file and work_size must not be NULL");
+  try {
+    auto container = cspz::ContainerReader::open(cspz::MemoryFile::borrowing(bytes_of(file, file_size)));
+    if (!container.is_ok()) return report(container.status(), error);
+    *work_size = kHeadBytes + cspz::Reader::cache_memory_bytes(**container, {.cache_bytes = cache_bytes});
+    return report(cspz::Status::ok(), error);
+  } catch (const std::exception& e) {
+    return fail(error, CSPZ_INTERNAL, e.what());
+  }
+}
+
+cspz_status cspz_open(const void* file, size_t file_size, size_t cache_bytes, void* work, size_t work_size,
+                      cspz_reader** reader, cspz_error* error) {
+  if (file == nullptr || work == nullptr || reader == nullptr) {
+    return fail(error, CSPZ_INVALID_ARGUMENT, "file, work and reader must not be NULL");
+  }
+  if (reinterpret_cast<uintptr_t>(work) % kWorkAlignment != 0) {
+    return fail(error, CSPZ_INVALID_ARGUMENT, "work memory must be aligned to 64 bytes");
+  }
+  *reader = nullptr;
+  size_t need = 0;
+  const cspz_status sized = cspz_work_size(file, file_size, cache_bytes, &need, error);
+  if (sized != CSPZ_OK) return sized;
+  if (work_size < need) {
+    char m[CSPZ_ERROR_CAPACITY];
+    std::snprintf(m, sizeof m, "work memory of %zu bytes is smaller than the %zu this file needs", work_size, need);
+    return fail(error, CSPZ_WORK_TOO_SMALL, m);
+  }
+  auto* r = new (work) cspz_reader(static_cast<uint8_t*>(work) + kHeadBytes, work_size - kHeadBytes);
+  try {
+    auto opened = cspz::Reader::open(cspz::MemoryFile::borrowing(bytes_of(file, file_size)), {.cache_bytes = cache_bytes},
+                                     &r->memory);
+    if (!opened.is_ok()) {
+      r->~cspz_reader();
+      return report(opened.status(), error);
+    }
+    r->reader = std::move(opened).value();
+  } catch (const std::bad_alloc&) {
+    r->~cspz_reader();
+    return fail(error, CSPZ_WORK_TOO_SMALL, "work memory ran out while opening");
+  } catch (const std::exception& e) {
+    r->~cspz_reader();
+    return fail(error, CSPZ_INTERNAL, e.what());
+  }
+  *reader = r;
+  return report(cspz::Status::ok(), error);
+}
+
+void cspz_close(cspz_reader* reader) {
+  if (reader != nullptr) reader->~cspz_reader();
+}
+
+int cspz_rank(const cspz_reader* reader) { return reader->reader->grid().rank(); }
+
+cspz_status cspz_value(const cspz_reader* reader, const double* angles_deg, size_t angle_count,
+                       cspz_interpolation interpolation, float* value, cspz_error* error) {
+  if (reader == nullptr || angles_deg == nullptr || value == nullptr) {
+    return fail(error, CSPZ_INVALID_ARGUMENT, "reader, angles and value must not be NULL");
+  }
+  if (interpolation != CSPZ_NEAREST && interpolation != CSPZ_LINEAR) {
+    return fail(error, CSPZ_INVALID_ARGUMENT, "interpolation must be CSPZ_NEAREST or CSPZ_LINEAR");
+  }
+  const auto interp = interpolation == CSPZ_LINEAR ? cspz::Interpolation::kLinear : cspz::Interpolation::kNearest;
+  return report(reader->reader->value({angles_deg, angle_count}, interp, value), error);
+}
+
+cspz_status cspz_is_free(const cspz_reader* reader, const double* angles_deg, size_t angle_count, int* is_free,
+                         cspz_error* error) {
+  if (reader == nullptr || angles_deg == nullptr || is_free == nullptr) {
+    return fail(error, CSPZ_INVALID_ARGUMENT, "reader, angles and is_free must not be NULL");
+  }
+  bool free = false;
+  const cspz::Status st = reader->reader->is_free({angles_deg, angle_count}, &free);
+  if (st.is_ok()) *is_free = free ? 1 : 0;
+  return report(st, error);
+}
+
+const char* cspz_status_name(cspz_status status) {
+  switch (status) {
+    case CSPZ_OK: return "ok";
+    case CSPZ_INVALID_ARGUMENT: return "invalid argument";
+    case CSPZ_NOT_FOUND: return "not found";
+    case CSPZ_CORRUPTION: return "corruption";
+    case CSPZ_UNSUPPORTED: return "unsupported";
+    case CSPZ_IO_ERROR: return "I/O error";
+    case CSPZ_INTERNAL: return "internal error";
+    case CSPZ_WORK_TOO_SMALL: return "work memory too small";
+  }
+  return "unknown status";
+}
+
+}  // extern "C"
