@@ -1,0 +1,24 @@
+// How far restored data lies from the raw data, on free voxels only (DESIGN.md §3, "Error
+// figures"): errors are divided by max |raw| over the free voxels.
+#pragma once
+
+#include <cstdint>
+#include <span>
+
+#include "cspz/field.h"
+
+namespace cspz::detail {
+
+struct RestorationError {
+  int64_t free_voxels = 0;
+  double normalisation = 0.0;  // max |raw| over free voxels
+  // mean over free voxels of (restored - raw)^2 / normalisation^2 (0 when no voxel is free or
+  // the free field is 0 everywhere)
+  double normalised_mse = 0.0;
+  double normalised_max_error = 0.0;  // max over free voxels of |restored - raw| / normalisation
+};
+
+// REQUIRES: restored.size() == raw.grid.size() (restored in the raw arrays' C order).
+RestorationError restoration_error(const SampledSpace& raw, std::span<const float> restored);
+
+}  // namespace cspz::detail
