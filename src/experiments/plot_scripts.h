@@ -13,7 +13,11 @@ namespace cspz::detail {
 // experiments/ folder this library was built from.
 std::string plot_script_dir();
 
-// Runs `python3 <plot_script_dir()>/<script> args...` and waits for it; an error naming the
+// The interpreter: $CSPZ_PYTHON when set, else /usr/bin/python3 (Debian's, with matplotlib) when
+// it exists, else python3 from PATH.
+std::string plot_python();
+
+// Runs `<plot_python()> <plot_script_dir()>/<script> args...` and waits for it; an error naming the
 // script when it cannot start or exits non-zero.
 Status run_plot_script(const std::string& script, const std::vector<std::string>& args);
 

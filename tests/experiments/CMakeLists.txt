@@ -1,0 +1,3 @@
+cspz_add_test(experiments_metrics_test SOURCES metrics_test.cpp)
+cspz_add_test(experiments_paper_test SOURCES paper_runner_test.cpp)
+cspz_add_test(experiments_motion_test SOURCES motion_test.cpp)

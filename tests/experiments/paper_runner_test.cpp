@@ -1,0 +1,191 @@
+// The paper experiment on a 3- and 4-joint configuration: every table and figure is written, the
+// CSV columns are the documented ones, and the values agree with recomputations from the raw
+// arrays made here (a direct histogram, the path cost summed by hand).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "cspz/robot.h"
+#include "cspz/sampler.h"
+#include "csv_file.h"
+#include "experiments/paper_experiment.h"
+
+namespace cspz::detail {
+namespace {
+
+using testing::CsvFile;
+using testing::read_csv_file;
+
+bool small_scale() {
+  const char* s = std::getenv("CSPZ_TEST_SCALE");
+  return s != nullptr && std::string(s) == "small";
+}
+
+// The default inchworm sampled here, independently of the runner's own setup.
+SampledSpace sample_inchworm(int joints, int64_t samples) {
+  InchwormParams p;
+  p.links = joints;
+  auto model = make_inchworm(p, Scene::default_scene()).value();
+  const Grid grid = Grid::make(model->default_axes(samples)).value();
+  return sample_in_memory(*model, grid, SampleOptions{}).value();
+}
+
+double d(const std::map<std::string, std::string>& row, const std::string& key) { return std::stod(row.at(key)); }
+
+class PaperRunner : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new std::string(::testing::TempDir() + "/cspz_paper_runner");
+    std::filesystem::remove_all(*dir_);
+    PaperOptions o;
+    o.out_dir = *dir_;
+    o.table_joints = {3, 4};
+    o.samples_per_joint = small_scale() ? 10 : 19;
+    o.entropy_joints = 4;
+    o.entropy_steps_deg = small_scale() ? std::vector<double>{30, 36} : std::vector<double>{15, 20, 30, 36};
+    o.roadmap_joints = 4;
+    o.anchors = small_scale() ? 6 : 15;
+    o.roadmap_seeds = {1, 2};
+    options_ = new PaperOptions(o);
+    status_ = new Status(run_paper_experiment(o, [](const std::string&) {}));
+  }
+  static void TearDownTestSuite() {
+    delete dir_;
+    delete options_;
+    delete status_;
+  }
+  static std::string file(const std::string& name) { return *dir_ + "/" + name; }
+
+  static std::string* dir_;
+  static PaperOptions* options_;
+  static Status* status_;
+};
+std::string* PaperRunner::dir_ = nullptr;
+PaperOptions* PaperRunner::options_ = nullptr;
+Status* PaperRunner::status_ = nullptr;
+
+TEST_F(PaperRunner, WritesEveryFileWithItsColumns) {
+  ASSERT_TRUE(status_->is_ok()) << status_->message();
+  const std::map<std::string, std::vector<std::string>> columns = {
+      {"entropy.csv", {"step_deg", "samples", "voxels", "free_voxels", "value_entropy_bits", "difference_entropy_bits",
+                       "differences"}},
+      {"slice_levels.csv", {"level", "rate", "bytes", "normalised_mse", "normalised_max_error"}},
+      {"slices.csv", {"level", "joint1_deg", "joint2_deg", "joint3_deg", "value", "free"}},
+      {"roadmap.csv", {"seed", "anchors", "found_raw", "found_restored", "same_vertices", "identical", "cost_raw",
+                       "cost_restored", "cost_relative_difference", "summed_abs_field_raw", "summed_abs_field_restored",
+                       "summed_abs_field_difference", "cost_restored_path_on_raw"}},
+      {"roadmap_path.csv", {"label", "index", "vertex", "q1", "q2", "q3", "q4", "x0", "y0", "x1", "y1", "x2", "y2",
+                            "x3", "y3", "x4", "y4"}},
+  };
+  for (const auto& [name, cols] : columns) {
+    const CsvFile f = read_csv_file(file(name));
+    EXPECT_EQ(f.columns, cols) << name;
+    EXPECT_FALSE(f.rows.empty()) << name;
+  }
+  for (const char* png : {"entropy.png", "slices.png", "roadmap.png"}) EXPECT_TRUE(testing::is_png(file(png))) << png;
+  EXPECT_TRUE(std::filesystem::exists(file("report.md")));
+  const auto sections = nlohmann::json::parse(std::ifstream(file("sections.json")))["sections"];
+  for (const char* s : {"tables", "entropy", "slices", "roadmap", "zfp"}) EXPECT_TRUE(sections.contains(s)) << s;
+}
+
+TEST_F(PaperRunner, EntropyMatchesADirectHistogram) {
+  ASSERT_TRUE(status_->is_ok()) << status_->message();
+  const CsvFile f = read_csv_file(file("entropy.csv"));
+  ASSERT_EQ(f.rows.size(), options_->entropy_steps_deg.size());
+  for (const auto& row : f.rows) {
+    const double step = d(row, "step_deg");
+    const auto samples = static_cast<int64_t>(std::lround(180.0 / step)) + 1;
+    EXPECT_EQ(std::stoll(row.at("samples")), samples);
+    const SampledSpace s = sample_inchworm(4, samples);
+    double scale = 0;
+    for (size_t i = 0; i < s.field.size(); ++i)
+      if (!s.forbidden[i]) scale = std::max(scale, std::abs(double(s.field[i])));
+    std::map<long, double> hist;
+    double n = 0;
+    for (size_t i = 0; i < s.field.size(); ++i) {
+      if (s.forbidden[i]) continue;
+      hist[std::lround(127.0 * s.field[i] / scale)] += 1;
+      n += 1;
+    }
+    double h = 0;
+    for (const auto& [k, c] : hist) h -= c / n * std::log2(c / n);
+    EXPECT_EQ(std::stoll(row.at("free_voxels")), static_cast<int64_t>(n));
+    EXPECT_NEAR(d(row, "value_entropy_bits"), h, 1e-8) << "step " << step;
+  }
+  // The finest step's neighbour differences carry less information than the coarsest's.
+  EXPECT_LT(d(f.rows.front(), "difference_entropy_bits"), d(f.rows.back(), "difference_entropy_bits"));
+}
+
+TEST_F(PaperRunner, SlicesHoldTheRawValues) {
+  ASSERT_TRUE(status_->is_ok()) << status_->message();
+  const SampledSpace raw = sample_inchworm(3, options_->samples_per_joint);
+  const CsvFile f = read_csv_file(file("slices.csv"));
+  const int64_t n = options_->samples_per_joint;
+  EXPECT_EQ(static_cast<int64_t>(f.rows.size()), static_cast<int64_t>(options_->slice_joint1_deg.size()) * n * n);
+  for (const auto& row : f.rows) {
+    ASSERT_EQ(row.at("level"), "raw");
+    const Coord v{raw.grid.axis(0).nearest_index(d(row, "joint1_deg")), raw.grid.axis(1).nearest_index(d(row, "joint2_deg")),
+                  raw.grid.axis(2).nearest_index(d(row, "joint3_deg"))};
+    const auto flat = static_cast<size_t>(raw.grid.flat_index(v));
+    EXPECT_NEAR(d(row, "value"), raw.field[flat], 1e-6);
+    EXPECT_EQ(row.at("free"), raw.forbidden[flat] ? "0" : "1");
+  }
+  const CsvFile levels = read_csv_file(file("slice_levels.csv"));
+  ASSERT_FALSE(levels.rows.empty());
+  EXPECT_EQ(std::stoll(levels.rows[0].at("bytes")), 4 * raw.grid.size());
+  EXPECT_EQ(d(levels.rows[0], "normalised_mse"), 0.0);
+}
+
+TEST_F(PaperRunner, RoadmapPathIsFreeConnectedAndCostsWhatItSays) {
+  ASSERT_TRUE(status_->is_ok()) << status_->message();
+  const SampledSpace raw = sample_inchworm(4, options_->samples_per_joint);
+  const Grid& g = raw.grid;
+  const CsvFile table = read_csv_file(file("roadmap.csv"));
+  ASSERT_EQ(table.rows.size(), 2u);
+  ASSERT_EQ(table.rows[0].at("found_raw"), "1");
+  const CsvFile poses = read_csv_file(file("roadmap_path.csv"));
+  std::vector<Coord> path;
+  InchwormParams params;
+  params.links = 4;
+  for (const auto& row : poses.rows) {
+    if (row.at("label") != "raw") continue;
+    std::vector<double> q;
+    Coord v{};
+    for (int k = 0; k < 4; ++k) {
+      q.push_back(d(row, "q" + std::to_string(k + 1)));
+      v[k] = g.axis(k).nearest_index(q.back());
+    }
+    EXPECT_EQ(raw.forbidden[static_cast<size_t>(g.flat_index(v))], 0);
+    const auto joints = inchworm_joint_positions(params, q);
+    EXPECT_NEAR(d(row, "x4"), joints[4].x, 1e-8);
+    EXPECT_NEAR(d(row, "y4"), joints[4].y, 1e-8);
+    path.push_back(v);
+  }
+  ASSERT_GE(path.size(), 2u);
+  const auto task = nlohmann::json::parse(std::ifstream(file("roadmap_task.json")));
+  const auto start = task["start_deg"].get<std::vector<double>>();
+  for (int k = 0; k < 4; ++k) EXPECT_EQ(path.front()[k], g.axis(k).nearest_index(start[k]));
+  // The trapezoidal integral of |tau| along the path, in radians (planner.h), summed by hand.
+  const double step = g.axis(0).step_deg() * M_PI / 180.0;
+  double cost = 0, summed = std::abs(double(raw.field[static_cast<size_t>(g.flat_index(path[0]))]));
+  for (size_t i = 1; i < path.size(); ++i) {
+    int changed = 0;
+    for (int k = 0; k < 4; ++k) {
+      EXPECT_LE(std::abs(path[i][k] - path[i - 1][k]), 1);
+      changed += path[i][k] != path[i - 1][k];
+    }
+    const double a = std::abs(double(raw.field[static_cast<size_t>(g.flat_index(path[i - 1]))]));
+    const double b = std::abs(double(raw.field[static_cast<size_t>(g.flat_index(path[i]))]));
+    cost += std::sqrt(double(changed)) * step * (a + b) / 2;
+    summed += b;
+  }
+  EXPECT_NEAR(d(table.rows[0], "cost_raw"), cost, 1e-8 * cost);
+  EXPECT_NEAR(d(table.rows[0], "summed_abs_field_raw"), summed, 1e-8 * summed);
+}
+
+}  // namespace
+}  // namespace cspz::detail
