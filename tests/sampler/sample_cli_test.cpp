@@ -1,0 +1,146 @@
+// cspz sample and cspz robot from the outside: good runs read back through the raw HDF5 reader
+// and compared with the library; bad input exits 2 with a clear message and writes nothing.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "cspz/raw_io.h"
+#include "cspz/robot.h"
+#include "cspz/sampler.h"
+
+namespace cspz {
+namespace {
+
+struct ToolRun {
+  int exit_code;
+  std::string err;
+};
+
+std::string temp_path(const std::string& name) { return ::testing::TempDir() + "cspz_sample_cli_" + name; }
+
+ToolRun run_tool(const std::string& args) {
+  const std::string err_file = temp_path("stderr.txt");
+  const std::string cmd = std::string(CSPZ_TOOL) + " " + args + " > /dev/null 2> " + err_file;
+  const int status = std::system(cmd.c_str());
+  std::ifstream in(err_file);
+  std::stringstream err;
+  err << in.rdbuf();
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, err.str()};
+}
+
+bool exists(const std::string& path) { return std::ifstream(path).good(); }
+
+TEST(SampleCli, InchwormFileMatchesTheLibrary) {
+  const std::string out = temp_path("inchworm4.h5");
+  std::remove(out.c_str());
+  const ToolRun r = run_tool("sample --robot inchworm --dof 4 --samples 7 --field max-torque --threads 2 -o " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto file = read_raw(out);
+  ASSERT_TRUE(file.is_ok()) << file.status().to_string();
+  InchwormParams p;
+  p.links = 4;
+  const auto model = make_inchworm(p, Scene::default_scene()).value();
+  SampleOptions o;
+  o.field = FieldKind::kMaxTorque;
+  const SampledSpace expected = sample_in_memory(*model, Grid::make(model->default_axes(7)).value(), o).value();
+  EXPECT_EQ(file->grid, expected.grid);
+  EXPECT_EQ(file->field, expected.field);
+  EXPECT_EQ(file->forbidden, expected.forbidden);
+  EXPECT_EQ(file->info.name, "max-torque");
+  EXPECT_EQ(robot_from_json(nlohmann::json::parse(file->robot_json)).value()->to_json(), model->to_json());
+  std::remove(out.c_str());
+}
+
+TEST(SampleCli, StepKeepsBothEnds) {
+  const std::string out = temp_path("step.h5");
+  const ToolRun r = run_tool("sample --robot inchworm --dof 3 --step 40 -o " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto file = read_raw(out);
+  ASSERT_TRUE(file.is_ok()) << file.status().to_string();
+  EXPECT_EQ(file->grid.axis(0).samples, 6);  // ceil(180 / 40) + 1
+  EXPECT_EQ(file->grid.axis(0).max_deg, 90);
+  std::remove(out.c_str());
+}
+
+TEST(SampleCli, InchwormUrdfThroughTheCliMatchesTheBuiltIn) {
+  const std::string urdf = temp_path("inchworm3.urdf"), a = temp_path("builtin.h5"), b = temp_path("urdf.h5");
+  ASSERT_EQ(run_tool("robot inchworm --dof 3 --urdf " + urdf).exit_code, 0);
+  ASSERT_EQ(run_tool("sample --robot inchworm --dof 3 --samples 9 -o " + a).exit_code, 0);
+  const ToolRun r = run_tool("sample --urdf " + urdf + " --base foot --tip free_foot --samples 9 -o " + b);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto fa = read_raw(a), fb = read_raw(b);
+  ASSERT_TRUE(fa.is_ok() && fb.is_ok());
+  EXPECT_EQ(fa->grid, fb->grid);
+  EXPECT_EQ(fa->forbidden, fb->forbidden);
+  for (size_t i = 0; i < fa->field.size(); ++i) ASSERT_NEAR(fa->field[i], fb->field[i], 1e-6) << i;
+  for (const auto& f : {urdf, a, b}) std::remove(f.c_str());
+}
+
+TEST(SampleCli, BadInputExitsTwoAndWritesNothing) {
+  const std::string out = temp_path("bad.h5");
+  const std::string urdf = temp_path("bad_inchworm.urdf");
+  ASSERT_EQ(run_tool("robot inchworm --dof 3 --urdf " + urdf).exit_code, 0);
+  std::string text;
+  {
+    std::stringstream s;
+    s << std::ifstream(urdf).rdbuf();
+    text = s.str();
+  }
+  auto variant = [&](const std::string& name, const std::string& from, const std::string& to) {
+    std::string t = text;
+    t.replace(t.find(from), from.size(), to);
+    const std::string path = temp_path(name);
+    std::ofstream(path) << t;
+    return path;
+  };
+  const std::string prismatic = variant("prismatic.urdf", "name=\"joint_2\" type=\"revolute\"", "name=\"joint_2\" type=\"prismatic\"");
+  const std::string mesh = variant("mesh.urdf", "<sphere radius=\"0.015\"/>", "<mesh filename=\"link.stl\"/>");
+  const std::string bad_scene = temp_path("bad_scene.json");
+  std::ofstream(bad_scene) << R"({"boxes": [{"x": [0, 1]}]})";
+  const std::pair<std::string, std::string> cases[] = {
+      {"sample --robot inchworm --dof 9", "--dof 9"},
+      {"sample --robot inchworm --dof 3 --samples 1", "--samples 1"},
+      {"sample --robot inchworm --dof 3 --scene /nonexistent/scene.json", "/nonexistent/scene.json"},
+      {"sample --robot inchworm --dof 3 --scene " + bad_scene, "\"y\""},
+      {"sample --robot inchworm --dof 3 --field torque", "torque"},
+      {"sample --robot snake", "inchworm"},
+      {"sample --robot inchworm --urdf " + urdf, "exactly one"},
+      {"sample --urdf " + urdf + " --base foot --tip hand", "hand"},
+      {"sample --urdf " + urdf + " --base foot", "--tip"},
+      {"sample --urdf " + prismatic + " --base foot --tip free_foot", "prismatic"},
+      {"sample --urdf " + mesh + " --base foot --tip free_foot", "mesh"},
+      {"sample --urdf " + urdf + " --base foot --tip free_foot --torque-joint elbow", "elbow"},
+      {"sample --urdf /nonexistent/robot.urdf --base a --tip b", "/nonexistent/robot.urdf"},
+      {"sample --robot inchworm --samples 5 --step 10", "not both"},
+  };
+  for (const auto& [args, words] : cases) {
+    std::remove(out.c_str());
+    const ToolRun r = run_tool(args + " -o " + out);
+    EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;
+    EXPECT_NE(r.err.find(words), std::string::npos) << args << "\n" << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
+    EXPECT_FALSE(exists(out)) << args;
+  }
+  EXPECT_EQ(run_tool("sample --robot inchworm --dof 3").exit_code, 2);  // no -o
+  EXPECT_EQ(run_tool("robot inchworm --dof 9 --urdf " + out).exit_code, 2);
+  EXPECT_FALSE(exists(out));
+  for (const auto& f : {urdf, prismatic, mesh, bad_scene}) std::remove(f.c_str());
+}
+
+TEST(SampleCli, HelpDocumentsTheGrid) {
+  const std::string help = temp_path("help.txt");
+  ASSERT_EQ(std::system((std::string(CSPZ_TOOL) + " sample --help > " + help).c_str()), 0);
+  std::stringstream s;
+  s << std::ifstream(help).rdbuf();
+  EXPECT_NE(s.str().find("--samples"), std::string::npos);
+  EXPECT_NE(s.str().find("ceil(range / DEG) + 1"), std::string::npos);
+  std::remove(help.c_str());
+}
+
+}  // namespace
+}  // namespace cspz
