@@ -60,8 +60,8 @@ struct FieldCodecParams {
 inline constexpr int64_t kDefaultBlockEdge = 0;
 
 struct CompressOptions {
-  // One edge per axis, or one edge for every axis; 0 stands for the whole axis. Empty: the
-  // default (kDefaultBlockEdge).
+  // One edge per axis, or one edge for every axis, each in [1, samples]. Empty: the default
+  // (kDefaultBlockEdge).
   std::vector<int64_t> block_edge;
   double slope = 0.0;
   QuantizerNorm norm = QuantizerNorm::kL2;
@@ -69,12 +69,13 @@ struct CompressOptions {
   double dead_zone = 0.5;
   RateControl rate;
   // How forbidden voxels of mixed blocks are filled before the transform (cspz/fill.h).
-  FillMethod fill = FillMethod::kHarmonic;
+  // Biharmonic: 2.3x fewer bytes than harmonic on the 4-joint inchworm at 1e-3 (BENCHMARKS.md).
+  FillMethod fill = FillMethod::kBiharmonic;
   int threads = 0;  // 0: every core
 };
 
 // Checks the options against a grid: rate value > 0 (an integer >= 1 for target bytes), block
-// edges in [0, samples] (0 = whole axis) and one or rank of them, dead zone in [0.5, 4], slope
+// edges in [1, samples] and one or rank of them, dead zone in [0.5, 4], slope
 // in [0, 1e6]. The message names the bad option.
 Status validate_options(const Grid& grid, const CompressOptions& options);
 // The tiling the options ask for. REQUIRES: validate_options(grid, options) is ok.

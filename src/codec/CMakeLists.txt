@@ -9,3 +9,17 @@ target_compile_options(cspz_codec PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O3>)
 # The container's codec registry (src/container/codec_registry.cpp) names this codec's decoder.
 # cspz_container is defined after this directory, so the link is added at the end of configuring.
 cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL target_link_libraries cspz_container PUBLIC cspz_codec)
+# bench/codec_vs_zfp.cpp measures against zfp and zstd, bench/dct_vs_fftw.cpp against FFTW; bench/CMakeLists.txt links every
+# benchmark with the library only, so the peers are added here once that target exists.
+function(cspz_codec_link_bench_peers)
+  if(TARGET cspz_codec_vs_zfp)
+    find_package(zfp CONFIG REQUIRED)
+    pkg_check_modules(CODEC_BENCH_ZSTD REQUIRED IMPORTED_TARGET libzstd)
+    target_link_libraries(cspz_codec_vs_zfp PRIVATE zfp::zfp PkgConfig::CODEC_BENCH_ZSTD)
+  endif()
+  if(TARGET cspz_dct_vs_fftw)
+    pkg_check_modules(CODEC_BENCH_FFTW REQUIRED IMPORTED_TARGET fftw3f)
+    target_link_libraries(cspz_dct_vs_fftw PRIVATE PkgConfig::CODEC_BENCH_FFTW)
+  endif()
+endfunction()
+cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL cspz_codec_link_bench_peers)

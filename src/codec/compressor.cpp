@@ -43,9 +43,9 @@ Status validate_options(const Grid& grid, const CompressOptions& o) {
     for (int a = 0; a < grid.rank(); ++a) {
       if (n != 1 && static_cast<size_t>(a) != i) continue;
       const int64_t e = o.block_edge[i];
-      if (e < 0 || e > grid.axis(a).samples) {
+      if (e < 1 || e > grid.axis(a).samples) {
         return Status::invalid_argument("block edge " + std::to_string(e) + " on axis " + std::to_string(a) +
-                                        " outside [1, " + std::to_string(grid.axis(a).samples) + "] (0: the whole axis)");
+                                        " outside [1, " + std::to_string(grid.axis(a).samples) + "]");
       }
     }
   }

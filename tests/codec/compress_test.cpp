@@ -84,13 +84,13 @@ int64_t samples_for_rank(int rank) { return rank <= 3 ? 13 : (rank <= 5 ? 6 : 4)
 TEST(Compress, MaxErrorHoldsOnEveryFreeVoxelOfEveryTestMap) {
   for (int rank = 3; rank <= 7; ++rank) {
     for (bool jump : {false, true}) {
-      for (int64_t edge : {int64_t{0}, int64_t{3}}) {
+      for (int64_t edge : {int64_t{0}, int64_t{3}}) {  // 0: the default (whole axes)
         SCOPED_TRACE(testing::Message() << "rank " << rank << " jump " << jump << " edge " << edge);
         const SampledSpace s = make_map(rank, samples_for_rank(rank), jump);
         for (double e : {1e-2, 1e-3}) {
           CompressOptions o;
           o.rate = {RateMode::kMaxError, e};
-          o.block_edge = {edge};
+          if (edge > 0) o.block_edge = {edge};
           o.threads = 1;
           KeepBlocks sink;
           auto r = compress_field(s, o, sink);
@@ -261,6 +261,8 @@ TEST(Compress, BadOptionsAreRejected) {
   o.block_edge = {5, 7};
   EXPECT_TRUE(validate_options(g, o).is_ok());
   o.block_edge = {5, 7, 2};
+  EXPECT_FALSE(validate_options(g, o).is_ok());
+  o.block_edge = {0};
   EXPECT_FALSE(validate_options(g, o).is_ok());
 }
 

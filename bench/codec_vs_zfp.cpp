@@ -1,0 +1,295 @@
+// cspz's field codec against zfp (fixed accuracy, folded to at most 4-D) on the same arrays in
+// one run, plus the range coder against zstd on the same quantised symbols and a table over
+// block edges. Prints markdown tables for BENCHMARKS.md ("## Field codec").
+//
+//   cspz_codec_vs_zfp [--dofs 3,4,5,6] [--errors 1e-2,1e-3,1e-4] [--edges-dof 5] [--no-extra]
+#include <zfp.h>
+#include <zstd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "codec/block_payload.h"
+#include "codec/dct_field_decoder.h"
+#include "cspz/compressor.h"
+#include "cspz/robot.h"
+#include "cspz/sampler.h"
+
+namespace cspz {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+class KeepBlocks final : public BlockSink {
+ public:
+  Status put_block(int64_t, std::span<const uint8_t> bytes) override {
+    blocks.emplace_back(bytes.begin(), bytes.end());
+    return Status::ok();
+  }
+  std::vector<std::vector<uint8_t>> blocks;
+  int64_t total() const {
+    int64_t t = 0;
+    for (const auto& b : blocks) t += static_cast<int64_t>(b.size());
+    return t;
+  }
+};
+
+double max_error_on_free(const SampledSpace& s, const std::vector<float>& out) {
+  double m = 0.0;
+  for (size_t i = 0; i < out.size(); ++i) {
+    if (!s.forbidden[i]) m = std::max(m, std::abs(static_cast<double>(out[i]) - s.field[i]));
+  }
+  return m;
+}
+
+struct CspzRun {
+  int64_t bytes = 0;
+  int64_t zstd_bytes = 0;
+  double compress_s = 0, decompress_s = 0, max_error = 0;
+  KeepBlocks sink;
+  CompressResult result;
+};
+
+// zstd -19 on the same symbols the range coder codes: per block the header fields as bytes and
+// every quantised coefficient of the box as a zigzag LEB128 varint, C order.
+int64_t zstd_on_symbols(const CompressResult& r, const KeepBlocks& k) {
+  std::vector<uint8_t> symbols;
+  detail::QuantizedBlock qb;
+  for (int64_t b = 0; b < r.tiling.block_count(); ++b) {
+    const auto& bytes = k.blocks[static_cast<size_t>(b)];
+    if (!detail::read_block_payload(r.tiling.rank(), r.tiling.block_shape(b), bytes, &qb).is_ok()) return -1;
+    if (qb.kind != detail::BlockKind::kCoefficients) {
+      symbols.insert(symbols.end(), bytes.begin(), bytes.end());
+      continue;
+    }
+    symbols.insert(symbols.end(), bytes.begin(), bytes.begin() + 9 + r.tiling.rank());
+    for (int32_t q : qb.q) {
+      uint32_t z = (static_cast<uint32_t>(q) << 1) ^ static_cast<uint32_t>(q >> 31);
+      while (z >= 0x80) {
+        symbols.push_back(static_cast<uint8_t>(z | 0x80));
+        z >>= 7;
+      }
+      symbols.push_back(static_cast<uint8_t>(z));
+    }
+  }
+  std::vector<uint8_t> out(ZSTD_compressBound(symbols.size()));
+  const size_t n = ZSTD_compress(out.data(), out.size(), symbols.data(), symbols.size(), 19);
+  return ZSTD_isError(n) ? -1 : static_cast<int64_t>(n);
+}
+
+std::vector<float> decode_all(const SampledSpace& s, const CompressResult& r, const KeepBlocks& k, double* secs) {
+  detail::DctFieldDecoder dec(r.params, r.tiling);
+  std::vector<float> full(s.field.size()), block;
+  const auto t0 = Clock::now();
+  for (int64_t b = 0; b < r.tiling.block_count(); ++b) {
+    block.resize(static_cast<size_t>(r.tiling.block_voxels(b)));
+    if (!dec.decode_block(b, k.blocks[static_cast<size_t>(b)], block).is_ok()) std::abort();
+    copy_box_in(s.grid, r.tiling.block_box(b), block.data(), full.data());
+  }
+  *secs = seconds_since(t0);
+  return full;
+}
+
+void run_cspz(const SampledSpace& s, double e, std::vector<int64_t> edge, CspzRun* run) {
+  CompressOptions o;
+  o.rate = {RateMode::kMaxError, e};
+  o.block_edge = std::move(edge);
+  o.threads = 1;
+  const auto t0 = Clock::now();
+  auto r = compress_field(s, o, run->sink);
+  run->compress_s = seconds_since(t0);
+  if (!r.is_ok()) {
+    std::fprintf(stderr, "cspz: %s\n", r.status().to_string().c_str());
+    std::exit(1);
+  }
+  run->result = *r;
+  run->bytes = run->sink.total();
+  const auto out = decode_all(s, run->result, run->sink, &run->decompress_s);
+  run->max_error = max_error_on_free(s, out) / r->params.normalisation;
+  run->zstd_bytes = zstd_on_symbols(run->result, run->sink);
+}
+
+struct ZfpRun {
+  int64_t bytes = 0;
+  double compress_s = 0, decompress_s = 0, max_error = 0, tolerance = 0;
+};
+
+// Folds the grid to at most 4 axes (the leading axes merged), zfp's x fastest.
+zfp_field* zfp_field_for(const Grid& g, float* data) {
+  std::vector<size_t> dims(g.shape().begin(), g.shape().begin() + g.rank());
+  while (dims.size() > 4) {
+    dims[1] *= dims[0];
+    dims.erase(dims.begin());
+  }
+  std::reverse(dims.begin(), dims.end());  // zfp: nx is the fastest axis
+  switch (dims.size()) {
+    case 1: return zfp_field_1d(data, zfp_type_float, dims[0]);
+    case 2: return zfp_field_2d(data, zfp_type_float, dims[0], dims[1]);
+    case 3: return zfp_field_3d(data, zfp_type_float, dims[0], dims[1], dims[2]);
+    default: return zfp_field_4d(data, zfp_type_float, dims[0], dims[1], dims[2], dims[3]);
+  }
+}
+
+// Lowers zfp's tolerance until its max error on free voxels meets e (normalised).
+void run_zfp(const SampledSpace& s, double e, ZfpRun* run) {
+  const double norm = s.max_abs_free();
+  std::vector<float> in = s.field, out(s.field.size());
+  double tol = e * norm;
+  for (int it = 0; it < 40; ++it) {
+    zfp_field* fin = zfp_field_for(s.grid, in.data());
+    zfp_field* fout = zfp_field_for(s.grid, out.data());
+    zfp_stream* zs = zfp_stream_open(nullptr);
+    zfp_stream_set_accuracy(zs, tol);
+    std::vector<unsigned char> buf(zfp_stream_maximum_size(zs, fin));
+    bitstream* bs = stream_open(buf.data(), buf.size());
+    zfp_stream_set_bit_stream(zs, bs);
+    zfp_stream_rewind(zs);
+    auto t0 = Clock::now();
+    const size_t n = zfp_compress(zs, fin);
+    run->compress_s = seconds_since(t0);
+    zfp_stream_rewind(zs);
+    t0 = Clock::now();
+    zfp_decompress(zs, fout);
+    run->decompress_s = seconds_since(t0);
+    zfp_field_free(fin);
+    zfp_field_free(fout);
+    zfp_stream_close(zs);
+    stream_close(bs);
+    run->bytes = static_cast<int64_t>(n);
+    run->tolerance = tol;
+    run->max_error = max_error_on_free(s, out) / norm;
+    if (run->max_error <= e) return;
+    tol *= 0.8;
+  }
+}
+
+SampledSpace inchworm(int dof, FieldKind kind) {
+  InchwormParams p;
+  p.links = dof;
+  auto model = make_inchworm(p, Scene::default_scene());
+  auto grid = Grid::make((*model)->default_axes(19));
+  SampleOptions so;
+  so.field = kind;
+  auto s = sample_in_memory(**model, *grid, so);
+  if (!s.is_ok()) {
+    std::fprintf(stderr, "sample: %s\n", s.status().to_string().c_str());
+    std::exit(1);
+  }
+  return std::move(*s);
+}
+
+std::vector<double> parse_list(const char* text) {
+  std::vector<double> v;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) v.push_back(std::atof(item.c_str()));
+  return v;
+}
+
+void compare(const std::string& name, const SampledSpace& s, const std::vector<double>& errors) {
+  const double mb = static_cast<double>(s.field.size()) * 4.0 / 1e6;
+  for (double e : errors) {
+    CspzRun c;
+    run_cspz(s, e, {}, &c);
+    ZfpRun z;
+    run_zfp(s, e, &z);
+    std::printf("| %s | %.0e | %lld | %lld | %.1f | %lld | %.3g | %.3g | %.1f / %.1f | %.1f / %.1f | %.2f |\n", name.c_str(), e,
+                static_cast<long long>(c.bytes), static_cast<long long>(c.zstd_bytes),
+                static_cast<double>(c.zstd_bytes) / static_cast<double>(c.bytes), static_cast<long long>(z.bytes),
+                static_cast<double>(z.bytes) / static_cast<double>(c.bytes), c.max_error, mb / c.compress_s,
+                mb / z.compress_s, mb / c.decompress_s, mb / z.decompress_s, z.decompress_s / c.decompress_s);
+    std::fflush(stdout);
+  }
+}
+
+void edge_table(const SampledSpace& s, double e) {
+  const std::vector<int64_t> edges = {4, 5, 8, 10, 0};
+  std::mt19937 rng(1);
+  for (int64_t edge : edges) {
+    CspzRun c;
+    run_cspz(s, e, edge == 0 ? std::vector<int64_t>{} : std::vector<int64_t>{edge}, &c);
+    const BlockTiling& t = c.result.tiling;
+    detail::DctFieldDecoder dec(c.result.params, t);
+    // One value: parse the block and evaluate the voxel sparsely; or decode the whole block.
+    const int queries = 200;
+    double sparse_s = 0.0, block_s = 0.0;
+    std::vector<float> block;
+    for (int i = 0; i < queries; ++i) {
+      const int64_t flat = static_cast<int64_t>(rng() % static_cast<uint64_t>(s.grid.size()));
+      const Coord v = s.grid.voxel_of(flat);
+      const int64_t b = t.block_of_voxel(v);
+      Coord local{};
+      const Coord origin = t.block_origin(b);
+      for (int a = 0; a < s.grid.rank(); ++a) local[a] = v[a] - origin[a];
+      double value = 0.0;
+      auto t0 = Clock::now();
+      if (!dec.evaluate(b, c.sink.blocks[static_cast<size_t>(b)], std::span<const Coord>(&local, 1), std::span<double>(&value, 1)).is_ok()) std::abort();
+      sparse_s += seconds_since(t0);
+      if (i < 20) {
+        block.resize(static_cast<size_t>(t.block_voxels(b)));
+        t0 = Clock::now();
+        if (!dec.decode_block(b, c.sink.blocks[static_cast<size_t>(b)], block).is_ok()) std::abort();
+        block_s += seconds_since(t0);
+      }
+    }
+    std::printf("| %s | %lld | %lld | %.1f | %.1f | %.2f |\n", edge == 0 ? "whole axis" : std::to_string(edge).c_str(),
+                static_cast<long long>(t.block_count()), static_cast<long long>(c.bytes), 1e6 * sparse_s / queries,
+                1e6 * block_s / 20, c.compress_s);
+    std::fflush(stdout);
+  }
+}
+
+}  // namespace
+}  // namespace cspz
+
+int main(int argc, char** argv) {
+  using namespace cspz;
+  std::vector<double> dofs = {3, 4, 5, 6};
+  std::vector<double> errors = {1e-2, 1e-3, 1e-4};
+  int edges_dof = 5;
+  bool extra = true;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--dofs") && i + 1 < argc) dofs = parse_list(argv[++i]);
+    else if (!std::strcmp(argv[i], "--errors") && i + 1 < argc) errors = parse_list(argv[++i]);
+    else if (!std::strcmp(argv[i], "--edges-dof") && i + 1 < argc) edges_dof = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--no-extra")) extra = false;
+    else {
+      std::fprintf(stderr, "usage: %s [--dofs 3,4,5,6] [--errors 1e-2,1e-3,1e-4] [--edges-dof N] [--no-extra]\n", argv[0]);
+      return 2;
+    }
+  }
+  std::printf("| map | max error | cspz bytes | zstd on cspz symbols | zstd/cspz | zfp bytes | zfp/cspz | cspz max err | compress MB/s cspz / zfp | decompress MB/s cspz / zfp | decompress speed cspz/zfp |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::fflush(stdout);
+  for (double d : dofs) compare("tau1 " + std::to_string(static_cast<int>(d)) + " joints", inchworm(static_cast<int>(d), FieldKind::kTau1), errors);
+  if (extra) {
+    compare("max-torque 6 joints", inchworm(6, FieldKind::kMaxTorque), errors);
+    SampledSpace noisy = inchworm(6, FieldKind::kTau1);
+    float lo = 1e30f, hi = -1e30f;
+    for (size_t i = 0; i < noisy.field.size(); ++i) {
+      if (!noisy.forbidden[i]) {
+        lo = std::min(lo, noisy.field[i]);
+        hi = std::max(hi, noisy.field[i]);
+      }
+    }
+    std::mt19937 rng(7);
+    std::normal_distribution<float> noise(0.0f, 0.001f * (hi - lo));
+    for (auto& v : noisy.field) v += noise(rng);
+    compare("tau1 6 joints + 0.1% noise", noisy, errors);
+  }
+  if (edges_dof > 0) {
+    std::printf("\nBlock edges, tau1 %d joints, max error 1e-3:\n\n", edges_dof);
+    std::printf("| block edge | blocks | bytes | one value, sparse (us) | one block decode (us) | compress s |\n|---|---|---|---|---|---|\n");
+    edge_table(inchworm(edges_dof, FieldKind::kTau1), 1e-3);
+  }
+  return 0;
+}

@@ -1,0 +1,233 @@
+// cspz compress RAW.h5|X.npy|--robot inchworm --dof N -o MAP.cspz: the field with the block DCT
+// codec (doc/codec.md), the mask with the raw mask codec until the mask codec lands.
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "command.h"
+#include "codec/dct_field_decoder.h"
+#include "container/raw_codec.h"
+#include "cspz/compressor.h"
+#include "cspz/container.h"
+#include "cspz/raw_io.h"
+#include "cspz/robot.h"
+#include "cspz/sampler.h"
+
+namespace cspz::tool {
+namespace {
+
+constexpr const char* kCompressFooter = R"(Rate control (give at most one; default --max-error 1e-3):
+  --max-error E      max |error| / max|field| <= E on every free voxel (verified per block)
+  --max-abs-error A  max |error| <= A on every free voxel, in field units
+  --rmse R           RMS error over free voxels / max|field| <= R
+  --threshold T      the paper's knob: drop coefficients whose RMS contribution to their block
+                     is below T/255 of max|field|, round the rest to multiples of that; 0.01 is
+                     near lossless, 20 leaves little more than block means (no guarantee)
+  --target-bytes N   the finest uniform step whose field blocks fit in N bytes (files only)
+Without --block each axis is one block (the default, BENCHMARKS.md "Field codec"). With --robot the space is sampled and
+compressed as a stream (normalisation: the running max, doc/codec.md).)";
+
+struct CompressArgs {
+  std::string input;
+  std::string output;
+  std::string robot;
+  int dof = 6;
+  int64_t samples = 19;
+  std::string field = "tau1";
+  std::vector<int64_t> block;
+  double threshold = 0, max_error = 0, max_abs_error = 0, rmse = 0, target_bytes = 0;
+  double slope = 0.0;
+  std::string norm = "2";
+  double dead_zone = 0.5;
+  std::string fill = "biharmonic";
+  int threads = 0;
+  bool json = false;
+};
+
+Result<CompressOptions> options_from(const CompressArgs& a) {
+  CompressOptions o;
+  o.block_edge = a.block;
+  o.slope = a.slope;
+  CSPZ_ASSIGN_OR_RETURN(o.norm, parse_quantizer_norm(a.norm));
+  o.dead_zone = a.dead_zone;
+  CSPZ_ASSIGN_OR_RETURN(o.fill, parse_fill_method(a.fill));
+  o.threads = a.threads;
+  return o;
+}
+
+// Both sections go to one writer: field blocks through the sink, mask blocks beside them.
+class ContainerSink final : public BlockSink {
+ public:
+  explicit ContainerSink(ContainerWriter& w) : writer_(w) {}
+  Status put_block(int64_t block, std::span<const uint8_t> bytes) override {
+    return writer_.append_block(Section::kField, block, bytes);
+  }
+
+ private:
+  ContainerWriter& writer_;
+};
+
+Status append_mask(ContainerWriter& w, int64_t block, std::span<const uint8_t> forbidden, int64_t* forbidden_count) {
+  std::vector<uint8_t> bytes;
+  detail::encode_raw_mask_block(forbidden, &bytes);
+  for (uint8_t f : forbidden) *forbidden_count += f;
+  return w.append_block(Section::kMask, block, bytes);
+}
+
+class StreamToCompressor final : public BlockConsumer {
+ public:
+  StreamToCompressor(StreamingFieldCompressor& c, ContainerWriter& w) : compressor_(c), writer_(w) {}
+  Status consume(int64_t block, const IndexBox&, std::span<const float> field, std::span<const uint8_t> forbidden) override {
+    CSPZ_RETURN_IF_ERROR(append_mask(writer_, block, forbidden, &forbidden_count));
+    return compressor_.consume(block, field, forbidden);
+  }
+  int64_t forbidden_count = 0;
+
+ private:
+  StreamingFieldCompressor& compressor_;
+  ContainerWriter& writer_;
+};
+
+ContainerMetadata metadata_for(const Grid& grid, const FieldInfo& info, const std::string& robot_json,
+                               const CompressResult& r, int64_t forbidden_count) {
+  ContainerMetadata m;
+  m.grid = grid;
+  m.info = info;
+  m.robot_json = robot_json;
+  m.forbidden_fraction = grid.size() > 0 ? static_cast<double>(forbidden_count) / static_cast<double>(grid.size()) : 0.0;
+  std::vector<int64_t> edge(r.tiling.edge().begin(), r.tiling.edge().begin() + grid.rank());
+  SectionLayout& f = m.section(Section::kField);
+  f.codec = kDctCodecName;
+  f.codec_id = detail::kDctFieldCodecId;
+  f.block_edge = edge;
+  f.params = nlohmann::json::parse(r.params.to_json());
+  SectionLayout& k = m.section(Section::kMask);
+  k.codec = detail::kRawCodecName;
+  k.codec_id = detail::kRawMaskCodecId;
+  k.block_edge = edge;
+  return m;
+}
+
+Status run_compress(const CompressArgs& a, const CompressOptions& options) {
+  CompressResult result;
+  Grid grid;
+  FieldInfo info;
+  std::string robot_json;
+  int64_t forbidden_count = 0;
+  std::unique_ptr<ContainerWriter> writer;
+  if (!a.robot.empty()) {
+    if (a.robot != "inchworm") return Status::invalid_argument("--robot: only 'inchworm' is built in, got '" + a.robot + "'");
+    InchwormParams params;
+    params.links = a.dof;
+    CSPZ_ASSIGN_OR_RETURN(auto model, make_inchworm(params, Scene::default_scene()));
+    if (a.samples < 2) return Status::invalid_argument("--samples must be at least 2");
+    CSPZ_ASSIGN_OR_RETURN(grid, Grid::make(model->default_axes(a.samples)));
+    CSPZ_ASSIGN_OR_RETURN(FieldKind kind, parse_field_kind(a.field));
+    info = field_info_for(kind);
+    robot_json = model->to_json().dump();
+    CSPZ_RETURN_IF_ERROR(validate_options(grid, options));
+    CSPZ_ASSIGN_OR_RETURN(writer, ContainerWriter::create(a.output));
+    ContainerSink sink(*writer);
+    CSPZ_ASSIGN_OR_RETURN(auto compressor, StreamingFieldCompressor::make(grid, options, sink));
+    StreamToCompressor consumer(*compressor, *writer);
+    SampleOptions so;
+    so.field = kind;
+    so.threads = a.threads;
+    CSPZ_RETURN_IF_ERROR(sample_space(*model, grid, compressor->tiling(), so, consumer));
+    CSPZ_ASSIGN_OR_RETURN(result, compressor->finish());
+    forbidden_count = consumer.forbidden_count;
+  } else {
+    if (a.input.empty()) return Status::invalid_argument("give a raw file (RAW.h5 or X.npy) or --robot inchworm");
+    SampledSpace space;
+    if (is_npy_path(a.input)) {
+      CSPZ_ASSIGN_OR_RETURN(space, read_npy(a.input));
+    } else {
+      CSPZ_ASSIGN_OR_RETURN(space, read_raw(a.input));
+    }
+    CSPZ_RETURN_IF_ERROR(validate_options(space.grid, options));
+    grid = space.grid;
+    info = space.info;
+    robot_json = space.robot_json;
+    CSPZ_ASSIGN_OR_RETURN(writer, ContainerWriter::create(a.output));
+    ContainerSink sink(*writer);
+    CSPZ_ASSIGN_OR_RETURN(result, compress_field(space, options, sink));
+    std::vector<uint8_t> mask;
+    for (int64_t b = 0; b < result.tiling.block_count(); ++b) {
+      mask.resize(static_cast<size_t>(result.tiling.block_voxels(b)));
+      copy_box_out(grid, result.tiling.block_box(b), space.forbidden.data(), mask.data());
+      CSPZ_RETURN_IF_ERROR(append_mask(*writer, b, mask, &forbidden_count));
+    }
+  }
+  CSPZ_RETURN_IF_ERROR(writer->commit(metadata_for(grid, info, robot_json, result, forbidden_count)));
+  const CompressStats& s = result.stats;
+  const double norm = result.params.normalisation > 0 ? result.params.normalisation : 1.0;
+  if (a.json) {
+    nlohmann::json j{{"output", a.output},
+                     {"field_bytes", s.payload_bytes},
+                     {"blocks", s.blocks},
+                     {"empty_blocks", s.empty_blocks},
+                     {"raw_blocks", s.raw_blocks},
+                     {"max_abs_free", s.max_abs_free},
+                     {"max_abs_error", s.max_abs_error},
+                     {"max_error", s.max_abs_error / norm},
+                     {"rmse", s.rmse / norm}};
+    std::cout << j.dump() << "\n";
+  } else {
+    std::cout << a.output << ": field " << s.payload_bytes << " bytes in " << s.blocks << " blocks, max error "
+              << s.max_abs_error / norm << " (normalised), rmse " << s.rmse / norm << "\n";
+  }
+  return Status::ok();
+}
+
+CommandRegistration reg{"compress", 20, [](CLI::App& root, int& exit_code) {
+  auto a = std::make_shared<CompressArgs>();
+  auto* cmd = root.add_subcommand("compress", "Compress a configuration space into a .cspz file (block DCT field codec)");
+  cmd->footer(kCompressFooter);
+  cmd->add_option("input", a->input, "RAW.h5 (DESIGN.md layout) or X.npy; or use --robot");
+  cmd->add_option("-o,--output", a->output, "The .cspz file to write")->required();
+  cmd->add_option("--robot", a->robot, "Sample a built-in robot instead of reading a file: inchworm");
+  cmd->add_option("--dof", a->dof, "Joints of the built-in robot (default 6)");
+  cmd->add_option("--samples", a->samples, "Samples per joint when sampling (default 19)");
+  cmd->add_option("--field", a->field, "Field to sample: tau1, max-torque, effort (default tau1)");
+  auto* t = cmd->add_option("--threshold", a->threshold, "The paper's threshold T (see below)");
+  auto* e = cmd->add_option("--max-error", a->max_error, "Guaranteed normalised max error E");
+  auto* ae = cmd->add_option("--max-abs-error", a->max_abs_error, "Guaranteed absolute max error A");
+  auto* r = cmd->add_option("--rmse", a->rmse, "Guaranteed normalised RMS error R");
+  auto* n = cmd->add_option("--target-bytes", a->target_bytes, "Field section size target N");
+  for (auto* x : {t, e, ae, r, n}) {
+    for (auto* y : {t, e, ae, r, n}) {
+      if (x != y) x->excludes(y);
+    }
+  }
+  cmd->add_option("--block", a->block, "Block edge in [1, samples], one for all axes or one per axis (default: whole axes)")
+      ->delimiter(',');
+  cmd->add_option("--slope", a->slope, "Quantiser slope: Q(k) = step (1 + slope ||k||_p) (default 0)");
+  cmd->add_option("--norm", a->norm, "Frequency norm p of the quantiser: 1, 2, inf (default 2)");
+  cmd->add_option("--dead-zone", a->dead_zone, "|c|/Q(k) below this rounds to 0 (default 0.5: plain rounding)");
+  cmd->add_option("--fill", a->fill, std::string("Fill of forbidden voxels: ") + fill_method_names() + " (default biharmonic)");
+  cmd->add_option("--threads", a->threads, "Worker threads (default 0: every core)");
+  cmd->add_flag("--json", a->json, "Print the result as JSON");
+  cmd->callback([a, t, e, ae, r, n, &exit_code] {
+    Status st;
+    auto o = options_from(*a);
+    if (!o.is_ok()) {
+      st = o.status();
+    } else {
+      CompressOptions opts = *o;
+      if (t->count()) opts.rate = {RateMode::kThreshold, a->threshold};
+      if (e->count()) opts.rate = {RateMode::kMaxError, a->max_error};
+      if (ae->count()) opts.rate = {RateMode::kMaxAbsError, a->max_abs_error};
+      if (r->count()) opts.rate = {RateMode::kRmse, a->rmse};
+      if (n->count()) opts.rate = {RateMode::kTargetBytes, a->target_bytes};
+      st = run_compress(*a, opts);
+    }
+    if (!st.is_ok()) print_error("compress", st.to_string());
+    exit_code = exit_code_for(st);
+  });
+}};
+
+}  // namespace
+}  // namespace cspz::tool
