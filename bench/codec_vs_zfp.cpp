@@ -3,6 +3,7 @@
 // block edges. Prints markdown tables for BENCHMARKS.md ("## Field codec").
 //
 //   cspz_codec_vs_zfp [--dofs 3,4,5,6] [--errors 1e-2,1e-3,1e-4] [--edges-dof 5] [--no-extra]
+//                     [--fill mean|neighbour|harmonic|biharmonic]   (default: keep the sampled values)
 #include <zfp.h>
 #include <zstd.h>
 
@@ -12,6 +13,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <string>
@@ -28,6 +30,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// --fill: the sampled inchworm's field is defined at forbidden voxels, so "keep" is the default.
+std::optional<FillMethod> g_fill;
 
 class KeepBlocks final : public BlockSink {
  public:
@@ -103,6 +108,7 @@ void run_cspz(const SampledSpace& s, double e, std::vector<int64_t> edge, CspzRu
   CompressOptions o;
   o.rate = {RateMode::kMaxError, e};
   o.block_edge = std::move(edge);
+  o.fill = g_fill;
   o.threads = 1;
   const auto t0 = Clock::now();
   auto r = compress_field(s, o, run->sink);
@@ -262,6 +268,11 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--errors") && i + 1 < argc) errors = parse_list(argv[++i]);
     else if (!std::strcmp(argv[i], "--edges-dof") && i + 1 < argc) edges_dof = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--no-extra")) extra = false;
+    else if (!std::strcmp(argv[i], "--fill") && i + 1 < argc) {
+      auto f = parse_fill_method(argv[++i]);
+      if (!f.is_ok()) return 2;
+      g_fill = *f;
+    }
     else {
       std::fprintf(stderr, "usage: %s [--dofs 3,4,5,6] [--errors 1e-2,1e-3,1e-4] [--edges-dof N] [--no-extra]\n", argv[0]);
       return 2;

@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -70,7 +71,10 @@ struct CompressOptions {
   RateControl rate;
   // How forbidden voxels of mixed blocks are filled before the transform (cspz/fill.h).
   // Biharmonic: 2.3x fewer bytes than harmonic on the 4-joint inchworm at 1e-3 (BENCHMARKS.md).
-  FillMethod fill = FillMethod::kBiharmonic;
+  // Empty ("--fill keep"): the values the source gave at forbidden voxels are coded as they
+  // are (a sampled robot's field is defined there, and is smoother than any fill); a block
+  // with a non-finite forbidden value is filled biharmonically instead.
+  std::optional<FillMethod> fill = FillMethod::kBiharmonic;
   int threads = 0;  // 0: every core
 };
 

@@ -1,8 +1,11 @@
 #include "codec/block_pipeline.h"
 
+#include <cmath>
+
 namespace cspz::detail {
 
-BlockPipeline::BlockPipeline(const QuantizerShape& qs, FillMethod fill, int rank, int threads, Emit emit)
+BlockPipeline::BlockPipeline(const QuantizerShape& qs, std::optional<FillMethod> fill, int rank, int threads,
+                             Emit emit)
     : qs_(qs), fill_(fill), rank_(rank), emit_(std::move(emit)), capacity_(threads <= 1 ? 1 : 2 * static_cast<size_t>(threads)) {
   if (threads > 1) {
     for (int i = 0; i < threads; ++i) workers_.emplace_back([this] { work(); });
@@ -19,7 +22,11 @@ BlockPipeline::~BlockPipeline() {
 }
 
 void BlockPipeline::encode(Worker& worker, BlockJob& job, BlockOutcome* outcome) const {
-  fill_forbidden(fill_, rank_, job.shape, job.values, job.forbidden, &worker.fill);
+  bool fill = fill_.has_value();
+  for (size_t i = 0; !fill && i < job.values.size(); ++i) fill = job.forbidden[i] && !std::isfinite(job.values[i]);
+  if (fill) {
+    fill_forbidden(fill_.value_or(FillMethod::kBiharmonic), rank_, job.shape, job.values, job.forbidden, &worker.fill);
+  }
   outcome->status = worker.encoder.encode(qs_, rank_, job.shape, job.values, job.forbidden, job.target,
                                           &outcome->bytes, &outcome->stats);
   if (!outcome->status.is_ok()) outcome->status = outcome->status.with_context("field block " + std::to_string(job.block));

@@ -8,6 +8,7 @@
 #include <functional>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <deque>
 #include <thread>
 #include <vector>
@@ -36,8 +37,8 @@ class BlockPipeline {
   using Emit = std::function<Status(int64_t block, const BlockOutcome& outcome)>;
 
   // threads <= 1 encodes on the submitting thread. Each job's forbidden voxels are filled
-  // with `fill` before it is encoded.
-  BlockPipeline(const QuantizerShape& qs, FillMethod fill, int rank, int threads, Emit emit);
+  // with `fill` before it is encoded (empty: kept, unless one is not finite; CompressOptions).
+  BlockPipeline(const QuantizerShape& qs, std::optional<FillMethod> fill, int rank, int threads, Emit emit);
   ~BlockPipeline();
   BlockPipeline(const BlockPipeline&) = delete;
   BlockPipeline& operator=(const BlockPipeline&) = delete;
@@ -59,7 +60,7 @@ class BlockPipeline {
   Status drain(std::unique_lock<std::mutex>& lock, bool all);
 
   QuantizerShape qs_;
-  FillMethod fill_;
+  std::optional<FillMethod> fill_;
   int rank_;
   Emit emit_;
   size_t capacity_;

@@ -42,7 +42,7 @@ struct CompressArgs {
   double slope = 0.0;
   std::string norm = "2";
   double dead_zone = 0.5;
-  std::string fill = "biharmonic";
+  std::string fill;  // empty: keep with --robot, biharmonic for files
   int threads = 0;
   bool json = false;
 };
@@ -53,7 +53,12 @@ Result<CompressOptions> options_from(const CompressArgs& a) {
   o.slope = a.slope;
   CSPZ_ASSIGN_OR_RETURN(o.norm, parse_quantizer_norm(a.norm));
   o.dead_zone = a.dead_zone;
-  CSPZ_ASSIGN_OR_RETURN(o.fill, parse_fill_method(a.fill));
+  const std::string fill = !a.fill.empty() ? a.fill : (a.robot.empty() ? "biharmonic" : "keep");
+  if (fill == "keep") {
+    o.fill.reset();
+  } else {
+    CSPZ_ASSIGN_OR_RETURN(o.fill, parse_fill_method(fill));
+  }
   o.threads = a.threads;
   return o;
 }
@@ -207,7 +212,7 @@ CommandRegistration reg{"compress", 20, [](CLI::App& root, int& exit_code) {
   cmd->add_option("--slope", a->slope, "Quantiser slope: Q(k) = step (1 + slope ||k||_p) (default 0)");
   cmd->add_option("--norm", a->norm, "Frequency norm p of the quantiser: 1, 2, inf (default 2)");
   cmd->add_option("--dead-zone", a->dead_zone, "|c|/Q(k) below this rounds to 0 (default 0.5: plain rounding)");
-  cmd->add_option("--fill", a->fill, std::string("Fill of forbidden voxels: ") + fill_method_names() + " (default biharmonic)");
+  cmd->add_option("--fill", a->fill, std::string("Fill of forbidden voxels: ") + fill_method_names() + ", or keep: code the values given at forbidden voxels (default: keep with --robot, whose field is defined everywhere; biharmonic for files)");
   cmd->add_option("--threads", a->threads, "Worker threads (default 0: every core)");
   cmd->add_flag("--json", a->json, "Print the result as JSON");
   cmd->callback([a, t, e, ae, r, n, &exit_code] {
