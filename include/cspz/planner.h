@@ -97,6 +97,10 @@ Result<RoadmapComparison> compare_roadmaps(const SpaceView& raw, const SpaceView
 struct GridPlannerOptions {
   // Give up (stopped_early) after expanding this many voxels; 0: no limit.
   int64_t max_expansions = 0;
+  // lambda >= 0, in field units: the search minimises cost + lambda * path length (radians).
+  // With lambda > 0 it is A* with the heuristic lambda * distance to the goal, which expands
+  // far fewer voxels; 0 gives the cheapest path under the cost alone (plain Dijkstra).
+  double length_cost = 0.0;
 };
 
 // What a grid search touched.
@@ -109,10 +113,11 @@ struct GridSearchStats {
 struct GridPlan {
   bool found = false;
   bool stopped_early = false;  // max_expansions reached before the goal (found is false)
-  VoxelPath path;              // the cheapest path under the cost above
+  VoxelPath path;              // path.cost is the cost above, without the length term
 };
 
-// Dijkstra over the free voxels in the 3^n - 1 neighbourhood, minimising the path cost above.
+// A* over the free voxels in the 3^n - 1 neighbourhood, minimising the path cost above plus
+// length_cost times the path's length (Dijkstra when length_cost is 0).
 // Voxels are read lazily (only neighbours of expanded voxels) and each at most once; memory
 // grows with the voxels touched, not with the grid. Ties are broken by the smaller flat index,
 // so the result is deterministic. `stats` may be null.
@@ -168,6 +173,13 @@ struct ClimbingTask {
   std::array<double, 2> start_foot{};
   std::array<double, 2> goal_foot{};
 };
+
+// The default task for a space sampled from the built-in inchworm, whose model and scene are
+// `robot_json` (as stored with the space): the foot from the model's forward kinematics, the
+// truss face from the scene, contact_band = two capsule radii, and obstacle_top_y = the highest
+// top of the scene's boxes. An error (naming --from/--to) for another robot, or a scene
+// without a truss or a box.
+Result<ClimbingTask> default_climbing_task(const SpaceView& space, const std::string& robot_json);
 
 // Scans every free voxel once. Start: among free voxels whose foot x lies within
 // [truss_face_x, truss_face_x + contact_band], the one with the lowest foot y. Goal: among those

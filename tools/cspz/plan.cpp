@@ -10,6 +10,7 @@
 
 #include "command.h"
 #include "cspz/planner.h"
+#include "cspz/raw_io.h"
 
 namespace cspz::tool {
 namespace {
@@ -36,7 +37,8 @@ struct PlanArgs {
   std::string compare;
   bool json = false;
   double time_seconds = 1.0;
-  int64_t max_expansions = 0;
+  int64_t max_expansions = 1000000;
+  double length_cost = 0.0;
 };
 
 // A configuration space opened from a file, and what travels with it.
@@ -55,7 +57,13 @@ Result<OpenedSpace> open_space(const std::string& path) {
   if (ends_with(path, ".cspz")) {
     return Status::unsupported(path + ": reading .cspz files is not yet supported by this build; plan on the raw .h5 file");
   }
-  return Status::unsupported(path + ": reading raw HDF5 files is not yet supported by this build");
+  OpenedSpace opened;
+  CSPZ_ASSIGN_OR_RETURN(SampledSpace raw, read_space(path));
+  opened.raw = std::make_unique<SampledSpace>(std::move(raw));
+  opened.view = std::make_unique<InMemorySpace>(*opened.raw);
+  opened.info = opened.raw->info;
+  opened.robot_json = opened.raw->robot_json;
+  return opened;
 }
 
 Result<std::vector<double>> parse_angles(const std::string& text, const std::string& flag, int rank) {
@@ -82,12 +90,25 @@ Result<std::vector<double>> parse_angles(const std::string& text, const std::str
   return deg;
 }
 
+std::vector<double> degrees_of(const Grid& grid, const Coord& voxel) {
+  std::vector<double> deg(static_cast<size_t>(grid.rank()));
+  grid.angles_of(voxel, deg);
+  return deg;
+}
+
+nlohmann::json degrees_of(const Grid& grid, const std::vector<Coord>& voxels) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const Coord& v : voxels) list.push_back(degrees_of(grid, v));
+  return list;
+}
+
 // The start and goal in degrees: from the flags, or the default climbing task.
 Result<std::pair<std::vector<double>, std::vector<double>>> endpoints_deg(const PlanArgs& args, const OpenedSpace& space) {
   const Grid& grid = space.view->grid();
   if (args.from.empty() != args.to.empty()) return Status::invalid_argument("give both --from and --to, or neither");
   if (args.from.empty()) {
-    return Status::unsupported("the default climbing task needs the robot model, not yet in this build; give --from and --to");
+    CSPZ_ASSIGN_OR_RETURN(const ClimbingTask task, default_climbing_task(*space.view, space.robot_json));
+    return std::pair{degrees_of(grid, task.start), degrees_of(grid, task.goal)};
   }
   CSPZ_ASSIGN_OR_RETURN(auto from, parse_angles(args.from, "--from", grid.rank()));
   CSPZ_ASSIGN_OR_RETURN(auto to, parse_angles(args.to, "--to", grid.rank()));
@@ -101,18 +122,6 @@ Result<std::pair<std::vector<double>, std::vector<double>>> endpoints_deg(const 
     }
   }
   return std::pair{std::move(from), std::move(to)};
-}
-
-std::vector<double> degrees_of(const Grid& grid, const Coord& voxel) {
-  std::vector<double> deg(static_cast<size_t>(grid.rank()));
-  grid.angles_of(voxel, deg);
-  return deg;
-}
-
-nlohmann::json degrees_of(const Grid& grid, const std::vector<Coord>& voxels) {
-  nlohmann::json list = nlohmann::json::array();
-  for (const Coord& v : voxels) list.push_back(degrees_of(grid, v));
-  return list;
 }
 
 // What one planner run produced, in the form the output needs.
@@ -136,10 +145,11 @@ PlanReport report_of(const Grid& grid, const RoadmapPlan& plan) {
 
 Result<PlanReport> run_grid(const SpaceView& view, const Coord& start, const Coord& goal, const PlanArgs& args) {
   GridSearchStats stats;
-  CSPZ_ASSIGN_OR_RETURN(const GridPlan plan, plan_grid(view, start, goal, GridPlannerOptions{args.max_expansions}, &stats));
+  CSPZ_ASSIGN_OR_RETURN(const GridPlan plan, plan_grid(view, start, goal, GridPlannerOptions{args.max_expansions, args.length_cost}, &stats));
   if (plan.stopped_early) {
     return Status::internal("the grid search stopped after " + std::to_string(args.max_expansions) +
-                            " expansions (--max-expansions) without reaching the goal");
+                            " expansions (--max-expansions) without reaching the goal; a --length-cost above 0 "
+                            "focuses the search");
   }
   PlanReport r;
   r.found = plan.found;
@@ -290,7 +300,7 @@ CommandRegistration registration{"plan", 70, [](CLI::App& root, int& exit_code) 
   auto args = std::make_shared<PlanArgs>();
   CLI::App* cmd = root.add_subcommand("plan", "Plan a motion on a configuration space (raw .h5 or compressed .cspz)");
   cmd->footer(kPlanFooter);
-  cmd->add_option("input", args->input, "MAP.cspz or RAW.h5")->required();
+  cmd->add_option("input", args->input, "MAP.cspz, RAW.h5 or X.npy")->required();
   cmd->add_option("--from", args->from, "start configuration, degrees (default: the climbing step's start)");
   cmd->add_option("--to", args->to, "goal configuration, degrees (default: the climbing step's goal)");
   cmd->add_option("--planner", args->planner, "roadmap | grid | prm-star | lazy-prm-star | rrt-connect")
@@ -300,6 +310,9 @@ CommandRegistration registration{"plan", 70, [](CLI::App& root, int& exit_code) 
   cmd->add_option("--compare", args->compare, "RAW.h5: plan on it too (same anchors) and compare the paths");
   cmd->add_option("--time", args->time_seconds, "OMPL planners: time budget in seconds")->capture_default_str();
   cmd->add_option("--max-expansions", args->max_expansions, "grid: give up after this many expansions (0: never)")
+      ->capture_default_str();
+  cmd->add_option("--length-cost", args->length_cost,
+                  "grid: also minimise this many field units per radian of path (A*; 0: Dijkstra)")
       ->capture_default_str();
   cmd->add_flag("--json", args->json, "print one JSON object");
   cmd->callback([args, &exit_code] { exit_code = run_plan(*args); });
