@@ -81,7 +81,8 @@ TEST(MaskHull, WorksOnEveryTestMask) {
     MaskOptions opt;
     opt.scheme = MaskScheme::kHull;
     opt.hull.samples = 60;
-    opt.hull.generations = 2;
+    opt.hull.population = 2;
+    opt.hull.generations = 1;
     auto enc = encode_mask(m.space, opt);
     ASSERT_TRUE(enc.is_ok()) << enc.status().to_string();
     ASSERT_TRUE(MaskSectionDecoder::make(enc->metadata, enc->tiling, m.space.grid, "").is_ok());

@@ -69,7 +69,8 @@ TEST(MaskInchworm, ConservativeNeverCallsForbiddenFree) {
   for (int links = 3; links <= max_links; ++links) {
     SCOPED_TRACE(std::to_string(links) + " joints");
     const Inchworm w = sample_inchworm(links);
-    for (double tol : {0.0, 0.05}) {
+    // Under sanitizers only one tolerance: each encode searches its context template.
+    for (double tol : small_scale() ? std::vector<double>{0.05} : std::vector<double>{0.0, 0.05}) {
       MaskOptions opt;
       opt.scheme = MaskScheme::kConservative;
       opt.max_free_loss = tol;
