@@ -5,3 +5,7 @@ add_library(cspz_container STATIC
 target_link_libraries(cspz_container PUBLIC cspz_core cspz_io nlohmann_json::nlohmann_json PRIVATE xxhash)
 target_compile_definitions(cspz_container PRIVATE CSPZ_VERSION="${CSPZ_VERSION}")
 target_link_libraries(cspz_all INTERFACE cspz_container)
+# The registry (codec_registry.cpp) names the decoders of the codec and mask modules; targets
+# defined later in the configure are resolved when CMake generates, and CMake repeats static
+# libraries that depend on each other on the link line.
+target_link_libraries(cspz_container PUBLIC cspz_mask)
