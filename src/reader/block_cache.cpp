@@ -1,6 +1,7 @@
 #include "reader/block_cache.h"
 
 #include <algorithm>
+#include <cstring>
 
 namespace cspz::detail {
 
@@ -29,6 +30,10 @@ BlockCache::BlockCache(int64_t block_count, size_t slot_bytes, size_t slot_count
       memory_(memory),
       arena_(static_cast<uint8_t*>(memory->allocate(slot_count * slot_bytes_, kSlotAlignment))) {
   for (auto& s : slot_of_block_) s.store(-1, std::memory_order_relaxed);
+  // Touching every page now keeps page faults out of the first queries: a fault costs several
+  // microseconds (more in a virtual machine), a block's slot spans several pages, and a
+  // controller wants its first query as fast as its later ones.
+  std::memset(arena_, 0, slot_count_ * slot_bytes_);
 }
 
 BlockCache::~BlockCache() { memory_->deallocate(arena_, slot_count_ * slot_bytes_, kSlotAlignment); }

@@ -2,6 +2,7 @@
 //   cspz bench query MAP.cspz   the region-of-interest reader against a plain array in memory
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstring>
 #include <fstream>
 #include <iostream>
@@ -28,7 +29,9 @@ constexpr const char* kBenchQueryFooter = R"(Prints one JSON object. Every figur
   neighbourhood3_us, neighbourhood5_us  neighbourhood(q, 1) and (q, 2) (3^n and 5^n voxels) at
                         random q anywhere in the grid, continuing with the same cache
   rss_bytes             resident memory after the reader's runs, before the array is decoded;
-                        rss_anon_bytes is what is not the mapped file)";
+                        rss_anon_bytes is what is not a mapped file; reader_rss_anon_bytes and
+                        reader_rss_file_bytes are what opening and querying the reader added
+                        (the queries are drawn before it opens))";
 
 struct BenchQueryArgs {
   std::string input;
@@ -37,8 +40,24 @@ struct BenchQueryArgs {
   uint64_t seed = 1;
 };
 
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+// Wall time and this process's CPU time since construction. The machines are shared, so both
+// are printed: wall time includes waiting for a core, CPU time does not.
+struct Stopwatch {
+  using Clock = std::chrono::steady_clock;
+  Clock::time_point wall0 = Clock::now();
+  double cpu0 = cpu_seconds();
+  static double cpu_seconds() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+  }
+  double wall() const { return std::chrono::duration<double>(Clock::now() - wall0).count(); }
+  double cpu() const { return cpu_seconds() - cpu0; }
+};
+struct Timing {
+  double wall, cpu;
+};
+Timing stop(const Stopwatch& w) { return {w.wall(), w.cpu()}; }
 
 // VmRSS, RssAnon and RssFile of this process, in bytes.
 struct Resident {
@@ -77,13 +96,14 @@ Coord random_voxel_in(const IndexBox& box, int rank, std::mt19937_64& rng) {
 
 Status bench_query(const BenchQueryArgs& args, nlohmann::ordered_json* out) {
   if (args.queries < 1) return Status::invalid_argument("--queries must be at least 1");
-  CSPZ_ASSIGN_OR_RETURN(auto reader, Reader::open(args.input, {.cache_bytes = args.cache_bytes}));
-  const Grid& grid = reader->grid();
+  // Every query is drawn before the reader opens, from a container of its own, so that the
+  // resident memory the reader adds can be told from the benchmark's own arrays.
+  const ReaderOptions options{.cache_bytes = args.cache_bytes};
+  CSPZ_ASSIGN_OR_RETURN(auto probe, ContainerReader::open(args.input));
+  const Grid& grid = probe->metadata().grid;
   const int rank = grid.rank();
-  const BlockTiling& tiling = reader->container().tiling(Section::kField);
+  const BlockTiling& tiling = probe->tiling(Section::kField);
   std::mt19937_64 rng(args.seed);
-  float value = 0;
-  double sink = 0;
 
   // Cold: one query into each of up to 1000 distinct blocks, in random order.
   std::vector<int64_t> blocks(static_cast<size_t>(tiling.block_count()));
@@ -92,59 +112,64 @@ Status bench_query(const BenchQueryArgs& args, nlohmann::ordered_json* out) {
   const size_t cold_n = std::min<size_t>(1000, blocks.size());
   std::vector<std::vector<double>> cold_q;
   for (size_t i = 0; i < cold_n; ++i) cold_q.push_back(angles_in(grid, random_voxel_in(tiling.block_box(blocks[i]), rank, rng), rng));
-  auto t0 = Clock::now();
-  for (const auto& q : cold_q) {
-    CSPZ_RETURN_IF_ERROR(reader->value(q, Interpolation::kNearest, &value));
-    sink += value;
-  }
-  const double cold_us = seconds_since(t0) * 1e6 / static_cast<double>(cold_n);
-  const ReaderStats after_cold = reader->stats();
-
   // Warm: a working set of 90% of the blocks the field's share of the cache holds (the budget is
   // split in proportion to the decoded block sizes of the field and the mask).
   const auto field_block_bytes = static_cast<double>(tiling.max_block_voxels() * 4);
-  const auto mask_block_bytes = static_cast<double>(reader->container().tiling(Section::kMask).max_block_voxels());
-  const auto field_slots = static_cast<size_t>(0.9 * static_cast<double>(reader->cache_bytes()) / (field_block_bytes + mask_block_bytes));
+  const auto mask_block_bytes = static_cast<double>(probe->tiling(Section::kMask).max_block_voxels());
+  const auto budget = static_cast<double>(std::max(args.cache_bytes, static_cast<size_t>(field_block_bytes + mask_block_bytes)));
+  const auto field_slots = static_cast<size_t>(0.9 * budget / (field_block_bytes + mask_block_bytes));
   const size_t working = std::clamp<size_t>(field_slots, 1, blocks.size());
   std::vector<std::vector<double>> warm_q;
   for (int64_t i = 0; i < args.queries; ++i) {
     const int64_t b = blocks[static_cast<size_t>(rng() % working)];
     warm_q.push_back(angles_in(grid, random_voxel_in(tiling.block_box(b), rank, rng), rng));
   }
+  // Neighbourhoods at random centres anywhere in the grid.
+  constexpr int kCentres = 200;
+  std::vector<std::vector<double>> centres;
+  for (int i = 0; i < 2 * kCentres; ++i) centres.push_back(angles_in(grid, random_voxel_in(grid.whole(), rank, rng), rng));
+  std::vector<float> reader_values(warm_q.size()), array_values(warm_q.size());
+  Region region;
+  float value = 0;
+  double sink = 0;
+
+  const Resident before_open = resident_memory();
+  CSPZ_ASSIGN_OR_RETURN(auto reader, Reader::open(args.input, options));
+  Stopwatch watch;
+  for (const auto& q : cold_q) {
+    CSPZ_RETURN_IF_ERROR(reader->value(q, Interpolation::kNearest, &value));
+    sink += value;
+  }
+  const Timing cold = stop(watch);
+  const ReaderStats after_cold = reader->stats();
+
   for (const auto& q : warm_q) CSPZ_RETURN_IF_ERROR(reader->value(q, Interpolation::kNearest, &value));
   const ReaderStats before_warm = reader->stats();
-  std::vector<float> reader_values(warm_q.size());
-  t0 = Clock::now();
+  watch = Stopwatch();
   for (size_t i = 0; i < warm_q.size(); ++i) CSPZ_RETURN_IF_ERROR(reader->value(warm_q[i], Interpolation::kNearest, &reader_values[i]));
-  const double warm_s = seconds_since(t0);
+  const Timing warm = stop(watch);
   const uint64_t warm_loads = reader->stats().blocks_decoded - before_warm.blocks_decoded;
 
-  // Neighbourhoods at random centres anywhere in the grid.
-  Region region;
-  double neighbourhood_us[2] = {0, 0};
+  Timing neighbourhood[2] = {};
   for (int r = 1; r <= 2; ++r) {
-    constexpr int kCentres = 200;
-    std::vector<std::vector<double>> centres;
-    for (int i = 0; i < kCentres; ++i) centres.push_back(angles_in(grid, random_voxel_in(grid.whole(), rank, rng), rng));
-    t0 = Clock::now();
-    for (const auto& q : centres) {
-      CSPZ_RETURN_IF_ERROR(reader->neighbourhood(q, r, &region));
+    watch = Stopwatch();
+    for (int i = 0; i < kCentres; ++i) {
+      CSPZ_RETURN_IF_ERROR(reader->neighbourhood(centres[static_cast<size_t>((r - 1) * kCentres + i)], r, &region));
       sink += region.field[0];
     }
-    neighbourhood_us[r - 1] = seconds_since(t0) * 1e6 / kCentres;
+    neighbourhood[r - 1] = stop(watch);
   }
   const Resident rss = resident_memory();
   const ReaderStats stats = reader->stats();
 
   // The peer: the same warm queries on the field decoded into a plain array.
   CSPZ_ASSIGN_OR_RETURN(const SampledSpace full, detail::decode_space(reader->container()));
-  std::vector<float> array_values(warm_q.size());
-  t0 = Clock::now();
+  watch = Stopwatch();
   for (size_t i = 0; i < warm_q.size(); ++i) {
     CSPZ_ASSIGN_OR_RETURN(const Coord v, grid.nearest_voxel(warm_q[i]));
     array_values[i] = full.field[static_cast<size_t>(grid.flat_index(v))];
   }
-  const double array_s = seconds_since(t0);
+  const Timing array = stop(watch);
   const bool same = std::memcmp(reader_values.data(), array_values.data(), array_values.size() * sizeof(float)) == 0;
 
   const double n = static_cast<double>(warm_q.size());
@@ -156,17 +181,27 @@ Status bench_query(const BenchQueryArgs& args, nlohmann::ordered_json* out) {
   o["cache_bytes"] = reader->cache_bytes();
   o["queries"] = warm_q.size();
   o["working_set_blocks"] = working;
-  o["warm_queries_per_s"] = n / warm_s;
-  o["cold_query_us"] = cold_us;
+  const double cold_n_d = static_cast<double>(cold_n), centre_n = kCentres;
+  o["warm_queries_per_s"] = n / warm.wall;
+  o["cold_query_us"] = cold.wall * 1e6 / cold_n_d;
+  o["array_queries_per_s"] = n / array.wall;
+  o["warm_slowdown_vs_array"] = warm.wall / array.wall;
+  o["neighbourhood3_us"] = neighbourhood[0].wall * 1e6 / centre_n;
+  o["neighbourhood5_us"] = neighbourhood[1].wall * 1e6 / centre_n;
+  // The same figures from CPU time (the process is single-threaded here).
+  o["cpu"] = {{"warm_queries_per_s", n / warm.cpu},
+              {"cold_query_us", cold.cpu * 1e6 / cold_n_d},
+              {"array_queries_per_s", n / array.cpu},
+              {"warm_slowdown_vs_array", warm.cpu / array.cpu},
+              {"neighbourhood3_us", neighbourhood[0].cpu * 1e6 / centre_n},
+              {"neighbourhood5_us", neighbourhood[1].cpu * 1e6 / centre_n}};
   o["cold_blocks_decoded"] = after_cold.blocks_decoded;
-  o["array_queries_per_s"] = n / array_s;
-  o["warm_slowdown_vs_array"] = warm_s / array_s;
   o["warm_blocks_decoded"] = warm_loads;
   o["answers_match_array"] = same;
-  o["neighbourhood3_us"] = neighbourhood_us[0];
-  o["neighbourhood5_us"] = neighbourhood_us[1];
   o["rss_bytes"] = rss.total;
   o["rss_anon_bytes"] = rss.anon;
+  o["reader_rss_anon_bytes"] = rss.anon - before_open.anon;
+  o["reader_rss_file_bytes"] = rss.file - before_open.file;
   o["rss_file_bytes"] = rss.file;
   o["stats"] = {{"blocks_decoded", stats.blocks_decoded}, {"cache_hits", stats.cache_hits},
                 {"evictions", stats.evictions}, {"bytes_read", stats.bytes_read}};
