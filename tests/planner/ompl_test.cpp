@@ -8,6 +8,13 @@
 #include "planner/segment_cells.h"
 #include "test_spaces.h"
 
+// OMPL 1.5.2's LazyPRM leaks the states it clones in solve() (ompl/ompl#833, fixed upstream by
+// ompl/ompl#909 after 1.5.2). The sanitizers read these hooks in sanitizer builds; elsewhere they
+// are unused functions. libompl has no frame pointers, so allocation stacks are unwound fully
+// for the suppression to see LazyPRM::solve.
+extern "C" const char* __asan_default_options() { return "fast_unwind_on_malloc=0"; }
+extern "C" const char* __lsan_default_suppressions() { return "leak:ompl::geometric::LazyPRM::solve\n"; }
+
 namespace cspz {
 namespace {
 
@@ -82,24 +89,28 @@ TEST(SegmentCells, EveryDenselySampledCellIsVisited) {
   }
 }
 
-TEST(OmplAdapter, EveryPlannerFindsADenselyFreePath) {
+class EveryPlanner : public ::testing::TestWithParam<const char*> {};
+
+// The PRM planners use their whole budget and how far they get depends on the machine's load,
+// so the budget doubles (0.25 s up to 4 s) until a path is found; what must hold is the path.
+TEST_P(EveryPlanner, FindsADenselyFreePath) {
   const SampledSpace s = walled_space();
   const InMemorySpace view(s);
-  const std::vector<double>& start = kStart;
-  const std::vector<double>& goal = kGoal;
-  for (const char* name : {"rrt-connect", "prm-star", "lazy-prm-star"}) {
-    OmplOptions options;
-    options.planner = ompl_planner_from_name(name).value();
-    options.time_seconds = 0.3;
-    options.seed = 5;
-    const OmplPlan plan = plan_with_ompl(view, start, goal, options).value();
-    ASSERT_TRUE(plan.found) << name;
-    EXPECT_EQ(plan.waypoints_deg.front(), start);
-    EXPECT_EQ(plan.waypoints_deg.back(), goal);
-    expect_densely_free(s, plan);
-    EXPECT_GT(plan.cost, 0.0);
+  OmplOptions options;
+  options.planner = ompl_planner_from_name(GetParam()).value();
+  options.seed = 5;
+  OmplPlan plan;
+  for (options.time_seconds = 0.25; !plan.found && options.time_seconds <= 4.0; options.time_seconds *= 2) {
+    plan = plan_with_ompl(view, kStart, kGoal, options).value();
   }
+  ASSERT_TRUE(plan.found);
+  EXPECT_EQ(plan.waypoints_deg.front(), kStart);
+  EXPECT_EQ(plan.waypoints_deg.back(), kGoal);
+  expect_densely_free(s, plan);
+  EXPECT_GT(plan.cost, 0.0);
 }
+
+INSTANTIATE_TEST_SUITE_P(OmplAdapter, EveryPlanner, ::testing::Values("rrt-connect", "prm-star", "lazy-prm-star"));
 
 TEST(OmplAdapter, SameSeedSamePathForRrtConnect) {
   const SampledSpace s = walled_space();
