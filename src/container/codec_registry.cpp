@@ -1,8 +1,10 @@
 // The codec registry: one line per codec and section. A new codec adds its line here.
 #include <string>
 
+#include "codec/dct_field_decoder.h"
 #include "container/raw_codec.h"
 #include "cspz/codec.h"
+#include "mask/mask_codec_entries.h"
 
 namespace cspz {
 
@@ -17,10 +19,15 @@ struct CodecEntry {
 
 constexpr CodecEntry<FieldDecoder> kFieldCodecs[] = {
     {detail::kRawCodecName, detail::kRawFieldCodecId, &detail::make_raw_field_decoder},
+    {kDctCodecName, detail::kDctFieldCodecId, &detail::make_dct_field_decoder},
 };
 
 constexpr CodecEntry<MaskDecoder> kMaskCodecs[] = {
     {detail::kRawCodecName, detail::kRawMaskCodecId, &detail::make_raw_mask_decoder},
+    {"mask-lossless", detail::kLosslessMaskCodecId, &detail::make_lossless_mask_decoder},
+    {"mask-conservative", detail::kConservativeMaskCodecId, &detail::make_conservative_mask_decoder},
+    {"mask-hull", detail::kHullMaskCodecId, &detail::make_hull_mask_decoder},
+    {"mask-analytic", detail::kAnalyticMaskCodecId, &detail::make_analytic_mask_decoder},
 };
 
 template <typename Decoder, size_t N>
