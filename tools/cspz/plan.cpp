@@ -11,6 +11,7 @@
 #include "command.h"
 #include "cspz/planner.h"
 #include "cspz/raw_io.h"
+#include "cspz/reader.h"
 
 namespace cspz::tool {
 namespace {
@@ -45,6 +46,7 @@ struct PlanArgs {
 struct OpenedSpace {
   std::unique_ptr<SampledSpace> raw;  // the arrays, when the file is raw HDF5
   std::unique_ptr<SpaceView> view;
+  const Reader* reader = nullptr;  // view, when the file is a .cspz
   FieldInfo info;
   std::string robot_json;
 };
@@ -54,10 +56,15 @@ bool ends_with(const std::string& s, const std::string& tail) {
 }
 
 Result<OpenedSpace> open_space(const std::string& path) {
-  if (ends_with(path, ".cspz")) {
-    return Status::unsupported(path + ": reading .cspz files is not yet supported by this build; plan on the raw .h5 file");
-  }
   OpenedSpace opened;
+  if (ends_with(path, ".cspz")) {
+    CSPZ_ASSIGN_OR_RETURN(std::unique_ptr<Reader> reader, Reader::open(path));
+    opened.reader = reader.get();
+    opened.info = reader->metadata().info;
+    opened.robot_json = reader->metadata().robot_json;
+    opened.view = std::move(reader);
+    return opened;
+  }
   CSPZ_ASSIGN_OR_RETURN(SampledSpace raw, read_space(path));
   opened.raw = std::make_unique<SampledSpace>(std::move(raw));
   opened.view = std::make_unique<InMemorySpace>(*opened.raw);
@@ -286,6 +293,14 @@ int run_plan(const PlanArgs& args) {
                           {"start", degrees_of(grid, start)},
                           {"goal", degrees_of(grid, goal)}};
     out.update(report.details);
+    if (space->reader != nullptr) {
+      // Since the file was opened: the default task's scan reads every mask block.
+      const ContainerMetadata& meta = space->reader->metadata();
+      int64_t blocks = 0;
+      for (Section sec : kSections) blocks += meta.tiling(sec).value().block_count();
+      out["blocks_decoded"] = space->reader->stats().blocks_decoded;
+      out["blocks_in_file"] = blocks;
+    }
     if (!compare.is_null()) out["compare"] = compare;
     std::cout << out.dump() << "\n";
   } else {
