@@ -3,9 +3,15 @@
 add_library(cspz_experiments STATIC
   restoration_error.cpp quantised_entropy.cpp csv_table.cpp inchworm_setup.cpp
   entropy_section.cpp slice_section.cpp roadmap_section.cpp paper_options.cpp paper_experiment.cpp
-  plot_scripts.cpp pose_table.cpp motion_figure.cpp)
-target_link_libraries(cspz_experiments PUBLIC cspz_core cspz_robot cspz_sampler cspz_planner
+  plot_scripts.cpp pose_table.cpp motion_figure.cpp compressed_map.cpp
+  compression_section.cpp)
+target_link_libraries(cspz_experiments PUBLIC cspz_core cspz_robot cspz_sampler cspz_planner cspz_reader
+                      cspz_container cspz_codec cspz_mask
                       nlohmann_json::nlohmann_json fmt::fmt)
 target_compile_definitions(cspz_experiments PRIVATE
                            CSPZ_EXPERIMENTS_SCRIPT_DIR="${PROJECT_SOURCE_DIR}/experiments")
 target_link_libraries(cspz_all INTERFACE cspz_experiments)
+# The container's codec registry names the mask decoders, so the container needs cspz_mask after
+# it on the link line; without this the link order of a target that pulls cspz_mask in before
+# cspz_container (as this library does) leaves them undefined. (The codec module does the same.)
+cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL target_link_libraries cspz_container PUBLIC cspz_mask)

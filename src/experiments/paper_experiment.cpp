@@ -5,6 +5,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "experiments/compressed_map.h"
+#include "experiments/csv_table.h"
 #include "experiments/inchworm_setup.h"
 #include "experiments/plot_scripts.h"
 #include "experiments/sections.h"
@@ -12,8 +14,6 @@
 namespace cspz::detail {
 namespace {
 
-constexpr const char* kNoCodec =
-    "the DCT codec (include/cspz/compressor.h, branch codec) is not in this build; rerun once it is";
 constexpr const char* kNoZfp = "the codec's zfp benchmark (bench/codec_vs_zfp) is not in this build";
 
 // What sections.json records of one section.
@@ -34,7 +34,6 @@ class SectionLog {
     log_(name + ": not run: " + why);
     sections_[name] = {{"status", "missing"}, {"note", why}};
   }
-  void note(const std::string& name, const std::string& text) { sections_[name]["note"] = text; }
   const nlohmann::json& sections() const { return sections_; }
 
  private:
@@ -59,17 +58,48 @@ nlohmann::json options_json(const PaperOptions& o) {
           {"roadmap_seeds", o.roadmap_seeds},     {"roadmap_max_error", o.roadmap_max_error}};
 }
 
+std::string rate_text(const RateControl& rate) {
+  return std::string(rate.mode == RateMode::kThreshold ? "--threshold " : "--max-error ") + cell(rate.value);
+}
+
+Status run_tables(const PaperOptions& options, const ExperimentLog& log, const std::string& dir) {
+  CsvTable table(compression_columns());
+  for (const int joints : options.table_joints) {
+    log("tables: " + std::to_string(joints) + " joints");
+    CSPZ_ASSIGN_OR_RETURN(const InchwormSetup setup, make_inchworm_setup(joints, options.samples_per_joint));
+    CSPZ_ASSIGN_OR_RETURN(const SampledSpace raw, sample_setup(setup, options.threads));
+    CSPZ_RETURN_IF_ERROR(add_compression_rows(options, raw, &table));
+  }
+  return table.write(dir + "/compression.csv");
+}
+
 Status run_slices(const PaperOptions& options, const std::string& dir) {
   CSPZ_ASSIGN_OR_RETURN(const InchwormSetup setup, make_inchworm_setup(options.slice_joints, options.samples_per_joint));
   CSPZ_ASSIGN_OR_RETURN(const SampledSpace raw, sample_setup(setup, options.threads));
-  const DataLevel levels[] = {{"raw", "", static_cast<int64_t>(raw.field.size() * sizeof(float)), &raw}};
+  std::vector<SampledSpace> restored;
+  std::vector<int64_t> bytes;
+  for (const double t : options.slice_thresholds) {
+    CSPZ_ASSIGN_OR_RETURN(const CompressedMap map, compress_to_memory(raw, {RateMode::kThreshold, t}, options.threads));
+    CSPZ_ASSIGN_OR_RETURN(SampledSpace s, decode_whole(map));
+    restored.push_back(std::move(s));
+    bytes.push_back(static_cast<int64_t>(map.file.size()));
+  }
+  std::vector<DataLevel> levels{{"raw", "", static_cast<int64_t>(raw.field.size() * sizeof(float)), &raw}};
+  for (size_t i = 0; i < restored.size(); ++i) {
+    const RateControl rate{RateMode::kThreshold, options.slice_thresholds[i]};
+    levels.push_back({"T=" + cell(rate.value), rate_text(rate), bytes[i], &restored[i]});
+  }
   return write_slices(options, raw, levels, dir);
 }
 
 Status run_roadmap(const PaperOptions& options, const std::string& dir) {
   CSPZ_ASSIGN_OR_RETURN(const InchwormSetup setup, make_inchworm_setup(options.roadmap_joints, options.samples_per_joint));
   CSPZ_ASSIGN_OR_RETURN(const SampledSpace raw, sample_setup(setup, options.threads));
-  return run_roadmap_section(options, setup, raw, nullptr, dir);
+  const RateControl rate{RateMode::kMaxError, options.roadmap_max_error};
+  CSPZ_ASSIGN_OR_RETURN(const CompressedMap map, compress_to_memory(raw, rate, options.threads));
+  CSPZ_ASSIGN_OR_RETURN(const auto reader, open_map(map));
+  const RestoredView restored{rate_text(rate), static_cast<int64_t>(map.file.size()), reader.get()};
+  return run_roadmap_section(options, setup, raw, restored, dir);
 }
 
 }  // namespace
@@ -82,12 +112,10 @@ Status run_paper_experiment(const PaperOptions& options, const ExperimentLog& lo
   if (ec) return Status::io_error(dir + ": cannot create the folder: " + ec.message());
 
   SectionLog sections(log);
-  sections.missing("tables", kNoCodec);
+  CSPZ_RETURN_IF_ERROR(sections.run("tables", [&] { return run_tables(options, log, dir); }));
   CSPZ_RETURN_IF_ERROR(sections.run("entropy", [&] { return run_entropy_section(options, dir); }));
   CSPZ_RETURN_IF_ERROR(sections.run("slices", [&] { return run_slices(options, dir); }));
-  sections.note("slices", std::string("raw data only: ") + kNoCodec);
   CSPZ_RETURN_IF_ERROR(sections.run("roadmap", [&] { return run_roadmap(options, dir); }));
-  sections.note("roadmap", std::string("raw data only: ") + kNoCodec);
   sections.missing("zfp", kNoZfp);
 
   CSPZ_RETURN_IF_ERROR(

@@ -28,14 +28,14 @@ void add_plan_poses(const InchwormParams& params, const Grid& grid, const std::s
   add_poses(params, label, configs, vertex, poses);
 }
 
-Status write_task(const ClimbingTask& task, const Grid& grid, const Scene& scene, const DataLevel* restored,
+Status write_task(const ClimbingTask& task, const Grid& grid, const Scene& scene, const RestoredView& restored,
                   const std::string& path) {
-  nlohmann::json j = {{"start_deg", degrees_of(grid, task.start)},
-                      {"goal_deg", degrees_of(grid, task.goal)},
-                      {"start_foot", task.start_foot},
-                      {"goal_foot", task.goal_foot},
-                      {"scene", scene.to_json()}};
-  if (restored != nullptr) j["restored"] = {{"label", restored->label}, {"rate", restored->rate}, {"bytes", restored->bytes}};
+  const nlohmann::json j = {{"start_deg", degrees_of(grid, task.start)},
+                            {"goal_deg", degrees_of(grid, task.goal)},
+                            {"start_foot", task.start_foot},
+                            {"goal_foot", task.goal_foot},
+                            {"scene", scene.to_json()},
+                            {"restored", {{"rate", restored.rate}, {"bytes", restored.bytes}}}};
   std::ofstream out(path, std::ios::trunc);
   out << j.dump(2) << "\n";
   out.flush();
@@ -45,7 +45,7 @@ Status write_task(const ClimbingTask& task, const Grid& grid, const Scene& scene
 }  // namespace
 
 Status run_roadmap_section(const PaperOptions& options, const InchwormSetup& setup, const SampledSpace& raw,
-                           const DataLevel* restored, const std::string& dir) {
+                           const RestoredView& restored, const std::string& dir) {
   const InMemorySpace raw_view(raw);
   CSPZ_ASSIGN_OR_RETURN(const ClimbingScene climbing, climbing_scene_of(setup.scene));
   CSPZ_ASSIGN_OR_RETURN(const ClimbingTask task, choose_climbing_task(raw_view, inchworm_foot(setup.params), climbing));
@@ -56,26 +56,15 @@ Status run_roadmap_section(const PaperOptions& options, const InchwormSetup& set
   for (size_t s = 0; s < options.roadmap_seeds.size(); ++s) {
     const RoadmapOptions roadmap{options.anchors, options.roadmap_seeds[s]};
     std::vector<std::string> row{cell(static_cast<int64_t>(roadmap.seed)), cell(roadmap.anchors)};
-    if (restored != nullptr) {
-      const InMemorySpace restored_view(*restored->space);
-      CSPZ_ASSIGN_OR_RETURN(const RoadmapComparison c,
-                            compare_roadmaps(raw_view, restored_view, task.start, task.goal, roadmap));
-      row.insert(row.end(), {cell(c.raw.found), cell(c.restored.found), cell(c.same_vertices), cell(c.identical),
-                             cell(c.raw.path.cost), cell(c.restored.path.cost), cell(c.cost_relative_difference),
-                             cell(c.summed_abs_field_raw), cell(c.summed_abs_field_restored),
-                             cell(c.summed_abs_field_difference), cell(c.cost_restored_path_on_raw)});
-      if (s == 0) {
-        add_plan_poses(setup.params, raw.grid, "raw", c.raw, &poses);
-        add_plan_poses(setup.params, raw.grid, "restored", c.restored, &poses);
-      }
-    } else {
-      const SpaceView* views[] = {&raw_view};
-      CSPZ_ASSIGN_OR_RETURN(const std::vector<Coord> anchors, draw_anchors(views, roadmap.anchors, roadmap.seed));
-      CSPZ_ASSIGN_OR_RETURN(const RoadmapPlan plan, plan_roadmap(raw_view, task.start, task.goal, anchors));
-      CSPZ_ASSIGN_OR_RETURN(const PathMeasure m, measure_path(raw_view, plan.path.voxels));
-      row.insert(row.end(), {cell(plan.found), "", "", "", cell(plan.path.cost), "", "", cell(m.summed_abs_field), "",
-                             "", ""});
-      if (s == 0) add_plan_poses(setup.params, raw.grid, "raw", plan, &poses);
+    CSPZ_ASSIGN_OR_RETURN(const RoadmapComparison c,
+                          compare_roadmaps(raw_view, *restored.view, task.start, task.goal, roadmap));
+    row.insert(row.end(), {cell(c.raw.found), cell(c.restored.found), cell(c.same_vertices), cell(c.identical),
+                           cell(c.raw.path.cost), cell(c.restored.path.cost), cell(c.cost_relative_difference),
+                           cell(c.summed_abs_field_raw), cell(c.summed_abs_field_restored),
+                           cell(c.summed_abs_field_difference), cell(c.cost_restored_path_on_raw)});
+    if (s == 0) {
+      add_plan_poses(setup.params, raw.grid, "raw", c.raw, &poses);
+      add_plan_poses(setup.params, raw.grid, "restored", c.restored, &poses);
     }
     table.add_row(std::move(row));
   }

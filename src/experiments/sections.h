@@ -8,7 +8,9 @@
 #include <vector>
 
 #include "cspz/field.h"
+#include "cspz/space.h"
 #include "cspz/status.h"
+#include "experiments/csv_table.h"
 #include "experiments/inchworm_setup.h"
 #include "experiments/paper_options.h"
 
@@ -22,6 +24,15 @@ struct DataLevel {
   const SampledSpace* space = nullptr;  // field and mask on the raw grid
 };
 
+// compression.csv (Tables 1 and 2, Figure 6): one row per rate control (every threshold, then
+// every max-error) for the space: joints, voxels, free_voxels, rate_mode (threshold|max-error),
+// rate_value, file_bytes (the whole .cspz), field_bytes, mask_bytes (their sections' blocks),
+// ratio_vs_float32 (4 bytes a voxel / file_bytes), ratio_vs_8bit (1 byte a voxel / file_bytes),
+// normalised_mse and normalised_max_error (restoration_error.h, from a full decode through the
+// reader), seconds (compression and writing).
+std::vector<std::string> compression_columns();
+Status add_compression_rows(const PaperOptions& options, const SampledSpace& raw, CsvTable* table);
+
 // entropy.csv: step_deg, samples, voxels, free_voxels, value_entropy_bits,
 // difference_entropy_bits, differences (quantised_entropy.h defines the entropies).
 Status run_entropy_section(const PaperOptions& options, const std::string& dir);
@@ -33,14 +44,21 @@ Status run_entropy_section(const PaperOptions& options, const std::string& dir);
 Status write_slices(const PaperOptions& options, const SampledSpace& raw, std::span<const DataLevel> levels,
                     const std::string& dir);
 
-// The default climbing step planned with the roadmap on raw data and (when restored is given)
-// on restored data with the same anchors, for every seed of options.roadmap_seeds.
+// Restored data as a planner reads it: a compressed file through its reader.
+struct RestoredView {
+  std::string rate;   // the rate control that made it
+  int64_t bytes = 0;  // the file's bytes
+  const SpaceView* view = nullptr;
+};
+
+// The default climbing step planned with the roadmap on raw data and on restored data with the
+// same anchors, for every seed of options.roadmap_seeds.
 // roadmap.csv: seed, anchors, found_raw, found_restored, same_vertices, identical, cost_raw,
 //   cost_restored, cost_relative_difference, summed_abs_field_raw, summed_abs_field_restored,
-//   summed_abs_field_difference, cost_restored_path_on_raw (restored cells empty without restored);
+//   summed_abs_field_difference, cost_restored_path_on_raw ;
 // roadmap_path.csv: the first seed's paths as robot poses (pose_table.h), labels raw / restored;
-// roadmap_task.json: start and goal (degrees and foot positions), the scene, the restored level.
+// roadmap_task.json: start and goal (degrees and foot positions), the scene, the restored data's rate and bytes.
 Status run_roadmap_section(const PaperOptions& options, const InchwormSetup& setup, const SampledSpace& raw,
-                           const DataLevel* restored, const std::string& dir);
+                           const RestoredView& restored, const std::string& dir);
 
 }  // namespace cspz::detail

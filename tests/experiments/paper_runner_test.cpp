@@ -12,6 +12,8 @@
 #include "cspz/robot.h"
 #include "cspz/sampler.h"
 #include "csv_file.h"
+#include "cspz/reader.h"
+#include "experiments/compressed_map.h"
 #include "experiments/paper_experiment.h"
 
 namespace cspz::detail {
@@ -71,6 +73,9 @@ Status* PaperRunner::status_ = nullptr;
 TEST_F(PaperRunner, WritesEveryFileWithItsColumns) {
   ASSERT_TRUE(status_->is_ok()) << status_->message();
   const std::map<std::string, std::vector<std::string>> columns = {
+      {"compression.csv", {"joints", "voxels", "free_voxels", "rate_mode", "rate_value", "file_bytes", "field_bytes",
+                           "mask_bytes", "ratio_vs_float32", "ratio_vs_8bit", "normalised_mse", "normalised_max_error",
+                           "seconds"}},
       {"entropy.csv", {"step_deg", "samples", "voxels", "free_voxels", "value_entropy_bits", "difference_entropy_bits",
                        "differences"}},
       {"slice_levels.csv", {"level", "rate", "bytes", "normalised_mse", "normalised_max_error"}},
@@ -86,10 +91,53 @@ TEST_F(PaperRunner, WritesEveryFileWithItsColumns) {
     EXPECT_EQ(f.columns, cols) << name;
     EXPECT_FALSE(f.rows.empty()) << name;
   }
-  for (const char* png : {"entropy.png", "slices.png", "roadmap.png"}) EXPECT_TRUE(testing::is_png(file(png))) << png;
+  for (const char* png : {"tables.png", "mse_vs_joints.png", "entropy.png", "slices.png", "roadmap.png"}) EXPECT_TRUE(testing::is_png(file(png))) << png;
   EXPECT_TRUE(std::filesystem::exists(file("report.md")));
   const auto sections = nlohmann::json::parse(std::ifstream(file("sections.json")))["sections"];
   for (const char* s : {"tables", "entropy", "slices", "roadmap", "zfp"}) EXPECT_TRUE(sections.contains(s)) << s;
+}
+
+// The normalised MSE and maximum error of every table row, recomputed here from the raw arrays
+// and a full decode of the same file through the reader.
+TEST_F(PaperRunner, TablesMatchAFullDecompress) {
+  ASSERT_TRUE(status_->is_ok()) << status_->message();
+  const CsvFile f = read_csv_file(file("compression.csv"));
+  const size_t rates = options_->thresholds.size() + options_->max_errors.size();
+  ASSERT_EQ(f.rows.size(), options_->table_joints.size() * rates);
+  for (const int joints : options_->table_joints) {
+    const SampledSpace raw = sample_inchworm(joints, options_->samples_per_joint);
+    for (const auto& row : f.rows) {
+      if (std::stoi(row.at("joints")) != joints) continue;
+      const bool threshold = row.at("rate_mode") == "threshold";
+      ASSERT_TRUE(threshold || row.at("rate_mode") == "max-error");
+      const RateControl rate{threshold ? RateMode::kThreshold : RateMode::kMaxError, d(row, "rate_value")};
+      const CompressedMap map = compress_to_memory(raw, rate, 1).value();
+      EXPECT_EQ(std::stoll(row.at("file_bytes")), static_cast<int64_t>(map.file.size())) << "same bytes, any threads";
+      const auto reader = Reader::open_memory(map.file).value();
+      std::vector<float> field(static_cast<size_t>(raw.grid.size()));
+      std::vector<uint8_t> forbidden(field.size());
+      ASSERT_TRUE(reader->read_box(raw.grid.whole(), field, forbidden).is_ok());
+      EXPECT_EQ(forbidden, raw.forbidden);
+      double scale = 0, sum = 0, worst = 0, n = 0;
+      for (size_t i = 0; i < field.size(); ++i)
+        if (!raw.forbidden[i]) scale = std::max(scale, std::abs(double(raw.field[i])));
+      for (size_t i = 0; i < field.size(); ++i) {
+        if (raw.forbidden[i]) continue;
+        const double e = double(field[i]) - double(raw.field[i]);
+        sum += e * e;
+        worst = std::max(worst, std::abs(e));
+        n += 1;
+      }
+      EXPECT_NEAR(d(row, "normalised_mse"), sum / n / (scale * scale), 1e-9 * sum / n / (scale * scale) + 1e-300);
+      EXPECT_NEAR(d(row, "normalised_max_error"), worst / scale, 1e-9 * worst / scale + 1e-300);
+      if (!threshold) {
+        EXPECT_LE(worst / scale, rate.value) << "--max-error is a guarantee";
+      }
+      const double voxels = double(raw.grid.size());
+      EXPECT_NEAR(d(row, "ratio_vs_float32"), 4 * voxels / map.file.size(), 1e-8 * voxels);
+      EXPECT_NEAR(d(row, "ratio_vs_8bit"), voxels / map.file.size(), 1e-8 * voxels);
+    }
+  }
 }
 
 TEST_F(PaperRunner, EntropyMatchesADirectHistogram) {
@@ -125,9 +173,10 @@ TEST_F(PaperRunner, SlicesHoldTheRawValues) {
   const SampledSpace raw = sample_inchworm(3, options_->samples_per_joint);
   const CsvFile f = read_csv_file(file("slices.csv"));
   const int64_t n = options_->samples_per_joint;
-  EXPECT_EQ(static_cast<int64_t>(f.rows.size()), static_cast<int64_t>(options_->slice_joint1_deg.size()) * n * n);
+  EXPECT_EQ(static_cast<int64_t>(f.rows.size()), static_cast<int64_t>(options_->slice_joint1_deg.size() *
+                                                                      (options_->slice_thresholds.size() + 1)) * n * n);
   for (const auto& row : f.rows) {
-    ASSERT_EQ(row.at("level"), "raw");
+    if (row.at("level") != "raw") continue;
     const Coord v{raw.grid.axis(0).nearest_index(d(row, "joint1_deg")), raw.grid.axis(1).nearest_index(d(row, "joint2_deg")),
                   raw.grid.axis(2).nearest_index(d(row, "joint3_deg"))};
     const auto flat = static_cast<size_t>(raw.grid.flat_index(v));
@@ -135,7 +184,7 @@ TEST_F(PaperRunner, SlicesHoldTheRawValues) {
     EXPECT_EQ(row.at("free"), raw.forbidden[flat] ? "0" : "1");
   }
   const CsvFile levels = read_csv_file(file("slice_levels.csv"));
-  ASSERT_FALSE(levels.rows.empty());
+  ASSERT_EQ(levels.rows.size(), options_->slice_thresholds.size() + 1);
   EXPECT_EQ(std::stoll(levels.rows[0].at("bytes")), 4 * raw.grid.size());
   EXPECT_EQ(d(levels.rows[0], "normalised_mse"), 0.0);
 }
@@ -147,6 +196,7 @@ TEST_F(PaperRunner, RoadmapPathIsFreeConnectedAndCostsWhatItSays) {
   const CsvFile table = read_csv_file(file("roadmap.csv"));
   ASSERT_EQ(table.rows.size(), 2u);
   ASSERT_EQ(table.rows[0].at("found_raw"), "1");
+  ASSERT_EQ(table.rows[0].at("found_restored"), "1");
   const CsvFile poses = read_csv_file(file("roadmap_path.csv"));
   std::vector<Coord> path;
   InchwormParams params;

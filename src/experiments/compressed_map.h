@@ -1,0 +1,40 @@
+// A space compressed into a .cspz file held in memory (DCT field section, lossless mask
+// section), and the file read back through the region reader, as a planner would read it.
+//
+// Temporary until the codec's `cspz compress` exposes the same assembly as a library call: this
+// is the smallest writer the experiments need (compress_field into the field section, encode_mask
+// into the mask section, one commit).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "cspz/compressor.h"
+#include "cspz/field.h"
+#include "cspz/reader.h"
+#include "cspz/status.h"
+
+namespace cspz::detail {
+
+// The field's block edge in the experiments: 8 on every axis (partial blocks at the upper edges).
+inline constexpr int64_t kExperimentBlockEdge = 8;
+
+struct CompressedMap {
+  std::vector<uint8_t> file;  // the whole .cspz file
+  int64_t field_bytes = 0;    // the field section's blocks
+  int64_t mask_bytes = 0;     // the mask section's blocks
+  CompressStats stats;        // the codec's own account (errors measured by decoding)
+};
+
+// REQUIRES: space.validate() is ok.
+Result<CompressedMap> compress_to_memory(const SampledSpace& space, const RateControl& rate, int threads);
+
+// The file's whole grid decoded through a Reader on its bytes (field and mask), with the raw
+// space's names. REQUIRES: map outlives nothing: the result owns its arrays.
+Result<SampledSpace> decode_whole(const CompressedMap& map);
+
+// A reader on the map's bytes. REQUIRES: map outlives the reader.
+Result<std::unique_ptr<Reader>> open_map(const CompressedMap& map);
+
+}  // namespace cspz::detail
