@@ -72,9 +72,10 @@ else
 fi
 
 # 4. Plan the default climbing step on the compressed map, compared with the raw data.
+# While plan cannot read .cspz files yet, the raw data alone is planned on, for the picture.
 planned=0
-if [ "$compressed" -eq 1 ]; then
-  step plan "$tool" plan "$map" --compare "$raw" --json && planned=1
+if [ "$compressed" -eq 1 ] && step plan "$tool" plan "$map" --compare "$raw" --json; then
+  planned=1
 elif [ "$sampled" -eq 1 ]; then
   step plan "$tool" plan "$raw" --json && planned=1
 else

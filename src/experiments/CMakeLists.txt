@@ -11,7 +11,3 @@ target_link_libraries(cspz_experiments PUBLIC cspz_core cspz_robot cspz_sampler 
 target_compile_definitions(cspz_experiments PRIVATE
                            CSPZ_EXPERIMENTS_SCRIPT_DIR="${PROJECT_SOURCE_DIR}/experiments")
 target_link_libraries(cspz_all INTERFACE cspz_experiments)
-# The container's codec registry names the mask decoders, so the container needs cspz_mask after
-# it on the link line; without this the link order of a target that pulls cspz_mask in before
-# cspz_container (as this library does) leaves them undefined. (The codec module does the same.)
-cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL target_link_libraries cspz_container PUBLIC cspz_mask)
