@@ -93,6 +93,10 @@ Result<EncodedMask> encode_mask(const SampledSpace& space, const MaskOptions& op
 // The container codec name of a scheme's mask section: "mask-lossless", "mask-conservative",
 // "mask-hull", "mask-analytic". A writer stores EncodedMask::metadata as the section's params
 // and the blocks in order (none for analytic); the registry maps the name back to a decoder.
+// The analytic scheme for a space known only as a stream of blocks: it needs the grid and the
+// robot (whose collision checks readers rerun), never the mask. Errors are zero by construction.
+Result<EncodedMask> encode_analytic_mask(const Grid& grid, std::string_view robot_json);
+
 std::string_view mask_codec_name(MaskScheme scheme);
 
 // Reads one mask section. Safe to share between threads: decode_block keeps no state.

@@ -6,17 +6,6 @@ target_link_libraries(cspz_codec PUBLIC cspz_core cspz_entropy cspz_fill nlohman
 target_link_libraries(cspz_all INTERFACE cspz_codec)
 # The transform and the entropy coder are the decoder's hot loops.
 target_compile_options(cspz_codec PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O3>)
-# The container's codec registry (src/container/codec_registry.cpp) names this codec's decoder
-# (and the mask codec's): cspz_container is defined after this directory, so the links are added
-# at the end of configuring. Declaring the registry's dependencies makes CMake order the static
-# libraries so that every registered factory resolves.
-function(cspz_codec_link_registry)
-  target_link_libraries(cspz_container PUBLIC cspz_codec)
-  if(TARGET cspz_mask)
-    target_link_libraries(cspz_container PUBLIC cspz_mask)
-  endif()
-endfunction()
-cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL cspz_codec_link_registry)
 # bench/codec_vs_zfp.cpp measures against zfp and zstd, bench/dct_vs_fftw.cpp against FFTW; bench/CMakeLists.txt links every
 # benchmark with the library only, so the peers are added here once that target exists.
 function(cspz_codec_link_bench_peers)

@@ -8,4 +8,4 @@ target_link_libraries(cspz_all INTERFACE cspz_container)
 # The registry (codec_registry.cpp) names the decoders of the codec and mask modules; targets
 # defined later in the configure are resolved when CMake generates, and CMake repeats static
 # libraries that depend on each other on the link line.
-target_link_libraries(cspz_container PUBLIC cspz_mask)
+target_link_libraries(cspz_container PUBLIC cspz_codec cspz_mask)

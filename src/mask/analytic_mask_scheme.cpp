@@ -54,8 +54,8 @@ class AnalyticMaskDecoder final : public MaskSectionDecoder {
 
 }  // namespace
 
-Result<EncodedMask> encode_analytic_mask(const SampledSpace& space, const BlockTiling& tiling) {
-  CSPZ_RETURN_IF_ERROR(robot_for(space.grid, space.robot_json).status());
+Result<EncodedMask> encode_analytic_mask(const Grid& grid, std::string_view robot_json, const BlockTiling& tiling) {
+  CSPZ_RETURN_IF_ERROR(robot_for(grid, robot_json).status());
   EncodedMask enc;
   enc.scheme = MaskScheme::kAnalytic;
   enc.tiling = tiling;

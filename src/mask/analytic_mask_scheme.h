@@ -12,7 +12,7 @@
 namespace cspz::detail {
 
 // Invalid argument when the space carries no robot JSON or its robot does not match the grid.
-Result<EncodedMask> encode_analytic_mask(const SampledSpace& space, const BlockTiling& tiling);
+Result<EncodedMask> encode_analytic_mask(const Grid& grid, std::string_view robot_json, const BlockTiling& tiling);
 
 Result<std::unique_ptr<MaskSectionDecoder>> make_analytic_mask_decoder(const nlohmann::json& metadata, const BlockTiling& tiling,
                                                                        const Grid& grid, std::string_view robot_json);

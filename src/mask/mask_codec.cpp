@@ -111,6 +111,11 @@ int64_t EncodedMask::block_bytes() const {
 
 int64_t EncodedMask::total_bytes() const { return block_bytes() + static_cast<int64_t>(metadata.dump().size()); }
 
+Result<EncodedMask> encode_analytic_mask(const Grid& grid, std::string_view robot_json) {
+  CSPZ_ASSIGN_OR_RETURN(const BlockTiling tiling, mask_tiling(grid, MaskOptions{}));
+  return detail::encode_analytic_mask(grid, robot_json, tiling);
+}
+
 Result<EncodedMask> encode_mask(const SampledSpace& space, const MaskOptions& options) {
   CSPZ_RETURN_IF_ERROR(space.validate());
   if (options.budget_bytes < 0) return Status::invalid_argument("mask budget must not be negative");
@@ -122,7 +127,7 @@ Result<EncodedMask> encode_mask(const SampledSpace& space, const MaskOptions& op
   switch (options.scheme) {
     case MaskScheme::kLossless:
     case MaskScheme::kConservative: enc = detail::encode_coded_mask(space, tiling, options); break;
-    case MaskScheme::kAnalytic: enc = detail::encode_analytic_mask(space, tiling); break;
+    case MaskScheme::kAnalytic: enc = detail::encode_analytic_mask(space.grid, space.robot_json, tiling); break;
     case MaskScheme::kHull: return detail::encode_hull_mask(space, tiling, options.hull);
   }
   if (!enc) return enc.status();

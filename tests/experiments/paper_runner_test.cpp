@@ -2,6 +2,7 @@
 // CSV columns are the documented ones, and the values agree with recomputations from the raw
 // arrays made here (a direct histogram, the path cost summed by hand).
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -41,7 +42,8 @@ double d(const std::map<std::string, std::string>& row, const std::string& key) 
 class PaperRunner : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = new std::string(::testing::TempDir() + "/cspz_paper_runner");
+    // ctest runs each test in its own process: each needs its own folder.
+    dir_ = new std::string(::testing::TempDir() + "/cspz_paper_runner_" + std::to_string(::getpid()));
     std::filesystem::remove_all(*dir_);
     PaperOptions o;
     o.out_dir = *dir_;

@@ -1,5 +1,6 @@
 // cspz compress RAW.h5|X.npy|--robot inchworm --dof N -o MAP.cspz: the field with the block DCT
-// codec (doc/codec.md), the mask with the raw mask codec until the mask codec lands.
+// codec (doc/codec.md), the mask with a mask scheme (doc/mask.md): from a file, any scheme
+// (lossless by default); sampled straight from the robot, analytic (the robot is in the file).
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -9,9 +10,9 @@
 
 #include "command.h"
 #include "codec/dct_field_decoder.h"
-#include "container/raw_codec.h"
 #include "cspz/compressor.h"
 #include "cspz/container.h"
+#include "cspz/mask.h"
 #include "cspz/raw_io.h"
 #include "cspz/robot.h"
 #include "cspz/sampler.h"
@@ -43,6 +44,10 @@ struct CompressArgs {
   std::string norm = "2";
   double dead_zone = 0.5;
   std::string fill;  // empty: keep with --robot, biharmonic for files
+  std::string mask;  // empty: analytic with --robot, lossless for files
+  std::vector<int64_t> mask_block;
+  int64_t mask_budget = 0;
+  double mask_tolerance = 0.0;
   int threads = 0;
   bool json = false;
 };
@@ -75,29 +80,50 @@ class ContainerSink final : public BlockSink {
   ContainerWriter& writer_;
 };
 
-Status append_mask(ContainerWriter& w, int64_t block, std::span<const uint8_t> forbidden, int64_t* forbidden_count) {
-  std::vector<uint8_t> bytes;
-  detail::encode_raw_mask_block(forbidden, &bytes);
-  for (uint8_t f : forbidden) *forbidden_count += f;
-  return w.append_block(Section::kMask, block, bytes);
-}
-
+// Feeds the sampler's blocks to the field compressor and counts forbidden voxels; the mask is
+// analytic (recomputed from the robot by readers), so no mask block is stored.
 class StreamToCompressor final : public BlockConsumer {
  public:
-  StreamToCompressor(StreamingFieldCompressor& c, ContainerWriter& w) : compressor_(c), writer_(w) {}
+  explicit StreamToCompressor(StreamingFieldCompressor& c) : compressor_(c) {}
   Status consume(int64_t block, const IndexBox&, std::span<const float> field, std::span<const uint8_t> forbidden) override {
-    CSPZ_RETURN_IF_ERROR(append_mask(writer_, block, forbidden, &forbidden_count));
+    for (uint8_t f : forbidden) forbidden_count += f;
     return compressor_.consume(block, field, forbidden);
   }
   int64_t forbidden_count = 0;
 
  private:
   StreamingFieldCompressor& compressor_;
-  ContainerWriter& writer_;
 };
 
+Result<MaskOptions> mask_options_from(const CompressArgs& a) {
+  MaskOptions o;
+  CSPZ_ASSIGN_OR_RETURN(o.scheme, mask_scheme_from_name(!a.mask.empty() ? a.mask : (a.robot.empty() ? "lossless" : "analytic")));
+  if (!a.robot.empty() && o.scheme != MaskScheme::kAnalytic) {
+    return Status::invalid_argument("--mask " + a.mask + " needs the whole mask: sample to a file first (cspz sample), or use --mask analytic with --robot");
+  }
+  if (a.mask_budget < 0) return Status::invalid_argument("--mask-budget must be positive");
+  if (a.mask_tolerance < 0 || a.mask_tolerance >= 1) return Status::invalid_argument("--mask-tolerance must lie in [0, 1)");
+  if ((a.mask_budget > 0 || a.mask_tolerance > 0) && o.scheme != MaskScheme::kConservative) {
+    return Status::invalid_argument("--mask-budget and --mask-tolerance go with --mask conservative");
+  }
+  o.block_edge = a.mask_block;
+  o.budget_bytes = a.mask_budget;
+  o.max_free_loss = a.mask_tolerance;
+  return o;
+}
+
+// The mask section's layout for an encoded mask.
+Result<SectionLayout> mask_layout(const EncodedMask& enc, int rank) {
+  SectionLayout k;
+  k.codec = std::string(mask_codec_name(enc.scheme));
+  CSPZ_ASSIGN_OR_RETURN(k.codec_id, codec_id_of(Section::kMask, k.codec));
+  k.block_edge.assign(enc.tiling.edge().begin(), enc.tiling.edge().begin() + rank);
+  k.params = enc.metadata;
+  return k;
+}
+
 ContainerMetadata metadata_for(const Grid& grid, const FieldInfo& info, const std::string& robot_json,
-                               const CompressResult& r, int64_t forbidden_count) {
+                               const CompressResult& r, int64_t forbidden_count, SectionLayout mask) {
   ContainerMetadata m;
   m.grid = grid;
   m.info = info;
@@ -109,15 +135,15 @@ ContainerMetadata metadata_for(const Grid& grid, const FieldInfo& info, const st
   f.codec_id = detail::kDctFieldCodecId;
   f.block_edge = edge;
   f.params = nlohmann::json::parse(r.params.to_json());
-  SectionLayout& k = m.section(Section::kMask);
-  k.codec = detail::kRawCodecName;
-  k.codec_id = detail::kRawMaskCodecId;
-  k.block_edge = edge;
+  m.section(Section::kMask) = std::move(mask);
   return m;
 }
 
 Status run_compress(const CompressArgs& a, const CompressOptions& options) {
+  CSPZ_ASSIGN_OR_RETURN(const MaskOptions mask_options, mask_options_from(a));
   CompressResult result;
+  SectionLayout mask_section;
+  MaskErrors mask_errors;
   Grid grid;
   FieldInfo info;
   std::string robot_json;
@@ -137,13 +163,15 @@ Status run_compress(const CompressArgs& a, const CompressOptions& options) {
     CSPZ_ASSIGN_OR_RETURN(writer, ContainerWriter::create(a.output));
     ContainerSink sink(*writer);
     CSPZ_ASSIGN_OR_RETURN(auto compressor, StreamingFieldCompressor::make(grid, options, sink));
-    StreamToCompressor consumer(*compressor, *writer);
+    StreamToCompressor consumer(*compressor);
     SampleOptions so;
     so.field = kind;
     so.threads = a.threads;
     CSPZ_RETURN_IF_ERROR(sample_space(*model, grid, compressor->tiling(), so, consumer));
     CSPZ_ASSIGN_OR_RETURN(result, compressor->finish());
     forbidden_count = consumer.forbidden_count;
+    CSPZ_ASSIGN_OR_RETURN(const EncodedMask enc, encode_analytic_mask(grid, robot_json));
+    CSPZ_ASSIGN_OR_RETURN(mask_section, mask_layout(enc, grid.rank()));
   } else {
     if (a.input.empty()) return Status::invalid_argument("give a raw file (RAW.h5 or X.npy) or --robot inchworm");
     SampledSpace space;
@@ -159,14 +187,15 @@ Status run_compress(const CompressArgs& a, const CompressOptions& options) {
     CSPZ_ASSIGN_OR_RETURN(writer, ContainerWriter::create(a.output));
     ContainerSink sink(*writer);
     CSPZ_ASSIGN_OR_RETURN(result, compress_field(space, options, sink));
-    std::vector<uint8_t> mask;
-    for (int64_t b = 0; b < result.tiling.block_count(); ++b) {
-      mask.resize(static_cast<size_t>(result.tiling.block_voxels(b)));
-      copy_box_out(grid, result.tiling.block_box(b), space.forbidden.data(), mask.data());
-      CSPZ_RETURN_IF_ERROR(append_mask(*writer, b, mask, &forbidden_count));
+    CSPZ_ASSIGN_OR_RETURN(const EncodedMask enc, encode_mask(space, mask_options));
+    for (size_t b = 0; b < enc.blocks.size(); ++b) {
+      CSPZ_RETURN_IF_ERROR(writer->append_block(Section::kMask, static_cast<int64_t>(b), enc.blocks[b]));
     }
+    CSPZ_ASSIGN_OR_RETURN(mask_section, mask_layout(enc, grid.rank()));
+    mask_errors = enc.errors;
+    for (uint8_t f : space.forbidden) forbidden_count += f;
   }
-  CSPZ_RETURN_IF_ERROR(writer->commit(metadata_for(grid, info, robot_json, result, forbidden_count)));
+  CSPZ_RETURN_IF_ERROR(writer->commit(metadata_for(grid, info, robot_json, result, forbidden_count, mask_section)));
   const CompressStats& s = result.stats;
   const double norm = result.params.normalisation > 0 ? result.params.normalisation : 1.0;
   if (a.json) {
@@ -178,11 +207,16 @@ Status run_compress(const CompressArgs& a, const CompressOptions& options) {
                      {"max_abs_free", s.max_abs_free},
                      {"max_abs_error", s.max_abs_error},
                      {"max_error", s.max_abs_error / norm},
-                     {"rmse", s.rmse / norm}};
+                     {"rmse", s.rmse / norm},
+                     {"mask", mask_section.codec},
+                     {"mask_false_free", mask_errors.false_free_fraction()},
+                     {"mask_false_forbidden", mask_errors.false_forbidden_fraction()}};
     std::cout << j.dump() << "\n";
   } else {
     std::cout << a.output << ": field " << s.payload_bytes << " bytes in " << s.blocks << " blocks, max error "
-              << s.max_abs_error / norm << " (normalised), rmse " << s.rmse / norm << "\n";
+              << s.max_abs_error / norm << " (normalised), rmse " << s.rmse / norm
+              << "; mask " << mask_section.codec << ", free space lost " << mask_errors.false_forbidden_fraction()
+              << ", forbidden called free " << mask_errors.false_free_fraction() << "\n";
   }
   return Status::ok();
 }
@@ -213,6 +247,10 @@ CommandRegistration reg{"compress", 20, [](CLI::App& root, int& exit_code) {
   cmd->add_option("--norm", a->norm, "Frequency norm p of the quantiser: 1, 2, inf (default 2)");
   cmd->add_option("--dead-zone", a->dead_zone, "|c|/Q(k) below this rounds to 0 (default 0.5: plain rounding)");
   cmd->add_option("--fill", a->fill, std::string("Fill of forbidden voxels: ") + fill_method_names() + ", or keep: code the values given at forbidden voxels (default: keep with --robot, whose field is defined everywhere; biharmonic for files)");
+  cmd->add_option("--mask", a->mask, "Mask scheme: lossless, conservative, hull, analytic (default: lossless for files, analytic with --robot)");
+  cmd->add_option("--mask-block", a->mask_block, "Mask block edge, one for all axes or one per axis (default: doc/mask.md)")->delimiter(',');
+  cmd->add_option("--mask-budget", a->mask_budget, "conservative: the most bytes the mask blocks may take");
+  cmd->add_option("--mask-tolerance", a->mask_tolerance, "conservative: the largest fraction of free space that may be called forbidden");
   cmd->add_option("--threads", a->threads, "Worker threads (default 0: every core)");
   cmd->add_flag("--json", a->json, "Print the result as JSON");
   cmd->callback([a, t, e, ae, r, n, &exit_code] {
