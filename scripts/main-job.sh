@@ -37,8 +37,9 @@ step() {
 step sample "$tool" sample --robot inchworm --dof 6 -o "$raw"
 # 2. Compress at a guaranteed normalised maximum error of 1e-3. The sampled torque is defined at
 #    forbidden configurations too, so those values are coded as they are (--fill keep), and the
-#    mask is coded losslessly.
-step compress "$tool" compress "$raw" --max-error 1e-3 --fill keep -o "$map"
+#    mask is coded losslessly. Blocks of edge 8 keep the planner's reads local (the codec's default,
+#    one block per axis, is 30x smaller but makes every read decode the whole space).
+step compress "$tool" compress "$raw" --max-error 1e-3 --fill keep --block 8 -o "$map"
 # 3. Describe the compressed file.
 step info "$tool" info "$map"
 cp "$out/info.out" "$out/info.txt"
