@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "cspz/container.h"
 #include "cspz/field.h"
 #include "cspz/fill.h"
 #include "cspz/grid.h"
@@ -91,6 +92,19 @@ class BlockSink {
   // Receives each block's bytes once, in ascending block order (empty for a block without a
   // free voxel).
   virtual Status put_block(int64_t block, std::span<const uint8_t> bytes) = 0;
+};
+
+// A BlockSink that appends each block to a container's field section.
+// REQUIRES: the writer outlives the sink.
+class FieldSectionSink final : public BlockSink {
+ public:
+  explicit FieldSectionSink(ContainerWriter& writer) : writer_(writer) {}
+  Status put_block(int64_t block, std::span<const uint8_t> bytes) override {
+    return writer_.append_block(Section::kField, block, bytes);
+  }
+
+ private:
+  ContainerWriter& writer_;
 };
 
 struct CompressStats {

@@ -10,18 +10,6 @@
 namespace cspz::detail {
 namespace {
 
-// Appends the codec's blocks to the field section as they come.
-class FieldSectionSink final : public BlockSink {
- public:
-  explicit FieldSectionSink(ContainerWriter& writer) : writer_(writer) {}
-  Status put_block(int64_t block, std::span<const uint8_t> bytes) override {
-    return writer_.append_block(Section::kField, block, bytes);
-  }
-
- private:
-  ContainerWriter& writer_;
-};
-
 std::vector<int64_t> edges_of(const BlockTiling& tiling) {
   return {tiling.edge().begin(), tiling.edge().begin() + tiling.rank()};
 }

@@ -68,18 +68,6 @@ Result<CompressOptions> options_from(const CompressArgs& a) {
   return o;
 }
 
-// Both sections go to one writer: field blocks through the sink, mask blocks beside them.
-class ContainerSink final : public BlockSink {
- public:
-  explicit ContainerSink(ContainerWriter& w) : writer_(w) {}
-  Status put_block(int64_t block, std::span<const uint8_t> bytes) override {
-    return writer_.append_block(Section::kField, block, bytes);
-  }
-
- private:
-  ContainerWriter& writer_;
-};
-
 // Feeds the sampler's blocks to the field compressor and counts forbidden voxels; the mask is
 // analytic (recomputed from the robot by readers), so no mask block is stored.
 class StreamToCompressor final : public BlockConsumer {
@@ -161,7 +149,7 @@ Status run_compress(const CompressArgs& a, const CompressOptions& options) {
     robot_json = model->to_json().dump();
     CSPZ_RETURN_IF_ERROR(validate_options(grid, options));
     CSPZ_ASSIGN_OR_RETURN(writer, ContainerWriter::create(a.output));
-    ContainerSink sink(*writer);
+    FieldSectionSink sink(*writer);
     CSPZ_ASSIGN_OR_RETURN(auto compressor, StreamingFieldCompressor::make(grid, options, sink));
     StreamToCompressor consumer(*compressor);
     SampleOptions so;
@@ -185,7 +173,7 @@ Status run_compress(const CompressArgs& a, const CompressOptions& options) {
     info = space.info;
     robot_json = space.robot_json;
     CSPZ_ASSIGN_OR_RETURN(writer, ContainerWriter::create(a.output));
-    ContainerSink sink(*writer);
+    FieldSectionSink sink(*writer);
     CSPZ_ASSIGN_OR_RETURN(result, compress_field(space, options, sink));
     CSPZ_ASSIGN_OR_RETURN(const EncodedMask enc, encode_mask(space, mask_options));
     for (size_t b = 0; b < enc.blocks.size(); ++b) {
