@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,12 @@ inline std::string slurp_and_remove(const std::string& path) {
   std::string s{std::istreambuf_iterator<char>(in), {}};
   ::unlink(path.c_str());
   return s;
+}
+
+// The words of a command line whose arguments hold no spaces, for run_tool.
+inline std::vector<std::string> split_words(const std::string& line) {
+  std::istringstream in(line);
+  return {std::istream_iterator<std::string>(in), {}};
 }
 
 // Runs `cspz args...` with stdin closed.

@@ -1,46 +1,35 @@
 // `cspz query` end to end: its JSON against the reader's own answers, and its errors.
 #include <gtest/gtest.h>
 
-#include <cstdio>
-#include <cstdlib>
 #include <fstream>
+#include <memory>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
+#include "../cli/run_tool.h"
+#include "../container/temp_dir.h"
 #include "cspz/reader.h"
 #include "test_space.h"
 
 namespace cspz {
 namespace {
 
-struct ToolRun {
-  int exit_code;
-  std::string out, err;
-};
+using testing::run_tool;
+using testing::split_words;
+using testing::ToolRun;
 
-std::string slurp(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
+ToolRun run(const std::string& args) { return run_tool(split_words(args)); }
 
-ToolRun run(const std::string& args) {
-  const std::string dir = testing::TempDir();
-  const std::string cmd = std::string(CSPZ_TOOL) + " " + args + " >" + dir + "/q.out 2>" + dir + "/q.err";
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(dir + "/q.out"), slurp(dir + "/q.err")};
-}
-
-class QueryCli : public testing::Test {
+class QueryCli : public ::testing::Test {
  protected:
   void SetUp() override {
     space_ = test::irregular_space({{-90, 90, 7}, {-60, 60, 5}, {0, 45, 4}});
     bytes_ = test::pack(space_, {3, 2, 4}, {2, 5, 3});
-    path_ = testing::TempDir() + "/query_cli.cspz";
+    dir_ = std::make_unique<testing::TempDir>();
+    path_ = dir_->file("query_cli.cspz");
     std::ofstream(path_, std::ios::binary).write(reinterpret_cast<const char*>(bytes_.data()),
                                                  static_cast<std::streamsize>(bytes_.size()));
   }
+  std::unique_ptr<testing::TempDir> dir_;  // made in SetUp, once the test is known
   SampledSpace space_;
   std::vector<uint8_t> bytes_;
   std::string path_;
@@ -48,7 +37,7 @@ class QueryCli : public testing::Test {
 
 TEST_F(QueryCli, JsonListsEachConfigurationInOrder) {
   const std::vector<std::vector<double>> qs = {{-90, -60, 0}, {31.5, -7, 12}, {90, 60, 45}, {3, 2, 1}};
-  const std::string points = testing::TempDir() + "/points.txt";
+  const std::string points = dir_->file("points.txt");
   std::ofstream(points) << "# one configuration a line\n90 60 45\n\n3,2,1  # trailing comment\n";
   for (const char* interp : {"nearest", "linear"}) {
     const ToolRun r = run("query " + path_ + " --at -90,-60,0 --at=31.5,-7,12 --points " + points + " --json --interp " + interp);

@@ -1,14 +1,14 @@
 // cspz sample and cspz robot from the outside: good runs read back through the raw HDF5 reader
 // and compared with the library; bad input exits 2 with a clear message and writes nothing.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cstdio>
-#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
 
+#include "../cli/run_tool.h"
+#include "../container/temp_dir.h"
 #include "cspz/raw_io.h"
 #include "cspz/robot.h"
 #include "cspz/sampler.h"
@@ -16,29 +16,16 @@
 namespace cspz {
 namespace {
 
-struct ToolRun {
-  int exit_code;
-  std::string err;
-};
-
-std::string temp_path(const std::string& name) { return ::testing::TempDir() + "cspz_sample_cli_" + name; }
-
-ToolRun run_tool(const std::string& args) {
-  const std::string err_file = temp_path("stderr.txt");
-  const std::string cmd = std::string(CSPZ_TOOL) + " " + args + " > /dev/null 2> " + err_file;
-  const int status = std::system(cmd.c_str());
-  std::ifstream in(err_file);
-  std::stringstream err;
-  err << in.rdbuf();
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, err.str()};
-}
+using testing::run_tool;
+using testing::split_words;
+using testing::ToolRun;
 
 bool exists(const std::string& path) { return std::ifstream(path).good(); }
 
 TEST(SampleCli, InchwormFileMatchesTheLibrary) {
-  const std::string out = temp_path("inchworm4.h5");
-  std::remove(out.c_str());
-  const ToolRun r = run_tool("sample --robot inchworm --dof 4 --samples 7 --field max-torque --threads 2 -o " + out);
+  const testing::TempDir dir;
+  const std::string out = dir.file("inchworm4.h5");
+  const ToolRun r = run_tool(split_words("sample --robot inchworm --dof 4 --samples 7 --field max-torque --threads 2 -o " + out));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto file = read_raw(out);
   ASSERT_TRUE(file.is_ok()) << file.status().to_string();
@@ -53,38 +40,38 @@ TEST(SampleCli, InchwormFileMatchesTheLibrary) {
   EXPECT_EQ(file->forbidden, expected.forbidden);
   EXPECT_EQ(file->info.name, "max-torque");
   EXPECT_EQ(robot_from_json(nlohmann::json::parse(file->robot_json)).value()->to_json(), model->to_json());
-  std::remove(out.c_str());
 }
 
 TEST(SampleCli, StepKeepsBothEnds) {
-  const std::string out = temp_path("step.h5");
-  const ToolRun r = run_tool("sample --robot inchworm --dof 3 --step 40 -o " + out);
+  const testing::TempDir dir;
+  const std::string out = dir.file("step.h5");
+  const ToolRun r = run_tool(split_words("sample --robot inchworm --dof 3 --step 40 -o " + out));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto file = read_raw(out);
   ASSERT_TRUE(file.is_ok()) << file.status().to_string();
   EXPECT_EQ(file->grid.axis(0).samples, 6);  // ceil(180 / 40) + 1
   EXPECT_EQ(file->grid.axis(0).max_deg, 90);
-  std::remove(out.c_str());
 }
 
 TEST(SampleCli, InchwormUrdfThroughTheCliMatchesTheBuiltIn) {
-  const std::string urdf = temp_path("inchworm3.urdf"), a = temp_path("builtin.h5"), b = temp_path("urdf.h5");
-  ASSERT_EQ(run_tool("robot inchworm --dof 3 --urdf " + urdf).exit_code, 0);
-  ASSERT_EQ(run_tool("sample --robot inchworm --dof 3 --samples 9 -o " + a).exit_code, 0);
-  const ToolRun r = run_tool("sample --urdf " + urdf + " --base foot --tip free_foot --samples 9 -o " + b);
+  const testing::TempDir dir;
+  const std::string urdf = dir.file("inchworm3.urdf"), a = dir.file("builtin.h5"), b = dir.file("urdf.h5");
+  ASSERT_EQ(run_tool(split_words("robot inchworm --dof 3 --urdf " + urdf)).exit_code, 0);
+  ASSERT_EQ(run_tool(split_words("sample --robot inchworm --dof 3 --samples 9 -o " + a)).exit_code, 0);
+  const ToolRun r = run_tool(split_words("sample --urdf " + urdf + " --base foot --tip free_foot --samples 9 -o " + b));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto fa = read_raw(a), fb = read_raw(b);
   ASSERT_TRUE(fa.is_ok() && fb.is_ok());
   EXPECT_EQ(fa->grid, fb->grid);
   EXPECT_EQ(fa->forbidden, fb->forbidden);
   for (size_t i = 0; i < fa->field.size(); ++i) ASSERT_NEAR(fa->field[i], fb->field[i], 1e-6) << i;
-  for (const auto& f : {urdf, a, b}) std::remove(f.c_str());
 }
 
 TEST(SampleCli, BadInputExitsTwoAndWritesNothing) {
-  const std::string out = temp_path("bad.h5");
-  const std::string urdf = temp_path("bad_inchworm.urdf");
-  ASSERT_EQ(run_tool("robot inchworm --dof 3 --urdf " + urdf).exit_code, 0);
+  const testing::TempDir dir;
+  const std::string out = dir.file("bad.h5");
+  const std::string urdf = dir.file("bad_inchworm.urdf");
+  ASSERT_EQ(run_tool(split_words("robot inchworm --dof 3 --urdf " + urdf)).exit_code, 0);
   std::string text;
   {
     std::stringstream s;
@@ -94,13 +81,13 @@ TEST(SampleCli, BadInputExitsTwoAndWritesNothing) {
   auto variant = [&](const std::string& name, const std::string& from, const std::string& to) {
     std::string t = text;
     t.replace(t.find(from), from.size(), to);
-    const std::string path = temp_path(name);
+    const std::string path = dir.file(name);
     std::ofstream(path) << t;
     return path;
   };
   const std::string prismatic = variant("prismatic.urdf", "name=\"joint_2\" type=\"revolute\"", "name=\"joint_2\" type=\"prismatic\"");
   const std::string mesh = variant("mesh.urdf", "<sphere radius=\"0.015\"/>", "<mesh filename=\"link.stl\"/>");
-  const std::string bad_scene = temp_path("bad_scene.json");
+  const std::string bad_scene = dir.file("bad_scene.json");
   std::ofstream(bad_scene) << R"({"boxes": [{"x": [0, 1]}]})";
   const std::pair<std::string, std::string> cases[] = {
       {"sample --robot inchworm --dof 9", "--dof 9"},
@@ -120,26 +107,22 @@ TEST(SampleCli, BadInputExitsTwoAndWritesNothing) {
   };
   for (const auto& [args, words] : cases) {
     std::remove(out.c_str());
-    const ToolRun r = run_tool(args + " -o " + out);
+    const ToolRun r = run_tool(split_words(args + " -o " + out));
     EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;
     EXPECT_NE(r.err.find(words), std::string::npos) << args << "\n" << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line: " << r.err;
     EXPECT_FALSE(exists(out)) << args;
   }
-  EXPECT_EQ(run_tool("sample --robot inchworm --dof 3").exit_code, 2);  // no -o
-  EXPECT_EQ(run_tool("robot inchworm --dof 9 --urdf " + out).exit_code, 2);
+  EXPECT_EQ(run_tool(split_words("sample --robot inchworm --dof 3")).exit_code, 2);  // no -o
+  EXPECT_EQ(run_tool(split_words("robot inchworm --dof 9 --urdf " + out)).exit_code, 2);
   EXPECT_FALSE(exists(out));
-  for (const auto& f : {urdf, prismatic, mesh, bad_scene}) std::remove(f.c_str());
 }
 
 TEST(SampleCli, HelpDocumentsTheGrid) {
-  const std::string help = temp_path("help.txt");
-  ASSERT_EQ(std::system((std::string(CSPZ_TOOL) + " sample --help > " + help).c_str()), 0);
-  std::stringstream s;
-  s << std::ifstream(help).rdbuf();
-  EXPECT_NE(s.str().find("--samples"), std::string::npos);
-  EXPECT_NE(s.str().find("ceil(range / DEG) + 1"), std::string::npos);
-  std::remove(help.c_str());
+  const ToolRun r = run_tool({"sample", "--help"});
+  ASSERT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("--samples"), std::string::npos);
+  EXPECT_NE(r.out.find("ceil(range / DEG) + 1"), std::string::npos);
 }
 
 }  // namespace
