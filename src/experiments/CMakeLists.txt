@@ -6,7 +6,7 @@ add_library(cspz_experiments STATIC
   plot_scripts.cpp pose_table.cpp motion_figure.cpp compressed_map.cpp
   compression_section.cpp)
 target_link_libraries(cspz_experiments PUBLIC cspz_core cspz_robot cspz_sampler cspz_planner cspz_reader
-                      cspz_container cspz_codec cspz_mask
+                      cspz_container cspz_codec cspz_mask cspz_mapfile cspz_peers
                       nlohmann_json::nlohmann_json fmt::fmt)
 target_compile_definitions(cspz_experiments PRIVATE
                            CSPZ_EXPERIMENTS_SCRIPT_DIR="${PROJECT_SOURCE_DIR}/experiments")

@@ -1,9 +1,6 @@
 // A space compressed into a .cspz file held in memory (DCT field section, lossless mask
-// section), and the file read back through the region reader, as a planner would read it.
-//
-// Temporary until the codec's `cspz compress` exposes the same assembly as a library call: this
-// is the smallest writer the experiments need (compress_field into the field section, encode_mask
-// into the mask section, one commit).
+// section; written by map_file.h as `cspz compress` writes), and the file read back through the
+// region reader, as a planner would read it.
 #pragma once
 
 #include <cstdint>

@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "command.h"
-#include "codec/dct_field_decoder.h"
 #include "cspz/compressor.h"
 #include "cspz/container.h"
+#include "cspz/map_file.h"
 #include "cspz/mask.h"
 #include "cspz/raw_io.h"
 #include "cspz/robot.h"
@@ -68,21 +68,6 @@ Result<CompressOptions> options_from(const CompressArgs& a) {
   return o;
 }
 
-// Feeds the sampler's blocks to the field compressor and counts forbidden voxels; the mask is
-// analytic (recomputed from the robot by readers), so no mask block is stored.
-class StreamToCompressor final : public BlockConsumer {
- public:
-  explicit StreamToCompressor(StreamingFieldCompressor& c) : compressor_(c) {}
-  Status consume(int64_t block, const IndexBox&, std::span<const float> field, std::span<const uint8_t> forbidden) override {
-    for (uint8_t f : forbidden) forbidden_count += f;
-    return compressor_.consume(block, field, forbidden);
-  }
-  int64_t forbidden_count = 0;
-
- private:
-  StreamingFieldCompressor& compressor_;
-};
-
 Result<MaskOptions> mask_options_from(const CompressArgs& a) {
   MaskOptions o;
   CSPZ_ASSIGN_OR_RETURN(o.scheme, mask_scheme_from_name(!a.mask.empty() ? a.mask : (a.robot.empty() ? "lossless" : "analytic")));
@@ -100,66 +85,22 @@ Result<MaskOptions> mask_options_from(const CompressArgs& a) {
   return o;
 }
 
-// The mask section's layout for an encoded mask.
-Result<SectionLayout> mask_layout(const EncodedMask& enc, int rank) {
-  SectionLayout k;
-  k.codec = std::string(mask_codec_name(enc.scheme));
-  CSPZ_ASSIGN_OR_RETURN(k.codec_id, codec_id_of(Section::kMask, k.codec));
-  k.block_edge.assign(enc.tiling.edge().begin(), enc.tiling.edge().begin() + rank);
-  k.params = enc.metadata;
-  return k;
-}
-
-ContainerMetadata metadata_for(const Grid& grid, const FieldInfo& info, const std::string& robot_json,
-                               const CompressResult& r, int64_t forbidden_count, SectionLayout mask) {
-  ContainerMetadata m;
-  m.grid = grid;
-  m.info = info;
-  m.robot_json = robot_json;
-  m.forbidden_fraction = grid.size() > 0 ? static_cast<double>(forbidden_count) / static_cast<double>(grid.size()) : 0.0;
-  std::vector<int64_t> edge(r.tiling.edge().begin(), r.tiling.edge().begin() + grid.rank());
-  SectionLayout& f = m.section(Section::kField);
-  f.codec = kDctCodecName;
-  f.codec_id = detail::kDctFieldCodecId;
-  f.block_edge = edge;
-  f.params = nlohmann::json::parse(r.params.to_json());
-  m.section(Section::kMask) = std::move(mask);
-  return m;
-}
-
 Status run_compress(const CompressArgs& a, const CompressOptions& options) {
   CSPZ_ASSIGN_OR_RETURN(const MaskOptions mask_options, mask_options_from(a));
-  CompressResult result;
-  SectionLayout mask_section;
-  MaskErrors mask_errors;
-  Grid grid;
-  FieldInfo info;
-  std::string robot_json;
-  int64_t forbidden_count = 0;
-  std::unique_ptr<ContainerWriter> writer;
+  MapSummary map;
   if (!a.robot.empty()) {
     if (a.robot != "inchworm") return Status::invalid_argument("--robot: only 'inchworm' is built in, got '" + a.robot + "'");
     InchwormParams params;
     params.links = a.dof;
     CSPZ_ASSIGN_OR_RETURN(auto model, make_inchworm(params, Scene::default_scene()));
     if (a.samples < 2) return Status::invalid_argument("--samples must be at least 2");
-    CSPZ_ASSIGN_OR_RETURN(grid, Grid::make(model->default_axes(a.samples)));
-    CSPZ_ASSIGN_OR_RETURN(FieldKind kind, parse_field_kind(a.field));
-    info = field_info_for(kind);
-    robot_json = model->to_json().dump();
-    CSPZ_RETURN_IF_ERROR(validate_options(grid, options));
-    CSPZ_ASSIGN_OR_RETURN(writer, ContainerWriter::create(a.output));
-    FieldSectionSink sink(*writer);
-    CSPZ_ASSIGN_OR_RETURN(auto compressor, StreamingFieldCompressor::make(grid, options, sink));
-    StreamToCompressor consumer(*compressor);
+    CSPZ_ASSIGN_OR_RETURN(const Grid grid, Grid::make(model->default_axes(a.samples)));
     SampleOptions so;
-    so.field = kind;
+    CSPZ_ASSIGN_OR_RETURN(so.field, parse_field_kind(a.field));
     so.threads = a.threads;
-    CSPZ_RETURN_IF_ERROR(sample_space(*model, grid, compressor->tiling(), so, consumer));
-    CSPZ_ASSIGN_OR_RETURN(result, compressor->finish());
-    forbidden_count = consumer.forbidden_count;
-    CSPZ_ASSIGN_OR_RETURN(const EncodedMask enc, encode_analytic_mask(grid, robot_json));
-    CSPZ_ASSIGN_OR_RETURN(mask_section, mask_layout(enc, grid.rank()));
+    CSPZ_RETURN_IF_ERROR(validate_options(grid, options));
+    CSPZ_ASSIGN_OR_RETURN(auto writer, ContainerWriter::create(a.output));
+    CSPZ_ASSIGN_OR_RETURN(map, write_sampled_map(*model, grid, so, options, *writer));
   } else {
     if (a.input.empty()) return Status::invalid_argument("give a raw file (RAW.h5 or X.npy) or --robot inchworm");
     SampledSpace space;
@@ -169,21 +110,11 @@ Status run_compress(const CompressArgs& a, const CompressOptions& options) {
       CSPZ_ASSIGN_OR_RETURN(space, read_raw(a.input));
     }
     CSPZ_RETURN_IF_ERROR(validate_options(space.grid, options));
-    grid = space.grid;
-    info = space.info;
-    robot_json = space.robot_json;
-    CSPZ_ASSIGN_OR_RETURN(writer, ContainerWriter::create(a.output));
-    FieldSectionSink sink(*writer);
-    CSPZ_ASSIGN_OR_RETURN(result, compress_field(space, options, sink));
-    CSPZ_ASSIGN_OR_RETURN(const EncodedMask enc, encode_mask(space, mask_options));
-    for (size_t b = 0; b < enc.blocks.size(); ++b) {
-      CSPZ_RETURN_IF_ERROR(writer->append_block(Section::kMask, static_cast<int64_t>(b), enc.blocks[b]));
-    }
-    CSPZ_ASSIGN_OR_RETURN(mask_section, mask_layout(enc, grid.rank()));
-    mask_errors = enc.errors;
-    for (uint8_t f : space.forbidden) forbidden_count += f;
+    CSPZ_ASSIGN_OR_RETURN(auto writer, ContainerWriter::create(a.output));
+    CSPZ_ASSIGN_OR_RETURN(map, write_map(space, options, mask_options, *writer));
   }
-  CSPZ_RETURN_IF_ERROR(writer->commit(metadata_for(grid, info, robot_json, result, forbidden_count, mask_section)));
+  const CompressResult& result = map.field;
+  const MaskErrors& mask_errors = map.mask_errors;
   const CompressStats& s = result.stats;
   const double norm = result.params.normalisation > 0 ? result.params.normalisation : 1.0;
   if (a.json) {
@@ -196,14 +127,14 @@ Status run_compress(const CompressArgs& a, const CompressOptions& options) {
                      {"max_abs_error", s.max_abs_error},
                      {"max_error", s.max_abs_error / norm},
                      {"rmse", s.rmse / norm},
-                     {"mask", mask_section.codec},
+                     {"mask", map.mask_codec},
                      {"mask_false_free", mask_errors.false_free_fraction()},
                      {"mask_false_forbidden", mask_errors.false_forbidden_fraction()}};
     std::cout << j.dump() << "\n";
   } else {
     std::cout << a.output << ": field " << s.payload_bytes << " bytes in " << s.blocks << " blocks, max error "
               << s.max_abs_error / norm << " (normalised), rmse " << s.rmse / norm
-              << "; mask " << mask_section.codec << ", free space lost " << mask_errors.false_forbidden_fraction()
+              << "; mask " << map.mask_codec << ", free space lost " << mask_errors.false_forbidden_fraction()
               << ", forbidden called free " << mask_errors.false_free_fraction() << "\n";
   }
   return Status::ok();

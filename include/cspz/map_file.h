@@ -1,0 +1,40 @@
+// A whole .cspz map file: the field through the block DCT codec (compressor.h), the mask through
+// a mask scheme (mask.h), and the metadata that names both (doc/format.md). Made from a space in
+// memory, or from a robot sampled block by block straight into the streaming compressor (the
+// mask is then analytic: readers rerun the robot's collision check), so that a 7-joint space
+// never has to sit in memory whole. `cspz compress` and the paper experiment both write this way.
+#pragma once
+
+#include <cstdint>
+
+#include "cspz/compressor.h"
+#include "cspz/container.h"
+#include "cspz/field.h"
+#include "cspz/mask.h"
+#include "cspz/robot.h"
+#include "cspz/sampler.h"
+#include "cspz/status.h"
+
+namespace cspz {
+
+// What went into a map file.
+struct MapSummary {
+  CompressResult field;  // the field's tiling, codec parameters and measured errors
+  MaskScheme mask_scheme = MaskScheme::kLossless;
+  std::string mask_codec;       // the mask section's codec name
+  int64_t mask_bytes = 0;       // the mask section's blocks (0 for analytic)
+  MaskErrors mask_errors;       // measured by the mask encoder (zero for lossless and analytic)
+  int64_t forbidden_voxels = 0;  // in the true mask
+};
+
+// Compresses `space` (validated) into `writer` and commits the file.
+Result<MapSummary> write_map(const SampledSpace& space, const CompressOptions& field, const MaskOptions& mask,
+                             ContainerWriter& writer);
+
+// Samples `model` on `grid` (sampling.field, sampling.threads, sampling.progress) into the
+// streaming field compressor (field.threads workers), stores an analytic mask, and commits.
+// REQUIRES: validate_options(grid, field) is ok; field.rate is not kTargetBytes (one pass).
+Result<MapSummary> write_sampled_map(const RobotModel& model, const Grid& grid, const SampleOptions& sampling,
+                                     const CompressOptions& field, ContainerWriter& writer);
+
+}  // namespace cspz

@@ -1,0 +1,92 @@
+#include "cspz/map_file.h"
+
+#include <nlohmann/json.hpp>
+#include <utility>
+
+namespace cspz {
+namespace {
+
+// The mask section's layout for an encoded mask.
+Result<SectionLayout> mask_layout(const EncodedMask& enc, int rank) {
+  SectionLayout k;
+  k.codec = std::string(mask_codec_name(enc.scheme));
+  CSPZ_ASSIGN_OR_RETURN(k.codec_id, codec_id_of(Section::kMask, k.codec));
+  k.block_edge.assign(enc.tiling.edge().begin(), enc.tiling.edge().begin() + rank);
+  k.params = enc.metadata;
+  return k;
+}
+
+// Writes the mask's blocks and commits the metadata for the field `r` and mask `enc`.
+Status commit_map(const Grid& grid, const FieldInfo& info, const std::string& robot_json, const CompressResult& r,
+                  const EncodedMask& enc, int64_t forbidden_voxels, ContainerWriter& writer) {
+  for (size_t b = 0; b < enc.blocks.size(); ++b) {
+    CSPZ_RETURN_IF_ERROR(writer.append_block(Section::kMask, static_cast<int64_t>(b), enc.blocks[b]));
+  }
+  ContainerMetadata m;
+  m.grid = grid;
+  m.info = info;
+  m.robot_json = robot_json;
+  m.forbidden_fraction =
+      grid.size() > 0 ? static_cast<double>(forbidden_voxels) / static_cast<double>(grid.size()) : 0.0;
+  SectionLayout& f = m.section(Section::kField);
+  f.codec = kDctCodecName;
+  CSPZ_ASSIGN_OR_RETURN(f.codec_id, codec_id_of(Section::kField, kDctCodecName));
+  f.block_edge.assign(r.tiling.edge().begin(), r.tiling.edge().begin() + grid.rank());
+  f.params = nlohmann::json::parse(r.params.to_json());
+  CSPZ_ASSIGN_OR_RETURN(m.section(Section::kMask), mask_layout(enc, grid.rank()));
+  return writer.commit(m);
+}
+
+MapSummary summary_of(CompressResult field, const EncodedMask& enc, int64_t forbidden_voxels) {
+  MapSummary s;
+  s.field = std::move(field);
+  s.mask_scheme = enc.scheme;
+  s.mask_codec = std::string(mask_codec_name(enc.scheme));
+  s.mask_bytes = enc.block_bytes();
+  s.mask_errors = enc.errors;
+  s.forbidden_voxels = forbidden_voxels;
+  return s;
+}
+
+// Feeds the sampler's blocks to the field compressor and counts forbidden voxels.
+class StreamToCompressor final : public BlockConsumer {
+ public:
+  explicit StreamToCompressor(StreamingFieldCompressor& c) : compressor_(c) {}
+  Status consume(int64_t block, const IndexBox&, std::span<const float> field, std::span<const uint8_t> forbidden) override {
+    for (const uint8_t f : forbidden) forbidden_voxels += f;
+    return compressor_.consume(block, field, forbidden);
+  }
+  int64_t forbidden_voxels = 0;
+
+ private:
+  StreamingFieldCompressor& compressor_;
+};
+
+}  // namespace
+
+Result<MapSummary> write_map(const SampledSpace& space, const CompressOptions& field, const MaskOptions& mask,
+                             ContainerWriter& writer) {
+  FieldSectionSink sink(writer);
+  CSPZ_ASSIGN_OR_RETURN(CompressResult r, compress_field(space, field, sink));
+  CSPZ_ASSIGN_OR_RETURN(const EncodedMask enc, encode_mask(space, mask));
+  int64_t forbidden = 0;
+  for (const uint8_t f : space.forbidden) forbidden += f;
+  CSPZ_RETURN_IF_ERROR(commit_map(space.grid, space.info, space.robot_json, r, enc, forbidden, writer));
+  return summary_of(std::move(r), enc, forbidden);
+}
+
+Result<MapSummary> write_sampled_map(const RobotModel& model, const Grid& grid, const SampleOptions& sampling,
+                                     const CompressOptions& field, ContainerWriter& writer) {
+  const std::string robot_json = model.to_json().dump();
+  FieldSectionSink sink(writer);
+  CSPZ_ASSIGN_OR_RETURN(auto compressor, StreamingFieldCompressor::make(grid, field, sink));
+  StreamToCompressor consumer(*compressor);
+  CSPZ_RETURN_IF_ERROR(sample_space(model, grid, compressor->tiling(), sampling, consumer));
+  CSPZ_ASSIGN_OR_RETURN(CompressResult r, compressor->finish());
+  CSPZ_ASSIGN_OR_RETURN(const EncodedMask enc, encode_analytic_mask(grid, robot_json));
+  CSPZ_RETURN_IF_ERROR(
+      commit_map(grid, field_info_for(sampling.field), robot_json, r, enc, consumer.forbidden_voxels, writer));
+  return summary_of(std::move(r), enc, consumer.forbidden_voxels);
+}
+
+}  // namespace cspz

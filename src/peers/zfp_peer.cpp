@@ -1,0 +1,91 @@
+#include "peers/zfp_peer.h"
+
+#include <zfp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <vector>
+
+namespace cspz::detail {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+struct FieldDeleter {
+  void operator()(zfp_field* f) const { zfp_field_free(f); }
+};
+struct StreamDeleter {
+  void operator()(zfp_stream* s) const { zfp_stream_close(s); }
+};
+struct BitstreamDeleter {
+  void operator()(bitstream* b) const { stream_close(b); }
+};
+
+// The grid folded to at most 4 axes (leading axes merged), as zfp's dimensions: nx fastest.
+std::unique_ptr<zfp_field, FieldDeleter> folded_field(const Grid& g, float* data) {
+  std::vector<size_t> dims(g.shape().begin(), g.shape().begin() + g.rank());
+  while (dims.size() > 4) {
+    dims[1] *= dims[0];
+    dims.erase(dims.begin());
+  }
+  std::reverse(dims.begin(), dims.end());
+  zfp_field* f = nullptr;
+  switch (dims.size()) {
+    case 1: f = zfp_field_1d(data, zfp_type_float, dims[0]); break;
+    case 2: f = zfp_field_2d(data, zfp_type_float, dims[0], dims[1]); break;
+    case 3: f = zfp_field_3d(data, zfp_type_float, dims[0], dims[1], dims[2]); break;
+    default: f = zfp_field_4d(data, zfp_type_float, dims[0], dims[1], dims[2], dims[3]); break;
+  }
+  return std::unique_ptr<zfp_field, FieldDeleter>(f);
+}
+
+double max_error_on_free(const SampledSpace& s, const std::vector<float>& decoded) {
+  double m = 0.0;
+  for (size_t i = 0; i < decoded.size(); ++i) {
+    if (!s.forbidden[i]) m = std::max(m, std::abs(static_cast<double>(decoded[i]) - s.field[i]));
+  }
+  return m;
+}
+
+}  // namespace
+
+Result<ZfpResult> zfp_to_max_error(const SampledSpace& space, double max_error) {
+  if (!(max_error > 0)) return Status::invalid_argument("zfp: the error bound must be positive");
+  const double norm = space.max_abs_free();
+  std::vector<float> in = space.field;  // zfp's field takes a mutable pointer
+  std::vector<float> out(in.size());
+  const auto fin = folded_field(space.grid, in.data());
+  const auto fout = folded_field(space.grid, out.data());
+  if (!fin || !fout) return Status::internal("zfp: cannot describe the array");
+  ZfpResult r;
+  // The tolerance starts at the bound itself; zfp usually errs well below its tolerance, and
+  // a shortfall on some voxel lowers it by 0.8 a try.
+  double tol = norm > 0 ? max_error * norm : max_error;
+  for (r.tries = 1; r.tries <= 40; ++r.tries, tol *= 0.8) {
+    const std::unique_ptr<zfp_stream, StreamDeleter> zs(zfp_stream_open(nullptr));
+    zfp_stream_set_accuracy(zs.get(), tol);
+    std::vector<unsigned char> buf(zfp_stream_maximum_size(zs.get(), fin.get()));
+    const std::unique_ptr<bitstream, BitstreamDeleter> bs(stream_open(buf.data(), buf.size()));
+    zfp_stream_set_bit_stream(zs.get(), bs.get());
+    zfp_stream_rewind(zs.get());
+    auto t0 = Clock::now();
+    const size_t n = zfp_compress(zs.get(), fin.get());
+    r.compress_seconds = seconds_since(t0);
+    if (n == 0) return Status::internal("zfp: compression failed");
+    zfp_stream_rewind(zs.get());
+    t0 = Clock::now();
+    if (zfp_decompress(zs.get(), fout.get()) == 0) return Status::internal("zfp: decompression failed");
+    r.decompress_seconds = seconds_since(t0);
+    r.bytes = static_cast<int64_t>(n);
+    r.tolerance = tol;
+    r.max_error = norm > 0 ? max_error_on_free(space, out) / norm : max_error_on_free(space, out);
+    if (r.max_error <= max_error) return r;
+  }
+  return Status::internal("zfp: no tolerance met the error bound");
+}
+
+}  // namespace cspz::detail
