@@ -65,6 +65,11 @@ def tables(lines, sections, options):
             cells.append("%s (%.3g / %.3g)" % (fmt_bytes(r["file_bytes"]), float(r["ratio_vs_8bit"]),
                                                 float(r["ratio_vs_float32"])) if r else "")
         lines.append("| %s | %s |" % (rate, " | ".join(cells)))
+    streamed = sorted({int(r["joints"]) for r in rows if r.get("mask_codec") == "mask-analytic"})
+    if streamed:
+        lines += ["", "Streamed (never held in memory): %s joints. Their files store the robot and an analytic "
+                  "mask (no mask bytes: readers rerun the collision check), so their sizes are the field's "
+                  "alone plus the index." % ", ".join(str(j) for j in streamed)]
     lines += ["", "Table 2: normalised MSE (mean over free voxels of (restored - raw)^2 / max|raw|^2), and "
               "in brackets the normalised maximum error.", "", head, sep]
     for rate in rates:
@@ -252,9 +257,21 @@ def zfp(lines, sections, options):
     if not rows:
         missing(lines, sections, "zfp", "The zfp comparison")
         return
-    cols = list(rows[0].keys())
-    lines += ["| " + " | ".join(cols) + " |", "|---" * len(cols) + "|"]
-    lines += ["| " + " | ".join(r[c] for c in cols) + " |" for r in rows]
+    cspz = {(r["joints"], float(r["rate_value"])): r for r in read_csv(path("compression.csv"))
+            if r["rate_mode"] == "max-error"}
+    lines += ["zfp 1.0 (fixed-accuracy mode, the array folded to 4 axes where it has more) on the same raw "
+              "arrays, its tolerance lowered until its maximum error over free voxels meets the same normalised "
+              "bound as cspz's `--max-error`. cspz's field section is the like-for-like figure (zfp stores no "
+              "mask); the whole cspz file adds the mask and the index.", "",
+              "| joints | max error | zfp bytes | zfp max error | cspz field bytes | cspz max error | "
+              "zfp / cspz field | cspz file bytes |", "|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        c = cspz.get((r["joints"], float(r["max_error"])))
+        ratio = "%.3g" % (float(r["zfp_bytes"]) / float(c["field_bytes"])) if c and float(c["field_bytes"]) > 0 else "-"
+        lines.append("| %s | %s | %s | %.3g | %s | %s | %s | %s |" % (
+            r["joints"], r["max_error"], r["zfp_bytes"], float(r["zfp_max_error"]),
+            c["field_bytes"] if c else "-", "%.3g" % float(c["normalised_max_error"]) if c else "-", ratio,
+            c["file_bytes"] if c else "-"))
     lines.append("")
 
 

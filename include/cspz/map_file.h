@@ -30,6 +30,10 @@ struct MapSummary {
 // Compresses `space` (validated) into `writer` and commits the file.
 Result<MapSummary> write_map(const SampledSpace& space, const CompressOptions& field, const MaskOptions& mask,
                              ContainerWriter& writer);
+// The same with the mask already encoded (encode_mask(space, ...)), for one space written at
+// several rates. REQUIRES: mask encodes space.forbidden.
+Result<MapSummary> write_map(const SampledSpace& space, const CompressOptions& field, const EncodedMask& mask,
+                             ContainerWriter& writer);
 
 // Samples `model` on `grid` (sampling.field, sampling.threads, sampling.progress) into the
 // streaming field compressor (field.threads workers), stores an analytic mask, and commits.

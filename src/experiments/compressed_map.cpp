@@ -6,18 +6,48 @@
 
 namespace cspz::detail {
 
-Result<CompressedMap> compress_to_memory(const SampledSpace& space, const RateControl& rate, int threads) {
-  CompressedMap map;
-  CSPZ_ASSIGN_OR_RETURN(auto writer, ContainerWriter::create(std::make_unique<MemoryAppendFile>(&map.file)));
+namespace {
+
+CompressOptions experiment_options(const RateControl& rate, int threads) {
   CompressOptions options;
   options.block_edge = {kExperimentBlockEdge};
   options.rate = rate;
   options.threads = threads;
-  CSPZ_ASSIGN_OR_RETURN(const MapSummary summary, write_map(space, options, MaskOptions{}, *writer));
+  return options;
+}
+
+CompressedMap summarised(std::vector<uint8_t> file, const MapSummary& summary) {
+  CompressedMap map;
+  map.file = std::move(file);
   map.stats = summary.field.stats;
   map.field_bytes = summary.field.stats.payload_bytes;
   map.mask_bytes = summary.mask_bytes;
+  map.mask_codec = summary.mask_codec;
   return map;
+}
+
+}  // namespace
+
+Result<EncodedMask> encode_experiment_mask(const SampledSpace& space) { return encode_mask(space, MaskOptions{}); }
+
+Result<CompressedMap> compress_to_memory(const SampledSpace& space, const EncodedMask& mask, const RateControl& rate,
+                                         int threads) {
+  std::vector<uint8_t> file;
+  CSPZ_ASSIGN_OR_RETURN(auto writer, ContainerWriter::create(std::make_unique<MemoryAppendFile>(&file)));
+  CSPZ_ASSIGN_OR_RETURN(const MapSummary summary, write_map(space, experiment_options(rate, threads), mask, *writer));
+  writer.reset();
+  return summarised(std::move(file), summary);
+}
+
+Result<CompressedMap> stream_to_memory(const RobotModel& model, const Grid& grid, const RateControl& rate, int threads) {
+  std::vector<uint8_t> file;
+  CSPZ_ASSIGN_OR_RETURN(auto writer, ContainerWriter::create(std::make_unique<MemoryAppendFile>(&file)));
+  SampleOptions sampling;
+  sampling.threads = threads;
+  CSPZ_ASSIGN_OR_RETURN(const MapSummary summary,
+                        write_sampled_map(model, grid, sampling, experiment_options(rate, threads), *writer));
+  writer.reset();
+  return summarised(std::move(file), summary);
 }
 
 Result<std::unique_ptr<Reader>> open_map(const CompressedMap& map) { return Reader::open_memory(map.file); }

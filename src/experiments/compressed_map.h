@@ -1,15 +1,18 @@
-// A space compressed into a .cspz file held in memory (DCT field section, lossless mask
-// section; written by map_file.h as `cspz compress` writes), and the file read back through the
+// A space compressed into a .cspz file held in memory (DCT field section, lossless or analytic
+// mask section; written by map_file.h as `cspz compress` writes), and the file read back through the
 // region reader, as a planner would read it.
 #pragma once
 
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "cspz/compressor.h"
 #include "cspz/field.h"
+#include "cspz/mask.h"
 #include "cspz/reader.h"
+#include "cspz/robot.h"
 #include "cspz/status.h"
 
 namespace cspz::detail {
@@ -21,11 +24,21 @@ struct CompressedMap {
   std::vector<uint8_t> file;  // the whole .cspz file
   int64_t field_bytes = 0;    // the field section's blocks
   int64_t mask_bytes = 0;     // the mask section's blocks
+  std::string mask_codec;     // the mask section's codec ("mask-lossless", "mask-analytic")
   CompressStats stats;        // the codec's own account (errors measured by decoding)
 };
 
-// REQUIRES: space.validate() is ok.
-Result<CompressedMap> compress_to_memory(const SampledSpace& space, const RateControl& rate, int threads);
+// The experiments' mask of a space: lossless, with the mask codec's defaults. Encoded once per
+// space (its context search is costly), then written with every rate.
+Result<EncodedMask> encode_experiment_mask(const SampledSpace& space);
+
+// REQUIRES: space.validate() is ok; mask = encode_experiment_mask(space).
+Result<CompressedMap> compress_to_memory(const SampledSpace& space, const EncodedMask& mask, const RateControl& rate,
+                                         int threads);
+
+// `model` sampled on `grid` straight into the streaming compressor (rate, block edge 8), the
+// mask analytic: for spaces too large to hold in memory.
+Result<CompressedMap> stream_to_memory(const RobotModel& model, const Grid& grid, const RateControl& rate, int threads);
 
 // The file's whole grid decoded through a Reader on its bytes (field and mask), with the raw
 // space's names. REQUIRES: map outlives nothing: the result owns its arrays.

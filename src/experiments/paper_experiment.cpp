@@ -14,8 +14,6 @@
 namespace cspz::detail {
 namespace {
 
-constexpr const char* kNoZfp = "the codec's zfp benchmark (bench/codec_vs_zfp) is not in this build";
-
 // What sections.json records of one section.
 class SectionLog {
  public:
@@ -29,10 +27,6 @@ class SectionLog {
     if (!s.is_ok()) return s.with_context(name);
     sections_[name] = {{"status", "done"}, {"seconds", seconds}};
     return Status::ok();
-  }
-  void missing(const std::string& name, const std::string& why) {
-    log_(name + ": not run: " + why);
-    sections_[name] = {{"status", "missing"}, {"note", why}};
   }
   const nlohmann::json& sections() const { return sections_; }
 
@@ -51,15 +45,12 @@ Status write_json(const nlohmann::json& j, const std::string& path) {
 nlohmann::json options_json(const PaperOptions& o) {
   return {{"table_joints", o.table_joints},       {"samples_per_joint", o.samples_per_joint},
           {"thresholds", o.thresholds},           {"max_errors", o.max_errors},
-          {"figure6_threshold", o.figure6_threshold}, {"entropy_joints", o.entropy_joints},
+          {"figure6_threshold", o.figure6_threshold}, {"stream_above_voxels", o.stream_above_voxels},
+          {"zfp_joints", o.zfp_joints},           {"entropy_joints", o.entropy_joints},
           {"entropy_steps_deg", o.entropy_steps_deg}, {"slice_joints", o.slice_joints},
           {"slice_joint1_deg", o.slice_joint1_deg}, {"slice_thresholds", o.slice_thresholds},
           {"roadmap_joints", o.roadmap_joints},   {"anchors", o.anchors},
           {"roadmap_seeds", o.roadmap_seeds},     {"roadmap_max_error", o.roadmap_max_error}};
-}
-
-std::string rate_text(const RateControl& rate) {
-  return std::string(rate.mode == RateMode::kThreshold ? "--threshold " : "--max-error ") + cell(rate.value);
 }
 
 Status run_tables(const PaperOptions& options, const ExperimentLog& log, const std::string& dir) {
@@ -67,6 +58,10 @@ Status run_tables(const PaperOptions& options, const ExperimentLog& log, const s
   for (const int joints : options.table_joints) {
     log("tables: " + std::to_string(joints) + " joints");
     CSPZ_ASSIGN_OR_RETURN(const InchwormSetup setup, make_inchworm_setup(joints, options.samples_per_joint));
+    if (setup.grid.size() > options.stream_above_voxels) {
+      CSPZ_RETURN_IF_ERROR(add_streamed_compression_rows(options, setup, log, &table));
+      continue;
+    }
     CSPZ_ASSIGN_OR_RETURN(const SampledSpace raw, sample_setup(setup, options.threads));
     CSPZ_RETURN_IF_ERROR(add_compression_rows(options, raw, &table));
   }
@@ -78,8 +73,9 @@ Status run_slices(const PaperOptions& options, const std::string& dir) {
   CSPZ_ASSIGN_OR_RETURN(const SampledSpace raw, sample_setup(setup, options.threads));
   std::vector<SampledSpace> restored;
   std::vector<int64_t> bytes;
+  CSPZ_ASSIGN_OR_RETURN(const EncodedMask mask, encode_experiment_mask(raw));
   for (const double t : options.slice_thresholds) {
-    CSPZ_ASSIGN_OR_RETURN(const CompressedMap map, compress_to_memory(raw, {RateMode::kThreshold, t}, options.threads));
+    CSPZ_ASSIGN_OR_RETURN(const CompressedMap map, compress_to_memory(raw, mask, {RateMode::kThreshold, t}, options.threads));
     CSPZ_ASSIGN_OR_RETURN(SampledSpace s, decode_whole(map));
     restored.push_back(std::move(s));
     bytes.push_back(static_cast<int64_t>(map.file.size()));
@@ -96,7 +92,8 @@ Status run_roadmap(const PaperOptions& options, const std::string& dir) {
   CSPZ_ASSIGN_OR_RETURN(const InchwormSetup setup, make_inchworm_setup(options.roadmap_joints, options.samples_per_joint));
   CSPZ_ASSIGN_OR_RETURN(const SampledSpace raw, sample_setup(setup, options.threads));
   const RateControl rate{RateMode::kMaxError, options.roadmap_max_error};
-  CSPZ_ASSIGN_OR_RETURN(const CompressedMap map, compress_to_memory(raw, rate, options.threads));
+  CSPZ_ASSIGN_OR_RETURN(const EncodedMask mask, encode_experiment_mask(raw));
+  CSPZ_ASSIGN_OR_RETURN(const CompressedMap map, compress_to_memory(raw, mask, rate, options.threads));
   CSPZ_ASSIGN_OR_RETURN(const auto reader, open_map(map));
   const RestoredView restored{rate_text(rate), static_cast<int64_t>(map.file.size()), reader.get()};
   return run_roadmap_section(options, setup, raw, restored, dir);
@@ -116,7 +113,7 @@ Status run_paper_experiment(const PaperOptions& options, const ExperimentLog& lo
   CSPZ_RETURN_IF_ERROR(sections.run("entropy", [&] { return run_entropy_section(options, dir); }));
   CSPZ_RETURN_IF_ERROR(sections.run("slices", [&] { return run_slices(options, dir); }));
   CSPZ_RETURN_IF_ERROR(sections.run("roadmap", [&] { return run_roadmap(options, dir); }));
-  sections.missing("zfp", kNoZfp);
+  CSPZ_RETURN_IF_ERROR(sections.run("zfp", [&] { return run_zfp_section(options, log, dir); }));
 
   CSPZ_RETURN_IF_ERROR(
       write_json({{"options", options_json(options)}, {"sections", sections.sections()}}, dir + "/sections.json"));

@@ -3,16 +3,12 @@
 // build) and how long it took, then runs experiments/paper_report.py for the PNGs and report.md.
 #pragma once
 
-#include <functional>
 #include <string>
 
 #include "cspz/status.h"
 #include "experiments/paper_options.h"
 
 namespace cspz::detail {
-
-// Called with a line of progress ("entropy: step 5 degrees", ...).
-using ExperimentLog = std::function<void(const std::string& line)>;
 
 // Creates options.out_dir when missing. REQUIRES: options.validate() is ok (checked).
 Status run_paper_experiment(const PaperOptions& options, const ExperimentLog& log);

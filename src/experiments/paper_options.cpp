@@ -10,6 +10,7 @@ namespace cspz::detail {
 PaperOptions PaperOptions::paper(bool quick) {
   PaperOptions o;
   o.table_joints = quick ? std::vector<int>{3, 4, 5, 6} : std::vector<int>{3, 4, 5, 6, 7};
+  o.zfp_joints = {3, 4, 5, 6};
   // The steps of 5..40 degrees that divide the 180-degree range (both ends sampled).
   o.entropy_steps_deg = {5, 6, 9, 10, 12, 15, 18, 20, 30, 36};
   if (!quick) {
@@ -25,6 +26,9 @@ Status PaperOptions::validate() const {
   const auto joints_ok = [](int j) { return j >= 1 && j <= kMaxRank; };
   for (const int j : table_joints) {
     if (!joints_ok(j)) return Status::invalid_argument("table joints must lie in 1..8, not " + std::to_string(j));
+  }
+  for (const int j : zfp_joints) {
+    if (!joints_ok(j)) return Status::invalid_argument("zfp joints must lie in 1..8, not " + std::to_string(j));
   }
   for (const int j : {entropy_joints, slice_joints, roadmap_joints}) {
     if (!joints_ok(j)) return Status::invalid_argument("joints must lie in 1..8, not " + std::to_string(j));

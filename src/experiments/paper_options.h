@@ -3,12 +3,16 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "cspz/status.h"
 
 namespace cspz::detail {
+
+// Called with a line of progress ("entropy: step 5 degrees", ...).
+using ExperimentLog = std::function<void(const std::string& line)>;
 
 struct PaperOptions {
   std::string out_dir;
@@ -21,6 +25,14 @@ struct PaperOptions {
   std::vector<double> thresholds{0.01, 0.1, 1, 5, 10, 20};
   std::vector<double> max_errors{1e-2, 1e-3, 1e-4};
   double figure6_threshold = 1.0;
+  // A space of more voxels than this is never held in memory: it is sampled into the streaming
+  // compressor (analytic mask) and sampled again for its errors. 2^28: 7 joints of 19 samples
+  // (894 million voxels) stream, 6 joints (47 million) do not.
+  int64_t stream_above_voxels = int64_t{1} << 28;
+
+  // The zfp comparison (zfp.csv) at each of max_errors, on these joint counts (held in memory:
+  // zfp needs the whole array).
+  std::vector<int> zfp_joints;
 
   // Figure 4: entropy of the torque map of `entropy_joints` joints at each step (degrees).
   int entropy_joints = 4;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "cspz/compressor.h"
 #include "cspz/field.h"
 #include "cspz/space.h"
 #include "cspz/status.h"
@@ -29,9 +30,24 @@ struct DataLevel {
 // rate_value, file_bytes (the whole .cspz), field_bytes, mask_bytes (their sections' blocks),
 // ratio_vs_float32 (4 bytes a voxel / file_bytes), ratio_vs_8bit (1 byte a voxel / file_bytes),
 // normalised_mse and normalised_max_error (restoration_error.h, from a full decode through the
-// reader), seconds (compression and writing).
+// reader), mask_codec (the mask section's codec), seconds (making the file: the mask's one encoding included).
 std::vector<std::string> compression_columns();
 Status add_compression_rows(const PaperOptions& options, const SampledSpace& raw, CsvTable* table);
+// The same rows for a space too large to hold (options.stream_above_voxels): sampled into the
+// streaming compressor with an analytic mask (mask_bytes 0), then sampled again block by block
+// and compared with the file's reader for the errors.
+Status add_streamed_compression_rows(const PaperOptions& options, const InchwormSetup& setup, const ExperimentLog& log,
+                                     CsvTable* table);
+
+// "--threshold T" or "--max-error E", as a user would write the rate control.
+std::string rate_text(const RateControl& rate);
+
+// zfp.csv, the codec issue's comparison on the same arrays: for each of options.zfp_joints and
+// each of options.max_errors, zfp (fixed accuracy, held to the same normalised max error over
+// free voxels; peers/zfp_peer.h): joints, voxels, max_error, zfp_bytes, zfp_tolerance,
+// zfp_max_error, zfp_tries, zfp_compress_seconds, zfp_decompress_seconds. The report sets them
+// beside the max-error rows of compression.csv.
+Status run_zfp_section(const PaperOptions& options, const ExperimentLog& log, const std::string& dir);
 
 // entropy.csv: step_deg, samples, voxels, free_voxels, value_entropy_bits,
 // difference_entropy_bits, differences (quantised_entropy.h defines the entropies).

@@ -66,9 +66,14 @@ class StreamToCompressor final : public BlockConsumer {
 
 Result<MapSummary> write_map(const SampledSpace& space, const CompressOptions& field, const MaskOptions& mask,
                              ContainerWriter& writer) {
+  CSPZ_ASSIGN_OR_RETURN(const EncodedMask enc, encode_mask(space, mask));
+  return write_map(space, field, enc, writer);
+}
+
+Result<MapSummary> write_map(const SampledSpace& space, const CompressOptions& field, const EncodedMask& enc,
+                             ContainerWriter& writer) {
   FieldSectionSink sink(writer);
   CSPZ_ASSIGN_OR_RETURN(CompressResult r, compress_field(space, field, sink));
-  CSPZ_ASSIGN_OR_RETURN(const EncodedMask enc, encode_mask(space, mask));
   int64_t forbidden = 0;
   for (const uint8_t f : space.forbidden) forbidden += f;
   CSPZ_RETURN_IF_ERROR(commit_map(space.grid, space.info, space.robot_json, r, enc, forbidden, writer));

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <zfp.h>
 
 #include "cspz/robot.h"
 #include "cspz/sampler.h"
@@ -28,11 +29,15 @@ bool small_scale() {
   return s != nullptr && std::string(s) == "small";
 }
 
-// The default inchworm sampled here, independently of the runner's own setup.
-SampledSpace sample_inchworm(int joints, int64_t samples) {
+InchwormParams inchworm_params(int joints) {
   InchwormParams p;
   p.links = joints;
-  auto model = make_inchworm(p, Scene::default_scene()).value();
+  return p;
+}
+
+// The default inchworm sampled here, independently of the runner's own setup.
+SampledSpace sample_inchworm(int joints, int64_t samples) {
+  auto model = make_inchworm(inchworm_params(joints), Scene::default_scene()).value();
   const Grid grid = Grid::make(model->default_axes(samples)).value();
   return sample_in_memory(*model, grid, SampleOptions{}).value();
 }
@@ -49,6 +54,9 @@ class PaperRunner : public ::testing::Test {
     o.out_dir = *dir_;
     o.table_joints = {3, 4};
     o.samples_per_joint = small_scale() ? 10 : 19;
+    // The 4-joint table rows stream (analytic mask), the 3-joint ones do not.
+    o.stream_above_voxels = o.samples_per_joint * o.samples_per_joint * o.samples_per_joint;
+    o.zfp_joints = {3};
     o.entropy_joints = 4;
     o.entropy_steps_deg = small_scale() ? std::vector<double>{30, 36} : std::vector<double>{15, 20, 30, 36};
     o.roadmap_joints = 4;
@@ -77,7 +85,9 @@ TEST_F(PaperRunner, WritesEveryFileWithItsColumns) {
   const std::map<std::string, std::vector<std::string>> columns = {
       {"compression.csv", {"joints", "voxels", "free_voxels", "rate_mode", "rate_value", "file_bytes", "field_bytes",
                            "mask_bytes", "ratio_vs_float32", "ratio_vs_8bit", "normalised_mse", "normalised_max_error",
-                           "seconds"}},
+                           "mask_codec", "seconds"}},
+      {"zfp.csv", {"joints", "voxels", "max_error", "zfp_bytes", "zfp_tolerance", "zfp_max_error", "zfp_tries",
+                   "zfp_compress_seconds", "zfp_decompress_seconds"}},
       {"entropy.csv", {"step_deg", "samples", "voxels", "free_voxels", "value_entropy_bits", "difference_entropy_bits",
                        "differences"}},
       {"slice_levels.csv", {"level", "rate", "bytes", "normalised_mse", "normalised_max_error"}},
@@ -113,7 +123,14 @@ TEST_F(PaperRunner, TablesMatchAFullDecompress) {
       const bool threshold = row.at("rate_mode") == "threshold";
       ASSERT_TRUE(threshold || row.at("rate_mode") == "max-error");
       const RateControl rate{threshold ? RateMode::kThreshold : RateMode::kMaxError, d(row, "rate_value")};
-      const CompressedMap map = compress_to_memory(raw, rate, 1).value();
+      const bool streamed = raw.grid.size() > options_->stream_above_voxels;
+      EXPECT_EQ(row.at("mask_codec"), streamed ? "mask-analytic" : "mask-lossless");
+      const CompressedMap map = streamed ? stream_to_memory(*make_inchworm(inchworm_params(joints), Scene::default_scene()).value(),
+                                                            raw.grid, rate, 1).value()
+                                         : compress_to_memory(raw, encode_experiment_mask(raw).value(), rate, 1).value();
+      if (streamed) {
+        EXPECT_EQ(std::stoll(row.at("mask_bytes")), 0);
+      }
       EXPECT_EQ(std::stoll(row.at("file_bytes")), static_cast<int64_t>(map.file.size())) << "same bytes, any threads";
       const auto reader = Reader::open_memory(map.file).value();
       std::vector<float> field(static_cast<size_t>(raw.grid.size()));
@@ -139,6 +156,42 @@ TEST_F(PaperRunner, TablesMatchAFullDecompress) {
       EXPECT_NEAR(d(row, "ratio_vs_float32"), 4 * voxels / map.file.size(), 1e-8 * voxels);
       EXPECT_NEAR(d(row, "ratio_vs_8bit"), voxels / map.file.size(), 1e-8 * voxels);
     }
+  }
+}
+
+// zfp's rows: its bytes and error recomputed here by running zfp at the reported tolerance on the
+// raw array, and the error bound met.
+TEST_F(PaperRunner, ZfpRowsAreZfpRunsThatMeetTheBound) {
+  ASSERT_TRUE(status_->is_ok()) << status_->message();
+  const CsvFile f = read_csv_file(file("zfp.csv"));
+  ASSERT_EQ(f.rows.size(), options_->max_errors.size());
+  const SampledSpace raw = sample_inchworm(3, options_->samples_per_joint);
+  const double scale = raw.max_abs_free();
+  for (const auto& row : f.rows) {
+    const double e = d(row, "max_error");
+    EXPECT_LE(d(row, "zfp_max_error"), e);
+    EXPECT_LE(d(row, "zfp_tolerance"), e * scale * (1 + 1e-9));  // the CSV keeps 10 digits
+    std::vector<float> in = raw.field, out(in.size());
+    const auto n = static_cast<size_t>(options_->samples_per_joint);
+    zfp_field* fin = zfp_field_3d(in.data(), zfp_type_float, n, n, n);
+    zfp_field* fout = zfp_field_3d(out.data(), zfp_type_float, n, n, n);
+    zfp_stream* zs = zfp_stream_open(nullptr);
+    zfp_stream_set_accuracy(zs, d(row, "zfp_tolerance"));
+    std::vector<unsigned char> buf(zfp_stream_maximum_size(zs, fin));
+    bitstream* bs = stream_open(buf.data(), buf.size());
+    zfp_stream_set_bit_stream(zs, bs);
+    const size_t bytes = zfp_compress(zs, fin);
+    zfp_stream_rewind(zs);
+    ASSERT_NE(zfp_decompress(zs, fout), 0u);
+    double worst = 0;
+    for (size_t i = 0; i < in.size(); ++i)
+      if (!raw.forbidden[i]) worst = std::max(worst, std::abs(double(out[i]) - double(raw.field[i])));
+    EXPECT_EQ(std::stoll(row.at("zfp_bytes")), static_cast<int64_t>(bytes));
+    EXPECT_NEAR(d(row, "zfp_max_error"), worst / scale, 1e-6 * worst / scale);
+    zfp_field_free(fin);
+    zfp_field_free(fout);
+    zfp_stream_close(zs);
+    stream_close(bs);
   }
 }
 
