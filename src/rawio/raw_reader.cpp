@@ -100,6 +100,14 @@ Result<std::unique_ptr<RawReader::Impl>> open_impl(const std::string& path) {
   return impl;
 }
 
+// HDF5's conversion callback: a value outside the memory type's range stops the read and
+// sets *flag (the default would clip it); other exceptions keep HDF5's default handling.
+H5T_conv_ret_t abort_on_range_exception(H5T_conv_except_t kind, hid_t, hid_t, void*, void*, void* flag) {
+  if (kind != H5T_CONV_EXCEPT_RANGE_HI && kind != H5T_CONV_EXCEPT_RANGE_LOW) return H5T_CONV_UNHANDLED;
+  *static_cast<bool*>(flag) = true;
+  return H5T_CONV_ABORT;
+}
+
 }  // namespace
 
 Result<std::unique_ptr<RawReader>> RawReader::open(const std::string& path) {
@@ -118,18 +126,27 @@ Status RawReader::read_box(const IndexBox& box, std::span<float> field, std::spa
   CSPZ_RETURN_IF_ERROR(detail::check_box_arrays(g, box, field.size(), forbidden.size()));
   Coord count{};
   for (int a = 0; a < g.rank(); ++a) count[a] = box.hi[a] - box.lo[a];
-  auto read = [&](hid_t ds, hid_t type, void* out) -> Status {
+  // HDF5 clips a value outside the memory type's range (a mask's -1 would read as 0, free);
+  // the transfer's conversion callback stops the read instead, and the error says why.
+  bool out_of_range = false;
+  H5Id transfer(H5Pcreate(H5P_DATASET_XFER), H5Pclose);
+  H5Pset_type_conv_cb(transfer.get(), &abort_on_range_exception, &out_of_range);
+  auto read = [&](hid_t ds, hid_t type, void* out, const char* name, const char* range) -> Status {
     H5Id space(H5Dget_space(ds), H5Sclose);
     H5Id mem;
     CSPZ_RETURN_IF_ERROR(detail::select_box(space.get(), g.rank(), box.lo.data(), count.data(), &mem));
-    if (H5Dread(ds, type, mem.get(), space.get(), H5P_DEFAULT, out) < 0) {
+    if (H5Dread(ds, type, mem.get(), space.get(), transfer.get(), out) < 0) {
+      if (out_of_range) {
+        return Status::invalid_argument(impl_->path + ": " + name + " holds a value outside " + range);
+      }
       return Status::io_error(impl_->path + ": cannot read a box: " + detail::hdf5_error_text());
     }
     return Status::ok();
   };
-  CSPZ_RETURN_IF_ERROR(read(impl_->field.get(), H5T_NATIVE_FLOAT, field.data()));
+  CSPZ_RETURN_IF_ERROR(read(impl_->field.get(), H5T_NATIVE_FLOAT, field.data(), "/field", "float32's range"));
   if (impl_->forbidden.valid()) {
-    CSPZ_RETURN_IF_ERROR(read(impl_->forbidden.get(), H5T_NATIVE_UINT8, forbidden.data()));
+    CSPZ_RETURN_IF_ERROR(read(impl_->forbidden.get(), H5T_NATIVE_UINT8, forbidden.data(), "/forbidden",
+                              "0..255 (a mask value is 0, free, or 1, forbidden)"));
   } else {
     std::fill(forbidden.begin(), forbidden.end(), uint8_t{0});
   }

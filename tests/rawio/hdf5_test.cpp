@@ -197,6 +197,22 @@ TEST(RawHdf5, BadInputs) {
   write_h5(dir.file("mask2.h5"), {{"field", H5T_NATIVE_FLOAT, {2, 3}, f6.data()},
                                   {"forbidden", H5T_NATIVE_UINT8, {2, 3}, mask.data()}});
   expect_invalid(dir.file("mask2.h5"), "mask value 2");
+  // HDF5 would clip -1 to 0 (free) and 300 to 255 on the way to uint8: both are refused.
+  for (const int16_t bad : {int16_t{-1}, int16_t{300}}) {
+    const std::vector<int16_t> wide{0, 1, 0, bad, 1, 0};
+    write_h5(dir.file("wide.h5"), {{"field", H5T_NATIVE_FLOAT, {2, 3}, f6.data()},
+                                   {"forbidden", H5T_NATIVE_INT16, {2, 3}, wide.data()}});
+    expect_invalid(dir.file("wide.h5"), "/forbidden holds a value outside 0..255");
+  }
+  const std::vector<int16_t> wide_ok{0, 1, 0, 1, 1, 0};
+  write_h5(dir.file("wide_ok.h5"), {{"field", H5T_NATIVE_FLOAT, {2, 3}, f6.data()},
+                                    {"forbidden", H5T_NATIVE_INT16, {2, 3}, wide_ok.data()}});
+  const auto wide_space = read_raw(dir.file("wide_ok.h5"));
+  ASSERT_TRUE(wide_space.is_ok()) << wide_space.status().to_string();
+  EXPECT_EQ(wide_space->forbidden, (std::vector<uint8_t>{0, 1, 0, 1, 1, 0}));
+  const std::vector<double> huge{0, 1, 1e300, 3, 4, 5};
+  write_h5(dir.file("huge.h5"), {{"field", H5T_NATIVE_DOUBLE, {2, 3}, huge.data()}});
+  expect_invalid(dir.file("huge.h5"), "/field holds a value outside float32's range");
 
   const SampledSpace s = closed_form_space({{-90, 90, 3}});
   EXPECT_EQ(RawWriter::create(dir.file("nowhere/x.h5"), s.grid, s.info, "").status().code(), StatusCode::kNotFound);
