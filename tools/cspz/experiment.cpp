@@ -18,13 +18,15 @@ normalised MSE for 3..7 joints, thresholds 0.01..20 and --max-error 1e-2..1e-4),
 joints (Figure 6), entropy against resolution (Figure 4), slices of the 3-joint map (Figure 3),
 the roadmap on raw and restored data (Figure 7), and the comparison with zfp.
 --quick stops at 6 joints and plans one seed; without it the 7-joint map streams through and
-the roadmap runs for seeds 1..20. Plots need python3 with matplotlib (scripts/install-deps.sh).)";
+the roadmap runs for seeds 1..20; --seeds N plans seeds 1..N either way. Plots need python3
+with matplotlib (scripts/install-deps.sh).)";
 
 struct PaperArgs {
   std::string out;
   bool quick = false;
   int threads = 0;
   bool no_plots = false;
+  int seeds = 0;  // 0: the mode's default
 };
 
 struct MotionArgs {
@@ -37,6 +39,10 @@ int run_paper(const PaperArgs& args) {
   options.out_dir = args.out;
   options.threads = args.threads;
   options.plots = !args.no_plots;
+  if (args.seeds > 0) {
+    options.roadmap_seeds.clear();
+    for (int seed = 1; seed <= args.seeds; ++seed) options.roadmap_seeds.push_back(static_cast<uint64_t>(seed));
+  }
   const bool progress = stderr_is_terminal();
   const Status s = detail::run_paper_experiment(options, [progress](const std::string& line) {
     if (progress) std::cerr << "cspz experiment: " << line << "\n";
@@ -82,6 +88,8 @@ CommandRegistration registration{"experiment", 90, [](CLI::App& root, int& exit_
   p->add_option("--threads", paper->threads, "sampling and compression threads (0: one per core)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+  p->add_option("--seeds", paper->seeds, "plan the roadmap for seeds 1..N (default: 1 with --quick, else 20)")
+      ->check(CLI::Range(1, 10000));
   p->add_flag("--no-plots", paper->no_plots, "write the CSV files only (no python3 run)");
   p->callback([paper, &exit_code] { exit_code = run_paper(*paper); });
 
