@@ -30,6 +30,12 @@ def fmt_bytes(n):
         n /= 1000.0
 
 
+def section_csv(sections, name, csv):
+    """The rows of a section's CSV file, or none when this run did not produce the section (a file
+    left by an earlier run in the same folder is not this run's)."""
+    return read_csv(path(csv)) if sections.get(name, {}).get("status") == "done" else []
+
+
 def missing(lines, sections, name, what):
     note = sections.get(name, {}).get("note", "not run")
     lines += ["*%s: not produced in this run (%s).*" % (what, note), ""]
@@ -42,7 +48,7 @@ def rate_label(row):
 
 
 def tables(lines, sections, options):
-    rows = read_csv(path("compression.csv"))
+    rows = section_csv(sections, "tables", "compression.csv")
     lines += ["## Tables 1 and 2: compressed size and normalised MSE", ""]
     if not rows:
         missing(lines, sections, "tables", "Tables 1 and 2 and Figure 6")
@@ -115,7 +121,7 @@ def tables(lines, sections, options):
 # ---- Figure 4 ----
 
 def entropy(lines, sections, options):
-    rows = read_csv(path("entropy.csv"))
+    rows = section_csv(sections, "entropy", "entropy.csv")
     lines += ["## Figure 4: entropy against resolution", ""]
     if not rows:
         missing(lines, sections, "entropy", "Figure 4")
@@ -147,8 +153,8 @@ def entropy(lines, sections, options):
 # ---- Figure 3 ----
 
 def slices(lines, sections, options):
-    levels = read_csv(path("slice_levels.csv"))
-    rows = read_csv(path("slices.csv"))
+    levels = section_csv(sections, "slices", "slice_levels.csv")
+    rows = section_csv(sections, "slices", "slices.csv")
     lines += ["## Figure 3: the 3-joint torque map at several compression levels", ""]
     if not rows:
         missing(lines, sections, "slices", "Figure 3")
@@ -197,8 +203,8 @@ def slices(lines, sections, options):
 # ---- Figure 7 ----
 
 def roadmap(lines, sections, options):
-    rows = read_csv(path("roadmap.csv"))
-    poses = read_csv(path("roadmap_path.csv"))
+    rows = section_csv(sections, "roadmap", "roadmap.csv")
+    poses = section_csv(sections, "roadmap", "roadmap_path.csv")
     task = read_json(path("roadmap_task.json"), {})
     lines += ["## Figure 7: the roadmap on raw and restored data", ""]
     if not rows:
@@ -253,11 +259,11 @@ def roadmap(lines, sections, options):
 
 def zfp(lines, sections, options):
     lines += ["## Comparison with zfp", ""]
-    rows = read_csv(path("zfp.csv"))
+    rows = section_csv(sections, "zfp", "zfp.csv")
     if not rows:
         missing(lines, sections, "zfp", "The zfp comparison")
         return
-    cspz = {(r["joints"], float(r["rate_value"])): r for r in read_csv(path("compression.csv"))
+    cspz = {(r["joints"], float(r["rate_value"])): r for r in section_csv(sections, "tables", "compression.csv")
             if r["rate_mode"] == "max-error"}
     lines += ["zfp 1.0 (fixed-accuracy mode, the array folded to 4 axes where it has more) on the same raw "
               "arrays, its tolerance lowered until its maximum error over free voxels meets the same normalised "

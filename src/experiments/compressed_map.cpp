@@ -8,9 +8,10 @@ namespace cspz::detail {
 
 namespace {
 
-CompressOptions experiment_options(const RateControl& rate, int threads) {
+CompressOptions experiment_options(const RateControl& rate, FieldLayout layout, int threads) {
   CompressOptions options;
-  options.block_edge = {kExperimentBlockEdge};
+  if (layout == FieldLayout::kBlocks8) options.block_edge = {8};
+  options.fill.reset();
   options.rate = rate;
   options.threads = threads;
   return options;
@@ -31,10 +32,10 @@ CompressedMap summarised(std::vector<uint8_t> file, const MapSummary& summary) {
 Result<EncodedMask> encode_experiment_mask(const SampledSpace& space) { return encode_mask(space, MaskOptions{}); }
 
 Result<CompressedMap> compress_to_memory(const SampledSpace& space, const EncodedMask& mask, const RateControl& rate,
-                                         int threads) {
+                                         FieldLayout layout, int threads) {
   std::vector<uint8_t> file;
   CSPZ_ASSIGN_OR_RETURN(auto writer, ContainerWriter::create(std::make_unique<MemoryAppendFile>(&file)));
-  CSPZ_ASSIGN_OR_RETURN(const MapSummary summary, write_map(space, experiment_options(rate, threads), mask, *writer));
+  CSPZ_ASSIGN_OR_RETURN(const MapSummary summary, write_map(space, experiment_options(rate, layout, threads), mask, *writer));
   writer.reset();
   return summarised(std::move(file), summary);
 }
@@ -45,7 +46,7 @@ Result<CompressedMap> stream_to_memory(const RobotModel& model, const Grid& grid
   SampleOptions sampling;
   sampling.threads = threads;
   CSPZ_ASSIGN_OR_RETURN(const MapSummary summary,
-                        write_sampled_map(model, grid, sampling, experiment_options(rate, threads), *writer));
+                        write_sampled_map(model, grid, sampling, experiment_options(rate, FieldLayout::kBlocks8, threads), *writer));
   writer.reset();
   return summarised(std::move(file), summary);
 }

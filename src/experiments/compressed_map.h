@@ -17,8 +17,13 @@
 
 namespace cspz::detail {
 
-// The field's block edge in the experiments: 8 on every axis (partial blocks at the upper edges).
-inline constexpr int64_t kExperimentBlockEdge = 8;
+// How the experiments lay out the field. Either way the field is coded as sampled (--fill keep):
+// the inchworm's torque is defined at forbidden configurations too, and smoother there than any
+// fill (BENCHMARKS.md, "Fill choice").
+enum class FieldLayout {
+  kWholeAxes,  // one block (the codec's default, the smallest files): the tables and slices
+  kBlocks8,    // blocks of edge 8: planning through the reader, and spaces streamed in bounded memory
+};
 
 struct CompressedMap {
   std::vector<uint8_t> file;  // the whole .cspz file
@@ -34,10 +39,10 @@ Result<EncodedMask> encode_experiment_mask(const SampledSpace& space);
 
 // REQUIRES: space.validate() is ok; mask = encode_experiment_mask(space).
 Result<CompressedMap> compress_to_memory(const SampledSpace& space, const EncodedMask& mask, const RateControl& rate,
-                                         int threads);
+                                         FieldLayout layout, int threads);
 
-// `model` sampled on `grid` straight into the streaming compressor (rate, block edge 8), the
-// mask analytic: for spaces too large to hold in memory.
+// `model` sampled on `grid` straight into the streaming compressor (rate, FieldLayout::kBlocks8),
+// the mask analytic: for spaces too large to hold in memory.
 Result<CompressedMap> stream_to_memory(const RobotModel& model, const Grid& grid, const RateControl& rate, int threads);
 
 // The file's whole grid decoded through a Reader on its bytes (field and mask), with the raw

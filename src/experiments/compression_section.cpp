@@ -77,7 +77,8 @@ Status add_compression_rows(const PaperOptions& options, const SampledSpace& raw
   const double mask_seconds = seconds_since(t_mask);
   for (const RateControl& rate : table_rates(options)) {
     const auto t0 = std::chrono::steady_clock::now();
-    CSPZ_ASSIGN_OR_RETURN(const CompressedMap map, compress_to_memory(raw, mask, rate, options.threads));
+    CSPZ_ASSIGN_OR_RETURN(const CompressedMap map,
+                          compress_to_memory(raw, mask, rate, FieldLayout::kWholeAxes, options.threads));
     const double seconds = seconds_since(t0);
     CSPZ_ASSIGN_OR_RETURN(const SampledSpace restored, decode_whole(map));
     if (restored.forbidden != raw.forbidden) return Status::internal("the lossless mask did not restore exactly");

@@ -1,5 +1,6 @@
 #include "experiments/paper_experiment.h"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -17,9 +18,14 @@ namespace {
 // What sections.json records of one section.
 class SectionLog {
  public:
-  explicit SectionLog(const ExperimentLog& log) : log_(log) {}
+  SectionLog(const ExperimentLog& log, const std::vector<std::string>& only) : log_(log), only_(only) {}
 
+  // Runs the section unless options.only leaves it out.
   Status run(const std::string& name, const std::function<Status()>& body) {
+    if (!only_.empty() && std::find(only_.begin(), only_.end(), name) == only_.end()) {
+      sections_[name] = {{"status", "skipped"}, {"note", "not asked for (--only)"}};
+      return Status::ok();
+    }
     log_(name + ": running");
     const auto t0 = std::chrono::steady_clock::now();
     const Status s = body();
@@ -32,6 +38,7 @@ class SectionLog {
 
  private:
   const ExperimentLog& log_;
+  const std::vector<std::string>& only_;
   nlohmann::json sections_ = nlohmann::json::object();
 };
 
@@ -75,7 +82,8 @@ Status run_slices(const PaperOptions& options, const std::string& dir) {
   std::vector<int64_t> bytes;
   CSPZ_ASSIGN_OR_RETURN(const EncodedMask mask, encode_experiment_mask(raw));
   for (const double t : options.slice_thresholds) {
-    CSPZ_ASSIGN_OR_RETURN(const CompressedMap map, compress_to_memory(raw, mask, {RateMode::kThreshold, t}, options.threads));
+    CSPZ_ASSIGN_OR_RETURN(const CompressedMap map, compress_to_memory(raw, mask, {RateMode::kThreshold, t},
+                                                                      FieldLayout::kWholeAxes, options.threads));
     CSPZ_ASSIGN_OR_RETURN(SampledSpace s, decode_whole(map));
     restored.push_back(std::move(s));
     bytes.push_back(static_cast<int64_t>(map.file.size()));
@@ -93,7 +101,8 @@ Status run_roadmap(const PaperOptions& options, const std::string& dir) {
   CSPZ_ASSIGN_OR_RETURN(const SampledSpace raw, sample_setup(setup, options.threads));
   const RateControl rate{RateMode::kMaxError, options.roadmap_max_error};
   CSPZ_ASSIGN_OR_RETURN(const EncodedMask mask, encode_experiment_mask(raw));
-  CSPZ_ASSIGN_OR_RETURN(const CompressedMap map, compress_to_memory(raw, mask, rate, options.threads));
+  CSPZ_ASSIGN_OR_RETURN(const CompressedMap map,
+                        compress_to_memory(raw, mask, rate, FieldLayout::kBlocks8, options.threads));
   CSPZ_ASSIGN_OR_RETURN(const auto reader, open_map(map));
   const RestoredView restored{rate_text(rate), static_cast<int64_t>(map.file.size()), reader.get()};
   return run_roadmap_section(options, setup, raw, restored, dir);
@@ -108,7 +117,7 @@ Status run_paper_experiment(const PaperOptions& options, const ExperimentLog& lo
   std::filesystem::create_directories(dir, ec);
   if (ec) return Status::io_error(dir + ": cannot create the folder: " + ec.message());
 
-  SectionLog sections(log);
+  SectionLog sections(log, options.only);
   CSPZ_RETURN_IF_ERROR(sections.run("tables", [&] { return run_tables(options, log, dir); }));
   CSPZ_RETURN_IF_ERROR(sections.run("entropy", [&] { return run_entropy_section(options, dir); }));
   CSPZ_RETURN_IF_ERROR(sections.run("slices", [&] { return run_slices(options, dir); }));

@@ -1,5 +1,6 @@
 #include "experiments/paper_options.h"
 
+#include <algorithm>
 #include <string>
 
 #include "cspz/grid.h"
@@ -23,6 +24,11 @@ PaperOptions PaperOptions::paper(bool quick) {
 Status PaperOptions::validate() const {
   if (out_dir.empty()) return Status::invalid_argument("--out: an output folder is required");
   if (threads < 0) return Status::invalid_argument("--threads must not be negative");
+  for (const std::string& name : only) {
+    if (std::find(kPaperSections.begin(), kPaperSections.end(), name) == kPaperSections.end()) {
+      return Status::invalid_argument("--only: no section '" + name + "' (tables, entropy, slices, roadmap, zfp)");
+    }
+  }
   const auto joints_ok = [](int j) { return j >= 1 && j <= kMaxRank; };
   for (const int j : table_joints) {
     if (!joints_ok(j)) return Status::invalid_argument("table joints must lie in 1..8, not " + std::to_string(j));

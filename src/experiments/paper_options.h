@@ -11,12 +11,17 @@
 
 namespace cspz::detail {
 
+// The sections of the experiment, in the order they run.
+inline const std::vector<std::string> kPaperSections{"tables", "entropy", "slices", "roadmap", "zfp"};
+
 // Called with a line of progress ("entropy: step 5 degrees", ...).
 using ExperimentLog = std::function<void(const std::string& line)>;
 
 struct PaperOptions {
   std::string out_dir;
   int threads = 0;  // sampling and compression threads; 0: one per core
+  // The sections to run, from kPaperSections (empty: all); sections.json marks the rest skipped.
+  std::vector<std::string> only;
   bool plots = true;  // run experiments/paper_report.py at the end (PNGs and report.md)
 
   // Tables 1 and 2 (compressed bytes, normalised MSE) and Figure 6 (error against joints).

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <zfp.h>
 
 #include "cspz/robot.h"
@@ -127,7 +128,8 @@ TEST_F(PaperRunner, TablesMatchAFullDecompress) {
       EXPECT_EQ(row.at("mask_codec"), streamed ? "mask-analytic" : "mask-lossless");
       const CompressedMap map = streamed ? stream_to_memory(*make_inchworm(inchworm_params(joints), Scene::default_scene()).value(),
                                                             raw.grid, rate, 1).value()
-                                         : compress_to_memory(raw, encode_experiment_mask(raw).value(), rate, 1).value();
+                                         : compress_to_memory(raw, encode_experiment_mask(raw).value(), rate,
+                                                              FieldLayout::kWholeAxes, 1).value();
       if (streamed) {
         EXPECT_EQ(std::stoll(row.at("mask_bytes")), 0);
       }
@@ -290,6 +292,36 @@ TEST_F(PaperRunner, RoadmapPathIsFreeConnectedAndCostsWhatItSays) {
   }
   EXPECT_NEAR(d(table.rows[0], "cost_raw"), cost, 1e-8 * cost);
   EXPECT_NEAR(d(table.rows[0], "summed_abs_field_raw"), summed, 1e-8 * summed);
+}
+
+// --only: the sections left out are marked skipped, and the report ignores a CSV file an earlier
+// run left in the folder.
+TEST(PaperRunnerOnly, RunsTheSectionsAskedForAndIgnoresStaleFiles) {
+  const std::string dir = ::testing::TempDir() + "/cspz_paper_only_" + std::to_string(::getpid());
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/compression.csv") << "joints,rate_mode\n3,stale-row-marker\n";
+  PaperOptions o = PaperOptions::paper(/*quick=*/true);
+  o.out_dir = dir;
+  o.only = {"entropy"};
+  o.entropy_steps_deg = {30, 36};
+  ASSERT_TRUE(run_paper_experiment(o, [](const std::string&) {}).is_ok());
+  const auto sections = nlohmann::json::parse(std::ifstream(dir + "/sections.json"))["sections"];
+  EXPECT_EQ(sections["entropy"]["status"], "done");
+  for (const char* s : {"tables", "slices", "roadmap", "zfp"}) EXPECT_EQ(sections[s]["status"], "skipped") << s;
+  EXPECT_EQ(read_csv_file(dir + "/entropy.csv").rows.size(), 2u);
+  std::stringstream report;
+  report << std::ifstream(dir + "/report.md").rdbuf();
+  EXPECT_NE(report.str().find("Tables 1 and 2 and Figure 6: not produced in this run (not asked for (--only))"),
+            std::string::npos)
+      << report.str();
+  EXPECT_EQ(report.str().find("stale-row-marker"), std::string::npos) << "the stale row must not be shown";
+  std::filesystem::remove_all(dir);
+
+  o.only = {"tabels"};
+  const Status bad = run_paper_experiment(o, [](const std::string&) {});
+  EXPECT_EQ(bad.code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(bad.message().find("tabels"), std::string::npos);
 }
 
 }  // namespace

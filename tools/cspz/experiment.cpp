@@ -27,6 +27,7 @@ struct PaperArgs {
   int threads = 0;
   bool no_plots = false;
   int seeds = 0;  // 0: the mode's default
+  std::vector<std::string> only;
 };
 
 struct MotionArgs {
@@ -39,6 +40,7 @@ int run_paper(const PaperArgs& args) {
   options.out_dir = args.out;
   options.threads = args.threads;
   options.plots = !args.no_plots;
+  options.only = args.only;
   if (args.seeds > 0) {
     options.roadmap_seeds.clear();
     for (int seed = 1; seed <= args.seeds; ++seed) options.roadmap_seeds.push_back(static_cast<uint64_t>(seed));
@@ -90,6 +92,8 @@ CommandRegistration registration{"experiment", 90, [](CLI::App& root, int& exit_
       ->check(CLI::NonNegativeNumber);
   p->add_option("--seeds", paper->seeds, "plan the roadmap for seeds 1..N (default: 1 with --quick, else 20)")
       ->check(CLI::Range(1, 10000));
+  p->add_option("--only", paper->only, "run only these sections: tables, entropy, slices, roadmap, zfp")
+      ->delimiter(',');
   p->add_flag("--no-plots", paper->no_plots, "write the CSV files only (no python3 run)");
   p->callback([paper, &exit_code] { exit_code = run_paper(*paper); });
 
