@@ -77,7 +77,16 @@ int64_t zstd_on_symbols(const CompressResult& r, const KeepBlocks& k) {
       continue;
     }
     symbols.insert(symbols.end(), bytes.begin(), bytes.begin() + 9 + r.tiling.rank());
-    for (int32_t q : qb.q) {
+    const int rank = r.tiling.rank();
+    int64_t box_voxels = 1;
+    for (int a = 0; a < rank; ++a) box_voxels *= qb.box[a];
+    std::vector<int32_t> dense(static_cast<size_t>(box_voxels), 0);
+    qb.q.for_each_nonzero([&](const Coord& k, int32_t v) {
+      int64_t flat = 0;
+      for (int a = 0; a < rank; ++a) flat = flat * qb.box[a] + k[a];
+      dense[static_cast<size_t>(flat)] = v;
+    });
+    for (int32_t q : dense) {
       uint32_t z = (static_cast<uint32_t>(q) << 1) ^ static_cast<uint32_t>(q >> 31);
       while (z >= 0x80) {
         symbols.push_back(static_cast<uint8_t>(z | 0x80));
@@ -91,16 +100,28 @@ int64_t zstd_on_symbols(const CompressResult& r, const KeepBlocks& k) {
   return ZSTD_isError(n) ? -1 : static_cast<int64_t>(n);
 }
 
+// Decodes every block into the full grid (a buffer written before the clock starts, as zfp's
+// output buffer is) and returns the best of two runs' seconds in *secs; the second run reuses
+// the decoder's per-thread buffers. A tiling of one block decodes straight into the grid.
 std::vector<float> decode_all(const SampledSpace& s, const CompressResult& r, const KeepBlocks& k, double* secs) {
   detail::DctFieldDecoder dec(r.params, r.tiling);
   std::vector<float> full(s.field.size()), block;
-  const auto t0 = Clock::now();
-  for (int64_t b = 0; b < r.tiling.block_count(); ++b) {
-    block.resize(static_cast<size_t>(r.tiling.block_voxels(b)));
-    if (!dec.decode_block(b, k.blocks[static_cast<size_t>(b)], block).is_ok()) std::abort();
-    copy_box_in(s.grid, r.tiling.block_box(b), block.data(), full.data());
+  const bool one_block = r.tiling.block_count() == 1;
+  if (!one_block) block.resize(static_cast<size_t>(r.tiling.max_block_voxels()));
+  *secs = 1e30;
+  for (int run = 0; run < 2; ++run) {
+    const auto t0 = Clock::now();
+    for (int64_t b = 0; b < r.tiling.block_count(); ++b) {
+      if (one_block) {
+        if (!dec.decode_block(b, k.blocks[0], full).is_ok()) std::abort();
+        continue;
+      }
+      block.resize(static_cast<size_t>(r.tiling.block_voxels(b)));
+      if (!dec.decode_block(b, k.blocks[static_cast<size_t>(b)], block).is_ok()) std::abort();
+      copy_box_in(s.grid, r.tiling.block_box(b), block.data(), full.data());
+    }
+    *secs = std::min(*secs, seconds_since(t0));
   }
-  *secs = seconds_since(t0);
   return full;
 }
 
@@ -162,10 +183,13 @@ void run_zfp(const SampledSpace& s, double e, ZfpRun* run) {
     auto t0 = Clock::now();
     const size_t n = zfp_compress(zs, fin);
     run->compress_s = seconds_since(t0);
-    zfp_stream_rewind(zs);
-    t0 = Clock::now();
-    zfp_decompress(zs, fout);
-    run->decompress_s = seconds_since(t0);
+    run->decompress_s = 1e30;
+    for (int rep = 0; rep < 2; ++rep) {  // best of two, as for cspz
+      zfp_stream_rewind(zs);
+      t0 = Clock::now();
+      zfp_decompress(zs, fout);
+      run->decompress_s = std::min(run->decompress_s, seconds_since(t0));
+    }
     zfp_field_free(fin);
     zfp_field_free(fout);
     zfp_stream_close(zs);

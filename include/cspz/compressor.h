@@ -24,7 +24,9 @@ namespace cspz {
 
 // The field codec's name and bitstream version, kept apart from the library version.
 inline constexpr const char* kDctCodecName = "dct";
-inline constexpr int kDctCodecVersion = 1;
+// 2: blocks decode through the coefficient tree (tree_inverse), whose float sums differ from
+// version 1's dense passes in rounding, so a version-1 stream's verified bound is not carried over.
+inline constexpr int kDctCodecVersion = 2;
 
 enum class RateMode {
   kThreshold,    // value T: the paper's knob, in 1/255ths of max|field| (doc/codec.md)
@@ -52,7 +54,7 @@ struct FieldCodecParams {
   QuantizerNorm norm = QuantizerNorm::kL2;
   double normalisation = 0.0;              // max |field| over free voxels (errors are relative to it)
 
-  // {"codec_version":1,"slope":0,"norm":"2","normalisation":12.5}
+  // {"codec_version":2,"slope":0,"norm":"2","normalisation":12.5}
   std::string to_json() const;
   static Result<FieldCodecParams> from_json(const std::string& json);
 };

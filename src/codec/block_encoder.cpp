@@ -11,24 +11,6 @@ namespace {
 
 constexpr int kBisections = 7;       // the step ends within 2^(1/128) of the largest passing one
 constexpr int kMaxBracketSteps = 60;  // factor 2 each: from any start to any float step
-
-int64_t voxels_of(int rank, const Coord& shape) {
-  int64_t n = 1;
-  for (int a = 0; a < rank; ++a) n *= shape[a];
-  return n;
-}
-
-// Copies the coefficients inside `box` out of the full array of shape `shape`.
-void gather_box(int rank, const Coord& shape, const Coord& box, const int32_t* full, std::vector<int32_t>* out) {
-  IndexBox b;
-  b.hi = box;
-  for (int a = rank; a < kMaxRank; ++a) b.hi[a] = 1;
-  out->resize(static_cast<size_t>(voxels_of(rank, box)));
-  for_each_box_run(rank, b, Coord{}, shape, [&](int64_t src, int64_t dst, int64_t run) {
-    std::copy(full + src, full + src + run, out->data() + dst);
-  });
-}
-
 }  // namespace
 
 void BlockEncoder::measure(const QuantizedBlock& block, BlockErrorStats* stats) {
@@ -55,12 +37,11 @@ bool BlockEncoder::try_step(double step, double dead_zone) {
   trial_.step = static_cast<float>(step);
   if (!any) {
     trial_.kind = BlockKind::kMeanOnly;
-    trial_.q.clear();
   } else {
     trial_.kind = BlockKind::kCoefficients;
     for (int a = rank_; a < kMaxRank; ++a) box[a] = 1;
     trial_.box = box;
-    gather_box(rank_, shape_, box, q_full_.data(), &trial_.q);
+    trial_.q.assign_dense(rank_, box, shape_, q_full_);
   }
   measure(trial_, &trial_stats_);
   return true;

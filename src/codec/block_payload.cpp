@@ -71,7 +71,7 @@ void write_block_payload(int rank, const QuantizedBlock& block, std::vector<uint
       put_f32(block.mean, out);
       put_f32(block.step, out);
       for (int a = 0; a < rank; ++a) put_varint(static_cast<uint64_t>(block.box[a]), out);
-      encode_coefficients(rank, block.box, block.q, out);
+      encode_coefficients(block.q, out);
       break;
     case BlockKind::kRaw:
       for (float v : block.raw) put_f32(v, out);
@@ -106,8 +106,7 @@ Status read_block_payload(int rank, const Coord& shape, std::span<const uint8_t>
         block->box[a] = static_cast<int64_t>(k);
       }
       for (int a = rank; a < kMaxRank; ++a) block->box[a] = 1;
-      block->q.resize(static_cast<size_t>(box_voxels(rank, block->box)));
-      return decode_coefficients(rank, block->box, r.rest(), block->q);
+      return decode_coefficients(rank, block->box, r.rest(), &block->q);
     }
     case static_cast<uint8_t>(BlockKind::kRaw): {
       block->kind = BlockKind::kRaw;

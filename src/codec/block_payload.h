@@ -13,6 +13,7 @@
 #include <span>
 #include <vector>
 
+#include "codec/coefficient_tree.h"
 #include "cspz/grid.h"
 #include "cspz/status.h"
 
@@ -25,14 +26,15 @@ struct QuantizedBlock {
   float mean = 0.0f;
   float step = 0.0f;
   Coord box{};                // kCoefficients: the box of coded coefficients
-  std::vector<int32_t> q;     // kCoefficients: box voxels, C order
+  CoefficientTree q;          // kCoefficients: the nonzero coefficients of the box
   std::vector<float> raw;     // kRaw: the block's voxels, C order
 };
 
 // Appends the payload of `block` (a block of `rank` axes) to *out.
 void write_block_payload(int rank, const QuantizedBlock& block, std::vector<uint8_t>* out);
 
-// Parses a payload of a block of true shape `shape`. Reuses block->q and block->raw's storage.
+// Parses a payload of a block of true shape `shape`. Reuses block->q and block->raw's storage;
+// memory grows with the nonzero coefficients, not with the box.
 // A corruption error names what is wrong (unknown kind, box larger than the block, short data).
 Status read_block_payload(int rank, const Coord& shape, std::span<const uint8_t> bytes, QuantizedBlock* block);
 

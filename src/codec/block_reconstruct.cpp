@@ -2,8 +2,6 @@
 
 #include <algorithm>
 
-#include "codec/dct.h"
-
 namespace cspz::detail {
 
 void reconstruct_block(const QuantizerShape& qs, int rank, const Coord& shape, const QuantizedBlock& block,
@@ -21,13 +19,19 @@ void reconstruct_block(const QuantizerShape& qs, int rank, const Coord& shape, c
     case BlockKind::kCoefficients:
       break;
   }
-  if (scratch->coefs.size() < block.q.size()) scratch->coefs.resize(block.q.size());
-  if (scratch->pass.size() < out.size()) scratch->pass.resize(out.size());
-  const std::span<float> coefs(scratch->coefs.data(), block.q.size());
-  dequantize(qs, rank, block.box, block.q, block.step, coefs);
-  dct_inverse<float>(rank, shape, block.box, coefs, out, std::span<float>(scratch->pass.data(), out.size()));
-  const float mean = block.mean;
-  for (float& v : out) v += mean;
+  const CoefficientTree& tree = block.q;
+  const int64_t line_len = tree.box()[rank - 1];
+  std::vector<float>& values = scratch->line_values;
+  values.resize(tree.values().size());
+  tree.for_each_line([&](const Coord& prefix, int32_t l) {
+    Coord k = prefix;
+    const std::span<const int32_t> q = tree.line(l);
+    float* v = values.data() + l * line_len;
+    for (k[rank - 1] = 0; k[rank - 1] < line_len; ++k[rank - 1]) {
+      v[k[rank - 1]] = dequantized_value(q[static_cast<size_t>(k[rank - 1])], block.step, frequency_weight(qs, rank, k));
+    }
+  });
+  dct_inverse_tree(shape, tree, values, block.mean, out, &scratch->inverse);
 }
 
 }  // namespace cspz::detail

@@ -1,4 +1,5 @@
-// From a parsed block to its voxel values: dequantise, pruned inverse DCT, add the mean. The
+// From a parsed block to its voxel values: dequantise, inverse DCT over the coefficient tree
+// (tree_inverse.h), add the mean. The
 // one path by which both the decoder and the encoder's verification compute decoded values.
 #pragma once
 
@@ -7,13 +8,14 @@
 
 #include "codec/block_payload.h"
 #include "codec/quantizer.h"
+#include "codec/tree_inverse.h"
 
 namespace cspz::detail {
 
 // Buffers that grow to the largest block seen, so that decoding allocates only at first use.
 struct ReconstructScratch {
-  std::vector<float> coefs;
-  std::vector<float> pass;
+  std::vector<float> line_values;
+  TreeInverseScratch inverse;
 };
 
 // Writes the block's voxels (dense C order over `shape`) into out.

@@ -1,6 +1,7 @@
 #include "codec/coefficient_coder.h"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cstdlib>
 #include <memory>
@@ -67,143 +68,135 @@ class DecodeSide {
   bool failed_ = false;
 };
 
-// The significance tree: level d < rank - 1 holds one flag per prefix (k_0..k_d) saying whether
-// any coefficient with that prefix is nonzero; the last level is the coefficients themselves.
-// Flags and coefficients are visited depth first in C order, and a level's entries are coded
-// only below a nonzero parent. The same walk encodes (arrays filled beforehand) and decodes
-// (arrays filled as it goes).
+// The walk over the significance tree (coefficient_tree.h): at each node of depth d < rank - 1
+// one flag per digit k_d says whether the child prefix holds a nonzero coefficient; at a line
+// the coefficients themselves are coded. Children are visited depth first in C order and only
+// below a nonzero flag. The same walk encodes (tree complete beforehand) and decodes (tree
+// grown as it goes).
+//
+// Contexts need the entries one and two steps back along every axis: for the node of prefix p
+// at depth d, back[a][s - 1] is the node of depth d whose prefix is p - s e_a (a < d), or -1.
+// Every such prefix precedes p in C order, so its subtree is complete when p is visited.
 template <typename Side>
 class TreeWalk {
  public:
-  TreeWalk(int rank, const Coord& box, int32_t* q, Side& side) : rank_(rank), box_(box), q_(q), side_(side) {
-    int64_t size = 1;
-    for (int d = 0; d < rank; ++d) {
-      size *= box[d];
-      if (d < rank - 1) level_[d].assign(static_cast<size_t>(size), 0u);
-    }
-    int64_t s = 1;
-    for (int a = rank - 1; a >= 0; --a) {
-      stride_[a] = s;
-      s *= box[a];
-    }
-  }
-
-  // Fills the flag levels from q (encoding).
-  void build_levels() {
-    if (rank_ < 2) return;
-    const int last = rank_ - 1;
-    const int64_t lines = static_cast<int64_t>(level_[last - 1].size());
-    for (int64_t i = 0; i < lines; ++i) {
-      uint32_t m = 0;
-      for (int64_t k = 0; k < box_[last]; ++k) m = std::max(m, static_cast<uint32_t>(std::abs(q_[i * box_[last] + k])));
-      level_[last - 1][static_cast<size_t>(i)] = m;
-    }
-    for (int d = last - 2; d >= 0; --d) {
-      const int64_t n = static_cast<int64_t>(level_[d].size());
-      for (int64_t i = 0; i < n; ++i) {
-        uint32_t m = 0;
-        for (int64_t k = 0; k < box_[d + 1]; ++k) m = std::max(m, level_[d + 1][static_cast<size_t>(i * box_[d + 1] + k)]);
-        level_[d][static_cast<size_t>(i)] = m;
-      }
-    }
-  }
+  TreeWalk(CoefficientTree& tree, Side& side) : tree_(tree), rank_(tree.rank()), box_(tree.box()), side_(side) {}
 
   void run(CoefficientModels& m) {
     models_ = &m;
-    visit(0, 0);
+    Back back;
+    for (auto& b : back) b = {-1, -1};
+    tree_.set_max_abs(0, 0, visit(0, 0, back));
   }
 
  private:
-  // Codes the entries below `parent` at level d; returns their largest |q|.
-  uint32_t visit(int d, int64_t parent) {
-    uint32_t largest = 0;
+  using Back = std::array<std::array<int32_t, 2>, kMaxRank>;
+
+  // Codes what lies below `node` (depth d); returns its largest |q|.
+  uint32_t visit(int d, int32_t node, const Back& back) {
     if (side_.failed()) return 0;
-    if (d >= rank_ - 1 || d >= kMaxRank - 1) {  // the coefficients (d == rank - 1)
-      for (int64_t k = 0; k < box_[d]; ++k) {
-        k_[d] = k;
-        largest = std::max(largest, code_coefficient(parent * box_[d] + k));
-      }
-      return largest;
-    }
-    std::vector<uint32_t>& level = level_[d];
+    if (d >= rank_ - 1 || d >= kMaxRank - 1) return code_line(node, back);
+    uint32_t largest = 0;
+    Back child_back{};
     for (int64_t k = 0; k < box_[d]; ++k) {
       k_[d] = k;
-      const int64_t idx = parent * box_[d] + k;
-      // Invariant: the entries k - e_a (a <= d) of this level are complete.
+      // Invariant: the entries k - e_a (a <= d) of this depth are complete.
       uint32_t near = 0, far = 0;
-      int64_t level_stride = 1;
       int64_t l1 = 0;
       for (int a = d; a >= 0; --a) {
-        if (k_[a] >= 1) near += level[static_cast<size_t>(idx - level_stride)];
-        if (k_[a] >= 2) far += level[static_cast<size_t>(idx - 2 * level_stride)];
-        level_stride *= box_[a];
         l1 += k_[a];
+        if (a == d) {
+          if (k >= 1) near += tree_.max_abs(d + 1, tree_.child(d, node, k - 1));
+          if (k >= 2) far += tree_.max_abs(d + 1, tree_.child(d, node, k - 2));
+        } else {
+          near += tree_.max_abs(d + 1, tree_.child(d, back[a][0], k));
+          far += tree_.max_abs(d + 1, tree_.child(d, back[a][1], k));
+        }
       }
       const int band = static_cast<int>(std::min<int64_t>(l1, kSlabBands - 1));
       const int bn = std::min(bucket_of(near), kPairBuckets - 1), bf = std::min(bucket_of(far), kPairBuckets - 1);
-      const int f = side_.bit(models_->slab[d][band][bn][bf], level[static_cast<size_t>(idx)] != 0);
-      level[static_cast<size_t>(idx)] = f ? visit(d + 1, idx) : 0u;
-      largest = std::max(largest, level[static_cast<size_t>(idx)]);
+      int32_t c = tree_.child(d, node, k);
+      const int f = side_.bit(models_->slab[d][band][bn][bf], c >= 0);
+      if (!f) continue;
+      if (c < 0) c = tree_.add_child(d, node, k);
+      for (int a = 0; a < d; ++a) {
+        child_back[a] = {tree_.child(d, back[a][0], k), tree_.child(d, back[a][1], k)};
+      }
+      child_back[d] = {k >= 1 ? tree_.child(d, node, k - 1) : -1, k >= 2 ? tree_.child(d, node, k - 2) : -1};
+      const uint32_t m = visit(d + 1, c, child_back);
+      tree_.set_max_abs(d + 1, c, m);
+      largest = std::max(largest, m);
       if (side_.failed()) return 0;
     }
     return largest;
   }
 
-  // Returns |q[i]|.
-  uint32_t code_coefficient(int64_t i) {
-    uint32_t near = 0, far = 0;
-    int near_sign = 0, far_sign = 0;  // the first nonzero neighbour's sign: 0 none, 1 +, 2 -
-    int64_t l1 = 0;
-    for (int a = rank_ - 1; a >= 0; --a) {
-      l1 += k_[a];
-      if (k_[a] >= 1) {
-        const int32_t v = q_[i - stride_[a]];
-        near += static_cast<uint32_t>(std::abs(v));
-        if (near_sign == 0 && v != 0) near_sign = v > 0 ? 1 : 2;
-        if (k_[a] >= 2) {
-          const int32_t w = q_[i - 2 * stride_[a]];
-          far += static_cast<uint32_t>(std::abs(w));
-          if (far_sign == 0 && w != 0) far_sign = w > 0 ? 1 : 2;
+  // Codes the coefficients of line `line`; returns their largest |q|.
+  uint32_t code_line(int32_t line, const Back& back) {
+    const int last = rank_ - 1;
+    std::span<int32_t> q = tree_.line(line);
+    // The neighbouring lines' values (nullptr when that line is all zero).
+    const int32_t* back_line[kMaxRank][2] = {};
+    int64_t prefix_l1 = 0;
+    for (int a = 0; a < last; ++a) {
+      prefix_l1 += k_[a];
+      for (int s = 0; s < 2; ++s) back_line[a][s] = back[a][s] >= 0 ? tree_.line(back[a][s]).data() : nullptr;
+    }
+    uint32_t largest = 0;
+    for (int64_t k = 0; k < box_[last]; ++k) {
+      uint32_t near = 0, far = 0;
+      int near_sign = 0, far_sign = 0;  // the first nonzero neighbour's sign: 0 none, 1 +, 2 -
+      auto look = [&](int32_t v, uint32_t* sum, int* sign) {
+        *sum += static_cast<uint32_t>(std::abs(v));
+        if (*sign == 0 && v != 0) *sign = v > 0 ? 1 : 2;
+      };
+      if (k >= 1) {
+        look(q[static_cast<size_t>(k - 1)], &near, &near_sign);
+        if (k >= 2) look(q[static_cast<size_t>(k - 2)], &far, &far_sign);
+      }
+      for (int a = last - 1; a >= 0; --a) {
+        if (k_[a] >= 1) {
+          look(back_line[a][0] ? back_line[a][0][k] : 0, &near, &near_sign);
+          if (k_[a] >= 2) look(back_line[a][1] ? back_line[a][1][k] : 0, &far, &far_sign);
         }
       }
+      const int band = static_cast<int>(std::min<int64_t>(prefix_l1 + k, kBands - 1));
+      const int32_t v = q[static_cast<size_t>(k)];
+      const int bn = std::min(bucket_of(near), kPairBuckets - 1), bf = std::min(bucket_of(far), kPairBuckets - 1);
+      if (!side_.bit(models_->nonzero[band][bn][bf], v != 0)) continue;
+      const bool negative = side_.bit(models_->negative[near_sign][far_sign], v < 0) != 0;
+      const uint32_t mag = side_.uint(models_->magnitude[bucket_of(near + 2 * far)][band_group(band)],
+                                      static_cast<uint32_t>(std::abs(v)) - 1) + 1;
+      q[static_cast<size_t>(k)] = negative ? -static_cast<int32_t>(mag) : static_cast<int32_t>(mag);
+      largest = std::max(largest, mag);
     }
-    const int band = static_cast<int>(std::min<int64_t>(l1, kBands - 1));
-    const int32_t v = q_[i];
-    const int bn = std::min(bucket_of(near), kPairBuckets - 1), bf = std::min(bucket_of(far), kPairBuckets - 1);
-    if (!side_.bit(models_->nonzero[band][bn][bf], v != 0)) return 0;
-    const bool negative = side_.bit(models_->negative[near_sign][far_sign], v < 0) != 0;
-    const uint32_t mag = side_.uint(models_->magnitude[bucket_of(near + 2 * far)][band_group(band)], static_cast<uint32_t>(std::abs(v)) - 1) + 1;
-    q_[i] = negative ? -static_cast<int32_t>(mag) : static_cast<int32_t>(mag);
-    return mag;
+    return largest;
   }
 
+  CoefficientTree& tree_;
   int rank_;
   Coord box_;
-  int32_t* q_;
   Side& side_;
   CoefficientModels* models_ = nullptr;
-  Coord stride_{};
   Coord k_{};
-  std::vector<uint32_t> level_[kMaxRank];  // the largest |q| below each prefix
 };
 
 }  // namespace
 
-void encode_coefficients(int rank, const Coord& box, std::span<const int32_t> q, std::vector<uint8_t>* out) {
+void encode_coefficients(const CoefficientTree& tree, std::vector<uint8_t>* out) {
   auto models = std::make_unique<CoefficientModels>();
   EncodeSide side(out);
-  // The walk only reads q when encoding.
-  TreeWalk<EncodeSide> walk(rank, box, const_cast<int32_t*>(q.data()), side);
-  walk.build_levels();
+  // The walk only reads the tree when encoding.
+  TreeWalk<EncodeSide> walk(const_cast<CoefficientTree&>(tree), side);
   walk.run(*models);
   side.finish();
 }
 
-Status decode_coefficients(int rank, const Coord& box, std::span<const uint8_t> in, std::span<int32_t> q) {
+Status decode_coefficients(int rank, const Coord& box, std::span<const uint8_t> in, CoefficientTree* tree) {
   auto models = std::make_unique<CoefficientModels>();
-  std::fill(q.begin(), q.end(), 0);
+  tree->reset(rank, box);
   DecodeSide side(in);
-  TreeWalk<DecodeSide> walk(rank, box, q.data(), side);
+  TreeWalk<DecodeSide> walk(*tree, side);
   walk.run(*models);
   if (side.failed()) return Status::corruption("field block coefficients: truncated or out of range");
   return Status::ok();

@@ -16,16 +16,17 @@
 #include <span>
 #include <vector>
 
+#include "codec/coefficient_tree.h"
 #include "cspz/grid.h"
 #include "cspz/status.h"
 
 namespace cspz::detail {
 
-// Appends the coded coefficients of the dense C-order box of shape `box` to *out.
-void encode_coefficients(int rank, const Coord& box, std::span<const int32_t> q, std::vector<uint8_t>* out);
+// Appends the coded coefficients of `tree` to *out.
+void encode_coefficients(const CoefficientTree& tree, std::vector<uint8_t>* out);
 
-// Decodes what encode_coefficients wrote for the same rank and box into q (box voxels).
+// Decodes what encode_coefficients wrote for a tree of the same rank and box into *tree.
 // A corruption error when the input is too short or a magnitude overflows.
-Status decode_coefficients(int rank, const Coord& box, std::span<const uint8_t> in, std::span<int32_t> q);
+Status decode_coefficients(int rank, const Coord& box, std::span<const uint8_t> in, CoefficientTree* tree);
 
 }  // namespace cspz::detail

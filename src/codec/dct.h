@@ -3,9 +3,9 @@
 //
 // Along one axis of length N:   X[k] = s(k) * sum_n x[n] * cos(pi * (n + 1/2) * k / N),
 // s(0) = sqrt(1/N), s(k > 0) = sqrt(2/N); the inverse is x[n] = sum_k X[k] * C[k][n] with the
-// same matrix C, transposed. The inverse may be "pruned": when only the coefficients in the box
-// [0, K_a) per axis are nonzero, it reads just that box and costs about prod(N) * K_last per
-// voxel instead of prod(N) * N per axis.
+// same matrix C, transposed. The inverse may be "pruned" to a box [0, K_a) of coefficients.
+// The codec decodes with dct_inverse_tree (tree_inverse.h), which prunes to the nonzero
+// coefficients themselves; this dense inverse is its reference in the tests.
 #pragma once
 
 #include <cstdint>

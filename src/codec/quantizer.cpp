@@ -48,11 +48,4 @@ bool quantize(const QuantizerShape& qs, int rank, const Coord& shape, std::span<
   return fits;
 }
 
-void dequantize(const QuantizerShape& qs, int rank, const Coord& box, std::span<const int32_t> q, float step,
-                std::span<float> coefs) {
-  for_each_weight(qs, rank, box, [&](int64_t i, const Coord&, double w) {
-    coefs[static_cast<size_t>(i)] = dequantized_value(q[static_cast<size_t>(i)], step, w);
-  });
-}
-
 }  // namespace cspz::detail

@@ -49,8 +49,4 @@ inline float dequantized_value(int32_t q, float step, double weight) {
   return q == 0 ? 0.0f : static_cast<float>(q) * (step * static_cast<float>(weight));
 }
 
-// coefs[i] = dequantized_value(q[i], step, weight(i)) over the dense box `box`, in float (the decoder's values).
-void dequantize(const QuantizerShape& qs, int rank, const Coord& box, std::span<const int32_t> q, float step,
-                std::span<float> coefs);
-
 }  // namespace cspz::detail

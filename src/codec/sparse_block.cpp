@@ -15,11 +15,9 @@ void SparseBlock::assign(const QuantizerShape& qs, int rank, const Coord& shape,
   if (kind_ == BlockKind::kRaw) raw_ = block.raw;
   if (kind_ != BlockKind::kCoefficients) return;
   for (int a = 0; a < rank; ++a) matrix_[a] = dct_matrix_double(shape[a]);
-  for_each_weight(qs, rank, block.box, [&](int64_t i, const Coord& k, double w) {
-    const int32_t v = block.q[static_cast<size_t>(i)];
-    if (v == 0) return;
+  block.q.for_each_nonzero([&](const Coord& k, int32_t v) {
     for (int a = 0; a < rank; ++a) index_.push_back(static_cast<int32_t>(k[a]));
-    value_.push_back(dequantized_value(v, block.step, w));
+    value_.push_back(dequantized_value(v, block.step, frequency_weight(qs, rank, k)));
   });
 }
 

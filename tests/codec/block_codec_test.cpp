@@ -28,6 +28,37 @@ int64_t voxels(int rank, const Coord& s) {
   return n;
 }
 
+// The dense C-order box of a tree's coefficients.
+std::vector<int32_t> dense_of(const CoefficientTree& tree) {
+  const int rank = tree.rank();
+  std::vector<int32_t> q(static_cast<size_t>(voxels(rank, tree.box())), 0);
+  tree.for_each_nonzero([&](const Coord& k, int32_t v) {
+    int64_t flat = 0;
+    for (int a = 0; a < rank; ++a) flat = flat * tree.box()[a] + k[a];
+    q[static_cast<size_t>(flat)] = v;
+  });
+  return q;
+}
+
+TEST(CoefficientTree, KeepsExactlyTheNonzeroCoefficientsOfTheBox) {
+  // A 3 x 4 x 5 array of which the box 2 x 3 x 4 is read; the tree holds only nonzero lines.
+  const Coord shape = shape_of({3, 4, 5}), box = shape_of({2, 3, 4});
+  std::vector<int32_t> full(60, 0);
+  full[(0 * 4 + 1) * 5 + 2] = 7;
+  full[(1 * 4 + 2) * 5 + 0] = -3;
+  full[(1 * 4 + 2) * 5 + 4] = 9;   // outside the box (k_2 = 4)
+  full[(2 * 4 + 0) * 5 + 0] = 5;   // outside the box (k_0 = 2)
+  CoefficientTree tree;
+  tree.assign_dense(3, box, shape, full);
+  EXPECT_EQ(tree.line_count(), 2);
+  EXPECT_EQ(tree.node_count(1), 2);
+  EXPECT_EQ(tree.max_abs(0, 0), 7u);
+  std::vector<int32_t> want(24, 0);
+  want[(0 * 3 + 1) * 4 + 2] = 7;
+  want[(1 * 3 + 2) * 4 + 0] = -3;
+  EXPECT_EQ(dense_of(tree), want);
+}
+
 TEST(CoefficientCoder, RoundTripsSparseAndDenseMagnitudes) {
   std::mt19937 rng(3);
   for (int rank : {1, 3, 6}) {
@@ -40,14 +71,17 @@ TEST(CoefficientCoder, RoundTripsSparseAndDenseMagnitudes) {
       v = r == 0 ? 0 : (r == 1 ? mag(rng) : -mag(rng) * 1000);
     }
     q[0] = 1 << 29;
+    CoefficientTree tree;
+    tree.assign_dense(rank, box, box, q);
+    ASSERT_EQ(dense_of(tree), q);
     std::vector<uint8_t> bytes;
-    encode_coefficients(rank, box, q, &bytes);
-    std::vector<int32_t> back(q.size(), 7);
-    ASSERT_TRUE(decode_coefficients(rank, box, bytes, back).is_ok());
-    EXPECT_EQ(back, q);
-    // Cut short: either an error or (when the cut falls in the flush) the same values.
+    encode_coefficients(tree, &bytes);
+    CoefficientTree back;
+    ASSERT_TRUE(decode_coefficients(rank, box, bytes, &back).is_ok());
+    EXPECT_EQ(dense_of(back), q);
+    // Cut short: an error.
     bytes.resize(bytes.size() / 2);
-    EXPECT_FALSE(decode_coefficients(rank, box, bytes, back).is_ok());
+    EXPECT_FALSE(decode_coefficients(rank, box, bytes, &back).is_ok());
   }
 }
 

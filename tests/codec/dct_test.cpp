@@ -1,4 +1,5 @@
-// The separable DCT against a direct O(N^2) sum of cosines and against FFTW's REDFT10.
+// The separable DCT against a direct O(N^2) sum of cosines and against FFTW's REDFT10, and the
+// inverse over a coefficient tree against the dense inverse.
 #include <fftw3.h>
 #include <gtest/gtest.h>
 
@@ -7,7 +8,9 @@
 #include <random>
 #include <vector>
 
+#include "codec/coefficient_tree.h"
 #include "codec/dct.h"
+#include "codec/tree_inverse.h"
 
 namespace cspz::detail {
 namespace {
@@ -199,6 +202,49 @@ TEST(Dct, PrunedInverseEqualsFullInverseOfZeroPaddedBox) {
   dct_inverse<double>(s.rank, s.shape, s.shape, padded, want, scratch);
   dct_inverse<double>(s.rank, s.shape, box, coefs, got, scratch);
   expect_close(got, want, 1e-14, "pruned");
+}
+
+// The inverse over the coefficient tree equals the dense inverse of the same coefficients
+// (zero outside the tree), plus the offset: on every rank, with sparse and dense trees, on
+// shapes that run every stage on whole slabs and on shapes whose last stages run on tiles
+// (including a last, narrower tile).
+TEST(Dct, TreeInverseEqualsDenseInverse) {
+  std::vector<Shape> shapes = test_shapes();
+  for (auto dims : std::vector<std::vector<int64_t>>{{3, 100}, {9, 10, 11}, {6, 7, 8, 9}, {3, 4, 5, 6, 7}, {5, 4, 3, 19, 19}}) {
+    shapes.push_back(make_shape(dims));
+  }
+  std::mt19937 rng(11);
+  for (const Shape& s : shapes) {
+    for (int density : {5, 60}) {
+      SCOPED_TRACE(testing::Message() << "rank " << s.rank << " size " << s.size() << " density " << density);
+      Coord box = s.shape;
+      for (int a = 0; a < s.rank; ++a) box[a] = 1 + static_cast<int64_t>(rng() % static_cast<unsigned>(s.shape[a]));
+      // q over the whole shape, nonzero only inside the box; the tree reads the box.
+      std::vector<int32_t> q(static_cast<size_t>(s.size()), 0);
+      std::vector<double> coefs(q.size(), 0.0);
+      for (int64_t i = 0; i < s.size(); ++i) {
+        const Coord k = unflatten(s, i);
+        bool inside = true;
+        for (int a = 0; a < s.rank; ++a) inside = inside && k[a] < box[a];
+        if (!inside || static_cast<int>(rng() % 100) >= density) continue;
+        q[static_cast<size_t>(i)] = static_cast<int32_t>(rng() % 2001) - 1000;
+      }
+      q[0] = 17;  // at least one nonzero
+      const float step = 0.01f;
+      for (size_t i = 0; i < q.size(); ++i) coefs[i] = static_cast<double>(static_cast<float>(q[i]) * step);
+      CoefficientTree tree;
+      tree.assign_dense(s.rank, box, s.shape, q);
+      std::vector<float> line_values(tree.values().size());
+      for (size_t i = 0; i < line_values.size(); ++i) line_values[i] = static_cast<float>(tree.values()[i]) * step;
+      std::vector<double> want(q.size()), scratch(q.size());
+      dct_inverse<double>(s.rank, s.shape, s.shape, coefs, want, scratch);
+      for (double& v : want) v += 0.5;
+      std::vector<float> got(q.size(), -99.0f);
+      TreeInverseScratch ts;
+      dct_inverse_tree(s.shape, tree, line_values, 0.5f, got, &ts);
+      expect_close({got.begin(), got.end()}, want, 1e-5, "tree inverse");
+    }
+  }
 }
 
 }  // namespace
