@@ -13,11 +13,12 @@ namespace cspz::detail {
 
 namespace {
 
-constexpr int kBands = 13;
+constexpr int kBands = 14;  // |k|_1 up to 11, then 12 + its parity
 constexpr int kBuckets = 9;
 constexpr int kBandGroups = 3;
 constexpr int kPairBuckets = 6;
 constexpr int kSlabBands = 13;
+constexpr int kMirrorAxes = 4;  // swaps (a, a + 1) with a < 3 have their own models; the rest share
 
 int bucket_of(uint32_t v) {
   if (v <= 2) return static_cast<int>(v);
@@ -27,11 +28,24 @@ int bucket_of(uint32_t v) {
 
 int band_group(int band) { return band < 4 ? 0 : (band < 8 ? 1 : 2); }
 
+constexpr uint32_t kMaxMagnitude = 1073741823u;  // the quantiser's bound on |q|
+
 struct CoefficientModels {
+  // Tree flags: without a mirror (level, band, near, far), with one (level, mirror flag, near).
   AdaptiveBit slab[kMaxRank][kSlabBands][kPairBuckets][kPairBuckets];
+  AdaptiveBit slab_mirror[kMaxRank][2][3];
+  // Coefficients without a mirror, or against an empty one.
   AdaptiveBit nonzero[kBands][kPairBuckets][kPairBuckets];
+  AdaptiveBit nonzero_mirror0[kBands][2][kPairBuckets];
   AdaptiveBit negative[3][3];
   AdaptiveUIntModel magnitude[kBuckets][kBandGroups];
+  // Coefficients against a nonzero mirror m, by the bucket of |m|.
+  AdaptiveBit mirror_equal[kMirrorAxes][kBuckets];
+  AdaptiveBit mirror_zero[kBuckets];
+  AdaptiveBit mirror_flipped[kBuckets];
+  AdaptiveUIntModel magnitude_mirror[kBuckets];  // |q| - 1 when the sign differs
+  AdaptiveBit mirror_above[kBuckets];
+  AdaptiveUIntModel mirror_delta[2][kBuckets];   // above: |q| - |m| - 1; below: |m| - |q| - 1
 };
 
 class EncodeSide {
@@ -46,6 +60,7 @@ class EncodeSide {
     return value;
   }
   bool failed() const { return false; }
+  void fail() {}
   void finish() { enc_.finish(); }
 
  private:
@@ -58,10 +73,11 @@ class DecodeSide {
   int bit(AdaptiveBit& m, int) { return dec_.decode(m); }
   uint32_t uint(AdaptiveUIntModel& m, uint32_t) {
     uint32_t v = 0;
-    if (!m.decode(dec_, &v) || v >= 1073741823u) failed_ = true;
+    if (!m.decode(dec_, &v) || v >= kMaxMagnitude) failed_ = true;
     return failed_ ? 0 : v;
   }
   bool failed() const { return failed_ || dec_.overrun(); }
+  void fail() { failed_ = true; }
 
  private:
   BinaryRangeDecoder dec_;
@@ -95,11 +111,30 @@ class TreeWalk {
   // Codes what lies below `node` (depth d); returns its largest |q|.
   uint32_t visit(int d, int32_t node, const Back& back) {
     if (side_.failed()) return 0;
+    path_[d] = node;
     if (d >= rank_ - 1 || d >= kMaxRank - 1) return code_line(node, back);
     uint32_t largest = 0;
     Back child_back{};
+    // The mirrors of the children: below the parent prefix with two adjacent digits swapped
+    // (the first a with k_a > k_{a+1}, a + 1 < d), or else the child with digits d - 1 and d
+    // swapped when k_{d-1} > k.
+    int mirror_axis = -1;
+    int32_t mirror_parent = -1;
+    for (int a = 0; a + 1 < d && mirror_axis < 0; ++a) {
+      if (k_[a] > k_[a + 1]) {
+        mirror_axis = a;
+        mirror_parent = swapped_node(a, d);
+      }
+    }
     for (int64_t k = 0; k < box_[d]; ++k) {
       k_[d] = k;
+      int mirror = 0;  // 0: no mirror, 1: the mirror is empty, 2: it holds a nonzero coefficient
+      if (mirror_axis >= 0) {
+        mirror = tree_.child(d, mirror_parent, k) >= 0 ? 2 : 1;
+      } else if (d >= 1 && k_[d - 1] > k) {
+        const int32_t m = k_[d - 1] < box_[d] ? tree_.child(d, tree_.child(d - 1, path_[d - 1], k), k_[d - 1]) : -1;
+        mirror = m >= 0 ? 2 : 1;
+      }
       // Invariant: the entries k - e_a (a <= d) of this depth are complete.
       uint32_t near = 0, far = 0;
       int64_t l1 = 0;
@@ -116,7 +151,8 @@ class TreeWalk {
       const int band = static_cast<int>(std::min<int64_t>(l1, kSlabBands - 1));
       const int bn = std::min(bucket_of(near), kPairBuckets - 1), bf = std::min(bucket_of(far), kPairBuckets - 1);
       int32_t c = tree_.child(d, node, k);
-      const int f = side_.bit(models_->slab[d][band][bn][bf], c >= 0);
+      AdaptiveBit& flag = mirror == 0 ? models_->slab[d][band][bn][bf] : models_->slab_mirror[d][mirror - 1][std::min(bn, 2)];
+      const int f = side_.bit(flag, c >= 0);
       if (!f) continue;
       if (c < 0) c = tree_.add_child(d, node, k);
       for (int a = 0; a < d; ++a) {
@@ -131,6 +167,16 @@ class TreeWalk {
     return largest;
   }
 
+  // The node of depth `depth` whose prefix is the current k_0..k_{depth-1} with digits a and
+  // a + 1 swapped (it precedes in C order when k_a > k_{a+1}), or -1. REQUIRES: a + 1 < depth.
+  int32_t swapped_node(int a, int depth) const {
+    if (k_[a] >= box_[a + 1]) return -1;
+    int32_t node = tree_.child(a, path_[a], k_[a + 1]);
+    node = tree_.child(a + 1, node, k_[a]);
+    for (int d = a + 2; d < depth && node >= 0; ++d) node = tree_.child(d, node, k_[d]);
+    return node;
+  }
+
   // Codes the coefficients of line `line`; returns their largest |q|.
   uint32_t code_line(int32_t line, const Back& back) {
     const int last = rank_ - 1;
@@ -142,13 +188,71 @@ class TreeWalk {
       prefix_l1 += k_[a];
       for (int s = 0; s < 2; ++s) back_line[a][s] = back[a][s] >= 0 ? tree_.line(back[a][s]).data() : nullptr;
     }
+    // The mirror: the coefficient with two adjacent digits swapped (the first a with
+    // k_a > k_{a+1}), already coded; smooth fields of similar joints make it often equal.
+    int mirror_axis = -1;
+    const int32_t* mirror_line = nullptr;
+    for (int a = 0; a + 1 < last && mirror_axis < 0; ++a) {
+      if (k_[a] > k_[a + 1]) {
+        mirror_axis = a;
+        const int32_t l = swapped_node(a, last);
+        mirror_line = l >= 0 ? tree_.line(l).data() : nullptr;
+      }
+    }
     uint32_t largest = 0;
     for (int64_t k = 0; k < box_[last]; ++k) {
+      // The mirror of this coefficient: from the line mirror above, or (axes last-1, last)
+      // the coefficient k_{last-1} of the sibling line with digit k.
+      int axis = mirror_axis;
+      int32_t mirror = 0;
+      if (axis >= 0) {
+        mirror = mirror_line ? mirror_line[k] : 0;
+      } else if (last >= 1 && k_[last - 1] > k) {
+        axis = last - 1;
+        if (k_[last - 1] < box_[last]) {
+          const int32_t l = tree_.child(last - 1, path_[last - 1], k);
+          mirror = l >= 0 ? tree_.line(l)[static_cast<size_t>(k_[last - 1])] : 0;
+        }
+      }
+      const int32_t v = q[static_cast<size_t>(k)];
+      const uint32_t mirror_abs = static_cast<uint32_t>(std::abs(mirror));
+      if (axis >= 0 && mirror != 0 &&
+          side_.bit(models_->mirror_equal[std::min(axis, kMirrorAxes - 1)][bucket_of(mirror_abs)], v == mirror)) {
+        q[static_cast<size_t>(k)] = mirror;
+        largest = std::max(largest, mirror_abs);
+        continue;
+      }
+      if (axis >= 0 && mirror != 0) {  // q != mirror: zero, the other sign, or another magnitude
+        const int mb = bucket_of(mirror_abs);
+        if (side_.bit(models_->mirror_zero[mb], v == 0)) continue;
+        const bool flipped = side_.bit(models_->mirror_flipped[mb], (v < 0) != (mirror < 0)) != 0;
+        const bool negative = flipped != (mirror < 0);
+        uint32_t mag = 0;
+        if (flipped) {
+          mag = side_.uint(models_->magnitude_mirror[mb], static_cast<uint32_t>(std::abs(v)) - 1) + 1;
+        } else {
+          const uint32_t va = static_cast<uint32_t>(std::abs(v));
+          const bool above = side_.bit(models_->mirror_above[mb], va > mirror_abs) != 0;
+          if (above) {
+            mag = mirror_abs + 1 + side_.uint(models_->mirror_delta[0][mb], va - mirror_abs - 1);
+          } else {
+            const uint32_t d = side_.uint(models_->mirror_delta[1][mb], mirror_abs - va - 1) + 1;
+            mag = d >= mirror_abs ? 0 : mirror_abs - d;
+          }
+        }
+        if (mag == 0 || mag > kMaxMagnitude) {  // only corrupt input gets here
+          side_.fail();
+          mag = 1;
+        }
+        q[static_cast<size_t>(k)] = negative ? -static_cast<int32_t>(mag) : static_cast<int32_t>(mag);
+        largest = std::max(largest, mag);
+        continue;
+      }
       uint32_t near = 0, far = 0;
       int near_sign = 0, far_sign = 0;  // the first nonzero neighbour's sign: 0 none, 1 +, 2 -
-      auto look = [&](int32_t v, uint32_t* sum, int* sign) {
-        *sum += static_cast<uint32_t>(std::abs(v));
-        if (*sign == 0 && v != 0) *sign = v > 0 ? 1 : 2;
+      auto look = [&](int32_t x, uint32_t* sum, int* sign) {
+        *sum += static_cast<uint32_t>(std::abs(x));
+        if (*sign == 0 && x != 0) *sign = x > 0 ? 1 : 2;
       };
       if (k >= 1) {
         look(q[static_cast<size_t>(k - 1)], &near, &near_sign);
@@ -160,10 +264,12 @@ class TreeWalk {
           if (k_[a] >= 2) look(back_line[a][1] ? back_line[a][1][k] : 0, &far, &far_sign);
         }
       }
-      const int band = static_cast<int>(std::min<int64_t>(prefix_l1 + k, kBands - 1));
-      const int32_t v = q[static_cast<size_t>(k)];
+      const int64_t l1 = prefix_l1 + k;
+      const int band = static_cast<int>(l1 < kBands - 2 ? l1 : kBands - 2 + (l1 & 1));
       const int bn = std::min(bucket_of(near), kPairBuckets - 1), bf = std::min(bucket_of(far), kPairBuckets - 1);
-      if (!side_.bit(models_->nonzero[band][bn][bf], v != 0)) continue;
+      AdaptiveBit& nonzero =
+          axis < 0 ? models_->nonzero[band][bn][bf] : models_->nonzero_mirror0[band][std::min(bn, 1)][bf];
+      if (!side_.bit(nonzero, v != 0)) continue;
       const bool negative = side_.bit(models_->negative[near_sign][far_sign], v < 0) != 0;
       const uint32_t mag = side_.uint(models_->magnitude[bucket_of(near + 2 * far)][band_group(band)],
                                       static_cast<uint32_t>(std::abs(v)) - 1) + 1;
@@ -179,6 +285,7 @@ class TreeWalk {
   Side& side_;
   CoefficientModels* models_ = nullptr;
   Coord k_{};
+  std::array<int32_t, kMaxRank> path_{};  // the nodes of the current prefix, by depth
 };
 
 }  // namespace

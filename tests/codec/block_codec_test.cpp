@@ -2,6 +2,7 @@
 // every free voxel, and sparse evaluation against the block decode.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -82,6 +83,67 @@ TEST(CoefficientCoder, RoundTripsSparseAndDenseMagnitudes) {
     // Cut short: an error.
     bytes.resize(bytes.size() / 2);
     EXPECT_FALSE(decode_coefficients(rank, box, bytes, &back).is_ok());
+  }
+}
+
+// Coefficients that are symmetric under swaps of axes (the mirror contexts' case), with some
+// broken pairs: equal, negated, one larger or smaller, zeroed, and nonzero against a zero.
+TEST(CoefficientCoder, RoundTripsNearlySymmetricCoefficients) {
+  std::mt19937 rng(5);
+  for (int rank : {2, 3, 5, 6}) {
+    SCOPED_TRACE(testing::Message() << "rank " << rank);
+    const int64_t edge = rank <= 3 ? 9 : 5;
+    Coord box = shape_of(std::vector<int64_t>(static_cast<size_t>(rank), edge));
+    box[rank - 1] = edge - 1;  // one axis shorter: some mirrors fall outside the box
+    const int64_t n = voxels(rank, box);
+    // The value of a sorted index, so that every permutation of k shares it.
+    const Coord cube = shape_of(std::vector<int64_t>(static_cast<size_t>(rank), edge));
+    std::vector<int32_t> by_sorted(static_cast<size_t>(voxels(rank, cube)));
+    std::geometric_distribution<int> mag(0.2);
+    for (auto& v : by_sorted) v = (rng() % 3 == 0) ? 0 : (mag(rng) + 1) * (rng() % 2 ? 1 : -1);
+    std::vector<int32_t> q(static_cast<size_t>(n)), symmetric(q.size());
+    for (int64_t i = 0; i < n; ++i) {
+      Coord k{};
+      int64_t r = i;
+      for (int a = rank - 1; a >= 0; --a) {
+        k[a] = r % box[a];
+        r /= box[a];
+      }
+      std::vector<int64_t> sorted(k.begin(), k.begin() + rank);
+      std::sort(sorted.begin(), sorted.end());
+      int64_t flat = 0;
+      for (int64_t d : sorted) flat = flat * edge + d;
+      int32_t v = by_sorted[static_cast<size_t>(flat)];
+      symmetric[static_cast<size_t>(i)] = v;
+      switch (rng() % 12) {
+        case 0: v = -v; break;
+        case 1: v += 1; break;
+        case 2: v = v > 1 ? v - 1 : v + 3; break;
+        case 3: v = 0; break;
+        case 4: v = v == 0 ? 4 : v; break;
+        case 5: v *= 100; break;
+        default: break;
+      }
+      q[static_cast<size_t>(i)] = v;
+    }
+    CoefficientTree tree;
+    tree.assign_dense(rank, box, box, q);
+    std::vector<uint8_t> bytes;
+    encode_coefficients(tree, &bytes);
+    CoefficientTree back;
+    ASSERT_TRUE(decode_coefficients(rank, box, bytes, &back).is_ok());
+    EXPECT_EQ(dense_of(back), q);
+    bytes.resize(bytes.size() / 2);
+    EXPECT_FALSE(decode_coefficients(rank, box, bytes, &back).is_ok());
+    // The mirrors make the exactly symmetric array cheaper than its values in random places.
+    std::vector<int32_t> shuffled = symmetric;
+    std::shuffle(shuffled.begin(), shuffled.end(), rng);
+    std::vector<uint8_t> sym_bytes, shuffled_bytes;
+    tree.assign_dense(rank, box, box, symmetric);
+    encode_coefficients(tree, &sym_bytes);
+    tree.assign_dense(rank, box, box, shuffled);
+    encode_coefficients(tree, &shuffled_bytes);
+    EXPECT_LT((rank >= 5 ? 2 : 1) * sym_bytes.size(), shuffled_bytes.size()) << sym_bytes.size() << " vs " << shuffled_bytes.size();
   }
 }
 
