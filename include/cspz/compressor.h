@@ -24,8 +24,8 @@ namespace cspz {
 
 // The field codec's name and bitstream version, kept apart from the library version.
 inline constexpr const char* kDctCodecName = "dct";
-// 2: blocks decode through the coefficient tree (tree_inverse), whose float sums differ from
-// version 1's dense passes in rounding, so a version-1 stream's verified bound is not carried over.
+// 2: mirror contexts in the coefficient stream, and blocks decoded through the coefficient tree
+// (whose float sums differ from version 1's dense passes in rounding). doc/codec.md.
 inline constexpr int kDctCodecVersion = 2;
 
 enum class RateMode {
