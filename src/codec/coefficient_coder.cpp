@@ -50,7 +50,7 @@ struct CoefficientModels {
 
 class EncodeSide {
  public:
-  explicit EncodeSide(std::vector<uint8_t>* out) : enc_(out) {}
+  explicit EncodeSide(BinaryRangeEncoder* enc) : enc_(*enc) {}
   int bit(AdaptiveBit& m, int value) {
     enc_.encode(m, value);
     return value;
@@ -61,15 +61,14 @@ class EncodeSide {
   }
   bool failed() const { return false; }
   void fail() {}
-  void finish() { enc_.finish(); }
 
  private:
-  BinaryRangeEncoder enc_;
+  BinaryRangeEncoder& enc_;
 };
 
 class DecodeSide {
  public:
-  explicit DecodeSide(std::span<const uint8_t> in) : dec_(in) {}
+  explicit DecodeSide(BinaryRangeDecoder* dec) : dec_(*dec) {}
   int bit(AdaptiveBit& m, int) { return dec_.decode(m); }
   uint32_t uint(AdaptiveUIntModel& m, uint32_t) {
     uint32_t v = 0;
@@ -80,7 +79,7 @@ class DecodeSide {
   void fail() { failed_ = true; }
 
  private:
-  BinaryRangeDecoder dec_;
+  BinaryRangeDecoder& dec_;
   bool failed_ = false;
 };
 
@@ -96,7 +95,8 @@ class DecodeSide {
 template <typename Side>
 class TreeWalk {
  public:
-  TreeWalk(CoefficientTree& tree, Side& side) : tree_(tree), rank_(tree.rank()), box_(tree.box()), side_(side) {}
+  TreeWalk(CoefficientTree& tree, Side& side, bool mirrors)
+      : tree_(tree), rank_(tree.rank()), box_(tree.box()), side_(side), mirrors_(mirrors) {}
 
   void run(CoefficientModels& m) {
     models_ = &m;
@@ -120,7 +120,7 @@ class TreeWalk {
     // swapped when k_{d-1} > k.
     int mirror_axis = -1;
     int32_t mirror_parent = -1;
-    for (int a = 0; a + 1 < d && mirror_axis < 0; ++a) {
+    for (int a = 0; mirrors_ && a + 1 < d && mirror_axis < 0; ++a) {
       if (k_[a] > k_[a + 1]) {
         mirror_axis = a;
         mirror_parent = swapped_node(a, d);
@@ -131,7 +131,7 @@ class TreeWalk {
       int mirror = 0;  // 0: no mirror, 1: the mirror is empty, 2: it holds a nonzero coefficient
       if (mirror_axis >= 0) {
         mirror = tree_.child(d, mirror_parent, k) >= 0 ? 2 : 1;
-      } else if (d >= 1 && k_[d - 1] > k) {
+      } else if (mirrors_ && d >= 1 && k_[d - 1] > k) {
         const int32_t m = k_[d - 1] < box_[d] ? tree_.child(d, tree_.child(d - 1, path_[d - 1], k), k_[d - 1]) : -1;
         mirror = m >= 0 ? 2 : 1;
       }
@@ -192,7 +192,7 @@ class TreeWalk {
     // k_a > k_{a+1}), already coded; smooth fields of similar joints make it often equal.
     int mirror_axis = -1;
     const int32_t* mirror_line = nullptr;
-    for (int a = 0; a + 1 < last && mirror_axis < 0; ++a) {
+    for (int a = 0; mirrors_ && a + 1 < last && mirror_axis < 0; ++a) {
       if (k_[a] > k_[a + 1]) {
         mirror_axis = a;
         const int32_t l = swapped_node(a, last);
@@ -207,7 +207,7 @@ class TreeWalk {
       int32_t mirror = 0;
       if (axis >= 0) {
         mirror = mirror_line ? mirror_line[k] : 0;
-      } else if (last >= 1 && k_[last - 1] > k) {
+      } else if (mirrors_ && last >= 1 && k_[last - 1] > k) {
         axis = last - 1;
         if (k_[last - 1] < box_[last]) {
           const int32_t l = tree_.child(last - 1, path_[last - 1], k);
@@ -283,6 +283,7 @@ class TreeWalk {
   int rank_;
   Coord box_;
   Side& side_;
+  bool mirrors_;
   CoefficientModels* models_ = nullptr;
   Coord k_{};
   std::array<int32_t, kMaxRank> path_{};  // the nodes of the current prefix, by depth
@@ -290,20 +291,37 @@ class TreeWalk {
 
 }  // namespace
 
-void encode_coefficients(const CoefficientTree& tree, std::vector<uint8_t>* out) {
+namespace {
+
+void encode_with(const CoefficientTree& tree, bool mirrors, std::vector<uint8_t>* out) {
   auto models = std::make_unique<CoefficientModels>();
-  EncodeSide side(out);
+  BinaryRangeEncoder enc(out);
+  enc.encode_raw(mirrors ? 1 : 0, 1);
+  EncodeSide side(&enc);
   // The walk only reads the tree when encoding.
-  TreeWalk<EncodeSide> walk(const_cast<CoefficientTree&>(tree), side);
+  TreeWalk<EncodeSide> walk(const_cast<CoefficientTree&>(tree), side, mirrors);
   walk.run(*models);
-  side.finish();
+  enc.finish();
+}
+
+}  // namespace
+
+void encode_coefficients(const CoefficientTree& tree, std::vector<uint8_t>* out) {
+  // Mirrors cost a little where the field has no symmetry: keep the smaller stream.
+  std::vector<uint8_t> with, without;
+  encode_with(tree, true, &with);
+  encode_with(tree, false, &without);
+  const std::vector<uint8_t>& best = with.size() <= without.size() ? with : without;
+  out->insert(out->end(), best.begin(), best.end());
 }
 
 Status decode_coefficients(int rank, const Coord& box, std::span<const uint8_t> in, CoefficientTree* tree) {
   auto models = std::make_unique<CoefficientModels>();
   tree->reset(rank, box);
-  DecodeSide side(in);
-  TreeWalk<DecodeSide> walk(*tree, side);
+  BinaryRangeDecoder dec(in);
+  const bool mirrors = dec.decode_raw(1) != 0;
+  DecodeSide side(&dec);
+  TreeWalk<DecodeSide> walk(*tree, side, mirrors);
   walk.run(*models);
   if (side.failed()) return Status::corruption("field block coefficients: truncated or out of range");
   return Status::ok();

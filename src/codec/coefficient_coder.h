@@ -13,6 +13,8 @@
 // in the context of the mirror's flag; a coefficient with a nonzero mirror m first codes
 // "q == m" (context: a, bucket of |m|), and when not, "q == 0", "sign differs from m's" and
 // then |q| - 1 (other sign) or "|q| > |m|" and the distance ||q| - |m|| - 1, per bucket of |m|.
+// The stream's first (equiprobable) bit says whether mirrors are used: the encoder codes the
+// block both ways and keeps the shorter, since they cost a little on fields without symmetry.
 //
 // Without a mirror (or against an empty one), a flag's context is (level, band, near bucket,
 // far bucket): band = min(|prefix|_1, 12) for tree flags, and |k|_1 up to 11 then 12 + its
