@@ -21,14 +21,18 @@ void BinaryRangeEncoder::shift_low() {
 }
 
 void BinaryRangeEncoder::encode(AdaptiveBit& model, int bit) {
-  const uint32_t bound = (range_ >> 16) * model.p0();
+  encode_with_p0(model.p0(), bit);
+  model.update(bit);
+}
+
+void BinaryRangeEncoder::encode_with_p0(uint32_t p0, int bit) {
+  const uint32_t bound = (range_ >> 16) * p0;
   if (bit) {
     low_ += bound;
     range_ -= bound;
   } else {
     range_ = bound;
   }
-  model.update(bit);
   while (range_ < kTop) {
     range_ <<= 8;
     shift_low();
@@ -55,7 +59,13 @@ BinaryRangeDecoder::BinaryRangeDecoder(std::span<const uint8_t> in) : in_(in) {
 }
 
 int BinaryRangeDecoder::decode(AdaptiveBit& model) {
-  const uint32_t bound = (range_ >> 16) * model.p0();
+  const int bit = decode_with_p0(model.p0());
+  model.update(bit);
+  return bit;
+}
+
+int BinaryRangeDecoder::decode_with_p0(uint32_t p0) {
+  const uint32_t bound = (range_ >> 16) * p0;
   int bit;
   if (code_ < bound) {
     range_ = bound;
@@ -65,7 +75,6 @@ int BinaryRangeDecoder::decode(AdaptiveBit& model) {
     range_ -= bound;
     bit = 1;
   }
-  model.update(bit);
   while (range_ < kTop) {
     range_ <<= 8;
     code_ = (code_ << 8) | next_byte();

@@ -19,6 +19,11 @@ namespace cspz::detail {
 class AdaptiveBit {
  public:
   explicit AdaptiveBit(int max_shift = 7) : max_shift_(static_cast<uint8_t>(max_shift)) {}
+  // A model that starts at P(bit = 0) = p0 / 2^16 as if it had already seen `seen` bits (so its
+  // rate starts at about 1/(seen+1); 255 or more: settled at 2^-max_shift).
+  // REQUIRES: p0 in [1, 65535], seen >= 0.
+  AdaptiveBit(int max_shift, uint32_t p0, int seen)
+      : p0_(p0 << 15), seen_(static_cast<uint8_t>(std::min(seen, 255))), max_shift_(static_cast<uint8_t>(max_shift)) {}
 
   // P(bit = 0) in units of 2^-16, in [1, 65535].
   uint32_t p0() const {
@@ -34,6 +39,8 @@ class AdaptiveBit {
     }
     if (seen_ < 255) ++seen_;
   }
+  // Bits seen so far, saturating at 255.
+  int seen() const { return seen_; }
 
  private:
   uint32_t p0_ = 1u << 30;  // P(0) in units of 2^-31
@@ -47,6 +54,8 @@ class BinaryRangeEncoder {
   explicit BinaryRangeEncoder(std::vector<uint8_t>* out) : out_(out) {}
 
   void encode(AdaptiveBit& model, int bit);
+  // One bit with P(bit = 0) = p0 / 2^16, from a model the caller keeps. REQUIRES: p0 in [1, 65535].
+  void encode_with_p0(uint32_t p0, int bit);
   // `nbits` (0..32) equiprobable bits of `value`, most significant first.
   void encode_raw(uint32_t value, int nbits);
   // Flushes the coder's state; no symbol may follow.
@@ -68,6 +77,8 @@ class BinaryRangeDecoder {
   explicit BinaryRangeDecoder(std::span<const uint8_t> in);
 
   int decode(AdaptiveBit& model);
+  // The inverse of BinaryRangeEncoder::encode_with_p0. REQUIRES: p0 in [1, 65535].
+  int decode_with_p0(uint32_t p0);
   uint32_t decode_raw(int nbits);
   // True when decoding needed bytes beyond the input: the input was corrupt or truncated.
   bool overrun() const { return overrun_; }

@@ -11,7 +11,9 @@ namespace cspz::detail {
 
 namespace {
 
-constexpr int kCodecVersion = 1;
+// Version 2: the mixing predictor (mixed_block_predictor.h) and a template of primary and
+// secondary offsets. Version 1 (one primed model per context) is no longer read.
+constexpr int kCodecVersion = 2;
 
 MaskBlockClass classify(std::span<const uint8_t> voxels) {
   const auto forbidden = std::count(voxels.begin(), voxels.end(), uint8_t{1});
@@ -30,7 +32,7 @@ std::vector<uint8_t> block_bytes_at(MaskScheme scheme, const MaskContextModel& m
   std::vector<uint8_t> out{static_cast<uint8_t>(cls)};
   if (cls != MaskBlockClass::kMixed) return out;
   if (scheme == MaskScheme::kConservative) out.push_back(static_cast<uint8_t>(level));
-  encode_mixed_block(model.tmpl, coarse_shape(rank, shape, level), coarse, model.models, &out);
+  encode_mixed_block(model.tmpl, coarse_shape(rank, shape, level), coarse, model.primary_p0, &out);
   return out;
 }
 
@@ -64,16 +66,16 @@ class CodedMaskDecoder final : public MaskSectionDecoder {
     }
     const std::string where = "mask block " + std::to_string(block);
     if (scheme_ == MaskScheme::kLossless) {
-      return decode_mixed_block(model_.tmpl, shape, bytes.subspan(1), model_.models, out).with_context(where);
+      return decode_mixed_block(model_.tmpl, shape, bytes.subspan(1), model_.primary_p0, out).with_context(where);
     }
     if (bytes.size() < 2 || bytes[1] > coarsest_level(tiling_.rank(), shape)) return Status::corruption(where + ": bad coarsening level");
     const int level = bytes[1];
-    if (level == 0) return decode_mixed_block(model_.tmpl, shape, bytes.subspan(2), model_.models, out).with_context(where);
+    if (level == 0) return decode_mixed_block(model_.tmpl, shape, bytes.subspan(2), model_.primary_p0, out).with_context(where);
     const Coord cshape = coarse_shape(tiling_.rank(), shape, level);
     int64_t cn = 1;
     for (int a = 0; a < tiling_.rank(); ++a) cn *= cshape[a];
     std::vector<uint8_t> coarse(static_cast<size_t>(cn));
-    CSPZ_RETURN_IF_ERROR(decode_mixed_block(model_.tmpl, cshape, bytes.subspan(2), model_.models, coarse).with_context(where));
+    CSPZ_RETURN_IF_ERROR(decode_mixed_block(model_.tmpl, cshape, bytes.subspan(2), model_.primary_p0, coarse).with_context(where));
     expand_block(tiling_.rank(), shape, level, coarse, out);
     return Status::ok();
   }
@@ -185,7 +187,9 @@ Result<std::unique_ptr<MaskSectionDecoder>> make_coded_mask_decoder(MaskScheme s
     return Status::corruption("mask metadata lacks codec_version");
   }
   if (metadata["codec_version"].get<int64_t>() != kCodecVersion) {
-    return Status::unsupported("mask codec version " + metadata["codec_version"].dump() + " is not supported (this build reads 1)");
+    const bool older = metadata["codec_version"].get<int64_t>() < kCodecVersion;
+    return Status::unsupported("mask codec version " + metadata["codec_version"].dump() + " is not supported (this build reads " +
+                               std::to_string(kCodecVersion) + (older ? "; compress the space again" : "") + ")");
   }
   if (!metadata.contains("rank") || metadata["rank"] != tiling.rank()) return Status::corruption("mask metadata rank differs from the tiling's");
   if (!metadata.contains("context")) return Status::corruption("mask metadata lacks its context model");

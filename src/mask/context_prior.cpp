@@ -1,5 +1,6 @@
 #include "mask/context_prior.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace cspz::detail {
@@ -10,18 +11,6 @@ namespace {
 constexpr uint32_t kEighthOctave[8] = {65536, 71468, 77936, 84990, 92682, 101070, 110218, 120194};
 
 uint32_t low_q1(int c) { return static_cast<uint32_t>((uint64_t{kEighthOctave[c % 8]} << (c / 8)) >> 16); }
-
-uint32_t q1_of(const AdaptiveBit& m) { return 65536u - m.p0(); }
-
-// True when a is closer to t than b, measured as the ratio max/min. All values are >= 1.
-bool closer(uint32_t a, uint32_t b, uint32_t t) {
-  const uint64_t amax = std::max(a, t), amin = std::min(a, t);
-  const uint64_t bmax = std::max(b, t), bmin = std::min(b, t);
-  return amax * bmin < bmax * amin;
-}
-
-constexpr int kMinPrimingSteps = 300;  // past the 255 updates after which the rate settles
-constexpr int kMaxPrimingSteps = 4000;
 
 }  // namespace
 
@@ -46,26 +35,11 @@ uint8_t prior_code_from_counts(uint64_t n0, uint64_t n1) {
   return best;
 }
 
-AdaptiveBit primed_model(uint8_t code) {
-  AdaptiveBit m(kMaskModelShift);
-  if (code == kPriorUnused) return m;
-  const uint32_t t = prior_code_q1(code);
-  for (int step = 0; step < kMaxPrimingSteps; ++step) {
-    const uint32_t q = q1_of(m);
-    if (step >= kMinPrimingSteps && 50 * uint64_t{std::max(q, t)} <= 51 * uint64_t{std::min(q, t)}) break;
-    AdaptiveBit after0 = m, after1 = m;
-    after0.update(0);
-    after1.update(1);
-    m = closer(q1_of(after0), q1_of(after1), t) ? after0 : after1;
-  }
-  return m;
-}
-
-std::vector<AdaptiveBit> primed_models(std::span<const uint8_t> codes) {
-  std::vector<AdaptiveBit> models;
-  models.reserve(codes.size());
-  for (uint8_t c : codes) models.push_back(primed_model(c));
-  return models;
+std::vector<uint16_t> prior_p0_of_codes(std::span<const uint8_t> codes) {
+  std::vector<uint16_t> p0;
+  p0.reserve(codes.size());
+  for (uint8_t c : codes) p0.push_back(c == kPriorUnused ? 0 : static_cast<uint16_t>(std::clamp(65536u - prior_code_q1(c), 1u, 65535u)));
+  return p0;
 }
 
 }  // namespace cspz::detail

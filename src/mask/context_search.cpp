@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <unordered_map>
 
 namespace cspz::detail {
 
@@ -92,25 +93,26 @@ MaskContextTemplate choose_mask_context_template(int rank, std::span<const MaskB
 
   MaskContextTemplate tmpl;
   tmpl.rank = rank;
-  std::vector<uint32_t> context(sample.size(), 0);
+  // Invariant: context_id[i] is a dense label of sample i's context under tmpl.offsets, and
+  // there are `ids` labels.
+  std::vector<uint32_t> context_id(sample.size(), 0);
+  uint32_t ids = 1;
   std::vector<bool> taken(pool.size(), false);
   std::vector<uint64_t> counts(2, 0);
   for (const SampledVoxel& sv : sample) ++counts[static_cast<size_t>(sv.bit)];
   double bits_now = conditional_bits(counts);
   int used_now = used_contexts(counts);
   const double scale = static_cast<double>(step) / 8.0;  // sample bits -> section bytes
+  auto neighbour_bit = [&](size_t i, size_t j) { return static_cast<uint32_t>((sample[i].neighbours[j / 64] >> (j % 64)) & 1u); };
+  bool primary_done = false;
   while (static_cast<int>(tmpl.offsets.size()) < kMaskTemplateMax) {
-    const int k = static_cast<int>(tmpl.offsets.size());
     double best_bits = bits_now;
     int best_used = used_now;
     int best = -1;
     for (size_t j = 0; j < pool.size(); ++j) {
       if (taken[j]) continue;
-      std::vector<uint64_t> c(size_t{4} << k, 0);
-      for (size_t i = 0; i < sample.size(); ++i) {
-        const uint32_t nb = static_cast<uint32_t>((sample[i].neighbours[j / 64] >> (j % 64)) & 1u);
-        ++c[2 * (context[i] | (nb << k)) + static_cast<size_t>(sample[i].bit)];
-      }
+      std::vector<uint64_t> c(size_t{4} * ids, 0);
+      for (size_t i = 0; i < sample.size(); ++i) ++c[4 * size_t{context_id[i]} + 2 * neighbour_bit(i, j) + static_cast<size_t>(sample[i].bit)];
       const double bits = conditional_bits(c);
       if (bits < best_bits) {
         best_bits = bits;
@@ -118,14 +120,21 @@ MaskContextTemplate choose_mask_context_template(int rank, std::span<const MaskB
         best = static_cast<int>(j);
       }
     }
-    // One prior byte per newly used context, about 4/3 of that once base64-coded in JSON.
-    if (best < 0 || (bits_now - best_bits) * scale <= (best_used - used_now) * 4.0 / 3.0) break;
-    taken[static_cast<size_t>(best)] = true;
-    tmpl.offsets.push_back(pool[static_cast<size_t>(best)]);
+    if (best < 0) break;
+    // A primary offset must pay for the prior bytes of the contexts it adds (one byte each,
+    // about 4/3 of that once base64-coded in JSON); secondary contexts store nothing.
+    if (!primary_done && (bits_now - best_bits) * scale <= (best_used - used_now) * 4.0 / 3.0) primary_done = true;
+    if (!primary_done && tmpl.primary == kMaskPrimaryMax) primary_done = true;
+    const auto j = static_cast<size_t>(best);
+    taken[j] = true;
+    tmpl.offsets.push_back(pool[j]);
+    if (!primary_done) tmpl.primary = static_cast<int>(tmpl.offsets.size());
+    std::unordered_map<uint32_t, uint32_t> relabel;
     for (size_t i = 0; i < sample.size(); ++i) {
-      const auto j = static_cast<size_t>(best);
-      context[i] |= static_cast<uint32_t>((sample[i].neighbours[j / 64] >> (j % 64)) & 1u) << k;
+      const uint32_t key = 2 * context_id[i] + neighbour_bit(i, j);
+      context_id[i] = relabel.try_emplace(key, static_cast<uint32_t>(relabel.size())).first->second;
     }
+    ids = static_cast<uint32_t>(relabel.size());
     bits_now = best_bits;
     used_now = best_used;
   }

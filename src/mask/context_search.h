@@ -7,7 +7,10 @@
 // candidate that most lowers the conditional entropy H(voxel | context) measured on a sample of
 // the mixed blocks' voxels (with the block-local rule that a neighbour outside the block is
 // free); it stops at kMaskTemplateMax offsets or when the saving, scaled to all mixed voxels,
-// no longer pays for the prior bytes the larger context table adds.
+// no longer pays for the prior bytes the larger context table adds: those offsets are the
+// primary context (at most kMaskPrimaryMax). The search then goes on up to kMaskTemplateMax
+// offsets in all (the secondary context, which stores no priors) while an offset still lowers
+// the sample's conditional entropy.
 #pragma once
 
 #include <cstdint>

@@ -11,11 +11,11 @@ namespace cspz::detail {
 MaskContextModel MaskContextModel::train(int rank, std::span<const MaskBlockSample> blocks) {
   MaskContextModel m;
   m.tmpl = choose_mask_context_template(rank, blocks);
-  std::vector<uint64_t> counts(2 * static_cast<size_t>(m.tmpl.contexts()), 0);
+  std::vector<uint64_t> counts(2 * static_cast<size_t>(m.tmpl.primary_contexts()), 0);
   for (const MaskBlockSample& b : blocks) count_mixed_block_contexts(m.tmpl, b.shape, b.voxels, counts);
-  m.prior_codes.resize(static_cast<size_t>(m.tmpl.contexts()));
+  m.prior_codes.resize(static_cast<size_t>(m.tmpl.primary_contexts()));
   for (size_t c = 0; c < m.prior_codes.size(); ++c) m.prior_codes[c] = prior_code_from_counts(counts[2 * c], counts[2 * c + 1]);
-  m.models = primed_models(m.prior_codes);
+  m.primary_p0 = prior_p0_of_codes(m.prior_codes);
   return m;
 }
 
@@ -26,16 +26,19 @@ nlohmann::json MaskContextModel::to_json() const {
     for (int a = 0; a < tmpl.rank; ++a) row.push_back(static_cast<int>(o[a]));
     offsets.push_back(std::move(row));
   }
-  return {{"template", std::move(offsets)}, {"priors", base64_encode(prior_codes)}};
+  return {{"template", std::move(offsets)}, {"primary", tmpl.primary}, {"priors", base64_encode(prior_codes)}};
 }
 
 Result<MaskContextModel> MaskContextModel::from_json(const nlohmann::json& j, int rank) {
   if (!j.is_object() || !j.contains("template") || !j["template"].is_array() || !j.contains("priors") ||
-      !j["priors"].is_string()) {
-    return Status::corruption("mask metadata lacks a context template or priors");
+      !j["priors"].is_string() || !j.contains("primary") || !j["primary"].is_number_integer()) {
+    return Status::corruption("mask metadata lacks a context template, its primary length or priors");
   }
   MaskContextModel m;
   m.tmpl.rank = rank;
+  const int64_t primary = j["primary"].get<int64_t>();
+  if (primary < 0 || primary > kMaskPrimaryMax) return Status::corruption("mask context primary length is outside 0..12");
+  m.tmpl.primary = static_cast<int>(primary);
   for (const nlohmann::json& row : j["template"]) {
     if (!row.is_array() || row.size() != static_cast<size_t>(rank)) {
       return Status::corruption("mask context offset does not have one entry per axis");
@@ -52,14 +55,14 @@ Result<MaskContextModel> MaskContextModel::from_json(const nlohmann::json& j, in
   }
   if (Status s = m.tmpl.validate(); !s) return Status::corruption(s.message());
   CSPZ_ASSIGN_OR_RETURN(m.prior_codes, base64_decode(j["priors"].get<std::string>()));
-  if (m.prior_codes.size() != static_cast<size_t>(m.tmpl.contexts())) {
+  if (m.prior_codes.size() != static_cast<size_t>(m.tmpl.primary_contexts())) {
     return Status::corruption("mask priors hold " + std::to_string(m.prior_codes.size()) + " codes for " +
-                              std::to_string(m.tmpl.contexts()) + " contexts");
+                              std::to_string(m.tmpl.primary_contexts()) + " contexts");
   }
   for (uint8_t c : m.prior_codes) {
     if (c > kPriorCodeMax && c != kPriorUnused) return Status::corruption("mask prior code " + std::to_string(c) + " is unknown");
   }
-  m.models = primed_models(m.prior_codes);
+  m.primary_p0 = prior_p0_of_codes(m.prior_codes);
   return m;
 }
 

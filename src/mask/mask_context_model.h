@@ -1,5 +1,5 @@
-// A section's context model for mixed blocks: the template, the prior code of every context,
-// and the models primed from those codes that every block starts from.
+// A section's context model for mixed blocks: the template (primary and secondary offsets), the
+// prior code of every primary context, and the prior probabilities every block starts from.
 #pragma once
 
 #include <cstdint>
@@ -9,7 +9,6 @@
 #include <nlohmann/json.hpp>
 
 #include "cspz/status.h"
-#include "entropy/binary_range_coder.h"
 #include "mask/context_search.h"
 #include "mask/mixed_block_context.h"
 
@@ -17,12 +16,12 @@ namespace cspz::detail {
 
 struct MaskContextModel {
   MaskContextTemplate tmpl;
-  std::vector<uint8_t> prior_codes;  // one per context
-  std::vector<AdaptiveBit> models;   // primed_models(prior_codes)
+  std::vector<uint8_t> prior_codes;  // one per primary context
+  std::vector<uint16_t> primary_p0;  // prior_p0_of_codes(prior_codes)
 
   // Chooses the template on `blocks` and sets each context's prior from its counts there.
   static MaskContextModel train(int rank, std::span<const MaskBlockSample> blocks);
-  // {"template": [[offset per axis], ...], "priors": base64 of the prior codes}
+  // {"template": [[offset per axis], ...], "primary": K, "priors": base64 of the prior codes}
   nlohmann::json to_json() const;
   // Corruption when the JSON is malformed, the template invalid for `rank`, or a code unknown.
   static Result<MaskContextModel> from_json(const nlohmann::json& j, int rank);

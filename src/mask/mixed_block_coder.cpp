@@ -1,38 +1,50 @@
 #include "mask/mixed_block_coder.h"
 
-#include <algorithm>
-#include <array>
+#include <memory>
 
+#include "entropy/binary_range_coder.h"
+#include "mask/mixed_block_predictor.h"
 
 namespace cspz::detail {
 
 namespace {
+
 int64_t voxel_count(int rank, const Coord& shape) {
   int64_t n = 1;
   for (int a = 0; a < rank; ++a) n *= shape[a];
   return n;
 }
+
+// The calling thread's predictor: its tables (about 700 kB) are allocated once per thread.
+MixedBlockPredictor& thread_predictor() {
+  thread_local std::unique_ptr<MixedBlockPredictor> predictor = std::make_unique<MixedBlockPredictor>();
+  return *predictor;
+}
+
 }  // namespace
 
 void count_mixed_block_contexts(const MaskContextTemplate& tmpl, const Coord& shape, std::span<const uint8_t> voxels,
                                 std::span<uint64_t> counts) {
   std::vector<uint8_t> scratch(voxels.begin(), voxels.end());
+  const uint32_t primary_mask = static_cast<uint32_t>(tmpl.primary_contexts() - 1);
   walk_mixed_block(tmpl, shape, scratch.data(), [&](uint32_t ctx, int64_t i) {
     const int bit = voxels[static_cast<size_t>(i)];
-    ++counts[2 * ctx + bit];
+    ++counts[2 * (ctx & primary_mask) + static_cast<uint32_t>(bit)];
     return bit;
   });
 }
 
 void encode_mixed_block(const MaskContextTemplate& tmpl, const Coord& shape, std::span<const uint8_t> voxels,
-                        std::span<const AdaptiveBit> models, std::vector<uint8_t>* out) {
-  std::vector<AdaptiveBit> m(models.begin(), models.end());
+                        std::span<const uint16_t> primary_p0, std::vector<uint8_t>* out) {
+  MixedBlockPredictor& predictor = thread_predictor();
+  predictor.start_block(tmpl, primary_p0);
   std::vector<uint8_t> scratch(voxels.begin(), voxels.end());
   const size_t start = out->size();
   BinaryRangeEncoder enc(out);
   walk_mixed_block(tmpl, shape, scratch.data(), [&](uint32_t ctx, int64_t i) {
     const int bit = voxels[static_cast<size_t>(i)];
-    enc.encode(m[ctx], bit);
+    enc.encode_with_p0(predictor.p0(ctx), bit);
+    predictor.update(bit);
     return bit;
   });
   enc.finish();
@@ -42,14 +54,18 @@ void encode_mixed_block(const MaskContextTemplate& tmpl, const Coord& shape, std
 }
 
 Status decode_mixed_block(const MaskContextTemplate& tmpl, const Coord& shape, std::span<const uint8_t> bytes,
-                          std::span<const AdaptiveBit> models, std::span<uint8_t> out) {
+                          std::span<const uint16_t> primary_p0, std::span<uint8_t> out) {
   if (static_cast<int64_t>(out.size()) < voxel_count(tmpl.rank, shape)) {
     return Status::invalid_argument("mask block output holds fewer voxels than the block");
   }
-  std::array<AdaptiveBit, kMaskContextsMax> m;
-  std::copy(models.begin(), models.end(), m.begin());
+  MixedBlockPredictor& predictor = thread_predictor();
+  predictor.start_block(tmpl, primary_p0);
   BinaryRangeDecoder dec(bytes);
-  walk_mixed_block(tmpl, shape, out.data(), [&](uint32_t ctx, int64_t) { return dec.decode(m[ctx]); });
+  walk_mixed_block(tmpl, shape, out.data(), [&](uint32_t ctx, int64_t) {
+    const int bit = dec.decode_with_p0(predictor.p0(ctx));
+    predictor.update(bit);
+    return bit;
+  });
   if (dec.overrun()) return Status::corruption("mask block code ends before the block");
   return Status::ok();
 }

@@ -1,7 +1,7 @@
-// Codes the voxels of one mixed mask block with the adaptive binary range coder, each voxel in
-// its n-D context (mixed_block_context.h), every model starting from the section's primed
-// models (context_prior.h). The bytes hold the range coder's output only; the block's shape
-// comes from the tiling.
+// Codes the voxels of one mixed mask block with the adaptive binary range coder, each voxel
+// predicted from its n-D context (mixed_block_context.h) by the mixing predictor
+// (mixed_block_predictor.h), which starts every block from the section's priors. The bytes hold
+// the range coder's output only; the block's shape comes from the tiling.
 #pragma once
 
 #include <cstdint>
@@ -10,23 +10,23 @@
 
 #include "cspz/grid.h"
 #include "cspz/status.h"
-#include "entropy/binary_range_coder.h"
 #include "mask/mixed_block_context.h"
 
 namespace cspz::detail {
 
-// Adds the block's (context, bit) occurrences to counts[2 * context + bit].
-// REQUIRES: counts has 2 * tmpl.contexts() entries; voxels holds the block (0 or 1).
+// Adds the block's (primary context, bit) occurrences to counts[2 * context + bit].
+// REQUIRES: counts has 2 * tmpl.primary_contexts() entries; voxels holds the block (0 or 1).
 void count_mixed_block_contexts(const MaskContextTemplate& tmpl, const Coord& shape, std::span<const uint8_t> voxels,
                                 std::span<uint64_t> counts);
 
-// Appends the block's code to *out. REQUIRES: models has tmpl.contexts() entries.
+// Appends the block's code to *out. `primary_p0`: as for MixedBlockPredictor::start_block.
 void encode_mixed_block(const MaskContextTemplate& tmpl, const Coord& shape, std::span<const uint8_t> voxels,
-                        std::span<const AdaptiveBit> models, std::vector<uint8_t>* out);
+                        std::span<const uint16_t> primary_p0, std::vector<uint8_t>* out);
 
 // Decodes a block coded by encode_mixed_block into `out` (one byte per voxel, 1 = forbidden).
-// Corruption when the bytes run out before the block does.
+// Corruption when the bytes run out before the block does. Allocates nothing after a thread's
+// first call (the predictor's tables are per thread).
 Status decode_mixed_block(const MaskContextTemplate& tmpl, const Coord& shape, std::span<const uint8_t> bytes,
-                          std::span<const AdaptiveBit> models, std::span<uint8_t> out);
+                          std::span<const uint16_t> primary_p0, std::span<uint8_t> out);
 
 }  // namespace cspz::detail

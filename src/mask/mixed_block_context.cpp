@@ -18,6 +18,10 @@ Status MaskContextTemplate::validate() const {
     return Status::invalid_argument("mask context template has " + std::to_string(offsets.size()) + " offsets, more than " +
                                     std::to_string(kMaskTemplateMax));
   }
+  if (primary < 0 || primary > kMaskPrimaryMax || primary > static_cast<int>(offsets.size())) {
+    return Status::invalid_argument("mask context template's primary part of " + std::to_string(primary) + " offsets is outside 0..min(12, " +
+                                    std::to_string(offsets.size()) + ")");
+  }
   for (size_t k = 0; k < offsets.size(); ++k) {
     const MaskOffset& o = offsets[k];
     const std::string where = "mask context offset " + std::to_string(k);

@@ -2,7 +2,9 @@
 //
 // A block is walked in C order (the last axis, the "row" axis, fastest). A voxel's context is
 // the bits of up to kMaskTemplateMax neighbours at fixed offsets that come before it in that
-// order (the "template"); bit k of the context is the neighbour at offsets[k]. A neighbour
+// order (the "template"); bit k of the context is the neighbour at offsets[k]. The first
+// `primary` offsets form the primary context (one stored prior each); all of them together the
+// secondary context (mixed_block_predictor.h). A neighbour
 // outside the block is replaced by the nearest voxel inside it (mask_neighbour_delta), so a
 // block decodes from its own bytes only. The encoder
 // chooses the template per section (context_search.h) and stores it in the section metadata.
@@ -19,8 +21,9 @@
 
 namespace cspz::detail {
 
-inline constexpr int kMaskTemplateMax = 12;
-inline constexpr int kMaskContextsMax = 1 << kMaskTemplateMax;
+inline constexpr int kMaskTemplateMax = 16;
+inline constexpr int kMaskPrimaryMax = 12;
+inline constexpr int kMaskPrimaryContextsMax = 1 << kMaskPrimaryMax;
 inline constexpr int kMaskOffsetReach = 2;  // |offset| <= 2 on every axis
 
 using MaskOffset = std::array<int8_t, kMaxRank>;
@@ -28,10 +31,12 @@ using MaskOffset = std::array<int8_t, kMaxRank>;
 struct MaskContextTemplate {
   int rank = 0;
   std::vector<MaskOffset> offsets;
+  int primary = 0;  // the first `primary` offsets make the primary context
 
-  int contexts() const { return 1 << offsets.size(); }
+  int primary_contexts() const { return 1 << primary; }
   // Rank 1..kMaxRank, at most kMaskTemplateMax offsets, each within kMaskOffsetReach, zero past
-  // the rank, distinct, and causal (before the voxel in C order).
+  // the rank, distinct, and causal (before the voxel in C order); primary in
+  // 0..min(kMaskPrimaryMax, offsets).
   Status validate() const;
 };
 
@@ -64,8 +69,24 @@ void walk_mixed_block_fixed(const MaskContextTemplate& tmpl, const Coord& shape,
     rows *= shape[a];
   }
   Coord c{};  // the current row's coordinates on the slow axes
-  // Per offset, for the current row: the flat distance to the neighbour's row (clamped), the
-  // sign of that row relative to the current one (-1 before, 0 same, +1 after).
+  // Per slow axis a and offset k, over axes 0..a: the flat distance from the current row to the
+  // neighbour's row (clamped) and the sign of the first axis where they differ (-1: the
+  // neighbour's row comes before, +1 after). Moving to the next row changes the coordinates from
+  // one axis on, so only the levels from that axis on are recomputed.
+  int64_t prefix_delta[kMaxRank][kMaskTemplateMax + 1];
+  int8_t prefix_order[kMaxRank][kMaskTemplateMax + 1];
+  auto refresh_from = [&](int a0) {
+    for (int a = a0; a < row_axis; ++a) {
+      for (int k = 0; k < k_count; ++k) {
+        const int64_t v = std::clamp<int64_t>(c[a] + tmpl.offsets[k][a], 0, shape[a] - 1);
+        const int64_t before = a == 0 ? 0 : prefix_delta[a - 1][k];
+        const int8_t order = a == 0 ? int8_t{0} : prefix_order[a - 1][k];
+        prefix_delta[a][k] = before + (v - c[a]) * stride[a];
+        prefix_order[a][k] = order != 0 ? order : static_cast<int8_t>(v == c[a] ? 0 : (v < c[a] ? -1 : 1));
+      }
+    }
+  };
+  refresh_from(0);
   int64_t row_delta[kMaskTemplateMax + 1];
   int row_order[kMaskTemplateMax + 1];
   int row_shift[kMaskTemplateMax + 1];
@@ -77,13 +98,8 @@ void walk_mixed_block_fixed(const MaskContextTemplate& tmpl, const Coord& shape,
     uint8_t* row = voxels + base;
     int64_t lo = 0, hi = row_len;  // on [lo, hi) no kept offset needs clamping along the row
     for (int k = 0; k < k_count; ++k) {
-      row_delta[k] = 0;
-      row_order[k] = 0;
-      for (int a = 0; a < row_axis; ++a) {
-        const int64_t v = std::clamp<int64_t>(c[a] + tmpl.offsets[k][a], 0, shape[a] - 1);
-        row_delta[k] += (v - c[a]) * stride[a];
-        if (row_order[k] == 0 && v != c[a]) row_order[k] = v < c[a] ? -1 : 1;
-      }
+      row_delta[k] = row_axis == 0 ? 0 : prefix_delta[row_axis - 1][k];
+      row_order[k] = row_axis == 0 ? 0 : prefix_order[row_axis - 1][k];
       const bool usable = row_order[k] < 0 || (row_order[k] == 0 && row_shift[k] < 0);
       keep[k] = usable ? 1 : 0;
       src[k] = usable ? row + row_delta[k] + row_shift[k] : row;
@@ -106,12 +122,16 @@ void walk_mixed_block_fixed(const MaskContextTemplate& tmpl, const Coord& shape,
     for (; i < lo && i < row_len; ++i) row[i] = static_cast<uint8_t>(next_bit(context_checked(i), base + i));
     for (; i < mid_end; ++i) {
       uint32_t ctx = 0;
+#pragma GCC unroll 16
       for (int k = 0; k < k_count; ++k) ctx |= static_cast<uint32_t>(src[k][i] & keep[k]) << k;
       row[i] = static_cast<uint8_t>(next_bit(ctx, base + i));
     }
     for (; i < row_len; ++i) row[i] = static_cast<uint8_t>(next_bit(context_checked(i), base + i));
     for (int a = row_axis - 1; a >= 0; --a) {
-      if (++c[a] < shape[a]) break;
+      if (++c[a] < shape[a]) {
+        refresh_from(a);
+        break;
+      }
       c[a] = 0;
     }
   }

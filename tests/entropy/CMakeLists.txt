@@ -1,1 +1,1 @@
-cspz_add_test(entropy_test SOURCES binary_range_coder_test.cpp)
+cspz_add_test(entropy_test SOURCES binary_range_coder_test.cpp logistic_mixer_test.cpp)

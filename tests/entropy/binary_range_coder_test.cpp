@@ -63,6 +63,57 @@ TEST(BinaryRangeCoder, RawBitsAndIntegersRoundTrip) {
   }
 }
 
+// Coding with an explicit probability is the same coder: a mirrored model's p0 gives the same
+// bytes as the model path, and the decoder inverts it.
+TEST(BinaryRangeCoder, ExplicitProbabilityMatchesTheModelPath) {
+  std::mt19937_64 rng(11);
+  std::vector<int> bits(50000);
+  for (size_t i = 0; i < bits.size(); ++i) bits[i] = (rng() % 100) < (i % 1000 < 500 ? 3u : 80u);
+  std::vector<uint8_t> via_model, via_p0;
+  {
+    BinaryRangeEncoder enc(&via_model);
+    AdaptiveBit m(5);
+    for (int b : bits) enc.encode(m, b);
+    enc.finish();
+  }
+  {
+    BinaryRangeEncoder enc(&via_p0);
+    AdaptiveBit m(5);
+    for (int b : bits) {
+      enc.encode_with_p0(m.p0(), b);
+      m.update(b);
+    }
+    enc.finish();
+  }
+  EXPECT_EQ(via_model, via_p0);
+  BinaryRangeDecoder dec(via_p0);
+  AdaptiveBit m(5);
+  for (size_t i = 0; i < bits.size(); ++i) {
+    const int b = dec.decode_with_p0(m.p0());
+    ASSERT_EQ(b, bits[i]) << "bit " << i;
+    m.update(b);
+  }
+  EXPECT_FALSE(dec.overrun());
+}
+
+// A model started at a probability: p0() is that probability; "settled" (seen >= 255) moves by
+// 2^-max_shift of the distance at once, a fresh one (seen 0) by half of it.
+TEST(AdaptiveBit, StartsAtTheGivenProbabilityAndRate) {
+  const AdaptiveBit fresh(7, 40000, 0), settled(7, 40000, 255);
+  EXPECT_EQ(fresh.p0(), 40000u);
+  EXPECT_EQ(settled.p0(), 40000u);
+  EXPECT_EQ(fresh.seen(), 0);
+  EXPECT_EQ(settled.seen(), 255);
+  AdaptiveBit a = fresh, b = settled;
+  a.update(1);
+  b.update(1);
+  // P(0) in units of 2^-31 is 40000 * 2^15; a 1 removes p0 >> shift.
+  const uint32_t start = 40000u << 15;
+  EXPECT_EQ(a.p0(), (start - (start >> 1)) >> 15);
+  EXPECT_EQ(b.p0(), (start - (start >> 7)) >> 15);
+  EXPECT_EQ(AdaptiveBit(4, 1, 300).seen(), 255);
+}
+
 TEST(BinaryRangeCoder, TruncatedInputNeverDecodesToTheOriginal) {
   std::vector<uint8_t> bytes;
   {

@@ -2,6 +2,8 @@
 // the pieces the context model is made of.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "mask/base64.h"
@@ -84,13 +86,21 @@ TEST(MaskContext, TemplateValidationRejectsBadOffsets) {
   EXPECT_TRUE(t.validate().is_ok());
 }
 
-TEST(MaskContext, PrimedModelsMatchTheirPriorWithinTwoPercent) {
-  for (int c = 0; c <= kPriorCodeMax; c += 7) {
-    const uint32_t want = prior_code_q1(static_cast<uint8_t>(c));
-    const uint32_t got = 65536u - primed_model(static_cast<uint8_t>(c)).p0();
-    EXPECT_LE(std::max(want, got) * 50.0, std::min(want, got) * 51.0 + 50.0) << "code " << c;
+TEST(MaskContext, PriorProbabilitiesAreTheCodesComplement) {
+  std::vector<uint8_t> codes;
+  for (int c = 0; c <= kPriorCodeMax; c += 7) codes.push_back(static_cast<uint8_t>(c));
+  codes.push_back(kPriorUnused);
+  const std::vector<uint16_t> p0 = prior_p0_of_codes(codes);
+  ASSERT_EQ(p0.size(), codes.size());
+  for (size_t i = 0; i + 1 < codes.size(); ++i) {
+    // The rule of context_prior.h: q1 = 2^(c/8) as round(2^((c mod 8)/8) 2^16) 2^(c div 8) / 2^16,
+    // rounded down, below the middle; mirrored above.
+    const int c = codes[i];
+    auto low = [](int k) { return static_cast<double>((std::llround(std::pow(2.0, (k % 8) / 8.0) * 65536.0) << (k / 8)) >> 16); };
+    const double q1 = c <= 120 ? low(c) : 65536.0 - low(240 - c);
+    EXPECT_EQ(p0[i], static_cast<uint16_t>(std::clamp(65536.0 - q1, 1.0, 65535.0))) << "code " << c;
   }
-  EXPECT_EQ(primed_model(kPriorUnused).p0(), AdaptiveBit().p0());
+  EXPECT_EQ(p0.back(), 0) << "an unused context has no prior";
 }
 
 TEST(MaskContext, PriorCodesFollowTheCounts) {

@@ -60,8 +60,11 @@ void expect_conservative(const SampledSpace& sp, const MaskOptions& opt) {
   EXPECT_EQ(false_free, 0);
   EXPECT_EQ(lost, enc->errors.false_forbidden);
   const auto free_voxels = static_cast<int64_t>(std::count(sp.forbidden.begin(), sp.forbidden.end(), uint8_t{0}));
-  if (opt.budget_bytes == 0) EXPECT_LE(lost, static_cast<int64_t>(opt.max_free_loss * static_cast<double>(free_voxels)));
-  if (opt.budget_bytes > 0) EXPECT_LE(enc->block_bytes(), opt.budget_bytes);
+  if (opt.budget_bytes == 0) {
+    EXPECT_LE(lost, static_cast<int64_t>(opt.max_free_loss * static_cast<double>(free_voxels)));
+  } else {
+    EXPECT_LE(enc->block_bytes(), opt.budget_bytes);
+  }
 }
 
 TEST(MaskInchworm, ConservativeNeverCallsForbiddenFree) {

@@ -113,8 +113,12 @@ TEST(MaskLossless, MalformedMetadataIsRejected) {
   auto enc = encode_mask(sp, MaskOptions{});
   ASSERT_TRUE(enc.is_ok());
   nlohmann::json j = enc->metadata;
-  j["codec_version"] = 2;
-  EXPECT_EQ(MaskSectionDecoder::make(j, enc->tiling, sp.grid, "").status().code(), StatusCode::kUnsupported);
+  for (int version : {1, 3}) {  // 1: the single-model coder this build no longer reads; 3: newer
+    j["codec_version"] = version;
+    const Status s = MaskSectionDecoder::make(j, enc->tiling, sp.grid, "").status();
+    EXPECT_EQ(s.code(), StatusCode::kUnsupported);
+    EXPECT_NE(s.message().find("this build reads 2"), std::string::npos) << s.message();
+  }
   j = enc->metadata;
   j["scheme"] = "zip";
   EXPECT_EQ(MaskSectionDecoder::make(j, enc->tiling, sp.grid, "").status().code(), StatusCode::kUnsupported);
@@ -123,6 +127,14 @@ TEST(MaskLossless, MalformedMetadataIsRejected) {
   EXPECT_EQ(MaskSectionDecoder::make(j, enc->tiling, sp.grid, "").status().code(), StatusCode::kCorruption);
   j = enc->metadata;
   j["context"]["template"] = nlohmann::json::array({nlohmann::json::array({1, 0})});
+  EXPECT_EQ(MaskSectionDecoder::make(j, enc->tiling, sp.grid, "").status().code(), StatusCode::kCorruption);
+  for (int primary : {-1, 13, static_cast<int>(enc->metadata["context"]["template"].size()) + 1}) {
+    j = enc->metadata;
+    j["context"]["primary"] = primary;
+    EXPECT_EQ(MaskSectionDecoder::make(j, enc->tiling, sp.grid, "").status().code(), StatusCode::kCorruption) << primary;
+  }
+  j = enc->metadata;
+  j["context"].erase("primary");
   EXPECT_EQ(MaskSectionDecoder::make(j, enc->tiling, sp.grid, "").status().code(), StatusCode::kCorruption);
 }
 

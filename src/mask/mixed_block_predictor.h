@@ -1,0 +1,85 @@
+// The probability model of the mixed-block coder: for each voxel, P(forbidden) from its
+// context (mixed_block_context.h), by logistic mixing of three adaptive models.
+//
+//   fast:      one model per primary context, adaptation limit 2^-4 (tracks the block locally);
+//   slow:      one model per primary context, adaptation limit 2^-7;
+//   secondary: one model per secondary context (all template offsets, up to 16), created at
+//              its first use with the fast model's probability and a fresh rate, limit 2^-4.
+// Both primary models start from the section's prior for their context (settled), or at 1/2
+// with a fresh rate for a context the section never saw. The mixer (entropy/logistic_mixer.h)
+// weighs the three stretched probabilities and a constant; its weight set is chosen by how many
+// bits the secondary model has seen (0, 1, 2-3, 4+). Voxels whose primary context is all free
+// or all forbidden (the block's interior) skip the secondary model and the mixer and are coded
+// with the fast model's probability: most voxels are such, and this keeps decoding fast.
+//
+// Encoder and decoder run the same integer arithmetic, so they predict identically.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "entropy/binary_range_coder.h"
+#include "entropy/logistic_mixer.h"
+#include "mask/mixed_block_context.h"
+
+namespace cspz::detail {
+
+inline constexpr int kMaskFastShift = 4;
+inline constexpr int kMaskSlowShift = 7;
+
+class MixedBlockPredictor {
+ public:
+  MixedBlockPredictor();
+
+  // Resets every model to the start of a block. `primary_p0[c]`: the prior P(0) of primary
+  // context c in units of 2^-16, or 0 for a context the section never saw.
+  // REQUIRES: tmpl.validate() is ok; primary_p0 has tmpl.primary_contexts() entries.
+  void start_block(const MaskContextTemplate& tmpl, std::span<const uint16_t> primary_p0);
+
+  // P(voxel = 0) in units of 2^-16, in [1, 65535], for a voxel with context `ctx`.
+  uint32_t p0(uint32_t ctx) {
+    primary_ = ctx & primary_mask_;
+    interior_ = primary_ == 0 || primary_ == primary_mask_;
+    if (interior_) return fast_[primary_].p0();
+    return mixed_p0(ctx);
+  }
+  // REQUIRES: p0() was called for this voxel.
+  void update(int bit) {
+    fast_[primary_].update(bit);
+    slow_[primary_].update(bit);
+    if (interior_) return;
+    secondary_[secondary_ctx_].update(bit);
+    mixer_.update(bit);
+  }
+
+ private:
+  static constexpr int32_t kBiasInput = 64;  // a logit of 1/4
+
+  uint32_t mixed_p0(uint32_t ctx) {
+    secondary_ctx_ = ctx;
+    const AdaptiveBit& fast = fast_[primary_];
+    AdaptiveBit& secondary = secondary_[ctx];
+    if (!secondary_used_[ctx]) {
+      secondary_used_[ctx] = 1;
+      secondary = AdaptiveBit(kMaskFastShift, fast.p0(), 0);
+    }
+    const int set = std::min(3, static_cast<int>(std::bit_width(static_cast<unsigned>(secondary.seen()))));
+    const std::array<int32_t, 4> inputs = {stretch16(65536u - fast.p0()), stretch16(65536u - slow_[primary_].p0()),
+                                           stretch16(65536u - secondary.p0()), kBiasInput};
+    return 65536u - static_cast<uint32_t>(mixer_.mix(inputs, set));
+  }
+
+  std::array<AdaptiveBit, kMaskPrimaryContextsMax> fast_, slow_;
+  std::vector<AdaptiveBit> secondary_;
+  std::vector<uint8_t> secondary_used_;
+  LogisticMixer<4, 4> mixer_;
+  uint32_t primary_mask_ = 0;
+  uint32_t primary_ = 0, secondary_ctx_ = 0;
+  bool interior_ = true;
+};
+
+}  // namespace cspz::detail
