@@ -1,6 +1,8 @@
 // The mask codec against peer compressors on the same mask in the same run.
-//   cspz_mask_bench [--dof-min 3] [--dof-max 6] [--samples 19] [--hull 0|1]
-// For each inchworm:
+//   cspz_mask_bench [--dof-min 3] [--dof-max 6] [--samples 19] [--hull 0|1] [--urdf DOF]
+//                   [--approx 0|1|2]   (conservative rows: none, tolerance 0.01 only, all)
+// For each inchworm (and, with --urdf, the DOF-joint inchworm built through the URDF path: KDL
+// kinematics, FCL collision checks):
 // lossless bytes against zstd -19 and xz -9e on the bit-packed mask and CRoaring with run
 // optimisation; mixed-block decode speed against zstd's decompression of the bit-packed mask;
 // the conservative and hull rows (bytes, false-free, false-forbidden). Prints markdown tables.
@@ -119,7 +121,7 @@ void print_approximation(const char* name, const cspz::Result<cspz::EncodedMask>
               enc->errors.false_forbidden_fraction());
 }
 
-int run(const cspz::RobotModel& model, const std::string& label, int64_t samples, bool hull) {
+int run(const cspz::RobotModel& model, const std::string& label, int64_t samples, bool hull, int approx) {
   auto grid = cspz::Grid::make(model.default_axes(samples));
   if (!grid.is_ok()) return 2;
   auto t0 = Clock::now();
@@ -171,14 +173,15 @@ int run(const cspz::RobotModel& model, const std::string& label, int64_t samples
               speed.mixed_mvox_per_s / zstd_mvox, speed.class_ns_per_block);
 
   std::printf("\n| approximation | bytes | false-free | false-forbidden |\n|---|---:|---:|---:|\n");
-  for (double tol : {0.001, 0.01, 0.05}) {
+  const std::vector<double> tolerances = approx >= 2 ? std::vector<double>{0.001, 0.01, 0.05} : (approx == 1 ? std::vector<double>{0.01} : std::vector<double>{});
+  for (double tol : tolerances) {
     cspz::MaskOptions o;
     o.scheme = cspz::MaskScheme::kConservative;
     o.max_free_loss = tol;
     const std::string name = "conservative, tolerance " + std::to_string(tol).substr(0, 5);
     print_approximation(name.c_str(), cspz::encode_mask(*sp, o));
   }
-  {
+  if (approx >= 2) {
     cspz::MaskOptions o;
     o.scheme = cspz::MaskScheme::kConservative;
     o.budget_bytes = lossless->block_bytes() / 4;
@@ -211,7 +214,7 @@ int run(const cspz::RobotModel& model, const std::string& label, int64_t samples
 }  // namespace
 
 int main(int argc, char** argv) {
-  int dof_min = 3, dof_max = 6, hull = 1;
+  int dof_min = 3, dof_max = 6, hull = 1, urdf_dof = 0, approx = 2;
   int64_t samples = 19;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string flag = argv[i];
@@ -220,6 +223,8 @@ int main(int argc, char** argv) {
     else if (flag == "--dof-max") dof_max = static_cast<int>(v);
     else if (flag == "--samples") samples = v;
     else if (flag == "--hull") hull = static_cast<int>(v);
+    else if (flag == "--urdf") urdf_dof = static_cast<int>(v);
+    else if (flag == "--approx") approx = static_cast<int>(v);
     else {
       std::fprintf(stderr, "unknown flag %s\n", flag.c_str());
       return 2;
@@ -230,7 +235,21 @@ int main(int argc, char** argv) {
     params.links = dof;
     auto model = cspz::make_inchworm(params, cspz::Scene::default_scene());
     if (!model.is_ok()) return 2;
-    if (int rc = run(**model, "inchworm, " + std::to_string(dof) + " joints", samples, hull != 0)) return rc;
+    if (int rc = run(**model, "inchworm, " + std::to_string(dof) + " joints", samples, hull != 0, approx)) return rc;
+  }
+  if (urdf_dof > 0) {
+    cspz::InchwormParams params;
+    params.links = urdf_dof;
+    cspz::UrdfRobotSpec spec;
+    spec.urdf_text = cspz::inchworm_urdf(params);
+    spec.base_link = "foot";
+    spec.tip_link = "free_foot";
+    auto model = cspz::make_urdf_robot(spec);
+    if (!model.is_ok()) {
+      std::fprintf(stderr, "%s\n", model.status().to_string().c_str());
+      return 2;
+    }
+    if (int rc = run(**model, "inchworm as URDF (KDL + FCL), " + std::to_string(urdf_dof) + " joints", samples, hull != 0, approx)) return rc;
   }
   return 0;
 }

@@ -1,7 +1,7 @@
 # cspz_mask: the forbidden-mask codec (lossless, conservative, hull, analytic schemes).
 add_library(cspz_mask STATIC
   base64.cpp coarse_block.cpp coded_mask_scheme.cpp context_prior.cpp context_search.cpp mask_codec.cpp
-  mask_codec_entries.cpp mask_context_model.cpp mixed_block_coder.cpp mixed_block_context.cpp mixed_block_predictor.cpp
+  mask_codec_entries.cpp mask_context_model.cpp mixed_block_coder.cpp mixed_block_context.cpp mixed_block_predictor.cpp prior_table_coder.cpp
   analytic_mask_scheme.cpp
   convex_hull.cpp hull_mask_scheme.cpp)
 pkg_check_modules(CSPZ_QHULL REQUIRED IMPORTED_TARGET qhull_r)

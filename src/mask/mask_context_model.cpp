@@ -5,6 +5,7 @@
 #include "mask/base64.h"
 #include "mask/context_prior.h"
 #include "mask/mixed_block_coder.h"
+#include "mask/prior_table_coder.h"
 
 namespace cspz::detail {
 
@@ -26,7 +27,7 @@ nlohmann::json MaskContextModel::to_json() const {
     for (int a = 0; a < tmpl.rank; ++a) row.push_back(static_cast<int>(o[a]));
     offsets.push_back(std::move(row));
   }
-  return {{"template", std::move(offsets)}, {"primary", tmpl.primary}, {"priors", base64_encode(prior_codes)}};
+  return {{"template", std::move(offsets)}, {"primary", tmpl.primary}, {"priors", base64_encode(encode_prior_table(prior_codes))}};
 }
 
 Result<MaskContextModel> MaskContextModel::from_json(const nlohmann::json& j, int rank) {
@@ -54,11 +55,8 @@ Result<MaskContextModel> MaskContextModel::from_json(const nlohmann::json& j, in
     if (m.tmpl.offsets.size() > static_cast<size_t>(kMaskTemplateMax)) return Status::corruption("mask context template is too long");
   }
   if (Status s = m.tmpl.validate(); !s) return Status::corruption(s.message());
-  CSPZ_ASSIGN_OR_RETURN(m.prior_codes, base64_decode(j["priors"].get<std::string>()));
-  if (m.prior_codes.size() != static_cast<size_t>(m.tmpl.primary_contexts())) {
-    return Status::corruption("mask priors hold " + std::to_string(m.prior_codes.size()) + " codes for " +
-                              std::to_string(m.tmpl.primary_contexts()) + " contexts");
-  }
+  CSPZ_ASSIGN_OR_RETURN(const std::vector<uint8_t> coded, base64_decode(j["priors"].get<std::string>()));
+  CSPZ_ASSIGN_OR_RETURN(m.prior_codes, decode_prior_table(coded, static_cast<size_t>(m.tmpl.primary_contexts())));
   for (uint8_t c : m.prior_codes) {
     if (c > kPriorCodeMax && c != kPriorUnused) return Status::corruption("mask prior code " + std::to_string(c) + " is unknown");
   }

@@ -21,7 +21,8 @@ struct MaskContextModel {
 
   // Chooses the template on `blocks` and sets each context's prior from its counts there.
   static MaskContextModel train(int rank, std::span<const MaskBlockSample> blocks);
-  // {"template": [[offset per axis], ...], "primary": K, "priors": base64 of the prior codes}
+  // {"template": [[offset per axis], ...], "primary": K, "priors": base64 of the range-coded
+  // prior codes (prior_table_coder.h)}
   nlohmann::json to_json() const;
   // Corruption when the JSON is malformed, the template invalid for `rank`, or a code unknown.
   static Result<MaskContextModel> from_json(const nlohmann::json& j, int rank);

@@ -61,7 +61,7 @@ Status decode_mixed_block(const MaskContextTemplate& tmpl, const Coord& shape, s
   MixedBlockPredictor& predictor = thread_predictor();
   predictor.start_block(tmpl, primary_p0);
   BinaryRangeDecoder dec(bytes);
-  walk_mixed_block(tmpl, shape, out.data(), [&](uint32_t ctx, int64_t) {
+  walk_mixed_block(tmpl, shape, out.data(), [&](uint32_t ctx, int64_t) __attribute__((always_inline)) {
     const int bit = dec.decode_with_p0(predictor.p0(ctx));
     predictor.update(bit);
     return bit;

@@ -108,12 +108,14 @@ void walk_mixed_block_fixed(const MaskContextTemplate& tmpl, const Coord& shape,
         hi = std::min<int64_t>(hi, row_len - row_shift[k]);
       }
     }
+    // Branch-free: every read stays inside the block (clamped); unusable neighbours are masked.
     auto context_checked = [&](int64_t i) {
       uint32_t ctx = 0;
+#pragma GCC unroll 16
       for (int k = 0; k < k_count; ++k) {
-        if (row_order[k] > 0) continue;
         const int64_t j = std::clamp<int64_t>(i + row_shift[k], 0, row_len - 1);
-        if (row_order[k] < 0 || j < i) ctx |= static_cast<uint32_t>(row[row_delta[k] + j]) << k;
+        const bool usable = row_order[k] < 0 || (row_order[k] == 0 && j < i);
+        ctx |= static_cast<uint32_t>(row[row_delta[k] + j] & (usable ? 1 : 0)) << k;
       }
       return ctx;
     };

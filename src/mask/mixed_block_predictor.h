@@ -43,8 +43,11 @@ class MixedBlockPredictor {
   // P(voxel = 0) in units of 2^-16, in [1, 65535], for a voxel with context `ctx`.
   uint32_t p0(uint32_t ctx) {
     primary_ = ctx & primary_mask_;
-    interior_ = primary_ == 0 || primary_ == primary_mask_;
-    if (interior_) return fast_[primary_].p0();
+    const uint32_t fast = fast_[primary_].p0();
+    const uint32_t slow = slow_[primary_].p0();
+    interior_ = primary_ == 0 || primary_ == primary_mask_ || (fast < kConfident && slow < kConfident) ||
+                (fast > 65536u - kConfident && slow > 65536u - kConfident);
+    if (interior_) return fast;
     return mixed_p0(ctx);
   }
   // REQUIRES: p0() was called for this voxel.
@@ -58,8 +61,9 @@ class MixedBlockPredictor {
 
  private:
   static constexpr int32_t kBiasInput = 64;  // a logit of 1/4
+  static constexpr uint32_t kConfident = 64;
 
-  uint32_t mixed_p0(uint32_t ctx) {
+  __attribute__((always_inline)) uint32_t mixed_p0(uint32_t ctx) {
     secondary_ctx_ = ctx;
     const AdaptiveBit& fast = fast_[primary_];
     AdaptiveBit& secondary = secondary_[ctx];

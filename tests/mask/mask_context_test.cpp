@@ -10,6 +10,7 @@
 #include "mask/context_prior.h"
 #include "mask/context_search.h"
 #include "mask/mixed_block_context.h"
+#include "mask/prior_table_coder.h"
 
 namespace cspz::detail {
 namespace {
@@ -101,6 +102,25 @@ TEST(MaskContext, PriorProbabilitiesAreTheCodesComplement) {
     EXPECT_EQ(p0[i], static_cast<uint16_t>(std::clamp(65536.0 - q1, 1.0, 65535.0))) << "code " << c;
   }
   EXPECT_EQ(p0.back(), 0) << "an unused context has no prior";
+}
+
+TEST(MaskContext, PriorTableRoundTripsAndRejectsTruncation) {
+  std::mt19937 rng(9);
+  for (size_t count : {size_t{1}, size_t{2}, size_t{64}, size_t{4096}}) {
+    std::vector<uint8_t> codes(count);
+    for (auto& c : codes) c = rng() % 3 == 0 ? kPriorUnused : static_cast<uint8_t>(rng() % (kPriorCodeMax + 1));
+    const std::vector<uint8_t> bytes = encode_prior_table(codes);
+    auto back = decode_prior_table(bytes, count);
+    ASSERT_TRUE(back.is_ok()) << back.status().to_string();
+    EXPECT_EQ(*back, codes) << count;
+    if (count == 4096) {
+      EXPECT_EQ(decode_prior_table(std::span<const uint8_t>(bytes.data(), bytes.size() / 2), count).status().code(),
+                StatusCode::kCorruption);
+    }
+  }
+  // A table of one repeated code costs far less than a byte per code.
+  const std::vector<uint8_t> same(4096, 7);
+  EXPECT_LT(encode_prior_table(same).size(), 100u);
 }
 
 TEST(MaskContext, PriorCodesFollowTheCounts) {
