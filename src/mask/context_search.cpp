@@ -8,13 +8,21 @@ namespace cspz::detail {
 
 namespace {
 
-// Bits spent coding the samples with a static model per context (counts[2c + bit]).
-double conditional_bits(const std::vector<uint64_t>& counts) {
+// n log2 n for n = 0 .. size-1 (0 at n = 0).
+std::vector<double> n_log2_n_table(size_t size) {
+  std::vector<double> t(size, 0.0);
+  for (size_t n = 2; n < size; ++n) t[n] = static_cast<double>(n) * std::log2(static_cast<double>(n));
+  return t;
+}
+
+// Bits spent coding the samples with a static model per context (counts[2c + bit]):
+// sum over contexts of (n0 + n1) log2(n0 + n1) - n0 log2 n0 - n1 log2 n1.
+// REQUIRES: every count and pair sum is below nlogn.size().
+double conditional_bits(const std::vector<uint64_t>& counts, const std::vector<double>& nlogn) {
   double bits = 0;
   for (size_t c = 0; c + 1 < counts.size(); c += 2) {
-    const double n0 = static_cast<double>(counts[c]), n1 = static_cast<double>(counts[c + 1]);
-    if (n0 > 0) bits -= n0 * std::log2(n0 / (n0 + n1));
-    if (n1 > 0) bits -= n1 * std::log2(n1 / (n0 + n1));
+    if (counts[c] == 0 || counts[c + 1] == 0) continue;
+    bits += nlogn[counts[c] + counts[c + 1]] - nlogn[counts[c]] - nlogn[counts[c + 1]];
   }
   return bits;
 }
@@ -98,9 +106,10 @@ MaskContextTemplate choose_mask_context_template(int rank, std::span<const MaskB
   std::vector<uint32_t> context_id(sample.size(), 0);
   uint32_t ids = 1;
   std::vector<bool> taken(pool.size(), false);
+  const std::vector<double> nlogn = n_log2_n_table(sample.size() + 1);
   std::vector<uint64_t> counts(2, 0);
   for (const SampledVoxel& sv : sample) ++counts[static_cast<size_t>(sv.bit)];
-  double bits_now = conditional_bits(counts);
+  double bits_now = conditional_bits(counts, nlogn);
   int used_now = used_contexts(counts);
   const double scale = static_cast<double>(step) / 8.0;  // sample bits -> section bytes
   auto neighbour_bit = [&](size_t i, size_t j) { return static_cast<uint32_t>((sample[i].neighbours[j / 64] >> (j % 64)) & 1u); };
@@ -113,7 +122,7 @@ MaskContextTemplate choose_mask_context_template(int rank, std::span<const MaskB
       if (taken[j]) continue;
       std::vector<uint64_t> c(size_t{4} * ids, 0);
       for (size_t i = 0; i < sample.size(); ++i) ++c[4 * size_t{context_id[i]} + 2 * neighbour_bit(i, j) + static_cast<size_t>(sample[i].bit)];
-      const double bits = conditional_bits(c);
+      const double bits = conditional_bits(c, nlogn);
       if (bits < best_bits) {
         best_bits = bits;
         best_used = used_contexts(c);
