@@ -134,6 +134,8 @@ MaskContextTemplate choose_mask_context_template(int rank, std::span<const MaskB
     // about 4/3 of that once base64-coded in JSON); secondary contexts store nothing.
     if (!primary_done && (bits_now - best_bits) * scale <= (best_used - used_now) * 4.0 / 3.0) primary_done = true;
     if (!primary_done && tmpl.primary == kMaskPrimaryMax) primary_done = true;
+    // A secondary offset must pay for its text in the metadata, about 2 bytes per axis.
+    if (primary_done && (bits_now - best_bits) * scale <= 2.0 * rank + 3.0) break;
     const auto j = static_cast<size_t>(best);
     taken[j] = true;
     tmpl.offsets.push_back(pool[j]);

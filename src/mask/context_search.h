@@ -9,8 +9,8 @@
 // free); it stops at kMaskTemplateMax offsets or when the saving, scaled to all mixed voxels,
 // no longer pays for the prior bytes the larger context table adds: those offsets are the
 // primary context (at most kMaskPrimaryMax). The search then goes on up to kMaskTemplateMax
-// offsets in all (the secondary context, which stores no priors) while an offset still lowers
-// the sample's conditional entropy.
+// offsets in all (the secondary context, which stores no priors) while an offset's saving, scaled
+// to all mixed voxels, exceeds the 2 * rank + 3 bytes its text takes in the metadata.
 #pragma once
 
 #include <cstdint>
