@@ -2,18 +2,27 @@
 
 #include <algorithm>
 #include <cmath>
+#include <unordered_map>
 
 namespace cspz::detail {
 
 namespace {
 
-// Bits spent coding the samples with a static model per context (counts[2c + bit]).
-double conditional_bits(const std::vector<uint64_t>& counts) {
+// n log2 n for n = 0 .. size-1 (0 at n = 0).
+std::vector<double> n_log2_n_table(size_t size) {
+  std::vector<double> t(size, 0.0);
+  for (size_t n = 2; n < size; ++n) t[n] = static_cast<double>(n) * std::log2(static_cast<double>(n));
+  return t;
+}
+
+// Bits spent coding the samples with a static model per context (counts[2c + bit]):
+// sum over contexts of (n0 + n1) log2(n0 + n1) - n0 log2 n0 - n1 log2 n1.
+// REQUIRES: every count and pair sum is below nlogn.size().
+double conditional_bits(const std::vector<uint64_t>& counts, const std::vector<double>& nlogn) {
   double bits = 0;
   for (size_t c = 0; c + 1 < counts.size(); c += 2) {
-    const double n0 = static_cast<double>(counts[c]), n1 = static_cast<double>(counts[c + 1]);
-    if (n0 > 0) bits -= n0 * std::log2(n0 / (n0 + n1));
-    if (n1 > 0) bits -= n1 * std::log2(n1 / (n0 + n1));
+    if (counts[c] == 0 || counts[c + 1] == 0) continue;
+    bits += nlogn[counts[c] + counts[c + 1]] - nlogn[counts[c]] - nlogn[counts[c + 1]];
   }
   return bits;
 }
@@ -92,40 +101,51 @@ MaskContextTemplate choose_mask_context_template(int rank, std::span<const MaskB
 
   MaskContextTemplate tmpl;
   tmpl.rank = rank;
-  std::vector<uint32_t> context(sample.size(), 0);
+  // Invariant: context_id[i] is a dense label of sample i's context under tmpl.offsets, and
+  // there are `ids` labels.
+  std::vector<uint32_t> context_id(sample.size(), 0);
+  uint32_t ids = 1;
   std::vector<bool> taken(pool.size(), false);
+  const std::vector<double> nlogn = n_log2_n_table(sample.size() + 1);
   std::vector<uint64_t> counts(2, 0);
   for (const SampledVoxel& sv : sample) ++counts[static_cast<size_t>(sv.bit)];
-  double bits_now = conditional_bits(counts);
+  double bits_now = conditional_bits(counts, nlogn);
   int used_now = used_contexts(counts);
   const double scale = static_cast<double>(step) / 8.0;  // sample bits -> section bytes
+  auto neighbour_bit = [&](size_t i, size_t j) { return static_cast<uint32_t>((sample[i].neighbours[j / 64] >> (j % 64)) & 1u); };
+  bool primary_done = false;
   while (static_cast<int>(tmpl.offsets.size()) < kMaskTemplateMax) {
-    const int k = static_cast<int>(tmpl.offsets.size());
     double best_bits = bits_now;
     int best_used = used_now;
     int best = -1;
     for (size_t j = 0; j < pool.size(); ++j) {
       if (taken[j]) continue;
-      std::vector<uint64_t> c(size_t{4} << k, 0);
-      for (size_t i = 0; i < sample.size(); ++i) {
-        const uint32_t nb = static_cast<uint32_t>((sample[i].neighbours[j / 64] >> (j % 64)) & 1u);
-        ++c[2 * (context[i] | (nb << k)) + static_cast<size_t>(sample[i].bit)];
-      }
-      const double bits = conditional_bits(c);
+      std::vector<uint64_t> c(size_t{4} * ids, 0);
+      for (size_t i = 0; i < sample.size(); ++i) ++c[4 * size_t{context_id[i]} + 2 * neighbour_bit(i, j) + static_cast<size_t>(sample[i].bit)];
+      const double bits = conditional_bits(c, nlogn);
       if (bits < best_bits) {
         best_bits = bits;
         best_used = used_contexts(c);
         best = static_cast<int>(j);
       }
     }
-    // One prior byte per newly used context, about 4/3 of that once base64-coded in JSON.
-    if (best < 0 || (bits_now - best_bits) * scale <= (best_used - used_now) * 4.0 / 3.0) break;
-    taken[static_cast<size_t>(best)] = true;
-    tmpl.offsets.push_back(pool[static_cast<size_t>(best)]);
+    if (best < 0) break;
+    // A primary offset must pay for the prior bytes of the contexts it adds (one byte each,
+    // about 4/3 of that once base64-coded in JSON); secondary contexts store nothing.
+    if (!primary_done && (bits_now - best_bits) * scale <= (best_used - used_now) * 4.0 / 3.0) primary_done = true;
+    if (!primary_done && tmpl.primary == kMaskPrimaryMax) primary_done = true;
+    // A secondary offset must pay for its text in the metadata, about 2 bytes per axis.
+    if (primary_done && (bits_now - best_bits) * scale <= 2.0 * rank + 3.0) break;
+    const auto j = static_cast<size_t>(best);
+    taken[j] = true;
+    tmpl.offsets.push_back(pool[j]);
+    if (!primary_done) tmpl.primary = static_cast<int>(tmpl.offsets.size());
+    std::unordered_map<uint32_t, uint32_t> relabel;
     for (size_t i = 0; i < sample.size(); ++i) {
-      const auto j = static_cast<size_t>(best);
-      context[i] |= static_cast<uint32_t>((sample[i].neighbours[j / 64] >> (j % 64)) & 1u) << k;
+      const uint32_t key = 2 * context_id[i] + neighbour_bit(i, j);
+      context_id[i] = relabel.try_emplace(key, static_cast<uint32_t>(relabel.size())).first->second;
     }
+    ids = static_cast<uint32_t>(relabel.size());
     bits_now = best_bits;
     used_now = best_used;
   }
