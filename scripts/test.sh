@@ -2,19 +2,40 @@
 # Builds cspz and runs every test. Installs missing Debian packages first.
 #   scripts/test.sh              release build in build/release
 #   scripts/test.sh --sanitize   AddressSanitizer + UndefinedBehaviorSanitizer build in build/asan
+#   scripts/test.sh --tsan       ThreadSanitizer build in build/tsan of the reader's concurrency
+#                                tests only (the block cache's, and the reader's threaded ones)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 "$(pwd)/scripts/install-deps.sh"
 
 build=build/release
 flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo)
-if [ "${1:-}" = "--sanitize" ]; then
-  build=build/asan
-  flags=(-DCMAKE_BUILD_TYPE=Debug -DCSPZ_SANITIZE=ON)
-  export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-  export CSPZ_TEST_SCALE=small
-fi
+targets=()
+tests=()
+case "${1:-}" in
+  --sanitize)
+    build=build/asan
+    flags=(-DCMAKE_BUILD_TYPE=Debug -DCSPZ_SANITIZE=ON)
+    export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+    export CSPZ_TEST_SCALE=small
+    ;;
+  --tsan)
+    build=build/tsan
+    flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS=-fsanitize=thread -DCMAKE_C_FLAGS=-fsanitize=thread
+           -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread)
+    export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
+    export CSPZ_TEST_SCALE=small
+    targets=(--target reader_block_cache_test reader_test reader_dct_test)
+    # The tests that run threads; the rest of the suite has none.
+    tests=(-R '^(BlockCache\.|Reader\.EightThreads|ReaderOnDct\.EightThreads)')
+    ;;
+  "") ;;
+  *)
+    echo "usage: scripts/test.sh [--sanitize | --tsan]" >&2
+    exit 2
+    ;;
+esac
 jobs=$(nproc)
 cmake -S . -B "$build" -G Ninja "${flags[@]}" >/dev/null
-cmake --build "$build" -j "$jobs"
-ctest --test-dir "$build" --output-on-failure -j "$jobs"
+cmake --build "$build" -j "$jobs" "${targets[@]}"
+ctest --test-dir "$build" --output-on-failure -j "$jobs" "${tests[@]}"

@@ -16,12 +16,37 @@
 
 namespace cspz {
 
+// How a field block sits in a reader's memory: decoded (float32 per voxel, block-local C order),
+// or in its codec's sparse form (the few terms whose sum gives each voxel).
+enum class BlockForm : uint8_t { kDecoded = 0, kSparse = 1 };
+
+// What a codec whose blocks are sums of few basis functions (the DCT's nonzero coefficients)
+// offers a reader: a block kept as its terms, and single voxels evaluated from them, which for
+// a large block and few voxels asked costs less than decoding the block.
+class SparseFieldForm {
+ public:
+  virtual ~SparseFieldForm() = default;
+  // Loads block `block` into `slot` and says how in *form: in sparse form when the block has
+  // one, of at most `max_sparse_terms` terms, that fits the slot; otherwise decoded into the
+  // slot's first block_voxels floats (as FieldDecoder::decode_block). kInvalidArgument when the
+  // form chosen does not fit the slot. REQUIRES: slot is 8-byte aligned. Safe from many threads.
+  virtual Status load_block(int64_t block, std::span<const uint8_t> bytes, uint64_t max_sparse_terms,
+                            std::span<uint8_t> slot, BlockForm* form) const = 0;
+  // The value at block-local voxel `local` of the block load_block left in sparse form in
+  // `slot`; equals decode_block's value there to float rounding.
+  virtual double sparse_value(const uint8_t* slot, const Coord& local) const = 0;
+  // The terms sparse_value sums for the block in `slot` (its cost per voxel).
+  virtual uint64_t sparse_terms(const uint8_t* slot) const = 0;
+};
+
 class FieldDecoder {
  public:
   virtual ~FieldDecoder() = default;
   // Decodes block `block` from its stored bytes (empty when the section stores no block) into
   // `out`. REQUIRES: out.size() == tiling.block_voxels(block). Safe to call from many threads.
   virtual Status decode_block(int64_t block, std::span<const uint8_t> bytes, std::span<float> out) const = 0;
+  // The codec's sparse form, or nullptr when it has none.
+  virtual const SparseFieldForm* sparse_form() const { return nullptr; }
 };
 
 class MaskDecoder {

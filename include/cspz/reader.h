@@ -52,6 +52,7 @@ struct ReaderOptions {
 
 struct ReaderStats {
   uint64_t blocks_decoded = 0;  // blocks read, checked and decoded into the cache
+  uint64_t blocks_sparse = 0;   // field blocks read, checked and kept in sparse form instead
   uint64_t cache_hits = 0;      // block lookups answered from the cache
   uint64_t evictions = 0;       // decoded blocks dropped to make room
   uint64_t bytes_read = 0;      // stored (compressed) bytes read from the file and checksummed

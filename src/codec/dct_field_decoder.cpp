@@ -2,6 +2,7 @@
 
 #include "codec/block_payload.h"
 #include "codec/block_reconstruct.h"
+#include "codec/dct.h"
 #include "codec/rate_control.h"
 #include "cspz/container.h"
 
@@ -33,7 +34,47 @@ DctFieldDecoder::DctFieldDecoder(const FieldCodecParams& params, const BlockTili
   o.slope = params.slope;
   o.norm = params.norm;
   qs_ = quantizer_shape(o);
+  for (int a = 0; a < tiling.rank(); ++a) {
+    const int64_t edge = tiling.edge()[a], last = tiling.grid_shape()[a] - (tiling.blocks_per_axis()[a] - 1) * edge;
+    matrix_[a][0] = dct_matrix_double(edge).data();
+    matrix_[a][1] = dct_matrix_double(last).data();
+  }
 }
+
+Status DctFieldDecoder::load_block(int64_t block, std::span<const uint8_t> bytes, uint64_t max_sparse_terms,
+                                   std::span<uint8_t> slot, BlockForm* form) const {
+  CSPZ_RETURN_IF_ERROR(in_range(tiling_, block));
+  const int rank = tiling_.rank();
+  const Coord shape = tiling_.block_shape(block);
+  ThreadDecodeState& st = thread_state();
+  CSPZ_RETURN_IF_ERROR(read_block_payload(rank, shape, bytes, &st.block).with_context("field block " + std::to_string(block)));
+  if (has_sparse_form(st.block)) {
+    const uint64_t terms = sparse_form_terms(st.block);
+    if (terms <= max_sparse_terms && sparse_form_bytes(rank, shape, terms) <= slot.size()) {
+      write_sparse_form(qs_, rank, shape, st.block, slot);
+      *form = BlockForm::kSparse;
+      return Status::ok();
+    }
+  }
+  const auto voxels = static_cast<size_t>(tiling_.block_voxels(block));
+  if (voxels * sizeof(float) > slot.size()) {
+    return Status::invalid_argument("field block " + std::to_string(block) + ": its decoded " +
+                                    std::to_string(voxels * sizeof(float)) + " bytes do not fit a slot of " +
+                                    std::to_string(slot.size()) + " (and it has no sparse form that does)");
+  }
+  reconstruct_block(qs_, rank, shape, st.block, std::span<float>(reinterpret_cast<float*>(slot.data()), voxels), &st.scratch);
+  *form = BlockForm::kDecoded;
+  return Status::ok();
+}
+
+double DctFieldDecoder::sparse_value(const uint8_t* slot, const Coord& local) const {
+  const SparseFormHeader& h = sparse_form_header(slot);
+  const double* matrices[kMaxRank];
+  for (int a = 0; a < h.rank; ++a) matrices[a] = matrix_[a][h.shape[a] == tiling_.edge()[a] ? 0 : 1];
+  return sparse_form_value(slot, matrices, local);
+}
+
+uint64_t DctFieldDecoder::sparse_terms(const uint8_t* slot) const { return sparse_form_header(slot).terms; }
 
 Status DctFieldDecoder::decode_block(int64_t block, std::span<const uint8_t> bytes, std::span<float> out) const {
   CSPZ_RETURN_IF_ERROR(in_range(tiling_, block));

@@ -16,12 +16,19 @@ namespace cspz::detail {
 
 inline constexpr uint32_t kDctFieldCodecId = 2;
 
-class DctFieldDecoder final : public FieldDecoder {
+class DctFieldDecoder final : public FieldDecoder, public SparseFieldForm {
  public:
   DctFieldDecoder(const FieldCodecParams& params, const BlockTiling& tiling);
 
   // Safe from many threads; allocates only the first time a thread sees a block this large.
   Status decode_block(int64_t block, std::span<const uint8_t> bytes, std::span<float> out) const override;
+
+  const SparseFieldForm* sparse_form() const override { return this; }
+  // SparseFieldForm: the sparse form is sparse_block.h's (raw blocks have none, and decode).
+  Status load_block(int64_t block, std::span<const uint8_t> bytes, uint64_t max_sparse_terms, std::span<uint8_t> slot,
+                    BlockForm* form) const override;
+  double sparse_value(const uint8_t* slot, const Coord& local) const override;
+  uint64_t sparse_terms(const uint8_t* slot) const override;
 
   // Parses block `block` into *sparse, whose value_at(local) then gives single voxels.
   Status sparse_block(int64_t block, std::span<const uint8_t> bytes, SparseBlock* sparse) const;
@@ -35,6 +42,9 @@ class DctFieldDecoder final : public FieldDecoder {
   FieldCodecParams params_;
   QuantizerShape qs_;
   BlockTiling tiling_;
+  // The DCT matrices of axis a's full blocks ([a][0]) and of its last, partial block ([a][1]),
+  // fetched once so that sparse_value takes no lock.
+  const double* matrix_[kMaxRank][2] = {};
 };
 
 // The registry's factory: parses the section's params (FieldCodecParams JSON) and checks the

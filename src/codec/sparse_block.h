@@ -1,8 +1,14 @@
 // Values of single voxels straight from a block's nonzero coefficients, without decoding the
 // block: value(x) = mean + sum over nonzero q(k) of Q(k) q(k) prod_a C_a[k_a][x_a]. For a reader
 // whose query touches a few voxels of a large block.
+//
+// The terms live in a flat "sparse form" that caller memory can hold (a reader's cache slot, no
+// allocation): a SparseFormHeader, then `terms` float coefficients (dequantised, as the decoder
+// computes them), then `terms` x rank frequency indices (uint8, or uint32 when an axis of the
+// block exceeds 256 samples). 8-byte aligned.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -13,6 +19,34 @@
 
 namespace cspz::detail {
 
+struct SparseFormHeader {
+  uint64_t terms = 0;
+  double mean = 0.0;
+  // |mean| + sum of |coefficient|: bounds every value's magnitude, so it scales the rounding of
+  // a float decode against the double evaluation here.
+  double abs_sum = 0.0;
+  int32_t rank = 0;
+  int32_t index_bytes = 1;  // 1 or 4
+  int32_t shape[kMaxRank] = {};
+};
+
+// Whether `block` has a sparse form (raw blocks have none), its terms (nonzero coefficients),
+// and the bytes a form of `terms` terms takes.
+bool has_sparse_form(const QuantizedBlock& block);
+uint64_t sparse_form_terms(const QuantizedBlock& block);
+size_t sparse_form_bytes(int rank, const Coord& shape, uint64_t terms);
+// Writes the sparse form of `block` (parsed for `shape`).
+// REQUIRES: has_sparse_form(block); out.size() >= sparse_form_bytes(rank, shape, sparse_form_terms(block));
+// out 8-byte aligned.
+void write_sparse_form(const QuantizerShape& qs, int rank, const Coord& shape, const QuantizedBlock& block,
+                       std::span<uint8_t> out);
+const SparseFormHeader& sparse_form_header(const uint8_t* form);
+// The value at block-local voxel `local`. Equals reconstruct_block's value there to float
+// rounding. REQUIRES: form written by write_sparse_form; matrices[a] = dct_matrix_double of the
+// form's shape[a]; 0 <= local[a] < shape[a].
+double sparse_form_value(const uint8_t* form, const double* const* matrices, const Coord& local);
+
+// A block's sparse form in storage of its own, or a raw block's values.
 class SparseBlock {
  public:
   // Keeps the nonzero coefficients of `block` (parsed for `shape`).
@@ -22,17 +56,14 @@ class SparseBlock {
   // that voxel to float rounding. REQUIRES: 0 <= local[a] < shape[a].
   double value_at(const Coord& local) const;
 
-  int64_t nonzero_count() const { return static_cast<int64_t>(value_.size()); }
+  int64_t nonzero_count() const;
 
  private:
   int rank_ = 0;
   Coord shape_{};
-  BlockKind kind_ = BlockKind::kEmpty;
-  double mean_ = 0.0;
-  std::vector<int32_t> index_;  // rank entries per nonzero coefficient
-  std::vector<double> value_;   // the dequantised coefficient
+  std::vector<uint64_t> form_;  // the sparse form (uint64_t for its alignment); empty for raw
   std::vector<float> raw_;
-  std::span<const double> matrix_[kMaxRank];
+  const double* matrix_[kMaxRank] = {};
 };
 
 }  // namespace cspz::detail

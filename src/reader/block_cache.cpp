@@ -21,7 +21,8 @@ size_t BlockCache::memory_bytes(int64_t block_count, size_t slot_bytes, size_t s
          slot_count * round_up(slot_bytes, kSlotAlignment) + 3 * kSlotAlignment;
 }
 
-BlockCache::BlockCache(int64_t block_count, size_t slot_bytes, size_t slot_count, std::pmr::memory_resource* memory)
+BlockCache::BlockCache(int64_t block_count, size_t slot_bytes, size_t slot_count, std::pmr::memory_resource* memory,
+                       bool prefault)
     : block_count_(block_count),
       slot_bytes_(round_up(slot_bytes, kSlotAlignment)),
       slot_count_(slot_count),
@@ -33,7 +34,7 @@ BlockCache::BlockCache(int64_t block_count, size_t slot_bytes, size_t slot_count
   // Touching every page now keeps page faults out of the first queries: a fault costs several
   // microseconds (more in a virtual machine), a block's slot spans several pages, and a
   // controller wants its first query as fast as its later ones.
-  std::memset(arena_, 0, slot_count_ * slot_bytes_);
+  if (prefault) std::memset(arena_, 0, slot_count_ * slot_bytes_);
 }
 
 BlockCache::~BlockCache() { memory_->deallocate(arena_, slot_count_ * slot_bytes_, kSlotAlignment); }
@@ -89,9 +90,18 @@ BlockCache::Claim BlockCache::claim(int64_t block) {
   return {false, 0};  // every slot is pinned
 }
 
+bool BlockCache::try_make_busy(const Pin& pin) {
+  Slot& slot = slots_[pin.slot_];
+  uint64_t alone = key_of(pin.block_) | 1;
+  // Acquire: other threads' unpins (releases) happen before we overwrite the bytes.
+  return slot.state.compare_exchange_strong(alone, key_of(pin.block_) | kBusy, std::memory_order_acquire,
+                                            std::memory_order_relaxed);
+}
+
 void BlockCache::publish(uint32_t slot, int64_t block, Pin* pin) {
   Slot& s = slots_[slot];
   s.referenced.store(1, std::memory_order_relaxed);
+  s.asked.store(0, std::memory_order_relaxed);
   // Release: the loaded bytes happen before any pin that sees the slot not busy.
   s.state.store(key_of(block) | 1, std::memory_order_release);
   pin->cache_ = this;
@@ -111,6 +121,12 @@ void BlockCache::abandon(uint32_t slot, int64_t block) {
 void BlockCache::unpin(uint32_t slot) {
   // Release: this thread's reads of the bytes happen before a later overwrite.
   slots_[slot].state.fetch_sub(1, std::memory_order_release);
+}
+
+uint8_t BlockCache::Pin::tag() const { return cache_->slots_[slot_].tag.load(std::memory_order_relaxed); }
+
+uint64_t BlockCache::Pin::add_asked(uint64_t n) const {
+  return cache_->slots_[slot_].asked.fetch_add(n, std::memory_order_relaxed) + n;
 }
 
 void BlockCache::Pin::release() {

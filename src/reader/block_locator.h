@@ -2,6 +2,7 @@
 // (block-local C order over the block's true shape).
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 
 #include "cspz/grid.h"
@@ -52,11 +53,12 @@ Status for_each_block_in_box(const BlockTiling& tiling, const IndexBox& box, Fn&
   }
 }
 
-// Copies the voxels of `part` from a block's dense array (over block_box) into a box's dense
-// array (over box). REQUIRES: part lies inside both and is non-empty.
-template <typename T>
-void copy_block_part(int rank, const IndexBox& part, const IndexBox& block_box, const T* block, const IndexBox& box,
-                     T* out) {
+// Calls fn(src, dst, run, at) for every run of `part` along the last axis, where src is the run's
+// offset in a block's dense array (over block_box), dst its offset in a box's dense array (over
+// box), and `at` the grid coordinates of its first voxel. REQUIRES: part lies inside both and is
+// non-empty.
+template <typename Fn>
+void for_each_part_run(int rank, const IndexBox& part, const IndexBox& block_box, const IndexBox& box, Fn&& fn) {
   Coord block_strides{}, box_strides{};
   int64_t sb = 1, sx = 1;
   for (int a = rank - 1; a >= 0; --a) {
@@ -66,7 +68,7 @@ void copy_block_part(int rank, const IndexBox& part, const IndexBox& block_box, 
     sx *= box.hi[a] - box.lo[a];
   }
   const int last = rank - 1;
-  const auto run = static_cast<size_t>(part.hi[last] - part.lo[last]);
+  const int64_t run = part.hi[last] - part.lo[last];
   Coord at = part.lo;
   for (;;) {
     int64_t src = 0, dst = 0;
@@ -74,7 +76,7 @@ void copy_block_part(int rank, const IndexBox& part, const IndexBox& block_box, 
       src += (at[a] - block_box.lo[a]) * block_strides[a];
       dst += (at[a] - box.lo[a]) * box_strides[a];
     }
-    for (size_t i = 0; i < run; ++i) out[dst + static_cast<int64_t>(i)] = block[src + static_cast<int64_t>(i)];
+    fn(src, dst, run, at);
     int a = last - 1;
     for (; a >= 0; --a) {
       if (++at[a] < part.hi[a]) break;
@@ -82,6 +84,24 @@ void copy_block_part(int rank, const IndexBox& part, const IndexBox& block_box, 
     }
     if (a < 0) return;
   }
+}
+
+// Copies the voxels of `part` from a block's dense array (over block_box) into a box's dense
+// array (over box). REQUIRES: part lies inside both and is non-empty.
+template <typename T>
+void copy_block_part(int rank, const IndexBox& part, const IndexBox& block_box, const T* block, const IndexBox& box,
+                     T* out) {
+  for_each_part_run(rank, part, block_box, box, [&](int64_t src, int64_t dst, int64_t run, const Coord&) {
+    std::copy(block + src, block + src + run, out + dst);
+  });
+}
+
+// Sets the voxels of `part` in a box's dense array (over box) to `value`.
+template <typename T>
+void fill_block_part(int rank, const IndexBox& part, const IndexBox& box, T value, T* out) {
+  for_each_part_run(rank, part, part, box, [&](int64_t, int64_t dst, int64_t run, const Coord&) {
+    std::fill(out + dst, out + dst + run, value);
+  });
 }
 
 }  // namespace cspz::detail

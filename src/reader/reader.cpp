@@ -46,17 +46,36 @@ const Grid& Reader::grid() const { return container_->metadata().grid; }
 
 Status Reader::value_at(const Coord& voxel, float* value) const {
   const auto spot = locate_voxel(caches_->field_tiling(), voxel);
-  BlockCache::Pin pin;
-  CSPZ_RETURN_IF_ERROR(caches_->pin_field(spot.block, &pin));
-  *value = reinterpret_cast<const float*>(pin.data())[spot.offset];
+  detail::FieldPin pin;
+  CSPZ_RETURN_IF_ERROR(caches_->pin_field(spot.block, 1, &pin));
+  *value = pin.value(spot, voxel);
   return Status::ok();
 }
 
+namespace {
+
+// Whether the voxel at `spot` is forbidden: from the mask block's class when it is uniform (no
+// decode, no slot), else from the decoded block *pin holds.
+Status forbidden_at(const detail::SectionCaches& caches, const detail::BlockSpot& spot, BlockCache::Pin* pin,
+                    bool* forbidden) {
+  int uniform = -1;
+  CSPZ_RETURN_IF_ERROR(caches.mask_uniform(spot.block, &uniform));
+  if (uniform >= 0) {
+    *forbidden = uniform == 1;
+    return Status::ok();
+  }
+  CSPZ_RETURN_IF_ERROR(caches.pin_mask(spot.block, pin));
+  *forbidden = pin->data()[spot.offset] != 0;
+  return Status::ok();
+}
+
+}  // namespace
+
 Status Reader::is_free_at(const Coord& voxel, bool* free) const {
-  const auto spot = locate_voxel(caches_->mask_tiling(), voxel);
   BlockCache::Pin pin;
-  CSPZ_RETURN_IF_ERROR(caches_->pin_mask(spot.block, &pin));
-  *free = pin.data()[spot.offset] == 0;
+  bool forbidden = false;
+  CSPZ_RETURN_IF_ERROR(forbidden_at(*caches_, locate_voxel(caches_->mask_tiling(), voxel), &pin, &forbidden));
+  *free = !forbidden;
   return Status::ok();
 }
 
@@ -132,20 +151,22 @@ Status Reader::value(std::span<const double> deg, Interpolation interpolation, f
     // One pass over the mask, then one over the field: a thread holds one pin at a time.
     BlockCache::Pin pin;
     for (unsigned c = 0; c < corners; ++c) {
-      const auto spot = locate_voxel(caches_->mask_tiling(), cell.corner(c));
-      CSPZ_RETURN_IF_ERROR(caches_->pin_mask(spot.block, &pin));
-      if (pin.data()[spot.offset] == 0) free_corner[c / 64] |= uint64_t{1} << (c % 64);
+      bool forbidden = false;
+      CSPZ_RETURN_IF_ERROR(forbidden_at(*caches_, locate_voxel(caches_->mask_tiling(), cell.corner(c)), &pin, &forbidden));
+      if (!forbidden) free_corner[c / 64] |= uint64_t{1} << (c % 64);
     }
   }
   double sum = 0.0, weights = 0.0;
   {
-    BlockCache::Pin pin;
+    // Each corner asks one voxel of its block (the cost rule of section_caches.h).
+    detail::FieldPin pin;
     for (unsigned c = 0; c < corners; ++c) {
       if (((free_corner[c / 64] >> (c % 64)) & 1) == 0) continue;
-      const auto spot = locate_voxel(caches_->field_tiling(), cell.corner(c));
-      CSPZ_RETURN_IF_ERROR(caches_->pin_field(spot.block, &pin));
+      const Coord corner = cell.corner(c);
+      const auto spot = locate_voxel(caches_->field_tiling(), corner);
+      CSPZ_RETURN_IF_ERROR(caches_->pin_field(spot.block, 1, &pin));
       const double w = cell.weight(c);
-      sum += w * static_cast<double>(reinterpret_cast<const float*>(pin.data())[spot.offset]);
+      sum += w * static_cast<double>(pin.value(spot, corner));
       weights += w;
     }
   }
@@ -185,19 +206,28 @@ IndexBox intersection(int rank, const IndexBox& a, const IndexBox& b) {
 Status Reader::read_box(const IndexBox& box, std::span<float> field, std::span<uint8_t> forbidden) const {
   CSPZ_RETURN_IF_ERROR(check_box(grid(), box, field.size(), forbidden.size()));
   const int rank = grid().rank();
+  {
+    detail::FieldPin pin;
+    CSPZ_RETURN_IF_ERROR(detail::for_each_block_in_box(caches_->field_tiling(), box, [&](int64_t b) {
+      const IndexBox block_box = caches_->field_tiling().block_box(b);
+      const IndexBox part = intersection(rank, box, block_box);
+      CSPZ_RETURN_IF_ERROR(caches_->pin_field(b, static_cast<uint64_t>(part.voxels(rank)), &pin));
+      pin.copy_part(rank, part, block_box, box, field.data());
+      return Status::ok();
+    }));
+  }
   BlockCache::Pin pin;
-  CSPZ_RETURN_IF_ERROR(detail::for_each_block_in_box(caches_->field_tiling(), box, [&](int64_t b) {
-    CSPZ_RETURN_IF_ERROR(caches_->pin_field(b, &pin));
-    const IndexBox block_box = caches_->field_tiling().block_box(b);
-    detail::copy_block_part(rank, intersection(rank, box, block_box), block_box,
-                            reinterpret_cast<const float*>(pin.data()), box, field.data());
-    return Status::ok();
-  }));
-  pin.release();
   return detail::for_each_block_in_box(caches_->mask_tiling(), box, [&](int64_t b) {
-    CSPZ_RETURN_IF_ERROR(caches_->pin_mask(b, &pin));
     const IndexBox block_box = caches_->mask_tiling().block_box(b);
-    detail::copy_block_part(rank, intersection(rank, box, block_box), block_box, pin.data(), box, forbidden.data());
+    const IndexBox part = intersection(rank, box, block_box);
+    int uniform = -1;
+    CSPZ_RETURN_IF_ERROR(caches_->mask_uniform(b, &uniform));
+    if (uniform >= 0) {
+      detail::fill_block_part(rank, part, box, static_cast<uint8_t>(uniform), forbidden.data());
+      return Status::ok();
+    }
+    CSPZ_RETURN_IF_ERROR(caches_->pin_mask(b, &pin));
+    detail::copy_block_part(rank, part, block_box, pin.data(), box, forbidden.data());
     return Status::ok();
   });
 }
@@ -233,7 +263,8 @@ Status Reader::neighbourhood(std::span<const double> deg, int64_t radius, Region
 
 ReaderStats Reader::stats() const {
   const auto f = caches_->field_stats(), m = caches_->mask_stats();
-  return {f.loads + m.loads, f.hits + m.hits, f.evictions + m.evictions, caches_->bytes_read()};
+  const uint64_t sparse = caches_->sparse_loads();
+  return {f.loads + m.loads - sparse, sparse, f.hits + m.hits, f.evictions + m.evictions, caches_->bytes_read()};
 }
 
 size_t Reader::cache_bytes() const { return caches_->cache_bytes(); }

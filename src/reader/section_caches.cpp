@@ -1,43 +1,83 @@
 #include "reader/section_caches.h"
 
+#include <algorithm>
+#include <limits>
+
 namespace cspz::detail {
 
 namespace {
 
-size_t field_slot_bytes(const ContainerReader& c) {
+size_t decoded_field_bytes(const ContainerReader& c) {
   return static_cast<size_t>(c.tiling(Section::kField).max_block_voxels()) * sizeof(float);
 }
-size_t mask_slot_bytes(const ContainerReader& c) {
+size_t decoded_mask_bytes(const ContainerReader& c) {
   return static_cast<size_t>(c.tiling(Section::kMask).max_block_voxels());
 }
 
-// The budget splits in proportion to the two sections' block sizes, so both keep about the
-// same number of blocks (a query needs the field and the mask of the same place).
-struct SlotCounts {
-  size_t field;
-  size_t mask;
+// A sparse-only field cache keeps up to this many slots, each at least kMinSparseSlotBytes.
+constexpr size_t kSparseSlots = 4;
+constexpr size_t kMinSparseSlotBytes = size_t{64} << 10;
+
+// How the budget becomes slots.
+struct CacheLayout {
+  size_t field_slot_bytes, field_slots, mask_slot_bytes, mask_slots;
+  bool sparse_only;  // field slots sized by the budget, smaller than a decoded block
 };
-SlotCounts slot_counts(const ContainerReader& c, size_t budget) {
-  const double f = static_cast<double>(field_slot_bytes(c)), m = static_cast<double>(mask_slot_bytes(c));
-  const auto field_budget = static_cast<size_t>(static_cast<double>(budget) * f / (f + m));
-  return {BlockCache::slots_for_budget(field_budget, field_slot_bytes(c), c.tiling(Section::kField).block_count()),
-          BlockCache::slots_for_budget(budget - field_budget, mask_slot_bytes(c), c.tiling(Section::kMask).block_count())};
+
+// The budget splits in proportion to the two sections' decoded block sizes, so both keep about
+// the same number of blocks (a query needs the field and the mask of the same place). When a
+// decoded field block exceeds the whole budget and the codec has a sparse form, the field gets
+// half the budget in up to kSparseSlots slots and holds every block in sparse form.
+CacheLayout layout_of(const ContainerReader& c, bool has_sparse, size_t budget) {
+  const size_t f = decoded_field_bytes(c), m = decoded_mask_bytes(c);
+  const int64_t field_blocks = c.tiling(Section::kField).block_count();
+  const int64_t mask_blocks = c.tiling(Section::kMask).block_count();
+  CacheLayout l{};
+  l.field_slot_bytes = f;
+  l.mask_slot_bytes = m;
+  l.sparse_only = has_sparse && f > budget;
+  if (l.sparse_only) {
+    const size_t share = budget / 2;
+    l.field_slots = std::clamp<size_t>(share / kMinSparseSlotBytes, 1, std::min<size_t>(kSparseSlots, static_cast<size_t>(field_blocks)));
+    l.field_slot_bytes = std::max(kMinSparseSlotBytes, share / l.field_slots);
+    l.mask_slots = BlockCache::slots_for_budget(budget - share, m, mask_blocks);
+    return l;
+  }
+  const auto field_budget = static_cast<size_t>(static_cast<double>(budget) * static_cast<double>(f) / static_cast<double>(f + m));
+  l.field_slots = BlockCache::slots_for_budget(field_budget, f, field_blocks);
+  l.mask_slots = BlockCache::slots_for_budget(budget - field_budget, m, mask_blocks);
+  return l;
+}
+
+size_t mask_class_bytes(const ContainerReader& c) {
+  return static_cast<size_t>(c.tiling(Section::kMask).block_count()) * sizeof(std::atomic<uint8_t>) + BlockCache::kSlotAlignment;
 }
 
 }  // namespace
 
 size_t SectionCaches::memory_bytes(const ContainerReader& c, size_t budget) {
-  const SlotCounts n = slot_counts(c, budget);
-  return BlockCache::memory_bytes(c.tiling(Section::kField).block_count(), field_slot_bytes(c), n.field) +
-         BlockCache::memory_bytes(c.tiling(Section::kMask).block_count(), mask_slot_bytes(c), n.mask);
+  auto field = make_field_decoder(c);
+  const CacheLayout l = layout_of(c, field.is_ok() && (*field)->sparse_form() != nullptr, budget);
+  return BlockCache::memory_bytes(c.tiling(Section::kField).block_count(), l.field_slot_bytes, l.field_slots) +
+         BlockCache::memory_bytes(c.tiling(Section::kMask).block_count(), l.mask_slot_bytes, l.mask_slots) +
+         mask_class_bytes(c);
 }
 
 SectionCaches::SectionCaches(const ContainerReader& container, std::unique_ptr<FieldDecoder> field,
                              std::unique_ptr<MaskDecoder> mask, size_t budget_bytes, std::pmr::memory_resource* memory)
-    : container_(container), field_decoder_(std::move(field)), mask_decoder_(std::move(mask)) {
-  const SlotCounts n = slot_counts(container, budget_bytes);
-  field_cache_ = std::make_unique<BlockCache>(field_tiling().block_count(), field_slot_bytes(container), n.field, memory);
-  mask_cache_ = std::make_unique<BlockCache>(mask_tiling().block_count(), mask_slot_bytes(container), n.mask, memory);
+    : container_(container),
+      field_decoder_(std::move(field)),
+      mask_decoder_(std::move(mask)),
+      sparse_(field_decoder_->sparse_form()),
+      mask_classifier_(dynamic_cast<const MaskSectionDecoder*>(mask_decoder_.get())),
+      mask_class_(static_cast<size_t>(mask_tiling().block_count()), memory) {
+  const CacheLayout l = layout_of(container, sparse_ != nullptr, budget_bytes);
+  sparse_only_ = l.sparse_only;
+  // A sparse-only slot is filled only as far as its form reaches, so it is not pre-faulted.
+  field_cache_ = std::make_unique<BlockCache>(field_tiling().block_count(), l.field_slot_bytes, l.field_slots, memory,
+                                              !l.sparse_only);
+  mask_cache_ = std::make_unique<BlockCache>(mask_tiling().block_count(), l.mask_slot_bytes, l.mask_slots, memory);
+  for (auto& c : mask_class_) c.store(0, std::memory_order_relaxed);
 }
 
 Result<std::unique_ptr<SectionCaches>> SectionCaches::make(const ContainerReader& container, size_t budget_bytes,
@@ -53,14 +93,62 @@ Status SectionCaches::read(Section s, int64_t block, std::span<const uint8_t>* b
   return Status::ok();
 }
 
-Status SectionCaches::pin_field(int64_t block, BlockCache::Pin* pin) const {
-  return field_cache_->pin(block, [&](std::span<uint8_t> slot) {
-    std::span<const uint8_t> bytes;
-    CSPZ_RETURN_IF_ERROR(read(Section::kField, block, &bytes));
-    const auto n = static_cast<size_t>(field_tiling().block_voxels(block));
-    Status st = field_decoder_->decode_block(block, bytes, std::span<float>(reinterpret_cast<float*>(slot.data()), n));
-    return st.with_context(container_.file().name());
-  }, pin);
+float FieldPin::sparse_value(const Coord& voxel) const {
+  Coord local{};
+  for (int a = 0; a < rank_; ++a) local[a] = voxel[a] % (*edge_)[a];
+  return static_cast<float>(sparse_->sparse_value(pin_.data(), local));
+}
+
+void FieldPin::copy_part(int rank, const IndexBox& part, const IndexBox& block_box, const IndexBox& box,
+                         float* out) const {
+  if (sparse_ == nullptr) {
+    copy_block_part(rank, part, block_box, reinterpret_cast<const float*>(pin_.data()), box, out);
+    return;
+  }
+  for_each_part_run(rank, part, block_box, box, [&](int64_t, int64_t dst, int64_t run, const Coord& at) {
+    Coord local{};
+    for (int a = 0; a < rank; ++a) local[a] = at[a] - block_box.lo[a];
+    for (int64_t i = 0; i < run; ++i, ++local[rank - 1]) {
+      out[dst + i] = static_cast<float>(sparse_->sparse_value(pin_.data(), local));
+    }
+  });
+}
+
+Status SectionCaches::pin_field(int64_t block, uint64_t asked, FieldPin* pin) const {
+  const uint64_t voxels = static_cast<uint64_t>(field_tiling().block_voxels(block));
+  const bool decoded_fits = !sparse_only_;
+  // Sparse when terms x asked < voxels; always, when a decoded block does not fit.
+  const auto load_with = [&](uint64_t max_sparse_terms) {
+    return [this, block, max_sparse_terms, voxels](std::span<uint8_t> slot, uint8_t* tag) {
+      std::span<const uint8_t> bytes;
+      CSPZ_RETURN_IF_ERROR(read(Section::kField, block, &bytes));
+      if (sparse_ == nullptr) {
+        *tag = static_cast<uint8_t>(BlockForm::kDecoded);
+        const std::span<float> out(reinterpret_cast<float*>(slot.data()), static_cast<size_t>(voxels));
+        return field_decoder_->decode_block(block, bytes, out).with_context(container_.file().name());
+      }
+      BlockForm form = BlockForm::kDecoded;
+      CSPZ_RETURN_IF_ERROR(sparse_->load_block(block, bytes, max_sparse_terms, slot, &form).with_context(container_.file().name()));
+      if (form == BlockForm::kSparse) sparse_loads_.fetch_add(1, std::memory_order_relaxed);
+      *tag = static_cast<uint8_t>(form);
+      return Status::ok();
+    };
+  };
+  const uint64_t ask = std::max<uint64_t>(asked, 1);
+  const uint64_t max_terms = decoded_fits ? (voxels - 1) / ask : std::numeric_limits<uint64_t>::max();
+  CSPZ_RETURN_IF_ERROR(field_cache_->pin(block, load_with(max_terms), &pin->pin_));
+  pin->sparse_ = nullptr;
+  if (pin->pin_.tag() != static_cast<uint8_t>(BlockForm::kSparse)) return Status::ok();
+  pin->rank_ = field_tiling().rank();
+  pin->edge_ = &field_tiling().edge();
+  pin->sparse_ = sparse_;
+  if (!decoded_fits) return Status::ok();
+  const uint64_t total = pin->pin_.add_asked(ask);
+  if (sparse_->sparse_terms(pin->pin_.data()) * total < voxels) return Status::ok();
+  bool reloaded = false;
+  CSPZ_RETURN_IF_ERROR(field_cache_->reload(&pin->pin_, load_with(0), &reloaded));
+  if (reloaded) pin->sparse_ = nullptr;
+  return Status::ok();
 }
 
 Status SectionCaches::pin_mask(int64_t block, BlockCache::Pin* pin) const {
@@ -70,6 +158,25 @@ Status SectionCaches::pin_mask(int64_t block, BlockCache::Pin* pin) const {
     const auto n = static_cast<size_t>(mask_tiling().block_voxels(block));
     return mask_decoder_->decode_block(block, bytes, slot.first(n)).with_context(container_.file().name());
   }, pin);
+}
+
+Status SectionCaches::mask_uniform(int64_t block, int* uniform) const {
+  *uniform = -1;
+  if (mask_classifier_ == nullptr) return Status::ok();
+  auto& entry = mask_class_[static_cast<size_t>(block)];
+  uint8_t known = entry.load(std::memory_order_relaxed);
+  if (known == 0) {
+    std::span<const uint8_t> bytes;
+    CSPZ_RETURN_IF_ERROR(read(Section::kMask, block, &bytes));
+    const Result<MaskBlockClass> cls = mask_classifier_->block_class(block, bytes);
+    if (!cls.is_ok()) return cls.status().with_context(container_.file().name());
+    known = static_cast<uint8_t>(1 + static_cast<uint8_t>(*cls));
+    entry.store(known, std::memory_order_relaxed);
+  }
+  const auto cls = static_cast<MaskBlockClass>(known - 1);
+  if (cls == MaskBlockClass::kAllFree) *uniform = 0;
+  if (cls == MaskBlockClass::kAllForbidden) *uniform = 1;
+  return Status::ok();
 }
 
 size_t SectionCaches::cache_bytes() const {

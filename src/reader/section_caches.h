@@ -1,7 +1,24 @@
 // The reader's two caches, one per section, with the decoders that fill them from the file.
 //
-// A load reads one block from the container (which checks its checksum), then decodes it into
-// a cache slot: the field as float32, the mask as one byte per voxel (1 = forbidden).
+// A load reads one block from the container (which checks its checksum), then puts it in a
+// cache slot: the mask as one byte per voxel (1 = forbidden); the field as float32 per voxel, or,
+// when its codec has a sparse form (SparseFieldForm: the DCT's nonzero coefficients), as that
+// form, by the cost rule below.
+//
+// Cost rule (field blocks). Decoding a block costs about its voxel count V (each voxel's share of
+// the separable inverse transform); evaluating one voxel from the sparse form costs its term count
+// T. A block is loaded in sparse form when T x asked < V, where `asked` is the voxels the query
+// that loads it will read (1 for a value, the cell's corners for linear interpolation, the part
+// of a box for a region); it stays sparse while T x (the voxels asked of it since its load) < V,
+// and is decoded in place once that total reaches V (when no other thread holds it). This is the
+// rent-or-buy rule: a block asked few voxels never pays for a decode, and one asked many pays at
+// most about twice what decoding it at once would have cost. A block whose decoded size exceeds
+// the whole cache budget (a whole-axis DCT file, where one block is the whole space) is kept
+// sparse whatever it is asked: its slots are then sized by the budget, not by the block.
+//
+// Mask blocks that are all free or all forbidden (the mask codec says so from their first byte)
+// are answered from a per-block class, read and checked once, without a decode or a cache slot.
+//
 // REQUIRES (of callers): a thread holds at most one pin over both caches at a time (see
 // BlockCache), so that two threads never wait on each other's pins.
 #pragma once
@@ -12,9 +29,33 @@
 
 #include "cspz/codec.h"
 #include "cspz/container.h"
+#include "cspz/mask.h"
 #include "reader/block_cache.h"
+#include "reader/block_locator.h"
 
 namespace cspz::detail {
+
+// A pinned field block, decoded or in sparse form.
+class FieldPin {
+ public:
+  // The value at `voxel`, which lies in the pinned block at `spot`.
+  float value(const BlockSpot& spot, const Coord& voxel) const {
+    if (sparse_ == nullptr) return reinterpret_cast<const float*>(pin_.data())[spot.offset];
+    return sparse_value(voxel);
+  }
+  // The voxels of `part` (inside the pinned block, whose box is block_box) into a box's array.
+  void copy_part(int rank, const IndexBox& part, const IndexBox& block_box, const IndexBox& box, float* out) const;
+  void release() { pin_.release(); }
+
+ private:
+  friend class SectionCaches;
+  float sparse_value(const Coord& voxel) const;
+
+  BlockCache::Pin pin_;
+  const SparseFieldForm* sparse_ = nullptr;  // set while the pinned block is in sparse form
+  const Coord* edge_ = nullptr;
+  int rank_ = 0;
+};
 
 class SectionCaches {
  public:
@@ -27,14 +68,20 @@ class SectionCaches {
   const BlockTiling& field_tiling() const { return container_.tiling(Section::kField); }
   const BlockTiling& mask_tiling() const { return container_.tiling(Section::kMask); }
 
-  // Makes *pin hold the decoded block (float32 per voxel), loading it on a miss.
-  Status pin_field(int64_t block, BlockCache::Pin* pin) const;
+  // Makes *pin hold field block `block`, loading it on a miss, for a query that will read
+  // `asked` of its voxels (the cost rule above).
+  Status pin_field(int64_t block, uint64_t asked, FieldPin* pin) const;
   // Makes *pin hold the decoded mask block (one byte per voxel), loading it on a miss.
   Status pin_mask(int64_t block, BlockCache::Pin* pin) const;
+  // Whether mask block `block` is all free (0) or all forbidden (1), in *uniform; -1 when it
+  // is mixed (or its codec cannot tell without decoding). Reads and checks the block once.
+  Status mask_uniform(int64_t block, int* uniform) const;
 
   BlockCacheStats field_stats() const { return field_cache_->stats(); }
   BlockCacheStats mask_stats() const { return mask_cache_->stats(); }
   uint64_t bytes_read() const { return bytes_read_.load(std::memory_order_relaxed); }
+  // Field loads that left the block in sparse form (field_stats().loads counts them too).
+  uint64_t sparse_loads() const { return sparse_loads_.load(std::memory_order_relaxed); }
   size_t cache_bytes() const;
 
   SectionCaches(const ContainerReader& container, std::unique_ptr<FieldDecoder> field, std::unique_ptr<MaskDecoder> mask,
@@ -46,9 +93,15 @@ class SectionCaches {
   const ContainerReader& container_;
   std::unique_ptr<FieldDecoder> field_decoder_;
   std::unique_ptr<MaskDecoder> mask_decoder_;
+  const SparseFieldForm* sparse_;               // the field codec's, or nullptr
+  const MaskSectionDecoder* mask_classifier_;   // the mask codec, when it tells uniform blocks
+  bool sparse_only_ = false;  // field slots smaller than a decoded block: every block stays sparse
   std::unique_ptr<BlockCache> field_cache_;
   std::unique_ptr<BlockCache> mask_cache_;
+  // Per mask block: 0 not yet read, else 1 + MaskBlockClass.
+  mutable std::pmr::vector<std::atomic<uint8_t>> mask_class_;
   mutable std::atomic<uint64_t> bytes_read_{0};
+  mutable std::atomic<uint64_t> sparse_loads_{0};
 };
 
 }  // namespace cspz::detail

@@ -1,66 +1,189 @@
-// The reader over a file written by `cspz compress` (the DCT field codec and a mask codec):
-// every voxel equals the full decompress of the same file bit for bit, and regions equal its
-// slices.
+// The reader over files with the DCT field codec and the lossless mask codec: field blocks kept
+// in sparse form answer as the full decode does to float rounding (tests/reader/dct_test_file.h
+// derives the bound), the cost rule of src/reader/section_caches.h picks the form, and mask
+// blocks that are all free or all forbidden answer without a decode.
 #include <gtest/gtest.h>
 
-#include <cstdlib>
+#include <cmath>
 #include <cstring>
 #include <random>
 
-#include "container/box_decoder.h"
-#include "cspz/raw_io.h"
 #include "cspz/reader.h"
+#include "dct_test_file.h"
 #include "test_space.h"
 
 namespace cspz {
 namespace {
 
-TEST(ReaderOnDct, EveryVoxelAndRegionEqualsTheFullDecompress) {
-  SampledSpace s = test::irregular_space({{-90, 90, 9}, {-60, 60, 7}, {0, 45, 6}, {-30, 30, 5}});
-  // A smooth field, as a DCT codec expects (the irregular one would store nearly raw blocks).
+struct DctCase {
+  const char* name;
+  std::vector<Axis> axes;
+  std::vector<int64_t> edge;  // empty: whole axes, one block
+};
+
+std::vector<DctCase> dct_cases() {
+  return {{"whole-axis", {{-90, 90, 12}, {-60, 60, 10}, {0, 45, 9}, {-30, 30, 8}}, {}},
+          {"blocked", {{-90, 90, 12}, {-60, 60, 10}, {0, 45, 9}, {-30, 30, 8}}, {5, 6, 9, 4}}};
+}
+
+struct DctFile {
+  std::vector<uint8_t> bytes;
+  SampledSpace full;
+  std::vector<double> tolerance;  // per field block
+};
+
+DctFile make_file(const DctCase& c) {
+  SampledSpace s = test::irregular_space(c.axes);
+  test::make_smooth(&s);
+  DctFile f;
+  f.bytes = test::pack_dct(s, c.edge, {3});
+  f.full = test::full_decode(f.bytes);
+  auto container = ContainerReader::open(MemoryFile::borrowing(f.bytes)).value();
+  for (int64_t b = 0; b < container->tiling(Section::kField).block_count(); ++b) {
+    f.tolerance.push_back(test::sparse_tolerance(f.bytes, b));
+  }
+  return f;
+}
+
+double tolerance_at(const DctFile& f, const Reader& r, const Coord& v) {
+  return f.tolerance[static_cast<size_t>(r.container().tiling(Section::kField).block_of_voxel(v))];
+}
+
+bool same_bits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+bool inside(int rank, const IndexBox& box, const Coord& v) {
+  for (int a = 0; a < rank; ++a) {
+    if (v[a] < box.lo[a] || v[a] >= box.hi[a]) return false;
+  }
+  return true;
+}
+
+// A budget smaller than one decoded block keeps every block sparse (the whole-axis case of a
+// bounded cache); the default budget decodes a block once it has been asked enough voxels.
+TEST(ReaderOnDct, SparseAnswersEqualTheFullDecodeToFloatRounding) {
+  for (const DctCase& c : dct_cases()) {
+    const DctFile f = make_file(c);
+    ASSERT_FALSE(f.bytes.empty()) << c.name;
+    for (size_t budget : {size_t{0}, size_t{64} << 20}) {
+      auto r = Reader::open_memory(f.bytes, {.cache_bytes = budget}).value();
+      std::mt19937_64 rng(3);
+      for (int k = 0; k < 3000; ++k) {
+        const int64_t i = static_cast<int64_t>(rng() % static_cast<uint64_t>(f.full.grid.size()));
+        const Coord v = f.full.grid.voxel_of(i);
+        float value = 0;
+        ASSERT_TRUE(r->value_at(v, &value).is_ok());
+        const float want = f.full.field[static_cast<size_t>(i)];
+        ASSERT_NEAR(value, want, tolerance_at(f, *r, v)) << c.name << " voxel " << i;
+      }
+      const ReaderStats st = r->stats();
+      EXPECT_GT(st.blocks_sparse, 0u) << c.name;
+      if (budget == 0 && c.edge.empty()) EXPECT_EQ(st.blocks_decoded, 0u) << "a decoded block does not fit";
+    }
+  }
+}
+
+TEST(ReaderOnDct, RegionsEqualSlicesOfTheFullDecode) {
+  for (const DctCase& c : dct_cases()) {
+    const DctFile f = make_file(c);
+    const int rank = f.full.grid.rank();
+    for (size_t budget : {size_t{0}, size_t{1} << 20}) {
+      auto r = Reader::open_memory(f.bytes, {.cache_bytes = budget}).value();
+      std::mt19937_64 rng(21);
+      Region region;
+      for (int k = 0; k < 60; ++k) {
+        IndexBox box;
+        for (int a = 0; a < rank; ++a) {
+          const auto n = static_cast<uint64_t>(f.full.grid.shape()[a]);
+          const int64_t x = static_cast<int64_t>(rng() % n), y = static_cast<int64_t>(rng() % n);
+          box.lo[a] = std::min(x, y);
+          box.hi[a] = k % 4 == 0 ? box.lo[a] + 1 : std::max(x, y) + 1;
+        }
+        ASSERT_TRUE(r->region(box, &region).is_ok());
+        std::vector<float> want(static_cast<size_t>(box.voxels(rank)));
+        std::vector<uint8_t> want_mask(want.size());
+        copy_box_out(f.full.grid, box, f.full.field.data(), want.data());
+        copy_box_out(f.full.grid, box, f.full.forbidden.data(), want_mask.data());
+        size_t j = 0;
+        for (int64_t i = 0; i < f.full.grid.size(); ++i) {
+          const Coord v = f.full.grid.voxel_of(i);
+          if (!inside(rank, box, v)) continue;
+          ASSERT_NEAR(region.field[j], want[j], tolerance_at(f, *r, v)) << c.name << " box " << k;
+          ++j;
+        }
+        ASSERT_EQ(region.forbidden, want_mask) << c.name << " box " << k;
+      }
+    }
+  }
+}
+
+// The rule: sparse while terms x voxels asked < voxels, decoded once the total reaches it.
+TEST(ReaderOnDct, CostRuleDecodesABlockOnceItHasBeenAskedEnough) {
+  const DctFile f = make_file(dct_cases()[1]);
+  auto r = Reader::open_memory(f.bytes).value();
+  const BlockTiling& t = r->container().tiling(Section::kField);
+  // Block 0 is a full 5 x 6 x 9 x 4 block of 1080 voxels.
+  const IndexBox block = t.block_box(0);
+  const uint64_t voxels = static_cast<uint64_t>(t.block_voxels(0));
+  float v = 0;
+  ASSERT_TRUE(r->value_at(block.lo, &v).is_ok());
+  ASSERT_EQ(r->stats().blocks_sparse, 1u) << "one voxel of a block with fewer terms than voxels";
+  ASSERT_EQ(r->stats().blocks_decoded, 0u);
+  // Ask the same voxel until the block is decoded; the asks it takes give the terms.
+  uint64_t asks = 1;
+  while (r->stats().blocks_decoded == 0 && asks <= voxels) {
+    ASSERT_TRUE(r->value_at(block.lo, &v).is_ok());
+    ++asks;
+  }
+  ASSERT_EQ(r->stats().blocks_decoded, 1u);
+  const uint64_t terms = (voxels + asks - 1) / asks;  // the least T with T x asks >= voxels
+  EXPECT_GE(terms * asks, voxels);
+  EXPECT_LT(terms * (asks - 1), voxels) << "decoded no later than the rule says";
+  EXPECT_TRUE(same_bits(v, f.full.field[static_cast<size_t>(f.full.grid.flat_index(block.lo))])) << "decoded: bit for bit";
+  // A region over a whole block asks every voxel: decoded straight away (no sparse load; the
+  // mask's blocks are decoded too), bit for bit.
+  Region region;
+  const IndexBox other = t.block_box(1);
+  ASSERT_TRUE(r->region(other, &region).is_ok());
+  EXPECT_EQ(r->stats().blocks_sparse, 1u);
+  std::vector<float> want(region.field.size());
+  copy_box_out(f.full.grid, other, f.full.field.data(), want.data());
+  EXPECT_EQ(0, std::memcmp(want.data(), region.field.data(), want.size() * sizeof(float)));
+}
+
+// A mask with all-free, all-forbidden and mixed blocks of edge 3: queries into uniform blocks
+// decode nothing and take no cache slot.
+TEST(ReaderOnDct, UniformMaskBlocksAnswerWithoutADecode) {
+  SampledSpace s = test::irregular_space({{-90, 90, 9}, {-90, 90, 9}, {-90, 90, 6}});
+  test::make_smooth(&s);
   for (int64_t i = 0; i < s.grid.size(); ++i) {
     const Coord c = s.grid.voxel_of(i);
-    s.field[static_cast<size_t>(i)] = static_cast<float>(std::sin(0.3 * c[0]) * std::cos(0.2 * c[1]) + 0.05 * c[2] * c[3]);
+    // Block rows 0 of axis 0 all free, rows 1 all forbidden, rows 2 mixed.
+    const int64_t row = c[0] / 3;
+    s.forbidden[static_cast<size_t>(i)] = row == 0 ? 0 : row == 1 ? 1 : static_cast<uint8_t>((c[1] + c[2]) % 2);
   }
-  const std::string dir = testing::TempDir();
-  const std::string raw = dir + "/dct_reader.h5", packed = dir + "/dct_reader.cspz";
-  ASSERT_TRUE(write_raw(raw, s).is_ok());
-  const std::string cmd = std::string(CSPZ_TOOL) + " compress " + raw + " -o " + packed + " --max-error 1e-3 --block 3 --threads 1 >/dev/null";
-  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
-
-  auto container = ContainerReader::open(packed).value();
-  ASSERT_NE(container->codec_id(Section::kField), 1u) << "expected the DCT codec, not raw";
-  const SampledSpace full = detail::decode_space(*container).value();
-  for (size_t budget : {size_t{0}, size_t{1} << 20}) {
-    auto r = Reader::open(packed, {.cache_bytes = budget}).value();
-    for (int64_t i = 0; i < full.grid.size(); ++i) {
-      const Coord v = full.grid.voxel_of(i);
-      float value;
-      bool free;
-      ASSERT_TRUE(r->value_at(v, &value).is_ok());
-      ASSERT_EQ(0, std::memcmp(&value, &full.field[static_cast<size_t>(i)], sizeof value)) << "voxel " << i;
-      ASSERT_TRUE(r->is_free_at(v, &free).is_ok());
-      ASSERT_EQ(free, full.forbidden[static_cast<size_t>(i)] == 0) << "voxel " << i;
-    }
-    std::mt19937_64 rng(21);
-    Region region;
-    for (int k = 0; k < 100; ++k) {
-      IndexBox box;
-      for (int a = 0; a < 4; ++a) {
-        const auto n = static_cast<uint64_t>(full.grid.shape()[a]);
-        const int64_t x = static_cast<int64_t>(rng() % n), y = static_cast<int64_t>(rng() % n);
-        box.lo[a] = std::min(x, y);
-        box.hi[a] = k % 4 == 0 ? box.lo[a] + 1 : std::max(x, y) + 1;
-      }
-      ASSERT_TRUE(r->region(box, &region).is_ok());
-      std::vector<float> want(static_cast<size_t>(box.voxels(4)));
-      std::vector<uint8_t> want_mask(want.size());
-      copy_box_out(full.grid, box, full.field.data(), want.data());
-      copy_box_out(full.grid, box, full.forbidden.data(), want_mask.data());
-      ASSERT_EQ(0, std::memcmp(region.field.data(), want.data(), want.size() * sizeof(float)));
-      ASSERT_EQ(region.forbidden, want_mask);
-    }
+  const auto bytes = test::pack_dct(s, {3}, {3});
+  auto r = Reader::open_memory(bytes).value();
+  for (int64_t i = 0; i < s.grid.size(); ++i) {
+    const Coord c = s.grid.voxel_of(i);
+    if (c[0] >= 6) continue;
+    bool free = false;
+    ASSERT_TRUE(r->is_free_at(c, &free).is_ok());
+    ASSERT_EQ(free, s.forbidden[static_cast<size_t>(i)] == 0);
   }
+  EXPECT_EQ(r->stats().blocks_decoded, 0u);
+  EXPECT_EQ(r->stats().blocks_sparse, 0u);
+  Region region;
+  ASSERT_TRUE(r->region(IndexBox{{0, 0, 0}, {6, 9, 6}}, &region).is_ok());
+  std::vector<uint8_t> want(region.forbidden.size());
+  copy_box_out(s.grid, region.box, s.forbidden.data(), want.data());
+  EXPECT_EQ(region.forbidden, want);
+  const ReaderStats st = r->stats();
+  EXPECT_EQ(st.blocks_decoded + st.blocks_sparse, 12u) << "only the region's 2 x 3 x 2 field blocks were loaded";
+  const uint64_t before = r->stats().blocks_decoded;
+  bool free = true;
+  ASSERT_TRUE(r->is_free_at({7, 0, 0}, &free).is_ok());
+  EXPECT_EQ(free, s.forbidden[static_cast<size_t>(s.grid.flat_index({7, 0, 0}))] == 0);
+  EXPECT_EQ(r->stats().blocks_decoded, before + 1) << "a mixed block is decoded";
 }
 
 }  // namespace

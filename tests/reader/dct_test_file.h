@@ -1,0 +1,97 @@
+// Small .cspz files with the DCT field codec and a coded mask, written in memory, and what the
+// reader's answers on them are compared with.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "codec/block_payload.h"
+#include "codec/rate_control.h"
+#include "codec/sparse_block.h"
+#include "container/box_decoder.h"
+#include "cspz/codec.h"
+#include "cspz/compressor.h"
+#include "cspz/container.h"
+#include "cspz/file.h"
+#include "cspz/mask.h"
+
+namespace cspz::test {
+
+// A smooth field (as a DCT codec expects: an irregular one would store nearly raw blocks).
+inline void make_smooth(SampledSpace* s) {
+  for (int64_t i = 0; i < s->grid.size(); ++i) {
+    const Coord c = s->grid.voxel_of(i);
+    double v = 0.3;
+    for (int a = 0; a < s->grid.rank(); ++a) v += std::sin(0.12 * static_cast<double>(c[a]) + a) * (1.0 + 0.2 * a);
+    s->field[static_cast<size_t>(i)] = static_cast<float>(v);
+  }
+}
+
+// `s` with the DCT codec at max error 1e-3 and field edge `edge` (empty: whole axes), and the
+// lossless mask codec with `mask_edge`.
+inline std::vector<uint8_t> pack_dct(const SampledSpace& s, std::vector<int64_t> edge, std::vector<int64_t> mask_edge) {
+  std::vector<uint8_t> bytes;
+  auto writer = ContainerWriter::create(std::make_unique<MemoryAppendFile>(&bytes)).value();
+  CompressOptions options;
+  options.block_edge = std::move(edge);
+  options.rate = {RateMode::kMaxError, 1e-3};
+  options.threads = 1;
+  options.fill = std::nullopt;  // the smooth field is defined at forbidden voxels too
+  FieldSectionSink sink(*writer);
+  const CompressResult field = compress_field(s, options, sink).value();
+  MaskOptions mo;
+  mo.block_edge = std::move(mask_edge);
+  const EncodedMask mask = encode_mask(s, mo).value();
+  for (size_t b = 0; b < mask.blocks.size(); ++b) {
+    if (!writer->append_block(Section::kMask, static_cast<int64_t>(b), mask.blocks[b]).is_ok()) return {};
+  }
+  ContainerMetadata m;
+  m.grid = s.grid;
+  m.info = s.info;
+  m.forbidden_fraction = s.forbidden_fraction();
+  const auto edges_of = [](const BlockTiling& t) { return std::vector<int64_t>(t.edge().begin(), t.edge().begin() + t.rank()); };
+  m.section(Section::kField) = {kDctCodecName, codec_id_of(Section::kField, kDctCodecName).value(), edges_of(field.tiling),
+                                nlohmann::json::parse(field.params.to_json())};
+  const std::string mask_codec(mask_codec_name(mask.scheme));
+  m.section(Section::kMask) = {mask_codec, codec_id_of(Section::kMask, mask_codec).value(), edges_of(mask.tiling), mask.metadata};
+  if (!writer->commit(m).is_ok()) return {};
+  return bytes;
+}
+
+// The whole file decoded block by block by the container's decoders: what the reader must equal.
+inline SampledSpace full_decode(const std::vector<uint8_t>& bytes) {
+  auto c = ContainerReader::open(MemoryFile::borrowing(bytes)).value();
+  return detail::decode_space(*c).value();
+}
+
+// How far a sparse answer may lie from the decoded one at a voxel of field block `block`. The
+// decoder computes in float: dequantised coefficients, then one pass per axis of dot products
+// of up to shape[a] terms, then the mean; each pass adds at most shape[a] roundings of
+// 2^-24 relative to the sum of magnitudes, which is at most |mean| + sum |c| (every DCT matrix
+// entry is at most 1 in magnitude). The sparse form sums the same float coefficients in double
+// (error below 2^-50 of that scale) and rounds once to float. So
+//   |sparse - decoded| <= (sum_a shape[a] + 2) x 2^-24 x (|mean| + sum |c|).
+inline double sparse_tolerance(const std::vector<uint8_t>& bytes, int64_t block) {
+  auto c = ContainerReader::open(MemoryFile::borrowing(bytes)).value();
+  const BlockTiling& t = c->tiling(Section::kField);
+  std::span<const uint8_t> stored;
+  if (!c->read_block(Section::kField, block, nullptr, &stored).is_ok()) return 0.0;
+  detail::QuantizedBlock q;
+  const Coord shape = t.block_shape(block);
+  if (!detail::read_block_payload(t.rank(), shape, stored, &q).is_ok() || !detail::has_sparse_form(q)) return 0.0;
+  const auto params = FieldCodecParams::from_json(c->metadata().section(Section::kField).params.dump()).value();
+  CompressOptions o;
+  o.slope = params.slope;
+  o.norm = params.norm;
+  std::vector<uint64_t> form(detail::sparse_form_bytes(t.rank(), shape, detail::sparse_form_terms(q)) / 8);
+  detail::write_sparse_form(detail::quantizer_shape(o), t.rank(), shape, q,
+                            std::span<uint8_t>(reinterpret_cast<uint8_t*>(form.data()), form.size() * 8));
+  int64_t passes = 2;
+  for (int a = 0; a < t.rank(); ++a) passes += shape[a];
+  return static_cast<double>(passes) * std::ldexp(1.0, -24) * detail::sparse_form_header(reinterpret_cast<const uint8_t*>(form.data())).abs_sum;
+}
+
+}  // namespace cspz::test
