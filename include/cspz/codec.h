@@ -47,6 +47,9 @@ class FieldDecoder {
   virtual Status decode_block(int64_t block, std::span<const uint8_t> bytes, std::span<float> out) const = 0;
   // The codec's sparse form, or nullptr when it has none.
   virtual const SparseFieldForm* sparse_form() const { return nullptr; }
+  // Sizes the calling thread's decode scratch (if the codec keeps one) for the largest block,
+  // so that decoding on this thread allocates nothing later (a reader calls it when it opens).
+  virtual void reserve_thread_scratch() const {}
 };
 
 class MaskDecoder {

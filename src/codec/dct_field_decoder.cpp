@@ -20,6 +20,12 @@ ThreadDecodeState& thread_state() {
   return state;
 }
 
+// Names the block in a failed status; builds no string on success (decoding allocates nothing).
+Status in_block(Status st, int64_t block) {
+  if (st.is_ok()) return st;
+  return st.with_context("field block " + std::to_string(block));
+}
+
 Status in_range(const BlockTiling& tiling, int64_t block) {
   if (block >= 0 && block < tiling.block_count()) return Status::ok();
   return Status::invalid_argument("field block " + std::to_string(block) + " outside [0, " +
@@ -47,7 +53,7 @@ Status DctFieldDecoder::load_block(int64_t block, std::span<const uint8_t> bytes
   const int rank = tiling_.rank();
   const Coord shape = tiling_.block_shape(block);
   ThreadDecodeState& st = thread_state();
-  CSPZ_RETURN_IF_ERROR(read_block_payload(rank, shape, bytes, &st.block).with_context("field block " + std::to_string(block)));
+  CSPZ_RETURN_IF_ERROR(in_block(read_block_payload(rank, shape, bytes, &st.block), block));
   if (has_sparse_form(st.block)) {
     const uint64_t terms = sparse_form_terms(st.block);
     if (terms <= max_sparse_terms && sparse_form_bytes(rank, shape, terms) <= slot.size()) {
@@ -76,6 +82,16 @@ double DctFieldDecoder::sparse_value(const uint8_t* slot, const Coord& local) co
 
 uint64_t DctFieldDecoder::sparse_terms(const uint8_t* slot) const { return sparse_form_header(slot).terms; }
 
+void DctFieldDecoder::reserve_thread_scratch() const {
+  const auto n = static_cast<size_t>(tiling_.max_block_voxels());
+  ThreadDecodeState& st = thread_state();
+  // Reserved, not resized: the pages are touched only as far as blocks reach.
+  st.block.q.reserve(n);
+  st.block.raw.reserve(n);
+  st.scratch.coefs.reserve(n);
+  st.scratch.pass.reserve(n);
+}
+
 Status DctFieldDecoder::decode_block(int64_t block, std::span<const uint8_t> bytes, std::span<float> out) const {
   CSPZ_RETURN_IF_ERROR(in_range(tiling_, block));
   const Coord shape = tiling_.block_shape(block);
@@ -83,8 +99,7 @@ Status DctFieldDecoder::decode_block(int64_t block, std::span<const uint8_t> byt
     return Status::invalid_argument("field block " + std::to_string(block) + ": output of the wrong size");
   }
   ThreadDecodeState& st = thread_state();
-  CSPZ_RETURN_IF_ERROR(read_block_payload(tiling_.rank(), shape, bytes, &st.block)
-                           .with_context("field block " + std::to_string(block)));
+  CSPZ_RETURN_IF_ERROR(in_block(read_block_payload(tiling_.rank(), shape, bytes, &st.block), block));
   reconstruct_block(qs_, tiling_.rank(), shape, st.block, out, &st.scratch);
   return Status::ok();
 }
@@ -93,8 +108,7 @@ Status DctFieldDecoder::sparse_block(int64_t block, std::span<const uint8_t> byt
   CSPZ_RETURN_IF_ERROR(in_range(tiling_, block));
   const Coord shape = tiling_.block_shape(block);
   ThreadDecodeState& st = thread_state();
-  CSPZ_RETURN_IF_ERROR(read_block_payload(tiling_.rank(), shape, bytes, &st.block)
-                           .with_context("field block " + std::to_string(block)));
+  CSPZ_RETURN_IF_ERROR(in_block(read_block_payload(tiling_.rank(), shape, bytes, &st.block), block));
   sparse->assign(qs_, tiling_.rank(), shape, st.block);
   return Status::ok();
 }

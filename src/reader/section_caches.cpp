@@ -73,6 +73,7 @@ SectionCaches::SectionCaches(const ContainerReader& container, std::unique_ptr<F
       mask_class_(static_cast<size_t>(mask_tiling().block_count()), memory) {
   const CacheLayout l = layout_of(container, sparse_ != nullptr, budget_bytes);
   sparse_only_ = l.sparse_only;
+  field_decoder_->reserve_thread_scratch();
   // A sparse-only slot is filled only as far as its form reaches, so it is not pre-faulted.
   field_cache_ = std::make_unique<BlockCache>(field_tiling().block_count(), l.field_slot_bytes, l.field_slots, memory,
                                               !l.sparse_only);

@@ -16,3 +16,7 @@ add_test(NAME capi_write_fixture COMMAND capi_write_fixture ${capi_fixture})
 set_tests_properties(capi_write_fixture PROPERTIES FIXTURES_SETUP capi_file)
 add_test(NAME capi_test COMMAND capi_test ${capi_fixture})
 set_tests_properties(capi_test PROPERTIES FIXTURES_REQUIRED capi_file)
+
+# The C API allocates nothing after cspz_open (its own executable: it replaces operator new).
+cspz_add_test(capi_no_alloc_test SOURCES capi_no_alloc_test.cpp)
+target_include_directories(capi_no_alloc_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/reader)

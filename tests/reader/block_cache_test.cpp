@@ -172,5 +172,43 @@ TEST(BlockCache, EightThreadsSeeOnlyTheirOwnBlocks) {
   }
 }
 
+// A load may tag its slot; reload rewrites a block in place only while no other pin holds it,
+// and starts its asked count again.
+TEST(BlockCache, ReloadRewritesABlockInPlaceOnlyWhenPinnedAlone) {
+  BlockCache cache(4, 64, 2);
+  BlockCache::Pin pin, other;
+  const auto tagged = [](uint8_t tag, uint64_t fill_with) {
+    return [tag, fill_with](std::span<uint8_t> s, uint8_t* t) {
+      std::memset(s.data(), static_cast<int>(fill_with), s.size());
+      *t = tag;
+      return Status::ok();
+    };
+  };
+  ASSERT_TRUE(cache.pin(1, tagged(7, 0x11), &pin).is_ok());
+  EXPECT_EQ(pin.tag(), 7);
+  EXPECT_EQ(pin.add_asked(5), 5u);
+  EXPECT_EQ(pin.add_asked(2), 7u);
+  // Another holder: no reload.
+  ASSERT_TRUE(cache.pin(1, tagged(9, 0x22), &other).is_ok());
+  bool reloaded = true;
+  ASSERT_TRUE(cache.reload(&pin, tagged(3, 0x33), &reloaded).is_ok());
+  EXPECT_FALSE(reloaded);
+  EXPECT_EQ(pin.data()[0], 0x11);
+  other.release();
+  ASSERT_TRUE(cache.reload(&pin, tagged(3, 0x33), &reloaded).is_ok());
+  EXPECT_TRUE(reloaded);
+  EXPECT_TRUE(pin.holds(&cache, 1));
+  EXPECT_EQ(pin.tag(), 3);
+  EXPECT_EQ(pin.data()[63], 0x33);
+  EXPECT_EQ(pin.add_asked(1), 1u);
+  EXPECT_EQ(cache.stats().loads, 2u);
+  // A failed reload drops the block: the next pin loads it again.
+  ASSERT_FALSE(cache.reload(&pin, [](std::span<uint8_t>) { return Status::corruption("bad"); }, &reloaded).is_ok());
+  EXPECT_FALSE(pin.holds(&cache, 1));
+  ASSERT_TRUE(cache.pin(1, tagged(4, 0x44), &pin).is_ok());
+  EXPECT_EQ(pin.tag(), 4);
+  EXPECT_EQ(cache.stats().loads, 3u);
+}
+
 }  // namespace
 }  // namespace cspz::detail

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <random>
+#include <thread>
 
 #include "cspz/reader.h"
 #include "dct_test_file.h"
@@ -184,6 +185,44 @@ TEST(ReaderOnDct, UniformMaskBlocksAnswerWithoutADecode) {
   ASSERT_TRUE(r->is_free_at({7, 0, 0}, &free).is_ok());
   EXPECT_EQ(free, s.forbidden[static_cast<size_t>(s.grid.flat_index({7, 0, 0}))] == 0);
   EXPECT_EQ(r->stats().blocks_decoded, before + 1) << "a mixed block is decoded";
+}
+
+// Eight threads on one reader over a blocked DCT file, with a cache of a few blocks: blocks are
+// loaded sparse, decoded in place by the cost rule and evicted while other threads read them.
+// Every answer equals the full decode to the sparse bound. Run under ThreadSanitizer too
+// (scripts/test.sh --tsan).
+TEST(ReaderOnDct, EightThreadsOnSparseAndDecodedBlocksAnswerAsTheFullDecode) {
+  const DctFile f = make_file(dct_cases()[1]);
+  const Grid& g = f.full.grid;
+  // Room for about three decoded field blocks of 1080 voxels.
+  auto r = Reader::open_memory(f.bytes, {.cache_bytes = 16000}).value();
+  std::vector<int> wrong(8, 0);
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 8; ++t) {
+    threads.emplace_back([&, t] {
+      std::mt19937_64 rng(static_cast<uint64_t>(t) + 99);
+      Region region;
+      for (int i = 0; i < 3000; ++i) {
+        // Half the queries in a hot corner (blocks 0 and 1), so that blocks get decoded.
+        const int64_t flat = static_cast<int64_t>(rng() % static_cast<uint64_t>(i % 2 == 0 ? 1000 : g.size()));
+        const Coord v = g.voxel_of(flat);
+        float value = 0;
+        bool free = false;
+        if (!r->value_at(v, &value).is_ok() || std::abs(value - f.full.field[static_cast<size_t>(flat)]) > tolerance_at(f, *r, v)) ++wrong[t];
+        if (!r->is_free_at(v, &free).is_ok() || free != (f.full.forbidden[static_cast<size_t>(flat)] == 0)) ++wrong[t];
+        if (i % 50 == 0) {
+          std::vector<double> q(static_cast<size_t>(g.rank()));
+          g.angles_of(v, q);
+          if (!r->neighbourhood(q, 1, &region).is_ok()) ++wrong[t];
+        }
+      }
+    });
+  }
+  for (auto& th : threads) th.join();
+  for (int t = 0; t < 8; ++t) EXPECT_EQ(wrong[t], 0) << "thread " << t;
+  const ReaderStats st = r->stats();
+  EXPECT_GT(st.blocks_sparse, 0u);
+  EXPECT_GT(st.evictions, 0u);
 }
 
 }  // namespace

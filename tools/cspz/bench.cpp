@@ -2,6 +2,7 @@
 //   cspz bench query MAP.cspz   the region-of-interest reader against a plain array in memory
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <ctime>
 #include <cstring>
 #include <fstream>
@@ -14,6 +15,7 @@
 
 #include "command.h"
 #include "container/box_decoder.h"
+#include "cspz/codec.h"
 #include "cspz/reader.h"
 
 namespace cspz::tool {
@@ -26,6 +28,11 @@ constexpr const char* kBenchQueryFooter = R"(Prints one JSON object. Every figur
                         cache, after one pass has loaded it
   array_queries_per_s   the same queries on the whole field decoded into a plain array in memory
   warm_slowdown_vs_array  array_queries_per_s / warm_queries_per_s
+  cold_block_decode_us  the peer of cold_query_us: the same blocks read and decoded whole by the
+                        field's decoder (a cold query answered from a block's sparse form skips
+                        the decode; cold_blocks_sparse counts those)
+  answers_match_array   the warm answers equal the array's bit for bit (blocks answered from
+                        their sparse form agree to float rounding: max_difference_vs_array)
   neighbourhood3_us, neighbourhood5_us  neighbourhood(q, 1) and (q, 2) (3^n and 5^n voxels) at
                         random q anywhere in the grid, continuing with the same cache
   rss_bytes             resident memory after the reader's runs, before the array is decoded;
@@ -171,6 +178,26 @@ Status bench_query(const BenchQueryArgs& args, nlohmann::ordered_json* out) {
   }
   const Timing array = stop(watch);
   const bool same = std::memcmp(reader_values.data(), array_values.data(), array_values.size() * sizeof(float)) == 0;
+  // Blocks answered from their sparse form agree with the decode to float rounding only.
+  double max_difference = 0.0, max_abs_value = 0.0;
+  for (size_t i = 0; i < warm_q.size(); ++i) {
+    max_difference = std::max(max_difference, std::abs(static_cast<double>(reader_values[i]) - array_values[i]));
+    max_abs_value = std::max(max_abs_value, std::abs(static_cast<double>(array_values[i])));
+  }
+
+  // A second peer: the cold blocks decoded whole by the field's decoder, as a reader that
+  // always decodes would (read and checksum included).
+  CSPZ_ASSIGN_OR_RETURN(const auto decoder, make_field_decoder(reader->container()));
+  std::vector<float> block_values(static_cast<size_t>(tiling.max_block_voxels()));
+  watch = Stopwatch();
+  for (size_t i = 0; i < cold_n; ++i) {
+    std::span<const uint8_t> bytes;
+    CSPZ_RETURN_IF_ERROR(reader->container().read_block(Section::kField, blocks[i], nullptr, &bytes));
+    const auto n = static_cast<size_t>(tiling.block_voxels(blocks[i]));
+    CSPZ_RETURN_IF_ERROR(decoder->decode_block(blocks[i], bytes, std::span<float>(block_values.data(), n)));
+    sink += block_values[0];
+  }
+  const Timing cold_decode = stop(watch);
 
   const double n = static_cast<double>(warm_q.size());
   auto& o = *out;
@@ -184,6 +211,7 @@ Status bench_query(const BenchQueryArgs& args, nlohmann::ordered_json* out) {
   const double cold_n_d = static_cast<double>(cold_n), centre_n = kCentres;
   o["warm_queries_per_s"] = n / warm.wall;
   o["cold_query_us"] = cold.wall * 1e6 / cold_n_d;
+  o["cold_block_decode_us"] = cold_decode.wall * 1e6 / cold_n_d;
   o["array_queries_per_s"] = n / array.wall;
   o["warm_slowdown_vs_array"] = warm.wall / array.wall;
   o["neighbourhood3_us"] = neighbourhood[0].wall * 1e6 / centre_n;
@@ -191,22 +219,28 @@ Status bench_query(const BenchQueryArgs& args, nlohmann::ordered_json* out) {
   // The same figures from CPU time (the process is single-threaded here).
   o["cpu"] = {{"warm_queries_per_s", n / warm.cpu},
               {"cold_query_us", cold.cpu * 1e6 / cold_n_d},
+              {"cold_block_decode_us", cold_decode.cpu * 1e6 / cold_n_d},
               {"array_queries_per_s", n / array.cpu},
               {"warm_slowdown_vs_array", warm.cpu / array.cpu},
               {"neighbourhood3_us", neighbourhood[0].cpu * 1e6 / centre_n},
               {"neighbourhood5_us", neighbourhood[1].cpu * 1e6 / centre_n}};
   o["cold_blocks_decoded"] = after_cold.blocks_decoded;
+  o["cold_blocks_sparse"] = after_cold.blocks_sparse;
   o["warm_blocks_decoded"] = warm_loads;
   o["answers_match_array"] = same;
+  o["max_difference_vs_array"] = max_difference;
   o["rss_bytes"] = rss.total;
   o["rss_anon_bytes"] = rss.anon;
   o["reader_rss_anon_bytes"] = rss.anon - before_open.anon;
   o["reader_rss_file_bytes"] = rss.file - before_open.file;
   o["rss_file_bytes"] = rss.file;
-  o["stats"] = {{"blocks_decoded", stats.blocks_decoded}, {"cache_hits", stats.cache_hits},
+  o["stats"] = {{"blocks_decoded", stats.blocks_decoded}, {"blocks_sparse", stats.blocks_sparse}, {"cache_hits", stats.cache_hits},
                 {"evictions", stats.evictions}, {"bytes_read", stats.bytes_read}};
   o["checksum"] = sink;  // keeps the timed loops from being optimised away
-  if (!same) return Status::internal("the reader's answers differ from the array's");
+  // Float rounding is far below this; a difference beyond it is a wrong answer.
+  if (max_difference > 1e-5 * max_abs_value) {
+    return Status::internal("the reader's answers differ from the array's by " + std::to_string(max_difference));
+  }
   return Status::ok();
 }
 
