@@ -1,5 +1,5 @@
 /* The C API of cspz: read a compressed configuration space from memory on an embedded
- * controller. C99; no function throws, and queries allocate nothing.
+ * controller. C99; no function throws.
  *
  *   size_t need;
  *   cspz_work_size(file, file_size, cache_bytes, &need, &err);
@@ -10,10 +10,19 @@
  *   cspz_is_free(r, angles, 6, &free, &err);
  *   cspz_close(r);                                 // then the work memory is the caller's again
  *
- * Memory: the decoded-block cache (the budget, rounded to whole blocks), its block map and the
- * reader's state live in the caller's work memory, of the size cspz_work_size reports. The
- * file's bytes are read in place and must outlive the reader. Opening also keeps the parsed
- * metadata and block index (about 24 bytes per block) on the heap until cspz_close.
+ * Memory: the block cache (the budget, rounded to whole blocks), its block map, the mask
+ * blocks' classes and the reader's state live in the caller's work memory, of the size
+ * cspz_work_size reports. The file's bytes are read in place and must outlive the reader.
+ * Opening also keeps on the heap, until cspz_close, the parsed metadata, the block index (about
+ * 24 bytes per block) and the opening thread's decode scratch (reserved for the largest block;
+ * its pages are touched only as blocks need them).
+ *
+ * Allocation after cspz_open: none for queries that succeed on the thread that opened, on files
+ * whose field and mask codecs decode without allocating: the raw codecs (tested,
+ * tests/capi/capi_no_alloc_test.cpp) and the lossless mask codec. Not yet for DCT-coded field
+ * blocks: parsing one allocates the coefficient decoder's models, and decoding one the inverse
+ * transform's tile (src/codec). Another thread's first block load sizes that thread's decode
+ * scratch once. A failing query builds its error message on the heap.
  *
  * Threads: queries on one reader may run on many threads at once. Errors: every fallible call
  * returns a cspz_status and, when `error` is not NULL, writes a one-line message into it.

@@ -9,7 +9,15 @@
 // A Reader is a SpaceView, so the planners run on a compressed file as on an array in memory.
 // Every query is const and safe to call from many threads at once; they share the cache.
 // Once open, queries do not allocate (region() and neighbourhood() reuse the Region's
-// storage, so they allocate only when it must grow).
+// storage, so they allocate only when it must grow), as far as the codecs' decoders do not
+// (cspz.h says which do).
+//
+// Field blocks whose codec has a sparse form (the DCT's nonzero coefficients) may be kept in it
+// and answered voxel by voxel from it, when that costs less than decoding the block: the rule is
+// in src/reader/section_caches.h (sparse while terms x voxels asked < voxels, then decoded;
+// always sparse when a decoded block exceeds the budget). Such answers equal the decoded
+// block's to float rounding, not bit for bit. Mask blocks that are all free or all forbidden are
+// answered without a decode or a cache slot.
 //
 // Errors: a query's Status names what was wrong: the number of angles, a NaN or out-of-range
 // angle, or the file, section and block whose bytes failed their checksum or their codec. A
@@ -44,10 +52,17 @@ enum class Interpolation {
 
 struct ReaderOptions {
   // Bytes of decoded blocks the cache keeps, shared by the field and the mask in proportion to
-  // their decoded block sizes. Whatever the budget, at least one block of each is kept.
+  // their decoded block sizes. Whatever the budget, at least one block of each is kept; but when
+  // a decoded field block exceeds the whole budget and its codec has a sparse form, the field
+  // gets half the budget (at least 64 KiB) and keeps its blocks in sparse form only.
   size_t cache_bytes = size_t{64} << 20;
   // Angles outside an axis's range are an error, or, when clamp is set, moved to its nearer end.
   bool clamp = false;
+  // Keep field blocks in their codec's sparse form where the cost rule says so (see above).
+  // Off: every block is decoded, so every answer is the decode's bit for bit whatever the order
+  // of the queries (with it on, a block's answers change in their last bits when the block
+  // passes from sparse to decoded, so threads racing on it may see either).
+  bool sparse_evaluation = true;
 };
 
 struct ReaderStats {

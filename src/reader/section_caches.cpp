@@ -55,20 +55,21 @@ size_t mask_class_bytes(const ContainerReader& c) {
 
 }  // namespace
 
-size_t SectionCaches::memory_bytes(const ContainerReader& c, size_t budget) {
+size_t SectionCaches::memory_bytes(const ContainerReader& c, size_t budget, bool sparse) {
   auto field = make_field_decoder(c);
-  const CacheLayout l = layout_of(c, field.is_ok() && (*field)->sparse_form() != nullptr, budget);
+  const CacheLayout l = layout_of(c, sparse && field.is_ok() && (*field)->sparse_form() != nullptr, budget);
   return BlockCache::memory_bytes(c.tiling(Section::kField).block_count(), l.field_slot_bytes, l.field_slots) +
          BlockCache::memory_bytes(c.tiling(Section::kMask).block_count(), l.mask_slot_bytes, l.mask_slots) +
          mask_class_bytes(c);
 }
 
 SectionCaches::SectionCaches(const ContainerReader& container, std::unique_ptr<FieldDecoder> field,
-                             std::unique_ptr<MaskDecoder> mask, size_t budget_bytes, std::pmr::memory_resource* memory)
+                             std::unique_ptr<MaskDecoder> mask, size_t budget_bytes, bool sparse,
+                             std::pmr::memory_resource* memory)
     : container_(container),
       field_decoder_(std::move(field)),
       mask_decoder_(std::move(mask)),
-      sparse_(field_decoder_->sparse_form()),
+      sparse_(sparse ? field_decoder_->sparse_form() : nullptr),
       mask_classifier_(dynamic_cast<const MaskSectionDecoder*>(mask_decoder_.get())),
       mask_class_(static_cast<size_t>(mask_tiling().block_count()), memory) {
   const CacheLayout l = layout_of(container, sparse_ != nullptr, budget_bytes);
@@ -82,10 +83,10 @@ SectionCaches::SectionCaches(const ContainerReader& container, std::unique_ptr<F
 }
 
 Result<std::unique_ptr<SectionCaches>> SectionCaches::make(const ContainerReader& container, size_t budget_bytes,
-                                                           std::pmr::memory_resource* memory) {
+                                                           bool sparse, std::pmr::memory_resource* memory) {
   CSPZ_ASSIGN_OR_RETURN(auto field, make_field_decoder(container));
   CSPZ_ASSIGN_OR_RETURN(auto mask, make_mask_decoder(container));
-  return std::make_unique<SectionCaches>(container, std::move(field), std::move(mask), budget_bytes, memory);
+  return std::make_unique<SectionCaches>(container, std::move(field), std::move(mask), budget_bytes, sparse, memory);
 }
 
 Status SectionCaches::read(Section s, int64_t block, std::span<const uint8_t>* bytes) const {

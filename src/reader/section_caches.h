@@ -60,10 +60,11 @@ class FieldPin {
 class SectionCaches {
  public:
   // REQUIRES: container outlives the caches, and container.file().reads_in_place().
-  static Result<std::unique_ptr<SectionCaches>> make(const ContainerReader& container, size_t budget_bytes,
+  // Without `sparse`, every field block is decoded.
+  static Result<std::unique_ptr<SectionCaches>> make(const ContainerReader& container, size_t budget_bytes, bool sparse,
                                                      std::pmr::memory_resource* memory);
   // What make() takes from its memory resource.
-  static size_t memory_bytes(const ContainerReader& container, size_t budget_bytes);
+  static size_t memory_bytes(const ContainerReader& container, size_t budget_bytes, bool sparse);
 
   const BlockTiling& field_tiling() const { return container_.tiling(Section::kField); }
   const BlockTiling& mask_tiling() const { return container_.tiling(Section::kMask); }
@@ -85,7 +86,7 @@ class SectionCaches {
   size_t cache_bytes() const;
 
   SectionCaches(const ContainerReader& container, std::unique_ptr<FieldDecoder> field, std::unique_ptr<MaskDecoder> mask,
-                size_t budget_bytes, std::pmr::memory_resource* memory);
+                size_t budget_bytes, bool sparse, std::pmr::memory_resource* memory);
 
  private:
   Status read(Section s, int64_t block, std::span<const uint8_t>* bytes) const;

@@ -83,6 +83,19 @@ TEST(ReaderOnDct, SparseAnswersEqualTheFullDecodeToFloatRounding) {
   }
 }
 
+TEST(ReaderOnDct, WithoutSparseEvaluationEveryAnswerIsTheDecodeBitForBit) {
+  for (const DctCase& c : dct_cases()) {
+    const DctFile f = make_file(c);
+    auto r = Reader::open_memory(f.bytes, {.cache_bytes = 0, .sparse_evaluation = false}).value();
+    for (int64_t i = 0; i < f.full.grid.size(); i += 7) {
+      float value = 0;
+      ASSERT_TRUE(r->value_at(f.full.grid.voxel_of(i), &value).is_ok());
+      ASSERT_TRUE(same_bits(value, f.full.field[static_cast<size_t>(i)])) << c.name << " voxel " << i;
+    }
+    EXPECT_EQ(r->stats().blocks_sparse, 0u);
+  }
+}
+
 TEST(ReaderOnDct, RegionsEqualSlicesOfTheFullDecode) {
   for (const DctCase& c : dct_cases()) {
     const DctFile f = make_file(c);
