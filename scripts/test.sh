@@ -27,7 +27,7 @@ case "${1:-}" in
     export CSPZ_TEST_SCALE=small
     targets=(--target reader_block_cache_test reader_test reader_dct_test)
     # The tests that run threads; the rest of the suite has none.
-    tests=(-R '^(BlockCache\.|Reader\.EightThreads|ReaderOnDct\.EightThreads)')
+    tests=(-R 'EightThreads')
     ;;
   "") ;;
   *)

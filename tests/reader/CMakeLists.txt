@@ -1,7 +1,15 @@
-cspz_add_test(reader_block_cache_test SOURCES block_cache_test.cpp)
-cspz_add_test(reader_test SOURCES reader_test.cpp)
+# The reader's tests that need only the reader and what it links (not cspz_all), so that the
+# ThreadSanitizer build of scripts/test.sh --tsan compiles no more of the project than they use.
+function(cspz_add_reader_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE cspz_reader GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE CSPZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+cspz_add_reader_test(reader_block_cache_test block_cache_test.cpp)
+cspz_add_reader_test(reader_test reader_test.cpp)
+cspz_add_reader_test(reader_dct_test dct_reader_test.cpp)
 # Its own executable: it replaces the global operator new.
 cspz_add_test(reader_no_alloc_test SOURCES no_alloc_test.cpp)
 cspz_add_test(reader_query_cli_test SOURCES query_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(reader_query_cli_test cspz)
-cspz_add_test(reader_dct_test SOURCES dct_reader_test.cpp)
