@@ -53,8 +53,9 @@ enum class Interpolation {
 struct ReaderOptions {
   // Bytes of decoded blocks the cache keeps, shared by the field and the mask in proportion to
   // their decoded block sizes. Whatever the budget, at least one block of each is kept; but when
-  // a decoded field block exceeds the whole budget and its codec has a sparse form, the field
-  // gets half the budget (at least 64 KiB) and keeps its blocks in sparse form only.
+  // a decoded field block exceeds a nonzero budget and its codec has a sparse form, the field
+  // gets half the budget (at least 64 KiB) and keeps its blocks in sparse form only (a query on
+  // a block whose sparse form exceeds that fails, naming the block and the sizes).
   size_t cache_bytes = size_t{64} << 20;
   // Angles outside an axis's range are an error, or, when clamp is set, moved to its nearer end.
   bool clamp = false;

@@ -26,8 +26,9 @@ struct CacheLayout {
 
 // The budget splits in proportion to the two sections' decoded block sizes, so both keep about
 // the same number of blocks (a query needs the field and the mask of the same place). When a
-// decoded field block exceeds the whole budget and the codec has a sparse form, the field gets
-// half the budget in up to kSparseSlots slots and holds every block in sparse form.
+// decoded field block exceeds a (nonzero) budget and the codec has a sparse form, the field gets
+// half the budget in up to kSparseSlots slots and holds every block in sparse form. A budget of 0
+// keeps one decoded block of each section, which serves every file.
 CacheLayout layout_of(const ContainerReader& c, bool has_sparse, size_t budget) {
   const size_t f = decoded_field_bytes(c), m = decoded_mask_bytes(c);
   const int64_t field_blocks = c.tiling(Section::kField).block_count();
@@ -35,7 +36,7 @@ CacheLayout layout_of(const ContainerReader& c, bool has_sparse, size_t budget) 
   CacheLayout l{};
   l.field_slot_bytes = f;
   l.mask_slot_bytes = m;
-  l.sparse_only = has_sparse && f > budget;
+  l.sparse_only = has_sparse && budget > 0 && f > budget;
   if (l.sparse_only) {
     const size_t share = budget / 2;
     l.field_slots = std::clamp<size_t>(share / kMinSparseSlotBytes, 1, std::min<size_t>(kSparseSlots, static_cast<size_t>(field_blocks)));

@@ -13,7 +13,7 @@
 // and is decoded in place once that total reaches V (when no other thread holds it). This is the
 // rent-or-buy rule: a block asked few voxels never pays for a decode, and one asked many pays at
 // most about twice what decoding it at once would have cost. A block whose decoded size exceeds
-// the whole cache budget (a whole-axis DCT file, where one block is the whole space) is kept
+// a nonzero cache budget (a whole-axis DCT file, where one block is the whole space) is kept
 // sparse whatever it is asked: its slots are then sized by the budget, not by the block.
 //
 // Mask blocks that are all free or all forbidden (the mask codec says so from their first byte)

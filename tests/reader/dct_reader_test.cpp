@@ -59,13 +59,14 @@ bool inside(int rank, const IndexBox& box, const Coord& v) {
   return true;
 }
 
-// A budget smaller than one decoded block keeps every block sparse (the whole-axis case of a
-// bounded cache); the default budget decodes a block once it has been asked enough voxels.
+// A budget smaller than one decoded block (4 KiB: the whole-axis block is 34,560 bytes decoded)
+// keeps every block sparse, as a bounded cache must serve a whole-axis file; the default budget
+// decodes a block once it has been asked enough voxels.
 TEST(ReaderOnDct, SparseAnswersEqualTheFullDecodeToFloatRounding) {
   for (const DctCase& c : dct_cases()) {
     const DctFile f = make_file(c);
     ASSERT_FALSE(f.bytes.empty()) << c.name;
-    for (size_t budget : {size_t{0}, size_t{64} << 20}) {
+    for (size_t budget : {size_t{4096}, size_t{64} << 20}) {
       auto r = Reader::open_memory(f.bytes, {.cache_bytes = budget}).value();
       std::mt19937_64 rng(3);
       for (int k = 0; k < 3000; ++k) {
@@ -78,7 +79,7 @@ TEST(ReaderOnDct, SparseAnswersEqualTheFullDecodeToFloatRounding) {
       }
       const ReaderStats st = r->stats();
       EXPECT_GT(st.blocks_sparse, 0u) << c.name;
-      if (budget == 0 && c.edge.empty()) EXPECT_EQ(st.blocks_decoded, 0u) << "a decoded block does not fit";
+      if (budget == 4096 && c.edge.empty()) EXPECT_EQ(st.blocks_decoded, 0u) << "a decoded block does not fit";
     }
   }
 }
