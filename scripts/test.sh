@@ -21,12 +21,16 @@ case "${1:-}" in
     ;;
   --tsan)
     build=build/tsan
-    flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS=-fsanitize=thread -DCMAKE_C_FLAGS=-fsanitize=thread
+    # Without function entry/exit hooks: GCC instruments the resolvers of target_clones functions
+    # (src/codec/dct.cpp), which run before the TSan runtime is up and crash there. Races are
+    # still caught; their reports show the racing accesses' frames only.
+    tsan="-fsanitize=thread --param=tsan-instrument-func-entry-exit=0"
+    flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS=$tsan" "-DCMAKE_C_FLAGS=$tsan"
            -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread)
     export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
     export CSPZ_TEST_SCALE=small
     targets=(--target reader_block_cache_test reader_test reader_dct_test)
-    # The tests that run threads; the rest of the suite has none.
+    # The reader's tests that run threads.
     tests=(-R 'EightThreads')
     ;;
   "") ;;

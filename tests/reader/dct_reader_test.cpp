@@ -79,7 +79,9 @@ TEST(ReaderOnDct, SparseAnswersEqualTheFullDecodeToFloatRounding) {
       }
       const ReaderStats st = r->stats();
       EXPECT_GT(st.blocks_sparse, 0u) << c.name;
-      if (budget == 4096 && c.edge.empty()) EXPECT_EQ(st.blocks_decoded, 0u) << "a decoded block does not fit";
+      if (budget == 4096 && c.edge.empty()) {
+        EXPECT_EQ(st.blocks_decoded, 0u) << "a decoded block does not fit";
+      }
     }
   }
 }
