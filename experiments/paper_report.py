@@ -30,6 +30,12 @@ def fmt_bytes(n):
         n /= 1000.0
 
 
+def section_csv(sections, name, csv):
+    """The rows of a section's CSV file, or none when this run did not produce the section (a file
+    left by an earlier run in the same folder is not this run's)."""
+    return read_csv(path(csv)) if sections.get(name, {}).get("status") == "done" else []
+
+
 def missing(lines, sections, name, what):
     note = sections.get(name, {}).get("note", "not run")
     lines += ["*%s: not produced in this run (%s).*" % (what, note), ""]
@@ -42,7 +48,7 @@ def rate_label(row):
 
 
 def tables(lines, sections, options):
-    rows = read_csv(path("compression.csv"))
+    rows = section_csv(sections, "tables", "compression.csv")
     lines += ["## Tables 1 and 2: compressed size and normalised MSE", ""]
     if not rows:
         missing(lines, sections, "tables", "Tables 1 and 2 and Figure 6")
@@ -65,6 +71,11 @@ def tables(lines, sections, options):
             cells.append("%s (%.3g / %.3g)" % (fmt_bytes(r["file_bytes"]), float(r["ratio_vs_8bit"]),
                                                 float(r["ratio_vs_float32"])) if r else "")
         lines.append("| %s | %s |" % (rate, " | ".join(cells)))
+    streamed = sorted({int(r["joints"]) for r in rows if r.get("mask_codec") == "mask-analytic"})
+    if streamed:
+        lines += ["", "Streamed (never held in memory): %s joints. Their files store the robot and an analytic "
+                  "mask (no mask bytes: readers rerun the collision check), so their sizes are the field's "
+                  "alone plus the index." % ", ".join(str(j) for j in streamed)]
     lines += ["", "Table 2: normalised MSE (mean over free voxels of (restored - raw)^2 / max|raw|^2), and "
               "in brackets the normalised maximum error.", "", head, sep]
     for rate in rates:
@@ -110,7 +121,7 @@ def tables(lines, sections, options):
 # ---- Figure 4 ----
 
 def entropy(lines, sections, options):
-    rows = read_csv(path("entropy.csv"))
+    rows = section_csv(sections, "entropy", "entropy.csv")
     lines += ["## Figure 4: entropy against resolution", ""]
     if not rows:
         missing(lines, sections, "entropy", "Figure 4")
@@ -142,8 +153,8 @@ def entropy(lines, sections, options):
 # ---- Figure 3 ----
 
 def slices(lines, sections, options):
-    levels = read_csv(path("slice_levels.csv"))
-    rows = read_csv(path("slices.csv"))
+    levels = section_csv(sections, "slices", "slice_levels.csv")
+    rows = section_csv(sections, "slices", "slices.csv")
     lines += ["## Figure 3: the 3-joint torque map at several compression levels", ""]
     if not rows:
         missing(lines, sections, "slices", "Figure 3")
@@ -192,8 +203,8 @@ def slices(lines, sections, options):
 # ---- Figure 7 ----
 
 def roadmap(lines, sections, options):
-    rows = read_csv(path("roadmap.csv"))
-    poses = read_csv(path("roadmap_path.csv"))
+    rows = section_csv(sections, "roadmap", "roadmap.csv")
+    poses = section_csv(sections, "roadmap", "roadmap_path.csv")
     task = read_json(path("roadmap_task.json"), {})
     lines += ["## Figure 7: the roadmap on raw and restored data", ""]
     if not rows:
@@ -248,13 +259,25 @@ def roadmap(lines, sections, options):
 
 def zfp(lines, sections, options):
     lines += ["## Comparison with zfp", ""]
-    rows = read_csv(path("zfp.csv"))
+    rows = section_csv(sections, "zfp", "zfp.csv")
     if not rows:
         missing(lines, sections, "zfp", "The zfp comparison")
         return
-    cols = list(rows[0].keys())
-    lines += ["| " + " | ".join(cols) + " |", "|---" * len(cols) + "|"]
-    lines += ["| " + " | ".join(r[c] for c in cols) + " |" for r in rows]
+    cspz = {(r["joints"], float(r["rate_value"])): r for r in section_csv(sections, "tables", "compression.csv")
+            if r["rate_mode"] == "max-error"}
+    lines += ["zfp 1.0 (fixed-accuracy mode, the array folded to 4 axes where it has more) on the same raw "
+              "arrays, its tolerance lowered until its maximum error over free voxels meets the same normalised "
+              "bound as cspz's `--max-error`. cspz's field section is the like-for-like figure (zfp stores no "
+              "mask); the whole cspz file adds the mask and the index.", "",
+              "| joints | max error | zfp bytes | zfp max error | cspz field bytes | cspz max error | "
+              "zfp / cspz field | cspz file bytes |", "|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        c = cspz.get((r["joints"], float(r["max_error"])))
+        ratio = "%.3g" % (float(r["zfp_bytes"]) / float(c["field_bytes"])) if c and float(c["field_bytes"]) > 0 else "-"
+        lines.append("| %s | %s | %s | %.3g | %s | %s | %s | %s |" % (
+            r["joints"], r["max_error"], r["zfp_bytes"], float(r["zfp_max_error"]),
+            c["field_bytes"] if c else "-", "%.3g" % float(c["normalised_max_error"]) if c else "-", ratio,
+            c["file_bytes"] if c else "-"))
     lines.append("")
 
 

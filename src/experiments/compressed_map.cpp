@@ -1,50 +1,54 @@
 #include "experiments/compressed_map.h"
 
-#include <nlohmann/json.hpp>
-
-#include "cspz/codec.h"
 #include "cspz/container.h"
 #include "cspz/file.h"
-#include "cspz/mask.h"
+#include "cspz/map_file.h"
 
 namespace cspz::detail {
+
 namespace {
 
-std::vector<int64_t> edges_of(const BlockTiling& tiling) {
-  return {tiling.edge().begin(), tiling.edge().begin() + tiling.rank()};
+CompressOptions experiment_options(const RateControl& rate, FieldLayout layout, int threads) {
+  CompressOptions options;
+  if (layout == FieldLayout::kBlocks8) options.block_edge = {8};
+  options.fill.reset();
+  options.rate = rate;
+  options.threads = threads;
+  return options;
+}
+
+CompressedMap summarised(std::vector<uint8_t> file, const MapSummary& summary) {
+  CompressedMap map;
+  map.file = std::move(file);
+  map.stats = summary.field.stats;
+  map.field_bytes = summary.field.stats.payload_bytes;
+  map.mask_bytes = summary.mask_bytes;
+  map.mask_codec = summary.mask_codec;
+  return map;
 }
 
 }  // namespace
 
-Result<CompressedMap> compress_to_memory(const SampledSpace& space, const RateControl& rate, int threads) {
-  CompressedMap map;
-  CSPZ_ASSIGN_OR_RETURN(auto writer, ContainerWriter::create(std::make_unique<MemoryAppendFile>(&map.file)));
-  CompressOptions options;
-  options.block_edge = {kExperimentBlockEdge};
-  options.rate = rate;
-  options.threads = threads;
-  FieldSectionSink sink(*writer);
-  CSPZ_ASSIGN_OR_RETURN(const CompressResult field, compress_field(space, options, sink));
-  CSPZ_ASSIGN_OR_RETURN(const EncodedMask mask, encode_mask(space, MaskOptions{}));
-  for (size_t b = 0; b < mask.blocks.size(); ++b) {
-    CSPZ_RETURN_IF_ERROR(writer->append_block(Section::kMask, static_cast<int64_t>(b), mask.blocks[b]));
-  }
-  ContainerMetadata m;
-  m.grid = space.grid;
-  m.info = space.info;
-  m.robot_json = space.robot_json;
-  m.forbidden_fraction = space.forbidden_fraction();
-  CSPZ_ASSIGN_OR_RETURN(const uint32_t field_id, codec_id_of(Section::kField, kDctCodecName));
-  const std::string mask_codec(mask_codec_name(mask.scheme));
-  CSPZ_ASSIGN_OR_RETURN(const uint32_t mask_id, codec_id_of(Section::kMask, mask_codec));
-  m.section(Section::kField) = {kDctCodecName, field_id, edges_of(field.tiling),
-                                nlohmann::json::parse(field.params.to_json())};
-  m.section(Section::kMask) = {mask_codec, mask_id, edges_of(mask.tiling), mask.metadata};
-  CSPZ_RETURN_IF_ERROR(writer->commit(m));
-  map.stats = field.stats;
-  map.field_bytes = field.stats.payload_bytes;
-  map.mask_bytes = mask.block_bytes();
-  return map;
+Result<EncodedMask> encode_experiment_mask(const SampledSpace& space) { return encode_mask(space, MaskOptions{}); }
+
+Result<CompressedMap> compress_to_memory(const SampledSpace& space, const EncodedMask& mask, const RateControl& rate,
+                                         FieldLayout layout, int threads) {
+  std::vector<uint8_t> file;
+  CSPZ_ASSIGN_OR_RETURN(auto writer, ContainerWriter::create(std::make_unique<MemoryAppendFile>(&file)));
+  CSPZ_ASSIGN_OR_RETURN(const MapSummary summary, write_map(space, experiment_options(rate, layout, threads), mask, *writer));
+  writer.reset();
+  return summarised(std::move(file), summary);
+}
+
+Result<CompressedMap> stream_to_memory(const RobotModel& model, const Grid& grid, const RateControl& rate, int threads) {
+  std::vector<uint8_t> file;
+  CSPZ_ASSIGN_OR_RETURN(auto writer, ContainerWriter::create(std::make_unique<MemoryAppendFile>(&file)));
+  SampleOptions sampling;
+  sampling.threads = threads;
+  CSPZ_ASSIGN_OR_RETURN(const MapSummary summary,
+                        write_sampled_map(model, grid, sampling, experiment_options(rate, FieldLayout::kBlocks8, threads), *writer));
+  writer.reset();
+  return summarised(std::move(file), summary);
 }
 
 Result<std::unique_ptr<Reader>> open_map(const CompressedMap& map) { return Reader::open_memory(map.file); }
