@@ -20,7 +20,8 @@ class DctFieldDecoder final : public FieldDecoder, public SparseFieldForm {
  public:
   DctFieldDecoder(const FieldCodecParams& params, const BlockTiling& tiling);
 
-  // Sizes this thread's decode scratch for the largest block.
+  // Sizes this thread's decode scratch for the largest block (the raw-block buffer; the
+  // coefficient tree grows with a block's nonzeros and keeps its capacity).
   void reserve_thread_scratch() const override;
   // Safe from many threads; allocates only the first time a thread sees a block this large.
   Status decode_block(int64_t block, std::span<const uint8_t> bytes, std::span<float> out) const override;
