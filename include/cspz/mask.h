@@ -5,7 +5,8 @@
 // metadata object for the section; a MaskSectionDecoder built from that metadata (and the
 // tiling) decodes any one block from that block's bytes alone. Schemes (doc/mask.md):
 //   lossless      exact; per block all-free / all-forbidden / mixed, mixed blocks coded with an
-//                 adaptive binary range coder in an n-D context chosen per section;
+//                 adaptive binary range coder, each voxel predicted by mixing three models of
+//                 its n-D context (chosen per section);
 //   conservative  may call a free voxel forbidden, never a forbidden voxel free; a byte budget
 //                 or a tolerance on the fraction of free space lost;
 //   hull          the paper's scheme: a few convex hulls of sampled forbidden voxels (qhull),
