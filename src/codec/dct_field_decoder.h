@@ -20,7 +20,7 @@ class DctFieldDecoder final : public FieldDecoder, public SparseFieldForm {
  public:
   DctFieldDecoder(const FieldCodecParams& params, const BlockTiling& tiling);
 
-  // Sizes this thread's decode scratch for the largest block.
+  // Sizes what it can of this thread's decode scratch for the largest block (see the .cpp).
   void reserve_thread_scratch() const override;
   // Safe from many threads; allocates only the first time a thread sees a block this large.
   Status decode_block(int64_t block, std::span<const uint8_t> bytes, std::span<float> out) const override;
