@@ -86,8 +86,9 @@ void DctFieldDecoder::reserve_thread_scratch() const {
   const auto n = static_cast<size_t>(tiling_.max_block_voxels());
   ThreadDecodeState& st = thread_state();
   // Reserved, not resized: the pages are touched only as far as blocks reach. The coefficient
-  // tree and the inverse's scratch grow with a block's nonzeros and keep their capacity.
+  // tree and the inverse transform's scratch still size themselves at their first use.
   st.block.raw.reserve(n);
+  st.scratch.line_values.reserve(n);
 }
 
 Status DctFieldDecoder::decode_block(int64_t block, std::span<const uint8_t> bytes, std::span<float> out) const {
