@@ -53,10 +53,6 @@ class CoefficientTree {
   std::span<const int32_t> line(int32_t l) const {
     return {values_.data() + static_cast<size_t>(l * box_[rank_ - 1]), static_cast<size_t>(box_[rank_ - 1])};
   }
-  // Capacity for `n` line values (at most the box's voxels), so that parsing blocks up to that
-  // size does not grow the value storage.
-  void reserve_values(size_t n) { values_.reserve(n); }
-
   // Every line's values, line after line.
   std::span<const int32_t> values() const { return values_; }
 

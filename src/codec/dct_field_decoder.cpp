@@ -86,9 +86,10 @@ void DctFieldDecoder::reserve_thread_scratch() const {
   const auto n = static_cast<size_t>(tiling_.max_block_voxels());
   ThreadDecodeState& st = thread_state();
   // Reserved, not resized: the pages are touched only as far as blocks reach.
-  st.block.q.reserve_values(n);
+  st.block.q.reserve(n);
   st.block.raw.reserve(n);
-  st.scratch.line_values.reserve(n);
+  st.scratch.coefs.reserve(n);
+  st.scratch.pass.reserve(n);
 }
 
 Status DctFieldDecoder::decode_block(int64_t block, std::span<const uint8_t> bytes, std::span<float> out) const {
