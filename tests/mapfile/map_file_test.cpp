@@ -6,18 +6,13 @@
 #include <cmath>
 #include <vector>
 
+#include "../robot/default_inchworm.h"
 #include "cspz/file.h"
 #include "cspz/map_file.h"
 #include "cspz/reader.h"
 
 namespace cspz {
 namespace {
-
-std::unique_ptr<RobotModel> inchworm(int links) {
-  InchwormParams p;
-  p.links = links;
-  return make_inchworm(p, Scene::default_scene()).value();
-}
 
 struct Decoded {
   std::vector<float> field;
@@ -51,7 +46,7 @@ int64_t count_forbidden(const std::vector<uint8_t>& mask) {
 }
 
 TEST(MapFile, FromMemoryRestoresTheMaskExactlyAndTheFieldWithinTheBound) {
-  const auto model = inchworm(4);
+  const auto model = testing::default_inchworm(4);
   const Grid grid = Grid::make(model->default_axes(9)).value();
   const SampledSpace space = sample_in_memory(*model, grid, {}).value();
   std::vector<uint8_t> file;
@@ -75,7 +70,7 @@ TEST(MapFile, FromMemoryRestoresTheMaskExactlyAndTheFieldWithinTheBound) {
 }
 
 TEST(MapFile, SampledAsAStreamEqualsTheSpaceSampledInMemory) {
-  const auto model = inchworm(3);
+  const auto model = testing::default_inchworm(3);
   const Grid grid = Grid::make(model->default_axes(11)).value();
   const SampledSpace space = sample_in_memory(*model, grid, {}).value();
   std::vector<uint8_t> file;
@@ -100,7 +95,7 @@ TEST(MapFile, SampledAsAStreamEqualsTheSpaceSampledInMemory) {
 }
 
 TEST(MapFile, TargetBytesCannotStream) {
-  const auto model = inchworm(3);
+  const auto model = testing::default_inchworm(3);
   const Grid grid = Grid::make(model->default_axes(5)).value();
   std::vector<uint8_t> file;
   auto writer = ContainerWriter::create(std::make_unique<MemoryAppendFile>(&file)).value();

@@ -6,16 +6,11 @@
 #include <numeric>
 #include <vector>
 
+#include "../robot/default_inchworm.h"
 #include "cspz/robot.h"
 
 namespace cspz {
 namespace {
-
-std::unique_ptr<RobotModel> inchworm(int links) {
-  InchwormParams p;
-  p.links = links;
-  return make_inchworm(p, Scene::default_scene()).value();
-}
 
 SampledSpace sample(const RobotModel& model, const Grid& grid, const BlockTiling& tiling, int threads,
                     FieldKind kind = FieldKind::kTau1) {
@@ -48,7 +43,7 @@ bool same_bits(const std::vector<float>& a, const std::vector<float>& b) {
 }
 
 TEST(Sampler, OutputIndependentOfThreadsAndTiling) {
-  const auto model = inchworm(5);
+  const auto model = testing::default_inchworm(5);
   const Grid grid = Grid::make(model->default_axes(9)).value();
   const SampledSpace one = sample(*model, grid, sampling_tiling(grid, 500), 1, FieldKind::kEffort);
   const int64_t edge3[] = {3};
@@ -64,7 +59,7 @@ TEST(Sampler, OutputIndependentOfThreadsAndTiling) {
 }
 
 TEST(Sampler, EveryVoxelAsTheModelEvaluatesItAlone) {
-  const auto model = inchworm(4);
+  const auto model = testing::default_inchworm(4);
   const Grid grid = Grid::make(model->default_axes(11)).value();
   SampleOptions o;
   o.threads = 2;
@@ -114,7 +109,7 @@ TEST(Sampler, BlocksInFlightStayBounded) {
       return e;
     }
   };
-  const auto base = inchworm(4);
+  const auto base = testing::default_inchworm(4);
   Counting model(*base);
   const Grid grid = Grid::make(model.default_axes(13)).value();
   struct Slow final : BlockConsumer {
@@ -137,7 +132,7 @@ TEST(Sampler, BlocksInFlightStayBounded) {
 }
 
 TEST(Sampler, ConsumerErrorStopsAndIsReturned) {
-  const auto model = inchworm(3);
+  const auto model = testing::default_inchworm(3);
   const Grid grid = Grid::make(model->default_axes(19)).value();
   struct Failing final : BlockConsumer {
     int64_t calls = 0;
@@ -154,7 +149,7 @@ TEST(Sampler, ConsumerErrorStopsAndIsReturned) {
 }
 
 TEST(Sampler, ProgressAndMismatchedInputs) {
-  const auto model = inchworm(3);
+  const auto model = testing::default_inchworm(3);
   const Grid grid = Grid::make(model->default_axes(5)).value();
   std::vector<int64_t> done;
   SampleOptions o;
@@ -170,7 +165,7 @@ TEST(Sampler, ProgressAndMismatchedInputs) {
   EXPECT_TRUE(std::is_sorted(done.begin(), done.end()));
   EXPECT_EQ(done.back(), grid.size());
 
-  const Grid wrong_rank = Grid::make(inchworm(4)->default_axes(5)).value();
+  const Grid wrong_rank = Grid::make(testing::default_inchworm(4)->default_axes(5)).value();
   EXPECT_EQ(sample_space(*model, wrong_rank, sampling_tiling(wrong_rank), o, discard).code(), StatusCode::kInvalidArgument);
   const Grid other = Grid::make(model->default_axes(6)).value();
   EXPECT_EQ(sample_space(*model, grid, sampling_tiling(other), o, discard).code(), StatusCode::kInvalidArgument);
