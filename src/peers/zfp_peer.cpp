@@ -61,11 +61,8 @@ Result<ZfpResult> zfp_to_max_error(const SampledSpace& space, double max_error) 
   const auto fin = folded_field(space.grid, in.data());
   const auto fout = folded_field(space.grid, out.data());
   if (!fin || !fout) return Status::internal("zfp: cannot describe the array");
-  ZfpResult r;
-  // The tolerance starts at the bound itself; zfp usually errs well below its tolerance, and
-  // a shortfall on some voxel lowers it by 0.8 a try.
-  double tol = norm > 0 ? max_error * norm : max_error;
-  for (r.tries = 1; r.tries <= 40; ++r.tries, tol *= 0.8) {
+  // One zfp run at tolerance `tol`: its bytes, timings and measured error.
+  auto run = [&](double tol, ZfpResult* r) -> Status {
     const std::unique_ptr<zfp_stream, StreamDeleter> zs(zfp_stream_open(nullptr));
     zfp_stream_set_accuracy(zs.get(), tol);
     std::vector<unsigned char> buf(zfp_stream_maximum_size(zs.get(), fin.get()));
@@ -74,15 +71,36 @@ Result<ZfpResult> zfp_to_max_error(const SampledSpace& space, double max_error) 
     zfp_stream_rewind(zs.get());
     auto t0 = Clock::now();
     const size_t n = zfp_compress(zs.get(), fin.get());
-    r.compress_seconds = seconds_since(t0);
+    r->compress_seconds = seconds_since(t0);
     if (n == 0) return Status::internal("zfp: compression failed");
     zfp_stream_rewind(zs.get());
     t0 = Clock::now();
     if (zfp_decompress(zs.get(), fout.get()) == 0) return Status::internal("zfp: decompression failed");
-    r.decompress_seconds = seconds_since(t0);
-    r.bytes = static_cast<int64_t>(n);
-    r.tolerance = tol;
-    r.max_error = norm > 0 ? max_error_on_free(space, out) / norm : max_error_on_free(space, out);
+    r->decompress_seconds = seconds_since(t0);
+    r->bytes = static_cast<int64_t>(n);
+    r->tolerance = tol;
+    r->max_error = norm > 0 ? max_error_on_free(space, out) / norm : max_error_on_free(space, out);
+    ++r->tries;
+    return Status::ok();
+  };
+  // zfp usually errs well below its tolerance, so the search goes both ways from the bound: up
+  // by doubling while the bound still holds (the largest such tolerance is kept), else down by
+  // 0.8 a try until it holds.
+  ZfpResult best, r;
+  const double start = norm > 0 ? max_error * norm : max_error;
+  CSPZ_RETURN_IF_ERROR(run(start, &r));
+  if (r.max_error <= max_error) {
+    best = r;
+    for (double tol = 2 * start; r.tries < 40; tol *= 2) {
+      CSPZ_RETURN_IF_ERROR(run(tol, &r));
+      if (r.max_error > max_error) break;
+      best = r;
+    }
+    best.tries = r.tries;
+    return best;
+  }
+  for (double tol = 0.8 * start; r.tries < 40; tol *= 0.8) {
+    CSPZ_RETURN_IF_ERROR(run(tol, &r));
     if (r.max_error <= max_error) return r;
   }
   return Status::internal("zfp: no tolerance met the error bound");

@@ -1,6 +1,7 @@
 // zfp (libzfp, fixed-accuracy mode) on a sampled space, held to the same error bound as cspz:
-// the tolerance is lowered until zfp's maximum error over the free voxels, divided by max |field|
-// over the free voxels, meets the bound. zfp compresses at most 4 axes, so a space of more axes
+// the largest tolerance found (doubling from the bound, or lowering by 0.8 when the bound itself
+// fails) whose maximum error over the free voxels, divided by max |field| over the free voxels,
+// meets the bound. zfp compresses at most 4 axes, so a space of more axes
 // is folded: its leading axes are merged into one (C order is kept, so no copy is needed).
 #pragma once
 
@@ -13,15 +14,15 @@ namespace cspz::detail {
 
 struct ZfpResult {
   int64_t bytes = 0;           // the compressed stream
-  double tolerance = 0.0;      // zfp's absolute tolerance that met the bound
+  double tolerance = 0.0;      // zfp's absolute tolerance: the largest tried that met the bound
   double max_error = 0.0;      // measured: max |decoded - field| over free voxels / max |field| over free voxels
-  int tries = 0;               // tolerances tried
-  double compress_seconds = 0.0;    // the last (accepted) try
-  double decompress_seconds = 0.0;  // the last (accepted) try
+  int tries = 0;               // zfp runs made by the search
+  double compress_seconds = 0.0;    // the run at `tolerance`
+  double decompress_seconds = 0.0;  // the run at `tolerance`
 };
 
 // REQUIRES: space.validate() is ok. kInvalidArgument for max_error <= 0; kInternal when zfp
-// fails, or no tolerance down to 0.8^40 of the first meets the bound.
+// fails, or no tolerance in 40 tries meets the bound.
 Result<ZfpResult> zfp_to_max_error(const SampledSpace& space, double max_error);
 
 }  // namespace cspz::detail

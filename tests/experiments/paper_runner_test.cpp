@@ -162,38 +162,45 @@ TEST_F(PaperRunner, TablesMatchAFullDecompress) {
 }
 
 // zfp's rows: its bytes and error recomputed here by running zfp at the reported tolerance on the
-// raw array, and the error bound met.
+// raw array, the bound met, and twice the tolerance failing it (the search keeps the largest).
 TEST_F(PaperRunner, ZfpRowsAreZfpRunsThatMeetTheBound) {
   ASSERT_TRUE(status_->is_ok()) << status_->message();
   const CsvFile f = read_csv_file(file("zfp.csv"));
   ASSERT_EQ(f.rows.size(), options_->max_errors.size());
   const SampledSpace raw = sample_inchworm(3, options_->samples_per_joint);
   const double scale = raw.max_abs_free();
-  for (const auto& row : f.rows) {
-    const double e = d(row, "max_error");
-    EXPECT_LE(d(row, "zfp_max_error"), e);
-    EXPECT_LE(d(row, "zfp_tolerance"), e * scale * (1 + 1e-9));  // the CSV keeps 10 digits
+  const auto n = static_cast<size_t>(options_->samples_per_joint);
+  // zfp at tolerance tol on the 3-joint array: {bytes, max error over free voxels / scale}.
+  auto run_zfp = [&](double tol) {
     std::vector<float> in = raw.field, out(in.size());
-    const auto n = static_cast<size_t>(options_->samples_per_joint);
     zfp_field* fin = zfp_field_3d(in.data(), zfp_type_float, n, n, n);
     zfp_field* fout = zfp_field_3d(out.data(), zfp_type_float, n, n, n);
     zfp_stream* zs = zfp_stream_open(nullptr);
-    zfp_stream_set_accuracy(zs, d(row, "zfp_tolerance"));
+    zfp_stream_set_accuracy(zs, tol);
     std::vector<unsigned char> buf(zfp_stream_maximum_size(zs, fin));
     bitstream* bs = stream_open(buf.data(), buf.size());
     zfp_stream_set_bit_stream(zs, bs);
     const size_t bytes = zfp_compress(zs, fin);
     zfp_stream_rewind(zs);
-    ASSERT_NE(zfp_decompress(zs, fout), 0u);
+    EXPECT_NE(zfp_decompress(zs, fout), 0u);
     double worst = 0;
     for (size_t i = 0; i < in.size(); ++i)
       if (!raw.forbidden[i]) worst = std::max(worst, std::abs(double(out[i]) - double(raw.field[i])));
-    EXPECT_EQ(std::stoll(row.at("zfp_bytes")), static_cast<int64_t>(bytes));
-    EXPECT_NEAR(d(row, "zfp_max_error"), worst / scale, 1e-6 * worst / scale);
     zfp_field_free(fin);
     zfp_field_free(fout);
     zfp_stream_close(zs);
     stream_close(bs);
+    return std::pair<int64_t, double>{static_cast<int64_t>(bytes), worst / scale};
+  };
+  for (const auto& row : f.rows) {
+    const double e = d(row, "max_error");
+    EXPECT_LE(d(row, "zfp_max_error"), e);
+    const auto [bytes, err] = run_zfp(d(row, "zfp_tolerance"));
+    EXPECT_EQ(std::stoll(row.at("zfp_bytes")), bytes);
+    EXPECT_NEAR(d(row, "zfp_max_error"), err, 1e-6 * err);
+    if (d(row, "zfp_tolerance") >= e * scale && std::stoi(row.at("zfp_tries")) < 40) {
+      EXPECT_GT(run_zfp(2 * d(row, "zfp_tolerance")).second, e) << "a larger tolerance meets the bound too";
+    }
   }
 }
 
