@@ -266,8 +266,8 @@ def zfp(lines, sections, options):
     cspz = {(r["joints"], float(r["rate_value"])): r for r in section_csv(sections, "tables", "compression.csv")
             if r["rate_mode"] == "max-error"}
     lines += ["zfp 1.0 (fixed-accuracy mode, the array folded to 4 axes where it has more) on the same raw "
-              "arrays, its tolerance lowered until its maximum error over free voxels meets the same normalised "
-              "bound as cspz's `--max-error`. cspz's field section is the like-for-like figure (zfp stores no "
+              "arrays, at the largest tolerance (searched up and down from the bound) whose maximum error over free "
+              "voxels meets the same normalised bound as cspz's `--max-error`. cspz's field section is the like-for-like figure (zfp stores no "
               "mask); the whole cspz file adds the mask and the index.", "",
               "| joints | max error | zfp bytes | zfp max error | cspz field bytes | cspz max error | "
               "zfp / cspz field | cspz file bytes |", "|---|---|---|---|---|---|---|---|"]
