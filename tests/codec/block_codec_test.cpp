@@ -41,6 +41,17 @@ std::vector<int32_t> dense_of(const CoefficientTree& tree) {
   return q;
 }
 
+// `tree` (holding q) encodes, decodes back to q, and its stream cut short is an error.
+void expect_round_trip(int rank, const Coord& box, const CoefficientTree& tree, const std::vector<int32_t>& q) {
+  std::vector<uint8_t> bytes;
+  encode_coefficients(tree, &bytes);
+  CoefficientTree back;
+  ASSERT_TRUE(decode_coefficients(rank, box, bytes, &back).is_ok());
+  EXPECT_EQ(dense_of(back), q);
+  bytes.resize(bytes.size() / 2);
+  EXPECT_FALSE(decode_coefficients(rank, box, bytes, &back).is_ok());
+}
+
 TEST(CoefficientTree, KeepsExactlyTheNonzeroCoefficientsOfTheBox) {
   // A 3 x 4 x 5 array of which the box 2 x 3 x 4 is read; the tree holds only nonzero lines.
   const Coord shape = shape_of({3, 4, 5}), box = shape_of({2, 3, 4});
@@ -75,14 +86,7 @@ TEST(CoefficientCoder, RoundTripsSparseAndDenseMagnitudes) {
     CoefficientTree tree;
     tree.assign_dense(rank, box, box, q);
     ASSERT_EQ(dense_of(tree), q);
-    std::vector<uint8_t> bytes;
-    encode_coefficients(tree, &bytes);
-    CoefficientTree back;
-    ASSERT_TRUE(decode_coefficients(rank, box, bytes, &back).is_ok());
-    EXPECT_EQ(dense_of(back), q);
-    // Cut short: an error.
-    bytes.resize(bytes.size() / 2);
-    EXPECT_FALSE(decode_coefficients(rank, box, bytes, &back).is_ok());
+    expect_round_trip(rank, box, tree, q);
   }
 }
 
@@ -128,13 +132,7 @@ TEST(CoefficientCoder, RoundTripsNearlySymmetricCoefficients) {
     }
     CoefficientTree tree;
     tree.assign_dense(rank, box, box, q);
-    std::vector<uint8_t> bytes;
-    encode_coefficients(tree, &bytes);
-    CoefficientTree back;
-    ASSERT_TRUE(decode_coefficients(rank, box, bytes, &back).is_ok());
-    EXPECT_EQ(dense_of(back), q);
-    bytes.resize(bytes.size() / 2);
-    EXPECT_FALSE(decode_coefficients(rank, box, bytes, &back).is_ok());
+    expect_round_trip(rank, box, tree, q);
     // The mirrors make the exactly symmetric array cheaper than its values in random places.
     std::vector<int32_t> shuffled = symmetric;
     std::shuffle(shuffled.begin(), shuffled.end(), rng);
