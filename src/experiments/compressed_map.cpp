@@ -54,13 +54,7 @@ Result<CompressedMap> stream_to_memory(const RobotModel& model, const Grid& grid
 Result<std::unique_ptr<Reader>> open_map(const CompressedMap& map) { return Reader::open_memory(map.file); }
 
 Result<SampledSpace> decode_whole(const CompressedMap& map) {
-  // A cache that holds every decoded block: a block larger than the budget would be read
-  // through its sparse form, one coefficient sum per voxel (a whole-axis 6-joint block: 47
-  // million sums of some 30,000 terms), where decoding it once is cheap.
-  CSPZ_ASSIGN_OR_RETURN(const auto probe, open_map(map));
-  const auto voxels = static_cast<size_t>(probe->grid().size());
-  CSPZ_ASSIGN_OR_RETURN(const auto reader,
-                        Reader::open_memory(map.file, {.cache_bytes = voxels * (sizeof(float) + 1)}));
+  CSPZ_ASSIGN_OR_RETURN(const auto reader, open_map(map));
   SampledSpace s;
   s.grid = reader->grid();
   s.info = reader->metadata().info;

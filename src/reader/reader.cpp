@@ -210,10 +210,7 @@ Status Reader::read_box(const IndexBox& box, std::span<float> field, std::span<u
     detail::FieldPin pin;
     CSPZ_RETURN_IF_ERROR(detail::for_each_block_in_box(caches_->field_tiling(), box, [&](int64_t b) {
       const IndexBox block_box = caches_->field_tiling().block_box(b);
-      const IndexBox part = intersection(rank, box, block_box);
-      CSPZ_RETURN_IF_ERROR(caches_->pin_field(b, static_cast<uint64_t>(part.voxels(rank)), &pin));
-      pin.copy_part(rank, part, block_box, box, field.data());
-      return Status::ok();
+      return caches_->copy_field_part(b, intersection(rank, box, block_box), block_box, box, field.data(), &pin);
     }));
   }
   BlockCache::Pin pin;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <vector>
 
 namespace cspz::detail {
 
@@ -151,6 +152,24 @@ Status SectionCaches::pin_field(int64_t block, uint64_t asked, FieldPin* pin) co
   bool reloaded = false;
   CSPZ_RETURN_IF_ERROR(field_cache_->reload(&pin->pin_, load_with(0), &reloaded));
   if (reloaded) pin->sparse_ = nullptr;
+  return Status::ok();
+}
+
+Status SectionCaches::copy_field_part(int64_t block, const IndexBox& part, const IndexBox& block_box,
+                                      const IndexBox& box, float* out, FieldPin* pin) const {
+  const int rank = field_tiling().rank();
+  const auto asked = static_cast<uint64_t>(part.voxels(rank));
+  CSPZ_RETURN_IF_ERROR(pin_field(block, asked, pin));
+  const auto voxels = static_cast<uint64_t>(field_tiling().block_voxels(block));
+  if (sparse_only_ && pin->sparse_ != nullptr && sparse_->sparse_terms(pin->pin_.data()) * asked >= voxels) {
+    std::span<const uint8_t> bytes;
+    CSPZ_RETURN_IF_ERROR(read(Section::kField, block, &bytes));
+    std::vector<float> decoded(static_cast<size_t>(voxels));
+    CSPZ_RETURN_IF_ERROR(field_decoder_->decode_block(block, bytes, decoded).with_context(container_.file().name()));
+    copy_block_part(rank, part, block_box, decoded.data(), box, out);
+    return Status::ok();
+  }
+  pin->copy_part(rank, part, block_box, box, out);
   return Status::ok();
 }
 

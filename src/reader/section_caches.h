@@ -72,6 +72,13 @@ class SectionCaches {
   // Makes *pin hold field block `block`, loading it on a miss, for a query that will read
   // `asked` of its voxels (the cost rule above).
   Status pin_field(int64_t block, uint64_t asked, FieldPin* pin) const;
+  // The voxels of `part` of field block `block` (whose box is block_box) into a box's array,
+  // through pin_field. A block kept sparse because a decoded block does not fit a slot is
+  // decoded once into temporary memory instead when the part asks more of it than its sparse
+  // form costs (terms x part voxels >= block voxels): a large read must not pay a coefficient
+  // sum per voxel.
+  Status copy_field_part(int64_t block, const IndexBox& part, const IndexBox& block_box, const IndexBox& box,
+                         float* out, FieldPin* pin) const;
   // Makes *pin hold the decoded mask block (one byte per voxel), loading it on a miss.
   Status pin_mask(int64_t block, BlockCache::Pin* pin) const;
   // Whether mask block `block` is all free (0) or all forbidden (1), in *uniform; -1 when it
