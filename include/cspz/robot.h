@@ -44,7 +44,9 @@ class ConfigEvaluator {
   virtual Status evaluate(std::span<const double> q_deg, double* value, bool* forbidden) = 0;
   // Every voxel of `box`, in C order over the box, into field[] and forbidden[] (1 = forbidden).
   // Reuses work along the grid: links before a joint are placed once for all its samples.
-  // The result at a voxel does not depend on the box it was evaluated in.
+  // The result at a voxel does not depend on the box it was evaluated in, nor on other
+  // evaluators of the same model running on other threads (the analytic mask relies on both:
+  // its decoder must reproduce the sampler's mask bit for bit).
   // REQUIRES: grid.rank() == dof(); box non-empty and inside the grid;
   //           field.size() == forbidden.size() == box.voxels(grid.rank()).
   virtual Status evaluate_box(const Grid& grid, const IndexBox& box, std::span<float> field,

@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cstdlib>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/halfspace.h>
@@ -45,6 +46,18 @@ std::vector<UrdfCollisionPlan::SceneObject> fcl_scene(const Scene& scene) {
 }
 
 }  // namespace
+
+std::shared_ptr<fcl::CollisionGeometryd> copy_geometry(const fcl::CollisionGeometryd& g) {
+  std::shared_ptr<fcl::CollisionGeometryd> copy;
+  switch (g.getNodeType()) {
+    case fcl::GEOM_SPHERE: copy = std::make_shared<fcl::Sphered>(static_cast<const fcl::Sphered&>(g)); break;
+    case fcl::GEOM_BOX: copy = std::make_shared<fcl::Boxd>(static_cast<const fcl::Boxd&>(g)); break;
+    case fcl::GEOM_CYLINDER: copy = std::make_shared<fcl::Cylinderd>(static_cast<const fcl::Cylinderd&>(g)); break;
+    case fcl::GEOM_HALFSPACE: copy = std::make_shared<fcl::Halfspaced>(static_cast<const fcl::Halfspaced&>(g)); break;
+    default: std::abort();  // plan_urdf_collisions makes no other shape
+  }
+  return copy;
+}
 
 Result<UrdfCollisionPlan> plan_urdf_collisions(const UrdfChain& chain, const UrdfRobotSpec& spec) {
   auto link_index = [&](const std::string& name) {

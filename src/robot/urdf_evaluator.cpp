@@ -25,30 +25,31 @@ UrdfEvaluator::UrdfEvaluator(const UrdfChain& chain, const UrdfCollisionPlan& pl
       plan_(plan),
       torque_joint_(torque_joint),
       kind_(kind),
-      dynamics_(chain.chain, KDL::Vector(0, 0, -kUrdfGravity)),
-      q_(chain.chain.getNrOfJoints()),
-      gravity_(chain.chain.getNrOfJoints()),
+      kinematics_(chain.chain),
+      dynamics_(kinematics_, KDL::Vector(0, 0, -kUrdfGravity)),
+      q_(kinematics_.getNrOfJoints()),
+      gravity_(kinematics_.getNrOfJoints()),
       frames_(chain.links.size(), KDL::Frame::Identity()),
       segments_of_joint_(chain.joints.size()),
       shapes_of_link_(chain.links.size()) {
-  const auto segments = static_cast<int>(chain.chain.getNrOfSegments());
+  const auto segments = static_cast<int>(kinematics_.getNrOfSegments());
   int movable = 0;
   for (int s = 0; s < segments; ++s) {
-    const bool moves = chain.chain.getSegment(static_cast<unsigned>(s)).getJoint().getType() != KDL::Joint::Fixed;
+    const bool moves = kinematics_.getSegment(static_cast<unsigned>(s)).getJoint().getType() != KDL::Joint::Fixed;
     segment_joint_.push_back(moves ? movable++ : -1);
     const int moved_by = chain.links[static_cast<size_t>(s + 1)].moved_by;
     if (moved_by == 0) {
-      frames_[static_cast<size_t>(s + 1)] = frames_[static_cast<size_t>(s)] * chain.chain.getSegment(static_cast<unsigned>(s)).pose(0.0);
+      frames_[static_cast<size_t>(s + 1)] = frames_[static_cast<size_t>(s)] * kinematics_.getSegment(static_cast<unsigned>(s)).pose(0.0);
     } else {
       segments_of_joint_[static_cast<size_t>(moved_by - 1)].push_back(s);
     }
   }
   for (size_t i = 0; i < plan.shapes.size(); ++i) {
-    shapes_.emplace_back(plan.shapes[i].geometry);
+    shapes_.emplace_back(copy_geometry(*plan.shapes[i].geometry));
     shapes_of_link_[static_cast<size_t>(plan.shapes[i].link)].push_back(static_cast<int>(i));
   }
   for (const auto& o : plan.scene) {
-    scene_.emplace_back(o.geometry, to_fcl(o.pose));
+    scene_.emplace_back(copy_geometry(*o.geometry), to_fcl(o.pose));
     scene_.back().computeAABB();
   }
   for (size_t l = 0; l < chain.links.size(); ++l) {
@@ -82,7 +83,7 @@ bool UrdfEvaluator::place_radians(int joint, double q, bool prefix_forbidden) {
   for (int s : segments_of_joint_[static_cast<size_t>(joint)]) {
     const int j = segment_joint_[static_cast<size_t>(s)];
     const double qs = j < 0 ? 0.0 : q_(static_cast<unsigned>(j));
-    frames_[static_cast<size_t>(s + 1)] = frames_[static_cast<size_t>(s)] * chain_.chain.getSegment(static_cast<unsigned>(s)).pose(qs);
+    frames_[static_cast<size_t>(s + 1)] = frames_[static_cast<size_t>(s)] * kinematics_.getSegment(static_cast<unsigned>(s)).pose(qs);
     pose_link_shapes(s + 1);
   }
   if (joint == 0 && static_forbidden_) return true;

@@ -1,4 +1,11 @@
 // Per-thread evaluation of a URDF robot: KDL solver scratch, link frames and FCL objects.
+//
+// Invariant: an evaluator writes to nothing that another evaluator reads. KDL::Joint::pose
+// caches its last angle and pose in mutable members, and FCL's CollisionObject constructor
+// recomputes its geometry's local AABB, so an evaluator evaluates its own copy of the KDL
+// chain and its own copies of the FCL geometries; the shared UrdfChain and UrdfCollisionPlan are
+// only read. (Sharing the chain let one thread's joint pose leak into another's configuration,
+// which made the sampler's mask and torques depend on the thread count.)
 #pragma once
 
 #include <fcl/narrowphase/collision_object.h>
@@ -15,7 +22,8 @@ namespace cspz::detail {
 
 class UrdfEvaluator final : public ConfigEvaluator {
  public:
-  // The chain and plan must outlive the evaluator.
+  // The chain and plan must outlive the evaluator; they are only read, so any number of
+  // evaluators on any threads may share them.
   UrdfEvaluator(const UrdfChain& chain, const UrdfCollisionPlan& plan, int torque_joint, FieldKind kind);
 
   Status evaluate(std::span<const double> q_deg, double* value, bool* forbidden) override;
@@ -39,7 +47,8 @@ class UrdfEvaluator final : public ConfigEvaluator {
   const UrdfCollisionPlan& plan_;
   const int torque_joint_;
   const FieldKind kind_;
-  KDL::ChainDynParam dynamics_;
+  const KDL::Chain kinematics_;  // this evaluator's copy of chain_.chain (see the invariant)
+  KDL::ChainDynParam dynamics_;  // refers to kinematics_, declared before it
   KDL::JntArray q_, gravity_;
   Status status_;
   std::vector<KDL::Frame> frames_;                   // per link, in the base frame

@@ -57,6 +57,10 @@ class UrdfRobot final : public RobotModel {
 // Reads the "model": "urdf" form written by UrdfRobot::to_json.
 Result<std::unique_ptr<RobotModel>> urdf_robot_from_json(const nlohmann::json& j);
 
+// A new geometry equal to `g` (any shape plan_urdf_collisions makes: sphere, box, cylinder,
+// halfspace), for an evaluator to own. REQUIRES: g is one of those shapes.
+std::shared_ptr<fcl::CollisionGeometryd> copy_geometry(const fcl::CollisionGeometryd& g);
+
 // Builds the shape list and the per-joint pair lists. Errors: an allowed pair naming a link
 // that is not on the chain.
 Result<UrdfCollisionPlan> plan_urdf_collisions(const UrdfChain& chain, const UrdfRobotSpec& spec);

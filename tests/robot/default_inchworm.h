@@ -1,4 +1,5 @@
-// The default inchworm of DESIGN.md §3 with `links` links in the default scene, for tests.
+// The default inchworm of DESIGN.md §3 with `links` links in the default scene, for tests: the
+// built-in model, and the same robot written as URDF and rebuilt through urdfdom, KDL and FCL.
 #pragma once
 
 #include <memory>
@@ -13,5 +14,17 @@ inline std::unique_ptr<RobotModel> default_inchworm(int links) {
   p.links = links;
   return make_inchworm(p, Scene::default_scene()).value();
 }
+
+inline UrdfRobotSpec urdf_inchworm_spec(int links) {
+  InchwormParams p;
+  p.links = links;
+  UrdfRobotSpec spec;
+  spec.urdf_text = inchworm_urdf(p);
+  spec.base_link = "foot";
+  spec.tip_link = "free_foot";
+  return spec;
+}
+
+inline std::unique_ptr<RobotModel> urdf_inchworm(int links) { return make_urdf_robot(urdf_inchworm_spec(links)).value(); }
 
 }  // namespace cspz::testing

@@ -4,9 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <vector>
 
 #include "cspz/robot.h"
+#include "default_inchworm.h"
 #include "cspz/sampler.h"
 #include "test_scale.h"
 
@@ -69,11 +71,7 @@ void compare(int links, int64_t samples) {
   InchwormParams p;
   p.links = links;
   const auto builtin = make_inchworm(p, Scene::default_scene()).value();
-  UrdfRobotSpec spec;
-  spec.urdf_text = inchworm_urdf(p);
-  spec.base_link = "foot";
-  spec.tip_link = "free_foot";
-  const auto urdf = make_urdf_robot(spec);
+  const auto urdf = make_urdf_robot(testing::urdf_inchworm_spec(links));
   ASSERT_TRUE(urdf.is_ok()) << urdf.status().to_string();
   ASSERT_EQ((*urdf)->dof(), links);
   // The default torque joint is joint 1 (its axis is horizontal).
@@ -113,6 +111,30 @@ void compare(int links, int64_t samples) {
   EXPECT_LT(worst_torque, 1e-9) << links << " links";
   EXPECT_LE(mask_differs, grid.size() / 1000) << links << " links";
   EXPECT_GT(b.forbidden_fraction(), 0.0);
+}
+
+// The robot as a file stores it (JSON text) and back: the same description, the same axes, and
+// bit for bit the same field and mask at every voxel of a grid (a lossy round trip of a number
+// in the URDF text or the scene would move a contact boundary).
+TEST(UrdfInchworm, JsonTextRoundTripRebuildsTheSameRobot) {
+  const auto robot = testing::urdf_inchworm(4);
+  const nlohmann::json stored = robot->to_json();
+  const auto back = robot_from_json(nlohmann::json::parse(stored.dump()));
+  ASSERT_TRUE(back.is_ok()) << back.status().to_string();
+  EXPECT_EQ((*back)->to_json(), stored);
+  EXPECT_EQ(stored["urdf"], inchworm_urdf(InchwormParams{.links = 4}));
+  const Grid grid = Grid::make(robot->default_axes(test::scaled(19, 9))).value();
+  ASSERT_EQ(Grid::make((*back)->default_axes(test::scaled(19, 9))).value(), grid);
+  IndexBox all;
+  for (int a = 0; a < grid.rank(); ++a) all.hi[a] = grid.axis(a).samples;
+  const auto n = static_cast<size_t>(grid.size());
+  std::vector<float> field_a(n), field_b(n);
+  std::vector<uint8_t> mask_a(n), mask_b(n);
+  ASSERT_TRUE(robot->make_evaluator(FieldKind::kEffort)->evaluate_box(grid, all, field_a, mask_a).is_ok());
+  ASSERT_TRUE((*back)->make_evaluator(FieldKind::kEffort)->evaluate_box(grid, all, field_b, mask_b).is_ok());
+  EXPECT_EQ(std::memcmp(field_a.data(), field_b.data(), n * sizeof(float)), 0);
+  EXPECT_EQ(mask_a, mask_b);
+  EXPECT_GT(std::count(mask_a.begin(), mask_a.end(), uint8_t{1}), 0);
 }
 
 TEST(UrdfInchworm, ThreeLinksReproduceTheBuiltInModel) { compare(3, test::scaled(19, 10)); }

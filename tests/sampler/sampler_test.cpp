@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "../robot/default_inchworm.h"
+#include "../robot/test_scale.h"
 #include "cspz/robot.h"
 
 namespace cspz {
@@ -56,6 +57,26 @@ TEST(Sampler, OutputIndependentOfThreadsAndTiling) {
     }
   }
   EXPECT_TRUE(one.validate().is_ok());
+}
+
+// KDL caches a joint's last pose inside the chain, so URDF evaluators that shared one chain
+// leaked poses between threads: this compares threaded sampling with one evaluator alone.
+TEST(Sampler, UrdfOutputIndependentOfThreads) {
+  const auto model = testing::urdf_inchworm(4);
+  const Grid grid = Grid::make(model->default_axes(19)).value();
+  const int64_t edge4[] = {4};
+  const BlockTiling cubes = BlockTiling::make(grid, edge4).value();
+  const SampledSpace one = sample(*model, grid, cubes, 1, FieldKind::kEffort);
+  EXPECT_GT(one.forbidden_fraction(), 0.1);
+  // A race shows only when threads overlap in time, so several runs (a loaded machine may
+  // interleave rather than overlap them).
+  for (int run = 0; run < test::scaled(3, 1); ++run) {
+    for (int threads : {2, 3, 4}) {
+      const SampledSpace other = sample(*model, grid, cubes, threads, FieldKind::kEffort);
+      EXPECT_TRUE(same_bits(one.field, other.field)) << threads << " threads";
+      EXPECT_EQ(one.forbidden, other.forbidden) << threads << " threads";
+    }
+  }
 }
 
 TEST(Sampler, EveryVoxelAsTheModelEvaluatesItAlone) {
