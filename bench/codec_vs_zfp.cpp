@@ -1,10 +1,10 @@
-// cspz's field codec against zfp (fixed accuracy, folded to at most 4-D) on the same arrays in
-// one run, plus the range coder against zstd on the same quantised symbols and a table over
-// block edges. Prints markdown tables for BENCHMARKS.md ("## Field codec").
+// cspz's field codec against zfp (fixed accuracy, folded to at most 4-D, at the largest
+// tolerance that meets the same bound: src/peers/zfp_peer) on the same arrays in one run, plus
+// the range coder against zstd on the same quantised symbols and a table over block edges.
+// Prints markdown tables for BENCHMARKS.md ("## Field codec").
 //
 //   cspz_codec_vs_zfp [--dofs 3,4,5,6] [--errors 1e-2,1e-3,1e-4] [--edges-dof 5] [--no-extra]
 //                     [--fill mean|neighbour|harmonic|biharmonic]   (default: keep the sampled values)
-#include <zfp.h>
 #include <zstd.h>
 
 #include <algorithm>
@@ -24,6 +24,7 @@
 #include "cspz/compressor.h"
 #include "cspz/robot.h"
 #include "cspz/sampler.h"
+#include "peers/zfp_peer.h"
 
 namespace cspz {
 namespace {
@@ -145,63 +146,6 @@ void run_cspz(const SampledSpace& s, double e, std::vector<int64_t> edge, CspzRu
   run->zstd_bytes = zstd_on_symbols(run->result, run->sink);
 }
 
-struct ZfpRun {
-  int64_t bytes = 0;
-  double compress_s = 0, decompress_s = 0, max_error = 0, tolerance = 0;
-};
-
-// Folds the grid to at most 4 axes (the leading axes merged), zfp's x fastest.
-zfp_field* zfp_field_for(const Grid& g, float* data) {
-  std::vector<size_t> dims(g.shape().begin(), g.shape().begin() + g.rank());
-  while (dims.size() > 4) {
-    dims[1] *= dims[0];
-    dims.erase(dims.begin());
-  }
-  std::reverse(dims.begin(), dims.end());  // zfp: nx is the fastest axis
-  switch (dims.size()) {
-    case 1: return zfp_field_1d(data, zfp_type_float, dims[0]);
-    case 2: return zfp_field_2d(data, zfp_type_float, dims[0], dims[1]);
-    case 3: return zfp_field_3d(data, zfp_type_float, dims[0], dims[1], dims[2]);
-    default: return zfp_field_4d(data, zfp_type_float, dims[0], dims[1], dims[2], dims[3]);
-  }
-}
-
-// Lowers zfp's tolerance until its max error on free voxels meets e (normalised).
-void run_zfp(const SampledSpace& s, double e, ZfpRun* run) {
-  const double norm = s.max_abs_free();
-  std::vector<float> in = s.field, out(s.field.size());
-  double tol = e * norm;
-  for (int it = 0; it < 40; ++it) {
-    zfp_field* fin = zfp_field_for(s.grid, in.data());
-    zfp_field* fout = zfp_field_for(s.grid, out.data());
-    zfp_stream* zs = zfp_stream_open(nullptr);
-    zfp_stream_set_accuracy(zs, tol);
-    std::vector<unsigned char> buf(zfp_stream_maximum_size(zs, fin));
-    bitstream* bs = stream_open(buf.data(), buf.size());
-    zfp_stream_set_bit_stream(zs, bs);
-    zfp_stream_rewind(zs);
-    auto t0 = Clock::now();
-    const size_t n = zfp_compress(zs, fin);
-    run->compress_s = seconds_since(t0);
-    run->decompress_s = 1e30;
-    for (int rep = 0; rep < 2; ++rep) {  // best of two, as for cspz
-      zfp_stream_rewind(zs);
-      t0 = Clock::now();
-      zfp_decompress(zs, fout);
-      run->decompress_s = std::min(run->decompress_s, seconds_since(t0));
-    }
-    zfp_field_free(fin);
-    zfp_field_free(fout);
-    zfp_stream_close(zs);
-    stream_close(bs);
-    run->bytes = static_cast<int64_t>(n);
-    run->tolerance = tol;
-    run->max_error = max_error_on_free(s, out) / norm;
-    if (run->max_error <= e) return;
-    tol *= 0.8;
-  }
-}
-
 SampledSpace inchworm(int dof, FieldKind kind) {
   InchwormParams p;
   p.links = dof;
@@ -230,13 +174,19 @@ void compare(const std::string& name, const SampledSpace& s, const std::vector<d
   for (double e : errors) {
     CspzRun c;
     run_cspz(s, e, {}, &c);
-    ZfpRun z;
-    run_zfp(s, e, &z);
+    // The same search as `cspz experiment paper`: the largest tolerance that meets e; decoding
+    // timed as cspz's is, the best of two runs.
+    const Result<detail::ZfpResult> z = detail::zfp_to_max_error(s, e, /*decompress_runs=*/2);
+    if (!z.is_ok()) {
+      std::fprintf(stderr, "zfp: %s\n", z.status().to_string().c_str());
+      std::exit(1);
+    }
     std::printf("| %s | %.0e | %lld | %lld | %.1f | %lld | %.3g | %.3g | %.1f / %.1f | %.1f / %.1f | %.2f |\n", name.c_str(), e,
                 static_cast<long long>(c.bytes), static_cast<long long>(c.zstd_bytes),
-                static_cast<double>(c.zstd_bytes) / static_cast<double>(c.bytes), static_cast<long long>(z.bytes),
-                static_cast<double>(z.bytes) / static_cast<double>(c.bytes), c.max_error, mb / c.compress_s,
-                mb / z.compress_s, mb / c.decompress_s, mb / z.decompress_s, z.decompress_s / c.decompress_s);
+                static_cast<double>(c.zstd_bytes) / static_cast<double>(c.bytes), static_cast<long long>(z->bytes),
+                static_cast<double>(z->bytes) / static_cast<double>(c.bytes), c.max_error, mb / c.compress_s,
+                mb / z->compress_seconds, mb / c.decompress_s, mb / z->decompress_seconds,
+                z->decompress_seconds / c.decompress_s);
     std::fflush(stdout);
   }
 }

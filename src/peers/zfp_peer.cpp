@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -53,8 +54,9 @@ double max_error_on_free(const SampledSpace& s, const std::vector<float>& decode
 
 }  // namespace
 
-Result<ZfpResult> zfp_to_max_error(const SampledSpace& space, double max_error) {
+Result<ZfpResult> zfp_to_max_error(const SampledSpace& space, double max_error, int decompress_runs) {
   if (!(max_error > 0)) return Status::invalid_argument("zfp: the error bound must be positive");
+  if (decompress_runs < 1) return Status::invalid_argument("zfp: at least one decompression per try");
   const double norm = space.max_abs_free();
   std::vector<float> in = space.field;  // zfp's field takes a mutable pointer
   std::vector<float> out(in.size());
@@ -73,10 +75,13 @@ Result<ZfpResult> zfp_to_max_error(const SampledSpace& space, double max_error) 
     const size_t n = zfp_compress(zs.get(), fin.get());
     r->compress_seconds = seconds_since(t0);
     if (n == 0) return Status::internal("zfp: compression failed");
-    zfp_stream_rewind(zs.get());
-    t0 = Clock::now();
-    if (zfp_decompress(zs.get(), fout.get()) == 0) return Status::internal("zfp: decompression failed");
-    r->decompress_seconds = seconds_since(t0);
+    r->decompress_seconds = std::numeric_limits<double>::infinity();
+    for (int d = 0; d < decompress_runs; ++d) {
+      zfp_stream_rewind(zs.get());
+      t0 = Clock::now();
+      if (zfp_decompress(zs.get(), fout.get()) == 0) return Status::internal("zfp: decompression failed");
+      r->decompress_seconds = std::min(r->decompress_seconds, seconds_since(t0));
+    }
     r->bytes = static_cast<int64_t>(n);
     r->tolerance = tol;
     r->max_error = norm > 0 ? max_error_on_free(space, out) / norm : max_error_on_free(space, out);

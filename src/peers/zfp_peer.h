@@ -18,11 +18,14 @@ struct ZfpResult {
   double max_error = 0.0;      // measured: max |decoded - field| over free voxels / max |field| over free voxels
   int tries = 0;               // zfp runs made by the search
   double compress_seconds = 0.0;    // the run at `tolerance`
-  double decompress_seconds = 0.0;  // the run at `tolerance`
+  // The run at `tolerance`: the fastest of its `decompress_runs` decompressions, each into an
+  // output buffer that was already written.
+  double decompress_seconds = 0.0;
 };
 
-// REQUIRES: space.validate() is ok. kInvalidArgument for max_error <= 0; kInternal when zfp
-// fails, or no tolerance in 40 tries meets the bound.
-Result<ZfpResult> zfp_to_max_error(const SampledSpace& space, double max_error);
+// REQUIRES: space.validate() is ok. kInvalidArgument for max_error <= 0 or decompress_runs < 1;
+// kInternal when zfp fails, or no tolerance in 40 tries meets the bound. Every try decompresses
+// `decompress_runs` times (benchmarks that compare decoding speed take the best of several).
+Result<ZfpResult> zfp_to_max_error(const SampledSpace& space, double max_error, int decompress_runs = 1);
 
 }  // namespace cspz::detail
