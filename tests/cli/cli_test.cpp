@@ -147,7 +147,7 @@ TEST(Cli, BadInputsExit2WithOneLineAndLeaveNothing) {
       {{"pack", dir.file("inf_forbidden.h5"), "-o", dir.file("nowhere/o.cspz")}, "nowhere"},
       {{"info", dir.file("absent.cspz")}, "No such file"},
       {{"info", dir.file("folder.h5")}, "is a directory"},
-      {{"info", dir.file("nan.h5")}, "wrong magic"},
+      {{"info", dir.file("nan.h5")}, "is an HDF5 file"},
       {{"verify", dir.file("absent.cspz")}, "No such file"},
       {{"decompress", dir.file("absent.cspz"), "-o", dir.file("o.h5")}, "No such file"},
       {{"decompress", dir.file("nan.h5"), "-o", dir.file("o.h5")}, "wrong magic"},

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "command.h"
+#include "container_input.h"
 #include "container/json_fields.h"
 #include "cspz/container.h"
 
@@ -71,8 +72,9 @@ struct InfoOptions {
 int run_info(const InfoOptions& o) {
   auto r = ContainerReader::open(o.path);
   if (!r.is_ok()) {
-    print_error("info", r.status().to_string());
-    return exit_code_for(r.status());
+    const Status st = explain_not_a_container(o.path, r.status());
+    print_error("info", st.to_string());
+    return exit_code_for(st);
   }
   if (o.json) {
     std::cout << describe(*r.value()).dump(1) << "\n";

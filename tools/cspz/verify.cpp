@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "command.h"
+#include "container_input.h"
 #include "cspz/codec.h"
 #include "cspz/container.h"
 
@@ -34,9 +35,10 @@ Status decode_all_blocks(const ContainerReader& r) {
 int run_verify(const std::string& path) {
   auto r = ContainerReader::open(path);
   if (!r.is_ok()) {
-    print_error("verify", r.status().to_string());
-    const StatusCode c = r.status().code();
-    return c == StatusCode::kCorruption || c == StatusCode::kUnsupported ? 1 : exit_code_for(r.status());
+    const Status st = explain_not_a_container(path, r.status());
+    print_error("verify", st.to_string());
+    const StatusCode c = st.code();
+    return c == StatusCode::kCorruption || c == StatusCode::kUnsupported ? 1 : exit_code_for(st);
   }
   Status st = r.value()->verify();
   if (st.is_ok()) {

@@ -1,0 +1,17 @@
+// What `cspz info` and `cspz verify` say when their input is not a container: the reason a user
+// can act on (a directory, an empty file, a raw space still to be compressed or packed) instead
+// of the reader's byte-level complaint.
+#pragma once
+
+#include <string>
+
+#include "cspz/status.h"
+
+namespace cspz::tool {
+
+// REQUIRES: `open_error` is the non-ok status ContainerReader::open returned for `path`.
+// Returns an invalid-argument status naming the problem when `path` is a directory, an empty
+// file, an HDF5 file (the raw layout of DESIGN.md) or a .npy array; otherwise `open_error`.
+Status explain_not_a_container(const std::string& path, const Status& open_error);
+
+}  // namespace cspz::tool
