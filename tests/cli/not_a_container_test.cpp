@@ -1,6 +1,7 @@
 // `cspz info` and `cspz verify` given something other than a container: a raw space (HDF5 or
 // .npy) is named as such with the command that makes a container of it; a directory and an
-// empty file are named too. Each is one line on stderr, nothing on stdout, exit 2.
+// empty file are named too. Each is one line on stderr, nothing on stdout, exit 2 (verify: 1
+// for an empty file, as for its other bad files).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -28,8 +29,8 @@ SampledSpace small_space() {
   return s;
 }
 
-void expect_one_line(const testing::ToolRun& run, const std::vector<std::string>& words) {
-  EXPECT_EQ(run.exit_code, 2) << run.err;
+void expect_one_line(const testing::ToolRun& run, const std::vector<std::string>& words, int exit_code = 2) {
+  EXPECT_EQ(run.exit_code, exit_code) << run.err;
   for (const std::string& w : words) EXPECT_NE(run.err.find(w), std::string::npos) << "missing '" << w << "' in " << run.err;
   EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
   EXPECT_TRUE(run.out.empty()) << run.out;
@@ -59,7 +60,9 @@ TEST(NotAContainer, DirectoriesAndEmptyFilesAreNamed) {
   for (const std::string command : {"info", "verify"}) {
     SCOPED_TRACE(command);
     expect_one_line(run_tool({command, dir.file("folder.cspz")}), {"folder.cspz is a directory, not a cspz container"});
-    expect_one_line(run_tool({command, dir.file("empty.cspz")}), {"empty.cspz is an empty file (0 bytes), not a cspz container"});
+    // verify: a file that is there but not sound exits 1 (tests/golden's bad files).
+    expect_one_line(run_tool({command, dir.file("empty.cspz")}), {"empty.cspz is an empty file (0 bytes), not a cspz container"},
+                    command == "verify" ? 1 : 2);
   }
 }
 

@@ -39,7 +39,7 @@ Status explain_not_a_container(const std::string& path, const Status& open_error
   }
   const std::uintmax_t size = std::filesystem::file_size(path, ec);
   if (ec) return open_error;
-  if (size == 0) return Status::invalid_argument(path + " is an empty file (0 bytes), not a cspz container");
+  if (size == 0) return Status::corruption(path + " is an empty file (0 bytes), not a cspz container");
   std::ifstream in(path, std::ios::binary);
   if (!in) return open_error;
   const std::string make_one = "make one with `cspz compress " + path + " -o OUT.cspz` (or `cspz pack " + path +

@@ -10,8 +10,10 @@
 namespace cspz::tool {
 
 // REQUIRES: `open_error` is the non-ok status ContainerReader::open returned for `path`.
-// Returns an invalid-argument status naming the problem when `path` is a directory, an empty
-// file, an HDF5 file (the raw layout of DESIGN.md) or a .npy array; otherwise `open_error`.
+// Returns a status naming the problem: invalid argument when `path` is a directory, an HDF5
+// file (the raw layout of DESIGN.md) or a .npy array; corruption, as the reader says, for an
+// empty file (verify's bad-file contract: a file that is there but not sound exits 1);
+// otherwise `open_error`.
 Status explain_not_a_container(const std::string& path, const Status& open_error);
 
 }  // namespace cspz::tool
