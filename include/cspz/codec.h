@@ -30,8 +30,9 @@ class SparseFieldForm {
   // one, of at most `max_sparse_terms` terms, that fits the slot; otherwise decoded into the
   // slot's first block_voxels floats (as FieldDecoder::decode_block). kInvalidArgument when the
   // form chosen does not fit the slot. REQUIRES: slot is 8-byte aligned. Safe from many threads.
+  // `scratch`: the field decoder's working memory, as for FieldDecoder::decode_block_with.
   virtual Status load_block(int64_t block, std::span<const uint8_t> bytes, uint64_t max_sparse_terms,
-                            std::span<uint8_t> slot, BlockForm* form) const = 0;
+                            std::span<uint8_t> slot, std::span<uint8_t> scratch, BlockForm* form) const = 0;
   // The value at block-local voxel `local` of the block load_block left in sparse form in
   // `slot`; equals decode_block's value there to float rounding.
   virtual double sparse_value(const uint8_t* slot, const Coord& local) const = 0;
@@ -47,9 +48,17 @@ class FieldDecoder {
   virtual Status decode_block(int64_t block, std::span<const uint8_t> bytes, std::span<float> out) const = 0;
   // The codec's sparse form, or nullptr when it has none.
   virtual const SparseFieldForm* sparse_form() const { return nullptr; }
-  // Sizes the calling thread's decode scratch (if the codec keeps one) for the largest block,
-  // so that decoding on this thread allocates nothing later (a reader calls it when it opens).
-  virtual void reserve_thread_scratch() const {}
+
+  // Working memory for decode_block_with (and SparseFieldForm::load_block): its size in bytes,
+  // 0 when the codec needs none; prepare_scratch sets up a scratch once before its first use.
+  virtual size_t scratch_bytes() const { return 0; }
+  virtual void prepare_scratch(std::span<uint8_t> /*scratch*/) const {}
+  // As decode_block, in caller-provided working memory (scratch_bytes(), 64-byte aligned, made
+  // ready by prepare_scratch, used by one call at a time): allocates nothing.
+  virtual Status decode_block_with(int64_t block, std::span<const uint8_t> bytes, std::span<float> out,
+                                   std::span<uint8_t> /*scratch*/) const {
+    return decode_block(block, bytes, out);
+  }
 };
 
 class MaskDecoder {
@@ -57,6 +66,14 @@ class MaskDecoder {
   virtual ~MaskDecoder() = default;
   // As FieldDecoder::decode_block; writes 1 for a forbidden voxel, 0 for a free one.
   virtual Status decode_block(int64_t block, std::span<const uint8_t> bytes, std::span<uint8_t> out) const = 0;
+
+  // As FieldDecoder's: working memory for decode_block_with, which then allocates nothing.
+  virtual size_t scratch_bytes() const { return 0; }
+  virtual void prepare_scratch(std::span<uint8_t> /*scratch*/) const {}
+  virtual Status decode_block_with(int64_t block, std::span<const uint8_t> bytes, std::span<uint8_t> out,
+                                   std::span<uint8_t> /*scratch*/) const {
+    return decode_block(block, bytes, out);
+  }
 };
 
 // What a decoder factory learns about its section.

@@ -64,6 +64,10 @@ struct ReaderOptions {
   // of the queries (with it on, a block's answers change in their last bits when the block
   // passes from sparse to decoded, so threads racing on it may see either).
   bool sparse_evaluation = true;
+  // Decode scratches (working memory of the block decoders, each sized for the largest block)
+  // kept from open: 0 keeps one per hardware thread. Loads on more threads than scratches wait
+  // for one; none allocates.
+  size_t decode_scratches = 0;
 };
 
 struct ReaderStats {

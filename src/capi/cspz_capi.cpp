@@ -18,6 +18,10 @@ struct cspz_reader {
 
 namespace {
 
+// One decode scratch: a controller's work memory holds one (each is sized for the largest
+// block); queries on several threads take turns at block loads.
+cspz::ReaderOptions options_for(size_t cache_bytes) { return {.cache_bytes = cache_bytes, .decode_scratches = 1}; }
+
 constexpr size_t kWorkAlignment = 64;
 constexpr size_t kHeadBytes = (sizeof(cspz_reader) + kWorkAlignment - 1) / kWorkAlignment * kWorkAlignment;
 
@@ -61,7 +65,7 @@ cspz_status cspz_work_size(const void* file, size_t file_size, size_t cache_byte
   try {
     auto container = cspz::ContainerReader::open(cspz::MemoryFile::borrowing(bytes_of(file, file_size)));
     if (!container.is_ok()) return report(container.status(), error);
-    *work_size = kHeadBytes + cspz::Reader::cache_memory_bytes(**container, {.cache_bytes = cache_bytes});
+    *work_size = kHeadBytes + cspz::Reader::cache_memory_bytes(**container, options_for(cache_bytes));
     return report(cspz::Status::ok(), error);
   } catch (const std::exception& e) {
     return fail(error, CSPZ_INTERNAL, e.what());
@@ -87,7 +91,7 @@ cspz_status cspz_open(const void* file, size_t file_size, size_t cache_bytes, vo
   }
   auto* r = new (work) cspz_reader(static_cast<uint8_t*>(work) + kHeadBytes, work_size - kHeadBytes);
   try {
-    auto opened = cspz::Reader::open(cspz::MemoryFile::borrowing(bytes_of(file, file_size)), {.cache_bytes = cache_bytes},
+    auto opened = cspz::Reader::open(cspz::MemoryFile::borrowing(bytes_of(file, file_size)), options_for(cache_bytes),
                                      &r->memory);
     if (!opened.is_ok()) {
       r->~cspz_reader();

@@ -81,7 +81,8 @@ void write_block_payload(int rank, const QuantizedBlock& block, std::vector<uint
   }
 }
 
-Status read_block_payload(int rank, const Coord& shape, std::span<const uint8_t> bytes, QuantizedBlock* block) {
+Status read_block_payload(int rank, const Coord& shape, std::span<const uint8_t> bytes, QuantizedBlock* block,
+                          std::span<uint8_t> models) {
   if (bytes.empty()) {
     block->kind = BlockKind::kEmpty;
     return Status::ok();
@@ -106,7 +107,8 @@ Status read_block_payload(int rank, const Coord& shape, std::span<const uint8_t>
         block->box[a] = static_cast<int64_t>(k);
       }
       for (int a = rank; a < kMaxRank; ++a) block->box[a] = 1;
-      return decode_coefficients(rank, block->box, r.rest(), &block->q);
+      if (models.empty()) return decode_coefficients(rank, block->box, r.rest(), &block->q);
+      return decode_coefficients(rank, block->box, r.rest(), &block->q, models);
     }
     case static_cast<uint8_t>(BlockKind::kRaw): {
       block->kind = BlockKind::kRaw;

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory_resource>
 #include <span>
 #include <vector>
 
@@ -22,20 +23,27 @@ namespace cspz::detail {
 enum class BlockKind : uint8_t { kEmpty = 0, kMeanOnly = 1, kCoefficients = 2, kRaw = 3 };
 
 struct QuantizedBlock {
+  QuantizedBlock() = default;
+  // A block whose storage comes from `memory` (a decoder's scratch arena), its tree reserving
+  // its full box when asked (CoefficientTree).
+  QuantizedBlock(std::pmr::memory_resource* memory, bool reserve_full_box) : q(memory, reserve_full_box), raw(memory) {}
+
   BlockKind kind = BlockKind::kEmpty;
   float mean = 0.0f;
   float step = 0.0f;
   Coord box{};                // kCoefficients: the box of coded coefficients
   CoefficientTree q;          // kCoefficients: the nonzero coefficients of the box
-  std::vector<float> raw;     // kRaw: the block's voxels, C order
+  std::pmr::vector<float> raw;  // kRaw: the block's voxels, C order
 };
 
 // Appends the payload of `block` (a block of `rank` axes) to *out.
 void write_block_payload(int rank, const QuantizedBlock& block, std::vector<uint8_t>* out);
 
 // Parses a payload of a block of true shape `shape`. Reuses block->q and block->raw's storage;
-// memory grows with the nonzero coefficients, not with the box.
+// memory grows with the nonzero coefficients, not with the box. `models`: memory for the
+// coefficient decoder's models (decode_coefficients), or empty to allocate them for the call.
 // A corruption error names what is wrong (unknown kind, box larger than the block, short data).
-Status read_block_payload(int rank, const Coord& shape, std::span<const uint8_t> bytes, QuantizedBlock* block);
+Status read_block_payload(int rank, const Coord& shape, std::span<const uint8_t> bytes, QuantizedBlock* block,
+                          std::span<uint8_t> models = {});
 
 }  // namespace cspz::detail

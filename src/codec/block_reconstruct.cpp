@@ -4,6 +4,12 @@
 
 namespace cspz::detail {
 
+size_t ReconstructScratch::bytes_for(int rank, const Coord& shape) {
+  int64_t voxels = 1;
+  for (int a = 0; a < rank; ++a) voxels *= shape[a];
+  return static_cast<size_t>(voxels) * sizeof(float) + 64 + TreeInverseScratch::bytes_for(rank, shape);
+}
+
 void reconstruct_block(const QuantizerShape& qs, int rank, const Coord& shape, const QuantizedBlock& block,
                        std::span<float> out, ReconstructScratch* scratch) {
   switch (block.kind) {
@@ -21,7 +27,7 @@ void reconstruct_block(const QuantizerShape& qs, int rank, const Coord& shape, c
   }
   const CoefficientTree& tree = block.q;
   const int64_t line_len = tree.box()[rank - 1];
-  std::vector<float>& values = scratch->line_values;
+  std::pmr::vector<float>& values = scratch->line_values;
   values.resize(tree.values().size());
   tree.for_each_line([&](const Coord& prefix, int32_t l) {
     Coord k = prefix;

@@ -3,6 +3,7 @@
 // one path by which both the decoder and the encoder's verification compute decoded values.
 #pragma once
 
+#include <memory_resource>
 #include <span>
 #include <vector>
 
@@ -14,7 +15,13 @@ namespace cspz::detail {
 
 // Buffers that grow to the largest block seen, so that decoding allocates only at first use.
 struct ReconstructScratch {
-  std::vector<float> line_values;
+  ReconstructScratch() = default;
+  // Buffers taken from `memory` (a decoder's scratch arena).
+  explicit ReconstructScratch(std::pmr::memory_resource* memory) : line_values(memory), inverse(memory) {}
+  // What reconstruct_block takes from a fresh scratch's memory for a block of `shape`, at most.
+  static size_t bytes_for(int rank, const Coord& shape);
+
+  std::pmr::vector<float> line_values;
   TreeInverseScratch inverse;
 };
 

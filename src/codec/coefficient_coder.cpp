@@ -4,8 +4,10 @@
 #include <array>
 #include <bit>
 #include <cstdlib>
+#include <cstring>
 #include <memory>
 #include <string>
+#include <type_traits>
 
 #include "entropy/binary_range_coder.h"
 
@@ -315,8 +317,15 @@ void encode_coefficients(const CoefficientTree& tree, std::vector<uint8_t>* out)
   out->insert(out->end(), best.begin(), best.end());
 }
 
-Status decode_coefficients(int rank, const Coord& box, std::span<const uint8_t> in, CoefficientTree* tree) {
-  auto models = std::make_unique<CoefficientModels>();
+size_t coefficient_models_bytes() { return sizeof(CoefficientModels); }
+
+Status decode_coefficients(int rank, const Coord& box, std::span<const uint8_t> in, CoefficientTree* tree,
+                           std::span<uint8_t> models_memory) {
+  // Fresh models by copy from one made once (they are trivially copyable), not built per block.
+  static_assert(std::is_trivially_copyable_v<CoefficientModels>);
+  static const CoefficientModels kFresh;
+  auto* models = reinterpret_cast<CoefficientModels*>(models_memory.data());
+  std::memcpy(static_cast<void*>(models), &kFresh, sizeof kFresh);
   tree->reset(rank, box);
   BinaryRangeDecoder dec(in);
   const bool mirrors = dec.decode_raw(1) != 0;
@@ -325,6 +334,12 @@ Status decode_coefficients(int rank, const Coord& box, std::span<const uint8_t> 
   walk.run(*models);
   if (side.failed()) return Status::corruption("field block coefficients: truncated or out of range");
   return Status::ok();
+}
+
+Status decode_coefficients(int rank, const Coord& box, std::span<const uint8_t> in, CoefficientTree* tree) {
+  std::vector<uint64_t> models((sizeof(CoefficientModels) + 7) / 8);
+  return decode_coefficients(rank, box, in, tree,
+                             std::span<uint8_t>(reinterpret_cast<uint8_t*>(models.data()), models.size() * 8));
 }
 
 }  // namespace cspz::detail

@@ -39,8 +39,16 @@ namespace cspz::detail {
 // Appends the coded coefficients of `tree` to *out.
 void encode_coefficients(const CoefficientTree& tree, std::vector<uint8_t>* out);
 
-// Decodes what encode_coefficients wrote for a tree of the same rank and box into *tree.
+// The memory decode_coefficients keeps its adaptive models in (8-byte aligned).
+size_t coefficient_models_bytes();
+
+// Decodes what encode_coefficients wrote for a tree of the same rank and box into *tree, with
+// its models in `models` (coefficient_models_bytes(), 8-byte aligned; set afresh, so it need not
+// be initialised). Allocates nothing beyond what the tree's arrays take.
 // A corruption error when the input is too short or a magnitude overflows.
+Status decode_coefficients(int rank, const Coord& box, std::span<const uint8_t> in, CoefficientTree* tree,
+                           std::span<uint8_t> models);
+// The same with models of its own (allocated for the call).
 Status decode_coefficients(int rank, const Coord& box, std::span<const uint8_t> in, CoefficientTree* tree);
 
 }  // namespace cspz::detail

@@ -5,6 +5,40 @@
 
 namespace cspz::detail {
 
+namespace {
+
+// The most nodes of depth d (prefixes k_0..k_{d-1}) a box of `shape` holds.
+size_t nodes_at_most(const Coord& shape, int depth) {
+  size_t n = 1;
+  for (int a = 0; a < depth; ++a) n *= static_cast<size_t>(shape[a]);
+  return n;
+}
+
+constexpr size_t kArrayPadding = 64;  // per array, for the arena's alignment
+
+}  // namespace
+
+CoefficientTree::CoefficientTree(std::pmr::memory_resource* memory, bool reserve_full_box)
+    : reserve_full_box_(reserve_full_box),
+      children_{std::pmr::vector<int32_t>(memory), std::pmr::vector<int32_t>(memory), std::pmr::vector<int32_t>(memory),
+                std::pmr::vector<int32_t>(memory), std::pmr::vector<int32_t>(memory), std::pmr::vector<int32_t>(memory),
+                std::pmr::vector<int32_t>(memory), std::pmr::vector<int32_t>(memory)},
+      max_abs_{std::pmr::vector<uint32_t>(memory), std::pmr::vector<uint32_t>(memory), std::pmr::vector<uint32_t>(memory),
+               std::pmr::vector<uint32_t>(memory), std::pmr::vector<uint32_t>(memory), std::pmr::vector<uint32_t>(memory),
+               std::pmr::vector<uint32_t>(memory), std::pmr::vector<uint32_t>(memory)},
+      values_(memory) {
+  static_assert(kMaxRank == 8, "one initialiser per depth");
+}
+
+size_t CoefficientTree::full_box_bytes(int rank, const Coord& shape) {
+  size_t bytes = nodes_at_most(shape, rank) * sizeof(int32_t) + kArrayPadding;
+  for (int d = 0; d < rank; ++d) {
+    bytes += nodes_at_most(shape, d) * sizeof(uint32_t) + kArrayPadding;
+    if (d < rank - 1) bytes += nodes_at_most(shape, d + 1) * sizeof(int32_t) + kArrayPadding;
+  }
+  return bytes;
+}
+
 void CoefficientTree::reset(int rank, const Coord& box) {
   rank_ = rank;
   box_ = box;
@@ -13,6 +47,13 @@ void CoefficientTree::reset(int rank, const Coord& box) {
     max_abs_[d].clear();
   }
   values_.clear();
+  if (reserve_full_box_) {
+    for (int d = 0; d < rank; ++d) {
+      max_abs_[d].reserve(nodes_at_most(box, d));
+      if (d < rank - 1) children_[d].reserve(nodes_at_most(box, d + 1));
+    }
+    values_.reserve(nodes_at_most(box, rank));
+  }
   max_abs_[0].push_back(0);
   if (rank == 1) {
     values_.assign(static_cast<size_t>(box[0]), 0);

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory_resource>
 #include <span>
 #include <vector>
 
@@ -21,8 +22,18 @@ namespace cspz::detail {
 
 class CoefficientTree {
  public:
+  // A tree whose arrays take their memory from `memory`. With `reserve_full_box` (for a
+  // decoder's scratch arena), each reset first gives every array room for all the nodes and
+  // lines its box can hold, allocated once at its largest, so that growing the tree allocates
+  // nothing more.
+  explicit CoefficientTree(std::pmr::memory_resource* memory = std::pmr::get_default_resource(),
+                           bool reserve_full_box = false);
+
   // An empty tree (the root only) over the box. REQUIRES: 1 <= rank <= kMaxRank, box[a] >= 1.
   void reset(int rank, const Coord& box);
+  // What a reset of a tree made with reserve_full_box allocates for a box of `shape` (a bound
+  // for any box inside it), with room for each array's alignment.
+  static size_t full_box_bytes(int rank, const Coord& shape);
   // The tree of the nonzero coefficients of q, whose C-order array has shape `shape`
   // (shape[a] >= box[a]); only the box [0, box) of it is read. REQUIRES as reset.
   void assign_dense(int rank, const Coord& box, const Coord& shape, std::span<const int32_t> q);
@@ -91,9 +102,10 @@ class CoefficientTree {
   }
   int rank_ = 0;
   Coord box_{};
-  std::vector<int32_t> children_[kMaxRank];  // depth d < rank - 1: box[d] slots per node
-  std::vector<uint32_t> max_abs_[kMaxRank];  // per depth, per node
-  std::vector<int32_t> values_;              // box[rank - 1] per line
+  bool reserve_full_box_;
+  std::pmr::vector<int32_t> children_[kMaxRank];  // depth d < rank - 1: box[d] slots per node
+  std::pmr::vector<uint32_t> max_abs_[kMaxRank];  // per depth, per node
+  std::pmr::vector<int32_t> values_;              // box[rank - 1] per line
 };
 
 }  // namespace cspz::detail

@@ -1,7 +1,12 @@
 #include "codec/dct_field_decoder.h"
 
+#include <algorithm>
+#include <cstdlib>
+#include <memory_resource>
+
 #include "codec/block_payload.h"
 #include "codec/block_reconstruct.h"
+#include "codec/coefficient_coder.h"
 #include "codec/dct.h"
 #include "codec/rate_control.h"
 #include "cspz/container.h"
@@ -10,15 +15,26 @@ namespace cspz::detail {
 
 namespace {
 
-struct ThreadDecodeState {
-  QuantizedBlock block;
-  ReconstructScratch scratch;
-};
+constexpr size_t kScratchAlignment = 64;
 
-ThreadDecodeState& thread_state() {
-  thread_local ThreadDecodeState state;
-  return state;
-}
+size_t round_up(size_t n) { return (n + kScratchAlignment - 1) / kScratchAlignment * kScratchAlignment; }
+
+// The scratch starts with the coefficient models; the arena follows.
+size_t models_part() { return round_up(coefficient_models_bytes()); }
+
+// A parse and the inverse transform's buffers in a scratch's arena, for one call. What does not
+// fit the arena comes from the heap (only blocks larger than the scratch was sized for).
+struct ArenaDecode {
+  ArenaDecode(std::span<uint8_t> scratch, bool reserve_full_box)
+      : memory(scratch.data() + models_part(), scratch.size() - models_part(), std::pmr::new_delete_resource()),
+        block(&memory, reserve_full_box),
+        reconstruct(&memory),
+        models(scratch.first(coefficient_models_bytes())) {}
+  std::pmr::monotonic_buffer_resource memory;
+  QuantizedBlock block;
+  ReconstructScratch reconstruct;
+  std::span<uint8_t> models;
+};
 
 // Names the block in a failed status; builds no string on success (decoding allocates nothing).
 Status in_block(Status st, int64_t block) {
@@ -31,6 +47,17 @@ Status in_range(const BlockTiling& tiling, int64_t block) {
   return Status::invalid_argument("field block " + std::to_string(block) + " outside [0, " +
                                   std::to_string(tiling.block_count()) + ")");
 }
+
+// The shape of the tiling's largest block.
+Coord largest_block(const BlockTiling& tiling) {
+  Coord s{};
+  for (int a = 0; a < kMaxRank; ++a) s[a] = a < tiling.rank() ? std::min(tiling.edge()[a], tiling.grid_shape()[a]) : 1;
+  return s;
+}
+
+struct FreeAligned {
+  void operator()(uint8_t* p) const { std::free(p); }
+};
 
 }  // namespace
 
@@ -47,17 +74,44 @@ DctFieldDecoder::DctFieldDecoder(const FieldCodecParams& params, const BlockTili
   }
 }
 
+size_t DctFieldDecoder::arena_bytes() const {
+  // A block is raw or coefficients, never both: the arena holds the larger of the two.
+  const int rank = tiling_.rank();
+  const Coord shape = largest_block(tiling_);
+  const size_t raw = static_cast<size_t>(tiling_.max_block_voxels()) * sizeof(float) + kScratchAlignment;
+  const size_t coefficients = CoefficientTree::full_box_bytes(rank, shape) + ReconstructScratch::bytes_for(rank, shape);
+  return std::max(raw, coefficients);
+}
+
+bool DctFieldDecoder::reserves_full_box() const { return models_part() + arena_bytes() <= kMaxScratchBytes; }
+
+size_t DctFieldDecoder::scratch_bytes() const {
+  return round_up(std::min(models_part() + arena_bytes(), kMaxScratchBytes));
+}
+
+std::span<uint8_t> DctFieldDecoder::thread_scratch() const {
+  thread_local std::unique_ptr<uint8_t, FreeAligned> memory;
+  thread_local size_t size = 0;
+  const size_t need = scratch_bytes();
+  if (size < need) {
+    // Not initialised: the pages become resident only as far as decodes reach.
+    memory.reset(static_cast<uint8_t*>(std::aligned_alloc(kScratchAlignment, need)));
+    size = memory ? need : 0;
+  }
+  return {memory.get(), size};
+}
+
 Status DctFieldDecoder::load_block(int64_t block, std::span<const uint8_t> bytes, uint64_t max_sparse_terms,
-                                   std::span<uint8_t> slot, BlockForm* form) const {
+                                   std::span<uint8_t> slot, std::span<uint8_t> scratch, BlockForm* form) const {
   CSPZ_RETURN_IF_ERROR(in_range(tiling_, block));
   const int rank = tiling_.rank();
   const Coord shape = tiling_.block_shape(block);
-  ThreadDecodeState& st = thread_state();
-  CSPZ_RETURN_IF_ERROR(in_block(read_block_payload(rank, shape, bytes, &st.block), block));
-  if (has_sparse_form(st.block)) {
-    const uint64_t terms = sparse_form_terms(st.block);
+  ArenaDecode d(scratch, reserves_full_box());
+  CSPZ_RETURN_IF_ERROR(in_block(read_block_payload(rank, shape, bytes, &d.block, d.models), block));
+  if (has_sparse_form(d.block)) {
+    const uint64_t terms = sparse_form_terms(d.block);
     if (terms <= max_sparse_terms && sparse_form_bytes(rank, shape, terms) <= slot.size()) {
-      write_sparse_form(qs_, rank, shape, st.block, slot);
+      write_sparse_form(qs_, rank, shape, d.block, slot);
       *form = BlockForm::kSparse;
       return Status::ok();
     }
@@ -68,7 +122,7 @@ Status DctFieldDecoder::load_block(int64_t block, std::span<const uint8_t> bytes
                                     std::to_string(voxels * sizeof(float)) + " bytes do not fit a slot of " +
                                     std::to_string(slot.size()) + " (and it has no sparse form that does)");
   }
-  reconstruct_block(qs_, rank, shape, st.block, std::span<float>(reinterpret_cast<float*>(slot.data()), voxels), &st.scratch);
+  reconstruct_block(qs_, rank, shape, d.block, std::span<float>(reinterpret_cast<float*>(slot.data()), voxels), &d.reconstruct);
   *form = BlockForm::kDecoded;
   return Status::ok();
 }
@@ -82,33 +136,33 @@ double DctFieldDecoder::sparse_value(const uint8_t* slot, const Coord& local) co
 
 uint64_t DctFieldDecoder::sparse_terms(const uint8_t* slot) const { return sparse_form_header(slot).terms; }
 
-void DctFieldDecoder::reserve_thread_scratch() const {
-  const auto n = static_cast<size_t>(tiling_.max_block_voxels());
-  ThreadDecodeState& st = thread_state();
-  // Reserved, not resized: the pages are touched only as far as blocks reach. The coefficient
-  // tree and the inverse transform's scratch still size themselves at their first use.
-  st.block.raw.reserve(n);
-  st.scratch.line_values.reserve(n);
+Status DctFieldDecoder::decode_block(int64_t block, std::span<const uint8_t> bytes, std::span<float> out) const {
+  const std::span<uint8_t> scratch = thread_scratch();
+  if (scratch.empty()) return Status::internal("field decoder: no memory for its scratch");
+  return decode_block_with(block, bytes, out, scratch);
 }
 
-Status DctFieldDecoder::decode_block(int64_t block, std::span<const uint8_t> bytes, std::span<float> out) const {
+Status DctFieldDecoder::decode_block_with(int64_t block, std::span<const uint8_t> bytes, std::span<float> out,
+                                          std::span<uint8_t> scratch) const {
   CSPZ_RETURN_IF_ERROR(in_range(tiling_, block));
   const Coord shape = tiling_.block_shape(block);
   if (out.size() != static_cast<size_t>(tiling_.block_voxels(block))) {
     return Status::invalid_argument("field block " + std::to_string(block) + ": output of the wrong size");
   }
-  ThreadDecodeState& st = thread_state();
-  CSPZ_RETURN_IF_ERROR(in_block(read_block_payload(tiling_.rank(), shape, bytes, &st.block), block));
-  reconstruct_block(qs_, tiling_.rank(), shape, st.block, out, &st.scratch);
+  ArenaDecode d(scratch, reserves_full_box());
+  CSPZ_RETURN_IF_ERROR(in_block(read_block_payload(tiling_.rank(), shape, bytes, &d.block, d.models), block));
+  reconstruct_block(qs_, tiling_.rank(), shape, d.block, out, &d.reconstruct);
   return Status::ok();
 }
 
 Status DctFieldDecoder::sparse_block(int64_t block, std::span<const uint8_t> bytes, SparseBlock* sparse) const {
   CSPZ_RETURN_IF_ERROR(in_range(tiling_, block));
   const Coord shape = tiling_.block_shape(block);
-  ThreadDecodeState& st = thread_state();
-  CSPZ_RETURN_IF_ERROR(in_block(read_block_payload(tiling_.rank(), shape, bytes, &st.block), block));
-  sparse->assign(qs_, tiling_.rank(), shape, st.block);
+  const std::span<uint8_t> scratch = thread_scratch();
+  if (scratch.empty()) return Status::internal("field decoder: no memory for its scratch");
+  ArenaDecode d(scratch, reserves_full_box());
+  CSPZ_RETURN_IF_ERROR(in_block(read_block_payload(tiling_.rank(), shape, bytes, &d.block, d.models), block));
+  sparse->assign(qs_, tiling_.rank(), shape, d.block);
   return Status::ok();
 }
 

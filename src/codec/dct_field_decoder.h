@@ -20,16 +20,20 @@ class DctFieldDecoder final : public FieldDecoder, public SparseFieldForm {
  public:
   DctFieldDecoder(const FieldCodecParams& params, const BlockTiling& tiling);
 
-  // Sizes this thread's decode scratch for the largest block (the raw-block buffer and the line
-  // values; the coefficient tree grows with a block's nonzeros and keeps its capacity).
-  void reserve_thread_scratch() const override;
-  // Safe from many threads; allocates only the first time a thread sees a block this large.
+  // Safe from many threads: decode_block_with in a scratch of the calling thread's, allocated
+  // the first time a thread decodes a block of this decoder's size.
   Status decode_block(int64_t block, std::span<const uint8_t> bytes, std::span<float> out) const override;
+  // The scratch: the coefficient models, then an arena for the parsed block and the inverse
+  // transform's buffers, sized for the largest block whatever its coefficients (up to
+  // kMaxScratchBytes; a block that needs more takes the rest from the heap).
+  size_t scratch_bytes() const override;
+  Status decode_block_with(int64_t block, std::span<const uint8_t> bytes, std::span<float> out,
+                           std::span<uint8_t> scratch) const override;
 
   const SparseFieldForm* sparse_form() const override { return this; }
   // SparseFieldForm: the sparse form is sparse_block.h's (raw blocks have none, and decode).
   Status load_block(int64_t block, std::span<const uint8_t> bytes, uint64_t max_sparse_terms, std::span<uint8_t> slot,
-                    BlockForm* form) const override;
+                    std::span<uint8_t> scratch, BlockForm* form) const override;
   double sparse_value(const uint8_t* slot, const Coord& local) const override;
   uint64_t sparse_terms(const uint8_t* slot) const override;
 
@@ -41,7 +45,17 @@ class DctFieldDecoder final : public FieldDecoder, public SparseFieldForm {
 
   const FieldCodecParams& params() const { return params_; }
 
+  // The most scratch_bytes() asks; blocks of more than about 1.5 M voxels (a whole-axis file)
+  // would need more in the worst case, and then grow their arrays on demand instead.
+  static constexpr size_t kMaxScratchBytes = size_t{32} << 20;
+
  private:
+  // Bytes of the arena part of the scratch, and whether the parsed tree reserves its full box.
+  size_t arena_bytes() const;
+  bool reserves_full_box() const;
+  // The calling thread's scratch for the calls that are given none.
+  std::span<uint8_t> thread_scratch() const;
+
   FieldCodecParams params_;
   QuantizerShape qs_;
   BlockTiling tiling_;

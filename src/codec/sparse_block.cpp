@@ -111,7 +111,7 @@ void SparseBlock::assign(const QuantizerShape& qs, int rank, const Coord& shape,
   form_.clear();
   raw_.clear();
   if (block.kind == BlockKind::kRaw) {
-    raw_ = block.raw;
+    raw_.assign(block.raw.begin(), block.raw.end());
     return;
   }
   form_.resize(sparse_form_bytes(rank, shape, sparse_form_terms(block)) / sizeof(uint64_t));

@@ -96,8 +96,8 @@ int64_t tile_floats(const CoefficientTree& tree, const Coord& shape, int s) {
 // Lists the children of `node` (depth j): coef[t] = row k_t of the cosine matrix `mat` (n
 // columns), src[t] = base + child * stride. Returns the number of children.
 int64_t gather_children(const CoefficientTree& tree, int j, int32_t node, const float* mat, int64_t n,
-                        const float* base, int64_t stride, std::vector<const float*>& coef,
-                        std::vector<const float*>& src) {
+                        const float* base, int64_t stride, std::pmr::vector<const float*>& coef,
+                        std::pmr::vector<const float*>& src) {
   int64_t terms = 0;
   for (int64_t k = 0; k < tree.box()[j]; ++k) {
     const int32_t c = tree.child(j, node, k);
@@ -110,6 +110,19 @@ int64_t gather_children(const CoefficientTree& tree, int j, int32_t node, const 
 }
 
 }  // namespace
+
+size_t TreeInverseScratch::bytes_for(int rank, const Coord& shape) {
+  // A stage of depth j holds nodes(j) <= prod_{a < j} N_a slabs of prod_{b >= j} N_b values:
+  // at most the block's voxels.
+  size_t voxels = 1, widest = 1;
+  for (int a = 0; a < rank; ++a) {
+    voxels *= static_cast<size_t>(shape[a]);
+    widest = std::max(widest, static_cast<size_t>(shape[a]));
+  }
+  constexpr size_t kPadding = 64;
+  return 2 * (voxels * sizeof(float) + kPadding) + static_cast<size_t>(kTileBudget) * sizeof(float) + kPadding +
+         2 * (widest * sizeof(const float*) + kPadding);
+}
 
 void dct_inverse_tree(const Coord& shape, const CoefficientTree& tree, std::span<const float> line_values,
                       float offset, std::span<float> out, TreeInverseScratch* scratch) {
@@ -127,19 +140,22 @@ void dct_inverse_tree(const Coord& shape, const CoefficientTree& tree, std::span
     if (slab[cand] >= 4 * kTileWidth && tile_floats(tree, shape, cand) <= kTileBudget) s = cand;
   }
 
-  std::vector<const float*>& coef = scratch->rows;
-  std::vector<const float*>& src = scratch->sources;
+  std::pmr::vector<const float*>& coef = scratch->rows;
+  std::pmr::vector<const float*>& src = scratch->sources;
   coef.resize(static_cast<size_t>(*std::max_element(box.begin(), box.begin() + rank)));
   src.resize(coef.size());
 
+  // The stages of depth j >= max(s, 1) alternate between the two buffers (depth `last` in
+  // buffer 0); each buffer is sized once, for the largest stage it holds.
+  for (int j = last; j >= std::max(s, 1); --j) {
+    std::pmr::vector<float>& v = scratch->stage[(last - j) % 2];
+    const auto need = static_cast<size_t>(tree.node_count(j) * slab[j]);
+    if (v.size() < need) v.resize(need);
+  }
   // The lines: slab(line)[n] = sum over nonzero k of value[k] * C[k][n].
   int cur = 0;
   auto stage_buffer = [&](int which, int depth) -> float* {
-    if (depth == 0) return out.data();
-    std::vector<float>& v = scratch->stage[which];
-    const size_t need = static_cast<size_t>(tree.node_count(depth) * slab[depth]);
-    if (v.size() < need) v.resize(need);
-    return v.data();
+    return depth == 0 ? out.data() : scratch->stage[which].data();
   };
   {
     const int64_t n = shape[last];

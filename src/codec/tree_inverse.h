@@ -12,6 +12,7 @@
 // starting from +0, or from the offset at the last stage), with no fused multiply-add, in every code path and on every machine.
 #pragma once
 
+#include <memory_resource>
 #include <span>
 #include <vector>
 
@@ -20,12 +21,20 @@
 
 namespace cspz::detail {
 
-// Buffers kept between calls, so that repeated decodes allocate only at first use.
+// Buffers kept between calls, so that repeated decodes allocate only at first use. A call
+// sizes each buffer once, for the largest of its uses in that call.
 struct TreeInverseScratch {
-  std::vector<float> stage[2];
-  std::vector<float> tile;
-  std::vector<const float*> sources;
-  std::vector<const float*> rows;
+  TreeInverseScratch() = default;
+  // Buffers taken from `memory` (a decoder's scratch arena).
+  explicit TreeInverseScratch(std::pmr::memory_resource* memory)
+      : stage{std::pmr::vector<float>(memory), std::pmr::vector<float>(memory)}, tile(memory), sources(memory), rows(memory) {}
+  // What dct_inverse_tree takes from a fresh scratch's memory for a block of `shape`, at most.
+  static size_t bytes_for(int rank, const Coord& shape);
+
+  std::pmr::vector<float> stage[2];
+  std::pmr::vector<float> tile;
+  std::pmr::vector<const float*> sources;
+  std::pmr::vector<const float*> rows;
 };
 
 // Writes offset + the block of shape `shape` (C order) whose DCT coefficients are `tree`'s,

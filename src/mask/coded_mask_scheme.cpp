@@ -1,7 +1,9 @@
 #include "mask/coded_mask_scheme.h"
 
 #include <algorithm>
+#include <new>
 #include <string>
+#include <type_traits>
 
 #include "mask/coarse_block.h"
 #include "mask/mask_context_model.h"
@@ -56,6 +58,34 @@ class CodedMaskDecoder final : public MaskSectionDecoder {
   }
 
   Status decode_block(int64_t block, std::span<const uint8_t> bytes, std::span<uint8_t> out) const override {
+    std::vector<uint8_t> coarse(scheme_ == MaskScheme::kLossless ? 0 : static_cast<size_t>(tiling_.max_block_voxels()));
+    return decode(block, bytes, out, nullptr, coarse);
+  }
+
+  // The scratch: a predictor, then (conservative) room for a coarsened block.
+  size_t scratch_bytes() const override {
+    return predictor_bytes() + (scheme_ == MaskScheme::kLossless ? 0 : static_cast<size_t>(tiling_.max_block_voxels()));
+  }
+  void prepare_scratch(std::span<uint8_t> scratch) const override {
+    static_assert(std::is_trivially_destructible_v<MixedBlockPredictor>);
+    new (scratch.data()) MixedBlockPredictor();
+  }
+  Status decode_block_with(int64_t block, std::span<const uint8_t> bytes, std::span<uint8_t> out,
+                           std::span<uint8_t> scratch) const override {
+    return decode(block, bytes, out, std::launder(reinterpret_cast<MixedBlockPredictor*>(scratch.data())),
+                  scratch.subspan(predictor_bytes()));
+  }
+
+ private:
+  static size_t predictor_bytes() { return (sizeof(MixedBlockPredictor) + 63) / 64 * 64; }
+
+  // `predictor`: the caller's, or nullptr for the thread's; `coarse`: room for a coarsened block.
+  Status decode(int64_t block, std::span<const uint8_t> bytes, std::span<uint8_t> out, MixedBlockPredictor* predictor,
+                std::span<uint8_t> coarse_memory) const {
+    const auto mixed = [&](const Coord& shape, std::span<const uint8_t> code, std::span<uint8_t> to) {
+      return predictor ? decode_mixed_block(model_.tmpl, shape, code, model_.primary_p0, to, predictor)
+                       : decode_mixed_block(model_.tmpl, shape, code, model_.primary_p0, to);
+    };
     CSPZ_ASSIGN_OR_RETURN(const MaskBlockClass cls, block_class(block, bytes));
     const Coord shape = tiling_.block_shape(block);
     const auto n = static_cast<size_t>(tiling_.block_voxels(block));
@@ -64,23 +94,21 @@ class CodedMaskDecoder final : public MaskSectionDecoder {
       std::fill(out.begin(), out.begin() + static_cast<long>(n), cls == MaskBlockClass::kAllForbidden ? 1 : 0);
       return Status::ok();
     }
-    const std::string where = "mask block " + std::to_string(block);
-    if (scheme_ == MaskScheme::kLossless) {
-      return decode_mixed_block(model_.tmpl, shape, bytes.subspan(1), model_.primary_p0, out).with_context(where);
-    }
-    if (bytes.size() < 2 || bytes[1] > coarsest_level(tiling_.rank(), shape)) return Status::corruption(where + ": bad coarsening level");
+    // The block's name is built only for an error: a decode allocates nothing.
+    const auto named = [block](Status st) { return st.is_ok() ? st : st.with_context("mask block " + std::to_string(block)); };
+    if (scheme_ == MaskScheme::kLossless) return named(mixed(shape, bytes.subspan(1), out));
+    if (bytes.size() < 2 || bytes[1] > coarsest_level(tiling_.rank(), shape)) return named(Status::corruption("bad coarsening level"));
     const int level = bytes[1];
-    if (level == 0) return decode_mixed_block(model_.tmpl, shape, bytes.subspan(2), model_.primary_p0, out).with_context(where);
+    if (level == 0) return named(mixed(shape, bytes.subspan(2), out));
     const Coord cshape = coarse_shape(tiling_.rank(), shape, level);
     int64_t cn = 1;
     for (int a = 0; a < tiling_.rank(); ++a) cn *= cshape[a];
-    std::vector<uint8_t> coarse(static_cast<size_t>(cn));
-    CSPZ_RETURN_IF_ERROR(decode_mixed_block(model_.tmpl, cshape, bytes.subspan(2), model_.primary_p0, coarse).with_context(where));
+    const std::span<uint8_t> coarse = coarse_memory.first(static_cast<size_t>(cn));
+    CSPZ_RETURN_IF_ERROR(named(mixed(cshape, bytes.subspan(2), coarse)));
     expand_block(tiling_.rank(), shape, level, coarse, out);
     return Status::ok();
   }
 
- private:
   MaskScheme scheme_;
   MaskContextModel model_;
   BlockTiling tiling_;

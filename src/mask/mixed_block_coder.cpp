@@ -3,7 +3,6 @@
 #include <memory>
 
 #include "entropy/binary_range_coder.h"
-#include "mask/mixed_block_predictor.h"
 
 namespace cspz::detail {
 
@@ -55,10 +54,15 @@ void encode_mixed_block(const MaskContextTemplate& tmpl, const Coord& shape, std
 
 Status decode_mixed_block(const MaskContextTemplate& tmpl, const Coord& shape, std::span<const uint8_t> bytes,
                           std::span<const uint16_t> primary_p0, std::span<uint8_t> out) {
+  return decode_mixed_block(tmpl, shape, bytes, primary_p0, out, &thread_predictor());
+}
+
+Status decode_mixed_block(const MaskContextTemplate& tmpl, const Coord& shape, std::span<const uint8_t> bytes,
+                          std::span<const uint16_t> primary_p0, std::span<uint8_t> out, MixedBlockPredictor* model) {
   if (static_cast<int64_t>(out.size()) < voxel_count(tmpl.rank, shape)) {
     return Status::invalid_argument("mask block output holds fewer voxels than the block");
   }
-  MixedBlockPredictor& predictor = thread_predictor();
+  MixedBlockPredictor& predictor = *model;
   predictor.start_block(tmpl, primary_p0);
   BinaryRangeDecoder dec(bytes);
   walk_mixed_block(tmpl, shape, out.data(), [&](uint32_t ctx, int64_t) __attribute__((always_inline)) {

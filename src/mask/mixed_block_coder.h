@@ -11,6 +11,7 @@
 #include "cspz/grid.h"
 #include "cspz/status.h"
 #include "mask/mixed_block_context.h"
+#include "mask/mixed_block_predictor.h"
 
 namespace cspz::detail {
 
@@ -23,9 +24,12 @@ void count_mixed_block_contexts(const MaskContextTemplate& tmpl, const Coord& sh
 void encode_mixed_block(const MaskContextTemplate& tmpl, const Coord& shape, std::span<const uint8_t> voxels,
                         std::span<const uint16_t> primary_p0, std::vector<uint8_t>* out);
 
-// Decodes a block coded by encode_mixed_block into `out` (one byte per voxel, 1 = forbidden).
-// Corruption when the bytes run out before the block does. Allocates nothing after a thread's
-// first call (the predictor's tables are per thread).
+// Decodes a block coded by encode_mixed_block into `out` (one byte per voxel, 1 = forbidden),
+// with `predictor` (the caller's: a reader keeps one in each decode scratch). Allocates nothing.
+// Corruption when the bytes run out before the block does.
+Status decode_mixed_block(const MaskContextTemplate& tmpl, const Coord& shape, std::span<const uint8_t> bytes,
+                          std::span<const uint16_t> primary_p0, std::span<uint8_t> out, MixedBlockPredictor* predictor);
+// The same with the calling thread's predictor (allocated at a thread's first call).
 Status decode_mixed_block(const MaskContextTemplate& tmpl, const Coord& shape, std::span<const uint8_t> bytes,
                           std::span<const uint16_t> primary_p0, std::span<uint8_t> out);
 

@@ -14,7 +14,7 @@ AdaptiveBit prior_model(int max_shift, uint16_t p0) { return p0 == 0 ? AdaptiveB
 }  // namespace
 
 MixedBlockPredictor::MixedBlockPredictor()
-    : secondary_(size_t{1} << kMaskTemplateMax), secondary_used_(size_t{1} << kMaskTemplateMax), mixer_(kInitialWeights, kMixerRateShift) {}
+    : mixer_(kInitialWeights, kMixerRateShift) {}
 
 void MixedBlockPredictor::start_block(const MaskContextTemplate& tmpl, std::span<const uint16_t> primary_p0) {
   for (size_t c = 0; c < primary_p0.size(); ++c) {

@@ -78,8 +78,9 @@ class MixedBlockPredictor {
   }
 
   std::array<AdaptiveBit, kMaskPrimaryContextsMax> fast_, slow_;
-  std::vector<AdaptiveBit> secondary_;
-  std::vector<uint8_t> secondary_used_;
+  // Arrays, not vectors: a predictor placed in a reader's scratch memory allocates nothing.
+  std::array<AdaptiveBit, size_t{1} << kMaskTemplateMax> secondary_;
+  std::array<uint8_t, size_t{1} << kMaskTemplateMax> secondary_used_{};
   LogisticMixer<4, 4> mixer_;
   uint32_t primary_mask_ = 0;
   uint32_t primary_ = 0, secondary_ctx_ = 0;

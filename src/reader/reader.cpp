@@ -34,12 +34,14 @@ Result<std::unique_ptr<Reader>> Reader::open(std::shared_ptr<RandomAccessFile> f
     return Status::unsupported(file->name() + ": the reader needs a file that reads in place (mapped or in memory)");
   }
   CSPZ_ASSIGN_OR_RETURN(auto container, ContainerReader::open(std::move(file)));
-  CSPZ_ASSIGN_OR_RETURN(auto caches, detail::SectionCaches::make(*container, options.cache_bytes, options.sparse_evaluation, memory));
+  CSPZ_ASSIGN_OR_RETURN(auto caches, detail::SectionCaches::make(*container, options.cache_bytes, options.sparse_evaluation,
+                                                                  options.decode_scratches, memory));
   return std::make_unique<Reader>(std::move(container), options, std::move(caches));
 }
 
 size_t Reader::cache_memory_bytes(const ContainerReader& container, const ReaderOptions& options) {
-  return detail::SectionCaches::memory_bytes(container, options.cache_bytes, options.sparse_evaluation);
+  return detail::SectionCaches::memory_bytes(container, options.cache_bytes, options.sparse_evaluation,
+                                             options.decode_scratches);
 }
 
 const Grid& Reader::grid() const { return container_->metadata().grid; }

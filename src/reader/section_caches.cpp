@@ -57,16 +57,19 @@ size_t mask_class_bytes(const ContainerReader& c) {
 
 }  // namespace
 
-size_t SectionCaches::memory_bytes(const ContainerReader& c, size_t budget, bool sparse) {
+size_t SectionCaches::memory_bytes(const ContainerReader& c, size_t budget, bool sparse, size_t scratches) {
   auto field = make_field_decoder(c);
-  const CacheLayout l = layout_of(c, sparse && field.is_ok() && (*field)->sparse_form() != nullptr, budget);
+  auto mask = make_mask_decoder(c);
+  if (!field.is_ok() || !mask.is_ok()) return 0;  // make() fails the same way
+  const CacheLayout l = layout_of(c, sparse && (*field)->sparse_form() != nullptr, budget);
   return BlockCache::memory_bytes(c.tiling(Section::kField).block_count(), l.field_slot_bytes, l.field_slots) +
          BlockCache::memory_bytes(c.tiling(Section::kMask).block_count(), l.mask_slot_bytes, l.mask_slots) +
-         mask_class_bytes(c);
+         mask_class_bytes(c) +
+         DecodeScratchPool::memory_bytes(DecodeScratchPool::count_for(scratches), **field, **mask);
 }
 
 SectionCaches::SectionCaches(const ContainerReader& container, std::unique_ptr<FieldDecoder> field,
-                             std::unique_ptr<MaskDecoder> mask, size_t budget_bytes, bool sparse,
+                             std::unique_ptr<MaskDecoder> mask, size_t budget_bytes, bool sparse, size_t scratches,
                              std::pmr::memory_resource* memory)
     : container_(container),
       field_decoder_(std::move(field)),
@@ -76,19 +79,22 @@ SectionCaches::SectionCaches(const ContainerReader& container, std::unique_ptr<F
       mask_class_(static_cast<size_t>(mask_tiling().block_count()), memory) {
   const CacheLayout l = layout_of(container, sparse_ != nullptr, budget_bytes);
   sparse_only_ = l.sparse_only;
-  field_decoder_->reserve_thread_scratch();
   // A sparse-only slot is filled only as far as its form reaches, so it is not pre-faulted.
   field_cache_ = std::make_unique<BlockCache>(field_tiling().block_count(), l.field_slot_bytes, l.field_slots, memory,
                                               !l.sparse_only);
   mask_cache_ = std::make_unique<BlockCache>(mask_tiling().block_count(), l.mask_slot_bytes, l.mask_slots, memory);
+  scratch_pool_ = std::make_unique<DecodeScratchPool>(DecodeScratchPool::count_for(scratches), *field_decoder_,
+                                                      *mask_decoder_, memory);
   for (auto& c : mask_class_) c.store(0, std::memory_order_relaxed);
 }
 
 Result<std::unique_ptr<SectionCaches>> SectionCaches::make(const ContainerReader& container, size_t budget_bytes,
-                                                           bool sparse, std::pmr::memory_resource* memory) {
+                                                           bool sparse, size_t scratches,
+                                                           std::pmr::memory_resource* memory) {
   CSPZ_ASSIGN_OR_RETURN(auto field, make_field_decoder(container));
   CSPZ_ASSIGN_OR_RETURN(auto mask, make_mask_decoder(container));
-  return std::make_unique<SectionCaches>(container, std::move(field), std::move(mask), budget_bytes, sparse, memory);
+  return std::make_unique<SectionCaches>(container, std::move(field), std::move(mask), budget_bytes, sparse, scratches,
+                                         memory);
 }
 
 Status SectionCaches::read(Section s, int64_t block, std::span<const uint8_t>* bytes) const {
@@ -126,13 +132,15 @@ Status SectionCaches::pin_field(int64_t block, uint64_t asked, FieldPin* pin) co
     return [this, block, max_sparse_terms, voxels](std::span<uint8_t> slot, uint8_t* tag) {
       std::span<const uint8_t> bytes;
       CSPZ_RETURN_IF_ERROR(read(Section::kField, block, &bytes));
+      const DecodeScratchPool::Lease scratch = scratch_pool_->borrow();
       if (sparse_ == nullptr) {
         *tag = static_cast<uint8_t>(BlockForm::kDecoded);
         const std::span<float> out(reinterpret_cast<float*>(slot.data()), static_cast<size_t>(voxels));
-        return field_decoder_->decode_block(block, bytes, out).with_context(container_.file().name());
+        return field_decoder_->decode_block_with(block, bytes, out, scratch.field()).with_context(container_.file().name());
       }
       BlockForm form = BlockForm::kDecoded;
-      CSPZ_RETURN_IF_ERROR(sparse_->load_block(block, bytes, max_sparse_terms, slot, &form).with_context(container_.file().name()));
+      CSPZ_RETURN_IF_ERROR(sparse_->load_block(block, bytes, max_sparse_terms, slot, scratch.field(), &form)
+                               .with_context(container_.file().name()));
       if (form == BlockForm::kSparse) sparse_loads_.fetch_add(1, std::memory_order_relaxed);
       *tag = static_cast<uint8_t>(form);
       return Status::ok();
@@ -165,7 +173,9 @@ Status SectionCaches::copy_field_part(int64_t block, const IndexBox& part, const
     std::span<const uint8_t> bytes;
     CSPZ_RETURN_IF_ERROR(read(Section::kField, block, &bytes));
     std::vector<float> decoded(static_cast<size_t>(voxels));
-    CSPZ_RETURN_IF_ERROR(field_decoder_->decode_block(block, bytes, decoded).with_context(container_.file().name()));
+    const DecodeScratchPool::Lease scratch = scratch_pool_->borrow();
+    CSPZ_RETURN_IF_ERROR(
+        field_decoder_->decode_block_with(block, bytes, decoded, scratch.field()).with_context(container_.file().name()));
     copy_block_part(rank, part, block_box, decoded.data(), box, out);
     return Status::ok();
   }
@@ -178,7 +188,8 @@ Status SectionCaches::pin_mask(int64_t block, BlockCache::Pin* pin) const {
     std::span<const uint8_t> bytes;
     CSPZ_RETURN_IF_ERROR(read(Section::kMask, block, &bytes));
     const auto n = static_cast<size_t>(mask_tiling().block_voxels(block));
-    return mask_decoder_->decode_block(block, bytes, slot.first(n)).with_context(container_.file().name());
+    const DecodeScratchPool::Lease scratch = scratch_pool_->borrow();
+    return mask_decoder_->decode_block_with(block, bytes, slot.first(n), scratch.mask()).with_context(container_.file().name());
   }, pin);
 }
 

@@ -16,6 +16,9 @@
 // a nonzero cache budget (a whole-axis DCT file, where one block is the whole space) is kept
 // sparse whatever it is asked: its slots are then sized by the budget, not by the block.
 //
+// Decodes run in a scratch borrowed from the caches' pool (decode_scratch_pool.h) for the
+// length of the load, so that no load allocates.
+//
 // Mask blocks that are all free or all forbidden (the mask codec says so from their first byte)
 // are answered from a per-block class, read and checked once, without a decode or a cache slot.
 //
@@ -32,6 +35,7 @@
 #include "cspz/mask.h"
 #include "reader/block_cache.h"
 #include "reader/block_locator.h"
+#include "reader/decode_scratch_pool.h"
 
 namespace cspz::detail {
 
@@ -60,11 +64,12 @@ class FieldPin {
 class SectionCaches {
  public:
   // REQUIRES: container outlives the caches, and container.file().reads_in_place().
-  // Without `sparse`, every field block is decoded.
+  // Without `sparse`, every field block is decoded. `scratches`: decode scratches to keep
+  // (DecodeScratchPool::count_for).
   static Result<std::unique_ptr<SectionCaches>> make(const ContainerReader& container, size_t budget_bytes, bool sparse,
-                                                     std::pmr::memory_resource* memory);
+                                                     size_t scratches, std::pmr::memory_resource* memory);
   // What make() takes from its memory resource.
-  static size_t memory_bytes(const ContainerReader& container, size_t budget_bytes, bool sparse);
+  static size_t memory_bytes(const ContainerReader& container, size_t budget_bytes, bool sparse, size_t scratches);
 
   const BlockTiling& field_tiling() const { return container_.tiling(Section::kField); }
   const BlockTiling& mask_tiling() const { return container_.tiling(Section::kMask); }
@@ -93,7 +98,7 @@ class SectionCaches {
   size_t cache_bytes() const;
 
   SectionCaches(const ContainerReader& container, std::unique_ptr<FieldDecoder> field, std::unique_ptr<MaskDecoder> mask,
-                size_t budget_bytes, bool sparse, std::pmr::memory_resource* memory);
+                size_t budget_bytes, bool sparse, size_t scratches, std::pmr::memory_resource* memory);
 
  private:
   Status read(Section s, int64_t block, std::span<const uint8_t>* bytes) const;
@@ -106,6 +111,7 @@ class SectionCaches {
   bool sparse_only_ = false;  // field slots smaller than a decoded block: every block stays sparse
   std::unique_ptr<BlockCache> field_cache_;
   std::unique_ptr<BlockCache> mask_cache_;
+  std::unique_ptr<DecodeScratchPool> scratch_pool_;
   // Per mask block: 0 not yet read, else 1 + MaskBlockClass.
   mutable std::pmr::vector<std::atomic<uint8_t>> mask_class_;
   mutable std::atomic<uint64_t> bytes_read_{0};

@@ -6,6 +6,7 @@
 
 #include "alloc_counter.h"
 #include "cspz/reader.h"
+#include "dct_test_file.h"
 #include "reader/block_cache.h"
 #include "test_space.h"
 
@@ -36,21 +37,24 @@ TEST(NoAllocation, AMillionCachePinsWithMissesAndEvictions) {
   EXPECT_GT(sum, 0u);
 }
 
-TEST(NoAllocation, AMillionReaderQueriesOnceOpen) {
-  const SampledSpace space = test::irregular_space({{-90, 90, 9}, {-90, 90, 8}, {-45, 45, 7}, {0, 60, 11}});
-  const auto bytes = test::pack(space, {3, 3, 3, 3}, {4, 2, 7, 5});
-  // A budget of about half the blocks, so that queries keep loading and evicting.
-  auto r = Reader::open_memory(bytes, {.cache_bytes = 40000}).value();
+// A million mixed queries (nearest and linear values, free-ness, neighbourhoods) on an open
+// reader: the count of allocations they make. REQUIRES: the reader's budget makes them load and
+// evict blocks.
+uint64_t allocations_of_a_million_queries(const Reader& reader, const Grid& grid) {
   std::mt19937_64 rng(6);
   std::vector<std::vector<double>> qs(4096, std::vector<double>(4));
   for (auto& q : qs) {
     for (int a = 0; a < 4; ++a) {
-      const Axis& ax = space.grid.axis(a);
+      const Axis& ax = grid.axis(a);
       q[static_cast<size_t>(a)] = std::uniform_real_distribution<double>(ax.min_deg, ax.max_deg)(rng);
     }
   }
+  const Reader* r = &reader;
   Region region;
-  ASSERT_TRUE(r->neighbourhood(qs[0], 1, &region).is_ok());  // sizes the region's storage
+  if (!r->neighbourhood(qs[0], 1, &region).is_ok()) {  // sizes the region's storage
+    ADD_FAILURE() << "the first neighbourhood failed";
+    return ~uint64_t{0};
+  }
   double sum = 0;
   int failures = 0;
   const uint64_t before = g_allocations.load();
@@ -67,10 +71,36 @@ TEST(NoAllocation, AMillionReaderQueriesOnceOpen) {
     sum += v + free;
   }
   const uint64_t after = g_allocations.load();
-  EXPECT_EQ(after - before, 0u);
   EXPECT_EQ(failures, 0);
-  EXPECT_GT(r->stats().evictions, 1000u);
   EXPECT_NE(sum, 0.0);
+  return after - before;
+}
+
+TEST(NoAllocation, AMillionReaderQueriesOnceOpen) {
+  const SampledSpace space = test::irregular_space({{-90, 90, 9}, {-90, 90, 8}, {-45, 45, 7}, {0, 60, 11}});
+  const auto bytes = test::pack(space, {3, 3, 3, 3}, {4, 2, 7, 5});
+  // A budget of about half the blocks, so that queries keep loading and evicting.
+  auto r = Reader::open_memory(bytes, {.cache_bytes = 40000}).value();
+  EXPECT_EQ(allocations_of_a_million_queries(*r, space.grid), 0u);
+  EXPECT_GT(r->stats().evictions, 1000u);
+}
+
+// The same on a DCT field (blocks loaded in sparse form, decoded in place by the cost rule,
+// evicted and loaded again) with a lossless coded mask (mixed blocks decoded by the mixing
+// predictor): every decode runs in the reader's scratch.
+TEST(NoAllocation, AMillionReaderQueriesOnADctFieldAndALosslessMask) {
+  SampledSpace space = test::irregular_space({{-90, 90, 12}, {-60, 60, 10}, {0, 45, 9}, {-30, 30, 8}});
+  test::make_smooth(&space);
+  const auto bytes = test::pack_dct(space, {5, 6, 9, 4}, {3});
+  // Field blocks of 1080 voxels (4320 bytes decoded), mask blocks of 81: room for a few of each.
+  auto r = Reader::open_memory(bytes, {.cache_bytes = 16000}).value();
+  ASSERT_EQ(r->container().metadata().section(Section::kField).codec, kDctCodecName);
+  ASSERT_EQ(r->container().metadata().section(Section::kMask).codec, mask_codec_name(MaskScheme::kLossless));
+  EXPECT_EQ(allocations_of_a_million_queries(*r, space.grid), 0u);
+  const ReaderStats stats = r->stats();
+  EXPECT_GT(stats.evictions, 1000u);
+  EXPECT_GT(stats.blocks_sparse, 1000u);   // field blocks loaded sparse, again and again
+  EXPECT_GT(stats.blocks_decoded, 1000u);  // field blocks decoded in place, mixed mask blocks
 }
 
 }  // namespace
