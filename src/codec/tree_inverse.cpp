@@ -113,14 +113,14 @@ int64_t gather_children(const CoefficientTree& tree, int j, int32_t node, const 
 
 size_t TreeInverseScratch::bytes_for(int rank, const Coord& shape) {
   // A stage of depth j holds nodes(j) <= prod_{a < j} N_a slabs of prod_{b >= j} N_b values:
-  // at most the block's voxels.
+  // at most the block's voxels; one buffer of them (the other stages live in the output).
   size_t voxels = 1, widest = 1;
   for (int a = 0; a < rank; ++a) {
     voxels *= static_cast<size_t>(shape[a]);
     widest = std::max(widest, static_cast<size_t>(shape[a]));
   }
   constexpr size_t kPadding = 64;
-  return 2 * (voxels * sizeof(float) + kPadding) + static_cast<size_t>(kTileBudget) * sizeof(float) + kPadding +
+  return voxels * sizeof(float) + kPadding + static_cast<size_t>(kTileBudget) * sizeof(float) + kPadding +
          2 * (widest * sizeof(const float*) + kPadding);
 }
 
@@ -145,18 +145,24 @@ void dct_inverse_tree(const Coord& shape, const CoefficientTree& tree, std::span
   coef.resize(static_cast<size_t>(*std::max_element(box.begin(), box.begin() + rank)));
   src.resize(coef.size());
 
-  // The stages of depth j >= max(s, 1) alternate between the two buffers (depth `last` in
-  // buffer 0); each buffer is sized once, for the largest stage it holds.
-  for (int j = last; j >= std::max(s, 1); --j) {
-    std::pmr::vector<float>& v = scratch->stage[(last - j) % 2];
-    const auto need = static_cast<size_t>(tree.node_count(j) * slab[j]);
-    if (v.size() < need) v.resize(need);
+  // The stages of depth j >= max(s, 1) alternate between two buffers (depth `last` in buffer
+  // 0). The last of them (depth max(s, 1)) is read by the stages that write `out`; the other
+  // buffer's stages are all read before those run, so `out` itself holds them (every stage has
+  // at most the block's voxels). The remaining buffer is sized once, for its largest stage.
+  float* stage[2];
+  const int read_last = last == 0 ? 1 : (last - std::max(s, 1)) % 2;  // rank 1: no stage but the output
+  stage[1 - read_last] = out.data();
+  {
+    std::pmr::vector<float>& v = scratch->stage[read_last];
+    for (int j = last; j >= std::max(s, 1); --j) {
+      const auto need = static_cast<size_t>(tree.node_count(j) * slab[j]);
+      if ((last - j) % 2 == read_last && v.size() < need) v.resize(need);
+    }
+    stage[read_last] = v.data();
   }
   // The lines: slab(line)[n] = sum over nonzero k of value[k] * C[k][n].
   int cur = 0;
-  auto stage_buffer = [&](int which, int depth) -> float* {
-    return depth == 0 ? out.data() : scratch->stage[which].data();
-  };
+  auto stage_buffer = [&](int which, int depth) -> float* { return depth == 0 ? out.data() : stage[which]; };
   {
     const int64_t n = shape[last];
     const float* mat = dct_matrix_float(n).data();
@@ -176,7 +182,7 @@ void dct_inverse_tree(const Coord& shape, const CoefficientTree& tree, std::span
   }
   // Whole-slab stages down to depth s.
   for (int j = last - 1; j >= s; --j) {
-    const float* prev = scratch->stage[cur].data();
+    const float* prev = stage[cur];
     const int next = 1 - cur;
     float* dst = stage_buffer(next, j);
     const int64_t n = shape[j];
@@ -193,7 +199,7 @@ void dct_inverse_tree(const Coord& shape, const CoefficientTree& tree, std::span
 
   // Tiled stages: depths s-1 .. 0 on positions [r0, r0 + w) of the depth-s slabs. A node of
   // depth j holds rows(j) = prod_{j < b < s} N_b rows of w values per digit n_j.
-  const float* deep = scratch->stage[cur].data();
+  const float* deep = stage[cur];
   Coord rows{};
   Coord tile_at{};  // where depth j's tile values start in scratch->tile
   int64_t tile_size = 0;

@@ -22,7 +22,8 @@
 namespace cspz::detail {
 
 // Buffers kept between calls, so that repeated decodes allocate only at first use. A call
-// sizes each buffer once, for the largest of its uses in that call.
+// sizes each buffer once, for the largest of its uses in that call; it uses one of the two
+// stage buffers (the output holds every other stage).
 struct TreeInverseScratch {
   TreeInverseScratch() = default;
   // Buffers taken from `memory` (a decoder's scratch arena).
