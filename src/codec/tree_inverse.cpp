@@ -10,7 +10,7 @@ namespace cspz::detail {
 namespace {
 
 constexpr int64_t kTileWidth = 16;          // positions of the deepest tiled stage per tile
-constexpr int64_t kTileBudget = int64_t{1} << 18;  // floats of intermediate tile values (1 MiB)
+constexpr int64_t kTileBudget = int64_t{1} << 16;  // floats of intermediate tile values (256 KiB)
 constexpr int kRowBlock = 4;                // output rows (n) per register block
 
 // Eight floats (GCC vector extension): one AVX register, or two SSE ones in the default clone.
