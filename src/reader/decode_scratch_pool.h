@@ -5,8 +5,13 @@
 //
 // Borrowing is one compare-and-swap on a scratch's busy flag, scanning from the first scratch
 // (a single thread always reuses the first, so only its pages become resident); a thread that
-// finds every scratch busy yields and scans again. A scratch is prepared (prepare_scratch) at
-// its first borrowing, by the borrower.
+// finds every scratch busy yields and scans again.
+//
+// A load decodes one section's block, so when preparing the mask decoder's scratch costs little
+// against decoding a mask block (`mask_block_voxels` >= its scratch bytes: the mixing predictor's
+// tables are smaller than a block), the two parts overlap, and a part is prepared
+// (prepare_scratch) whenever its decoder takes the scratch after the other one. Otherwise they
+// lie side by side and each is prepared once, at its first use.
 //
 // Invariant: a scratch's bytes are touched only by the thread whose Lease holds it.
 // No deadlock: a holder only decodes, and waits on nothing, before giving the scratch back.
@@ -25,12 +30,14 @@ namespace cspz::detail {
 class DecodeScratchPool {
  public:
   // What a pool of `count` scratches for these decoders takes from its memory resource.
-  static size_t memory_bytes(size_t count, const FieldDecoder& field, const MaskDecoder& mask);
+  static size_t memory_bytes(size_t count, const FieldDecoder& field, const MaskDecoder& mask,
+                             int64_t mask_block_voxels);
   // The number of scratches `requested` asks for: itself, or one per hardware thread for 0.
   static size_t count_for(size_t requested);
 
   // REQUIRES: count >= 1; the decoders outlive the pool.
-  DecodeScratchPool(size_t count, const FieldDecoder& field, const MaskDecoder& mask, std::pmr::memory_resource* memory);
+  DecodeScratchPool(size_t count, const FieldDecoder& field, const MaskDecoder& mask, int64_t mask_block_voxels,
+                    std::pmr::memory_resource* memory);
   ~DecodeScratchPool();
   DecodeScratchPool(const DecodeScratchPool&) = delete;
   DecodeScratchPool& operator=(const DecodeScratchPool&) = delete;
@@ -41,6 +48,7 @@ class DecodeScratchPool {
     Lease(const Lease&) = delete;
     Lease& operator=(const Lease&) = delete;
     ~Lease();
+    // The part of one decoder, prepared for it. REQUIRES: one of the two per lease.
     std::span<uint8_t> field() const;
     std::span<uint8_t> mask() const;
 
@@ -51,7 +59,7 @@ class DecodeScratchPool {
     size_t index_;
   };
 
-  // Waits until a scratch is free and lends it (prepared).
+  // Waits until a scratch is free and lends it.
   Lease borrow() const;
 
   size_t count() const { return count_; }
@@ -59,14 +67,17 @@ class DecodeScratchPool {
  private:
   struct alignas(64) Entry {
     std::atomic<bool> busy{false};
-    bool prepared = false;  // read and written by the holder only
+    // Read and written by the holder only: whether each part is ready for its decoder.
+    bool field_ready = false, mask_ready = false;
   };
   uint8_t* scratch(size_t index) const { return arena_ + index * stride_; }
 
   const FieldDecoder& field_;
   const MaskDecoder& mask_;
   size_t count_;
-  size_t field_bytes_, mask_bytes_, stride_;
+  size_t field_bytes_, mask_bytes_;
+  bool overlap_;
+  size_t mask_offset_, stride_;
   std::pmr::memory_resource* memory_;
   mutable std::pmr::vector<Entry> entries_;
   uint8_t* arena_;

@@ -65,7 +65,8 @@ size_t SectionCaches::memory_bytes(const ContainerReader& c, size_t budget, bool
   return BlockCache::memory_bytes(c.tiling(Section::kField).block_count(), l.field_slot_bytes, l.field_slots) +
          BlockCache::memory_bytes(c.tiling(Section::kMask).block_count(), l.mask_slot_bytes, l.mask_slots) +
          mask_class_bytes(c) +
-         DecodeScratchPool::memory_bytes(DecodeScratchPool::count_for(scratches), **field, **mask);
+         DecodeScratchPool::memory_bytes(DecodeScratchPool::count_for(scratches), **field, **mask,
+                                         c.tiling(Section::kMask).max_block_voxels());
 }
 
 SectionCaches::SectionCaches(const ContainerReader& container, std::unique_ptr<FieldDecoder> field,
@@ -84,7 +85,7 @@ SectionCaches::SectionCaches(const ContainerReader& container, std::unique_ptr<F
                                               !l.sparse_only);
   mask_cache_ = std::make_unique<BlockCache>(mask_tiling().block_count(), l.mask_slot_bytes, l.mask_slots, memory);
   scratch_pool_ = std::make_unique<DecodeScratchPool>(DecodeScratchPool::count_for(scratches), *field_decoder_,
-                                                      *mask_decoder_, memory);
+                                                      *mask_decoder_, mask_tiling().max_block_voxels(), memory);
   for (auto& c : mask_class_) c.store(0, std::memory_order_relaxed);
 }
 
