@@ -11,20 +11,21 @@
  *   cspz_close(r);                                 // then the work memory is the caller's again
  *
  * Memory: the block cache (the budget, rounded to whole blocks), its block map, the mask
- * blocks' classes and the reader's state live in the caller's work memory, of the size
- * cspz_work_size reports. The file's bytes are read in place and must outlive the reader.
- * Opening also keeps on the heap, until cspz_close, the parsed metadata, the block index (about
- * 24 bytes per block) and the opening thread's decode scratch (reserved for the largest block;
- * its pages are touched only as blocks need them).
+ * blocks' classes, one decode scratch (the block decoders' working memory, sized for the
+ * largest block whatever its contents: for the DCT codec's 8^6 blocks about 3.8 MB, of which a
+ * decode touches what the block needs) and the reader's state live in the caller's work memory,
+ * of the size cspz_work_size reports. The file's bytes are read in place and must outlive the
+ * reader. Opening also keeps on the heap, until cspz_close, the parsed metadata and the block
+ * index (about 24 bytes per block).
  *
- * Allocation after cspz_open: none for queries that succeed on the thread that opened, on files
- * whose field and mask codecs decode without allocating: the raw codecs (tested,
- * tests/capi/capi_no_alloc_test.cpp) and the lossless mask codec. Not yet for DCT-coded field
- * blocks: parsing one allocates the coefficient decoder's models, and decoding one the inverse
- * transform's tile (src/codec). Another thread's first block load sizes that thread's decode
- * scratch once. A failing query builds its error message on the heap.
+ * Allocation after cspz_open: none for queries that succeed, on the raw codecs, the DCT field
+ * codec and the coded mask codecs (tests/capi/capi_no_alloc_test.cpp, and for the DCT field and
+ * the lossless mask tests/reader/no_alloc_test.cpp). The exception: a DCT block of more than
+ * about 1.5 M voxels (a whole-axis file) whose coefficients outgrow the scratch's 32 MiB takes
+ * the rest from the heap for that load. A failing query builds its error message on the heap.
  *
- * Threads: queries on one reader may run on many threads at once. Errors: every fallible call
+ * Threads: queries on one reader may run on many threads at once; their block loads take turns
+ * at the one decode scratch. Errors: every fallible call
  * returns a cspz_status and, when `error` is not NULL, writes a one-line message into it.
  */
 #ifndef CSPZ_CSPZ_H_
