@@ -128,6 +128,16 @@ class TreeWalk {
         mirror_parent = swapped_node(a, d);
       }
     }
+    // The nodes one and two steps back along the axes before d that exist (a missing one adds
+    // nothing to the sums below), and |prefix|_1.
+    int32_t near_nodes[kMaxRank], far_nodes[kMaxRank];
+    int near_count = 0, far_count = 0;
+    int64_t prefix_l1 = 0;
+    for (int a = 0; a < d; ++a) {
+      prefix_l1 += k_[a];
+      if (back[a][0] >= 0) near_nodes[near_count++] = back[a][0];
+      if (back[a][1] >= 0) far_nodes[far_count++] = back[a][1];
+    }
     for (int64_t k = 0; k < box_[d]; ++k) {
       k_[d] = k;
       int mirror = 0;  // 0: no mirror, 1: the mirror is empty, 2: it holds a nonzero coefficient
@@ -139,17 +149,11 @@ class TreeWalk {
       }
       // Invariant: the entries k - e_a (a <= d) of this depth are complete.
       uint32_t near = 0, far = 0;
-      int64_t l1 = 0;
-      for (int a = d; a >= 0; --a) {
-        l1 += k_[a];
-        if (a == d) {
-          if (k >= 1) near += tree_.max_abs(d + 1, tree_.child(d, node, k - 1));
-          if (k >= 2) far += tree_.max_abs(d + 1, tree_.child(d, node, k - 2));
-        } else {
-          near += tree_.max_abs(d + 1, tree_.child(d, back[a][0], k));
-          far += tree_.max_abs(d + 1, tree_.child(d, back[a][1], k));
-        }
-      }
+      if (k >= 1) near += tree_.max_abs(d + 1, tree_.child(d, node, k - 1));
+      if (k >= 2) far += tree_.max_abs(d + 1, tree_.child(d, node, k - 2));
+      for (int i = 0; i < near_count; ++i) near += tree_.max_abs(d + 1, tree_.child(d, near_nodes[i], k));
+      for (int i = 0; i < far_count; ++i) far += tree_.max_abs(d + 1, tree_.child(d, far_nodes[i], k));
+      const int64_t l1 = prefix_l1 + k;
       const int band = static_cast<int>(std::min<int64_t>(l1, kSlabBands - 1));
       const int bn = std::min(bucket_of(near), kPairBuckets - 1), bf = std::min(bucket_of(far), kPairBuckets - 1);
       int32_t c = tree_.child(d, node, k);
@@ -200,6 +204,15 @@ class TreeWalk {
         const int32_t l = swapped_node(a, last);
         mirror_line = l >= 0 ? tree_.line(l).data() : nullptr;
       }
+    }
+    // The neighbouring lines that hold values, in the order their signs are looked at (axis
+    // last - 1 down to 0); an all-zero line adds nothing to a sum and sets no sign.
+    const int32_t* near_lines[kMaxRank];
+    const int32_t* far_lines[kMaxRank];
+    int near_count = 0, far_count = 0;
+    for (int a = last - 1; a >= 0; --a) {
+      if (k_[a] >= 1 && back_line[a][0] != nullptr) near_lines[near_count++] = back_line[a][0];
+      if (k_[a] >= 2 && back_line[a][1] != nullptr) far_lines[far_count++] = back_line[a][1];
     }
     uint32_t largest = 0;
     for (int64_t k = 0; k < box_[last]; ++k) {
@@ -260,12 +273,8 @@ class TreeWalk {
         look(q[static_cast<size_t>(k - 1)], &near, &near_sign);
         if (k >= 2) look(q[static_cast<size_t>(k - 2)], &far, &far_sign);
       }
-      for (int a = last - 1; a >= 0; --a) {
-        if (k_[a] >= 1) {
-          look(back_line[a][0] ? back_line[a][0][k] : 0, &near, &near_sign);
-          if (k_[a] >= 2) look(back_line[a][1] ? back_line[a][1][k] : 0, &far, &far_sign);
-        }
-      }
+      for (int i = 0; i < near_count; ++i) look(near_lines[i][k], &near, &near_sign);
+      for (int i = 0; i < far_count; ++i) look(far_lines[i][k], &far, &far_sign);
       const int64_t l1 = prefix_l1 + k;
       const int band = static_cast<int>(l1 < kBands - 2 ? l1 : kBands - 2 + (l1 & 1));
       const int bn = std::min(bucket_of(near), kPairBuckets - 1), bf = std::min(bucket_of(far), kPairBuckets - 1);
