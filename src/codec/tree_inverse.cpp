@@ -10,7 +10,7 @@ namespace cspz::detail {
 namespace {
 
 constexpr int64_t kTileWidth = 16;          // positions of the deepest tiled stage per tile
-constexpr int64_t kTileBudget = int64_t{1} << 18;  // floats of intermediate tile values (1 MiB)
+constexpr int64_t kTileBudget = int64_t{1} << 16;  // floats of intermediate tile values (256 KiB)
 constexpr int kRowBlock = 4;                // output rows (n) per register block
 
 // Eight floats (GCC vector extension): one AVX register, or two SSE ones in the default clone.
@@ -96,8 +96,8 @@ int64_t tile_floats(const CoefficientTree& tree, const Coord& shape, int s) {
 // Lists the children of `node` (depth j): coef[t] = row k_t of the cosine matrix `mat` (n
 // columns), src[t] = base + child * stride. Returns the number of children.
 int64_t gather_children(const CoefficientTree& tree, int j, int32_t node, const float* mat, int64_t n,
-                        const float* base, int64_t stride, std::vector<const float*>& coef,
-                        std::vector<const float*>& src) {
+                        const float* base, int64_t stride, std::pmr::vector<const float*>& coef,
+                        std::pmr::vector<const float*>& src) {
   int64_t terms = 0;
   for (int64_t k = 0; k < tree.box()[j]; ++k) {
     const int32_t c = tree.child(j, node, k);
@@ -110,6 +110,19 @@ int64_t gather_children(const CoefficientTree& tree, int j, int32_t node, const 
 }
 
 }  // namespace
+
+size_t TreeInverseScratch::bytes_for(int rank, const Coord& shape) {
+  // A stage of depth j holds nodes(j) <= prod_{a < j} N_a slabs of prod_{b >= j} N_b values:
+  // at most the block's voxels; one buffer of them (the other stages live in the output).
+  size_t voxels = 1, widest = 1;
+  for (int a = 0; a < rank; ++a) {
+    voxels *= static_cast<size_t>(shape[a]);
+    widest = std::max(widest, static_cast<size_t>(shape[a]));
+  }
+  constexpr size_t kPadding = 64;
+  return voxels * sizeof(float) + kPadding + static_cast<size_t>(kTileBudget) * sizeof(float) + kPadding +
+         2 * (widest * sizeof(const float*) + kPadding);
+}
 
 void dct_inverse_tree(const Coord& shape, const CoefficientTree& tree, std::span<const float> line_values,
                       float offset, std::span<float> out, TreeInverseScratch* scratch) {
@@ -127,20 +140,29 @@ void dct_inverse_tree(const Coord& shape, const CoefficientTree& tree, std::span
     if (slab[cand] >= 4 * kTileWidth && tile_floats(tree, shape, cand) <= kTileBudget) s = cand;
   }
 
-  std::vector<const float*>& coef = scratch->rows;
-  std::vector<const float*>& src = scratch->sources;
+  std::pmr::vector<const float*>& coef = scratch->rows;
+  std::pmr::vector<const float*>& src = scratch->sources;
   coef.resize(static_cast<size_t>(*std::max_element(box.begin(), box.begin() + rank)));
   src.resize(coef.size());
 
+  // The stages of depth j >= max(s, 1) alternate between two buffers (depth `last` in buffer
+  // 0). The last of them (depth max(s, 1)) is read by the stages that write `out`; the other
+  // buffer's stages are all read before those run, so `out` itself holds them (every stage has
+  // at most the block's voxels). The remaining buffer is sized once, for its largest stage.
+  float* stage[2];
+  const int read_last = last == 0 ? 1 : (last - std::max(s, 1)) % 2;  // rank 1: no stage but the output
+  stage[1 - read_last] = out.data();
+  {
+    std::pmr::vector<float>& v = scratch->stage[read_last];
+    for (int j = last; j >= std::max(s, 1); --j) {
+      const auto need = static_cast<size_t>(tree.node_count(j) * slab[j]);
+      if ((last - j) % 2 == read_last && v.size() < need) v.resize(need);
+    }
+    stage[read_last] = v.data();
+  }
   // The lines: slab(line)[n] = sum over nonzero k of value[k] * C[k][n].
   int cur = 0;
-  auto stage_buffer = [&](int which, int depth) -> float* {
-    if (depth == 0) return out.data();
-    std::vector<float>& v = scratch->stage[which];
-    const size_t need = static_cast<size_t>(tree.node_count(depth) * slab[depth]);
-    if (v.size() < need) v.resize(need);
-    return v.data();
-  };
+  auto stage_buffer = [&](int which, int depth) -> float* { return depth == 0 ? out.data() : stage[which]; };
   {
     const int64_t n = shape[last];
     const float* mat = dct_matrix_float(n).data();
@@ -160,7 +182,7 @@ void dct_inverse_tree(const Coord& shape, const CoefficientTree& tree, std::span
   }
   // Whole-slab stages down to depth s.
   for (int j = last - 1; j >= s; --j) {
-    const float* prev = scratch->stage[cur].data();
+    const float* prev = stage[cur];
     const int next = 1 - cur;
     float* dst = stage_buffer(next, j);
     const int64_t n = shape[j];
@@ -177,7 +199,7 @@ void dct_inverse_tree(const Coord& shape, const CoefficientTree& tree, std::span
 
   // Tiled stages: depths s-1 .. 0 on positions [r0, r0 + w) of the depth-s slabs. A node of
   // depth j holds rows(j) = prod_{j < b < s} N_b rows of w values per digit n_j.
-  const float* deep = scratch->stage[cur].data();
+  const float* deep = stage[cur];
   Coord rows{};
   Coord tile_at{};  // where depth j's tile values start in scratch->tile
   int64_t tile_size = 0;
