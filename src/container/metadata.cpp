@@ -37,48 +37,51 @@ Result<ContainerMetadata> ContainerMetadata::from_json(std::string_view text) {
   const json j = json::parse(text.begin(), text.end(), nullptr, /*allow_exceptions=*/false);
   if (j.is_discarded() || !j.is_object()) return Status::corruption("metadata is not a JSON object");
   ContainerMetadata m;
-  CSPZ_ASSIGN_OR_RETURN(const int64_t version, json_int(j, "", "format_version"));
+  JsonFields top = JsonFields::metadata(j, "");
+  CSPZ_ASSIGN_OR_RETURN(const int64_t version, top.int64("format_version"));
   if (version != kFormatVersion) {
     return Status::corruption("metadata says format version " + std::to_string(version) + ", the header " +
                               std::to_string(kFormatVersion));
   }
-  CSPZ_ASSIGN_OR_RETURN(m.tool_version, json_string(j, "", "tool_version"));
+  CSPZ_ASSIGN_OR_RETURN(m.tool_version, top.string("tool_version"));
 
-  CSPZ_ASSIGN_OR_RETURN(const json* grid, json_object_member(j, "", "grid"));
-  CSPZ_ASSIGN_OR_RETURN(std::vector<Axis> grid_axes, json_axes(*grid, "grid", "axes"));
+  CSPZ_ASSIGN_OR_RETURN(const json* grid, top.object("grid"));
+  CSPZ_ASSIGN_OR_RETURN(std::vector<Axis> grid_axes, JsonFields::metadata(*grid, "grid").axes("axes"));
   auto g = Grid::make(std::move(grid_axes));
   if (!g.is_ok()) return Status::corruption("metadata grid: " + g.status().message());
   m.grid = std::move(g).value();
 
-  CSPZ_ASSIGN_OR_RETURN(const json* field, json_object_member(j, "", "field"));
-  CSPZ_ASSIGN_OR_RETURN(m.info.name, json_string(*field, "field", "name"));
-  CSPZ_ASSIGN_OR_RETURN(m.info.unit, json_string(*field, "field", "unit"));
-  CSPZ_ASSIGN_OR_RETURN(m.forbidden_fraction, json_number(*field, "field", "forbidden_fraction"));
+  CSPZ_ASSIGN_OR_RETURN(const json* field, top.object("field"));
+  JsonFields field_fields = JsonFields::metadata(*field, "field");
+  CSPZ_ASSIGN_OR_RETURN(m.info.name, field_fields.string("name"));
+  CSPZ_ASSIGN_OR_RETURN(m.info.unit, field_fields.string("unit"));
+  CSPZ_ASSIGN_OR_RETURN(m.forbidden_fraction, field_fields.number("forbidden_fraction"));
   if (!(m.forbidden_fraction >= 0.0 && m.forbidden_fraction <= 1.0)) {
     return Status::corruption("metadata field.forbidden_fraction lies outside [0, 1]");
   }
 
-  CSPZ_ASSIGN_OR_RETURN(const json* sections, json_object_member(j, "", "sections"));
+  CSPZ_ASSIGN_OR_RETURN(const json* sections, top.object("sections"));
   for (Section s : kSections) {
-    CSPZ_ASSIGN_OR_RETURN(const json* sec, json_object_member(*sections, "sections", section_name(s)));
+    CSPZ_ASSIGN_OR_RETURN(const json* sec, JsonFields::metadata(*sections, "sections").object(section_name(s)));
     const std::string path = std::string("sections.") + section_name(s);
+    JsonFields section_fields = JsonFields::metadata(*sec, path);
     SectionLayout& l = m.section(s);
-    CSPZ_ASSIGN_OR_RETURN(l.codec, json_string(*sec, path, "codec"));
-    CSPZ_ASSIGN_OR_RETURN(const int64_t id, json_int(*sec, path, "codec_id"));
+    CSPZ_ASSIGN_OR_RETURN(l.codec, section_fields.string("codec"));
+    CSPZ_ASSIGN_OR_RETURN(const int64_t id, section_fields.int64("codec_id"));
     if (id <= 0 || id > UINT32_MAX) return Status::corruption("metadata " + path + ".codec_id is out of range");
     l.codec_id = static_cast<uint32_t>(id);
-    CSPZ_ASSIGN_OR_RETURN(l.block_edge, json_int_array(*sec, path, "block_edge", kMaxRank));
+    CSPZ_ASSIGN_OR_RETURN(l.block_edge, section_fields.int64_array("block_edge", kMaxRank));
     if (l.block_edge.size() != static_cast<size_t>(m.grid.rank())) {
       return Status::corruption("metadata " + path + ".block_edge has " + std::to_string(l.block_edge.size()) +
                                 " entries for rank " + std::to_string(m.grid.rank()));
     }
     auto t = m.tiling(s);
     if (!t.is_ok()) return Status::corruption("metadata " + path + ": " + t.status().message());
-    CSPZ_ASSIGN_OR_RETURN(const json* params, json_object_member(*sec, path, "params"));
+    CSPZ_ASSIGN_OR_RETURN(const json* params, section_fields.object("params"));
     l.params = *params;
   }
 
-  CSPZ_ASSIGN_OR_RETURN(const json* robot, json_member(j, "", "robot"));
+  CSPZ_ASSIGN_OR_RETURN(const json* robot, top.member("robot"));
   if (!robot->is_null()) m.robot_json = robot->dump();
   return m;
 }

@@ -42,7 +42,8 @@ Status read_meta(const std::string& path, const std::vector<int64_t>& shape, Sam
   const json j = json::parse(text.begin(), text.end(), nullptr, /*allow_exceptions=*/false);
   if (j.is_discarded() || !j.is_object()) return Status::invalid_argument(path + ": not a JSON object");
   auto parse = [&]() -> Status {
-    CSPZ_ASSIGN_OR_RETURN(axes, detail::json_axes(j, "", "axes"));
+    detail::JsonFields fields = detail::JsonFields::metadata(j, "");
+    CSPZ_ASSIGN_OR_RETURN(axes, fields.axes("axes"));
     if (axes.size() != shape.size()) {
       return Status::corruption("axes holds " + std::to_string(axes.size()) + " axes, the array has rank " +
                                 std::to_string(shape.size()));
@@ -54,10 +55,10 @@ Status read_meta(const std::string& path, const std::vector<int64_t>& shape, Sam
       }
     }
     if (j.contains("field_name")) {
-      CSPZ_ASSIGN_OR_RETURN(s->info.name, detail::json_string(j, "", "field_name"));
+      CSPZ_ASSIGN_OR_RETURN(s->info.name, fields.string("field_name"));
     }
     if (j.contains("field_unit")) {
-      CSPZ_ASSIGN_OR_RETURN(s->info.unit, detail::json_string(j, "", "field_unit"));
+      CSPZ_ASSIGN_OR_RETURN(s->info.unit, fields.string("field_unit"));
     }
     if (j.contains("robot") && !j["robot"].is_null()) s->robot_json = j["robot"].dump();
     CSPZ_ASSIGN_OR_RETURN(s->grid, Grid::make(std::move(axes)));

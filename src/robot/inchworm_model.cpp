@@ -5,7 +5,7 @@
 
 #include "robot/box_walk.h"
 #include "robot/inchworm_chain.h"
-#include "robot/json_fields.h"
+#include "container/json_fields.h"
 #include "robot/sample_table.h"
 
 namespace cspz {
@@ -98,7 +98,7 @@ nlohmann::json InchwormModel::to_json() const {
 }
 
 Result<std::unique_ptr<RobotModel>> inchworm_from_json(const nlohmann::json& j) {
-  JsonFields f(j, "inchworm model");
+  JsonFields f = JsonFields::document(j, "inchworm model");
   InchwormParams p;
   f.optional_int("links", &p.links);
   f.optional_number("link_length", &p.link_length);

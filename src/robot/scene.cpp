@@ -4,7 +4,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "robot/json_fields.h"
+#include "container/json_fields.h"
 
 namespace cspz {
 
@@ -34,7 +34,7 @@ Status read_range(const nlohmann::json& j, const std::string& where, double* lo,
 
 Result<Scene> Scene::from_json(const nlohmann::json& j) {
   Scene s;
-  detail::JsonFields f(j, "scene");
+  detail::JsonFields f = detail::JsonFields::document(j, "scene");
   if (j.is_object() && j.contains("truss_x") && !j.at("truss_x").is_null()) {
     double x = 0;
     f.optional_number("truss_x", &x);
@@ -47,9 +47,9 @@ Result<Scene> Scene::from_json(const nlohmann::json& j) {
     if (!boxes.is_array()) return Status::invalid_argument("scene: \"boxes\" must be an array");
     for (size_t i = 0; i < boxes.size(); ++i) {
       const std::string where = "scene: box " + std::to_string(i);
-      detail::JsonFields bf(boxes[i], where);
-      const nlohmann::json* x = bf.required("x");
-      const nlohmann::json* y = bf.required("y");
+      detail::JsonFields bf = detail::JsonFields::document(boxes[i], where);
+      CSPZ_ASSIGN_OR_RETURN(const nlohmann::json* x, bf.member("x"));
+      CSPZ_ASSIGN_OR_RETURN(const nlohmann::json* y, bf.member("y"));
       CSPZ_RETURN_IF_ERROR(bf.finish());
       SceneBox b;
       CSPZ_RETURN_IF_ERROR(read_range(*x, where + " \"x\"", &b.x_min, &b.x_max));

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <kdl/chaindynparam.hpp>
 
-#include "robot/json_fields.h"
+#include "container/json_fields.h"
 #include "robot/sample_table.h"
 #include "robot/urdf_evaluator.h"
 
@@ -78,7 +78,7 @@ nlohmann::json UrdfRobot::to_json() const {
 }
 
 Result<std::unique_ptr<RobotModel>> urdf_robot_from_json(const nlohmann::json& j) {
-  JsonFields f(j, "urdf model");
+  JsonFields f = JsonFields::document(j, "urdf model");
   UrdfRobotSpec spec;
   f.ignore("model");
   f.optional_string("urdf", &spec.urdf_text);
