@@ -6,7 +6,7 @@
 // tiling) decodes any one block from that block's bytes alone. Schemes (doc/mask.md):
 //   lossless      exact; per block all-free / all-forbidden / mixed, mixed blocks coded with an
 //                 adaptive binary range coder, each voxel predicted by mixing three models of
-//                 its n-D context (chosen per section);
+//                 its n-D context (chosen per section) and refining the mix;
 //   conservative  may call a free voxel forbidden, never a forbidden voxel free; a byte budget
 //                 or a tolerance on the fraction of free space lost;
 //   hull          the paper's scheme: a few convex hulls of sampled forbidden voxels (qhull),
@@ -55,8 +55,11 @@ struct MaskOptions {
   MaskHullOptions hull;
 };
 
-// Blocks of about a million voxels, each axis cut into near-equal blocks (19 samples with
-// edge 10 at rank 6 rather than 8 + 8 + 3: thin blocks code badly).
+// Blocks of at most 12 * 2^20 voxels (12,582,912): starting from the whole grid, axes 0, 1, ...
+// in turn are cut into twice as many near-equal blocks until a block is that small, so the last
+// axes stay whole longest (19^6 gives edges 10, 10, 10, 19, 19, 19). Large blocks code smaller
+// (in 6-D a 10^6-voxel block has a template neighbour outside it for half its voxels) but cost
+// a region read more: a read decodes every block it touches.
 std::vector<int64_t> default_mask_block_edge(const Grid& grid);
 
 // What a block holds, readable from its first byte without decoding (mask_block_class).

@@ -11,9 +11,10 @@ namespace cspz::detail {
 
 namespace {
 
-// Version 2: the mixing predictor (mixed_block_predictor.h) and a template of primary and
-// secondary offsets. Version 1 (one primed model per context) is no longer read.
-constexpr int kCodecVersion = 2;
+// Version 3: missing neighbours read as the first present one, the face bit in the secondary
+// context, up to 20 offsets, the refining stage after the mixer. Versions 1 (one primed model
+// per context) and 2 (the mix without those) are no longer read.
+constexpr int kCodecVersion = 3;
 
 MaskBlockClass classify(std::span<const uint8_t> voxels) {
   const auto forbidden = std::count(voxels.begin(), voxels.end(), uint8_t{1});

@@ -37,8 +37,13 @@ int used_contexts(const std::vector<uint64_t>& counts) {
 
 // A sampled voxel: its bit and the bits of every candidate neighbour.
 struct SampledVoxel {
-  std::vector<uint64_t> neighbours;  // bit j = candidate j
+  std::vector<uint64_t> neighbours;  // bit j = candidate j (0 where missing)
+  std::vector<uint64_t> missing;     // bit j: candidate j's neighbour is missing
   int bit = 0;
+  // The value a missing neighbour reads: that of the first offset taken so far whose neighbour
+  // is not missing (0 until there is one), as the walk does with the template's order.
+  uint32_t fallback = 0;
+  bool has_fallback = false;
 };
 
 }  // namespace
@@ -91,8 +96,10 @@ MaskContextTemplate choose_mask_context_template(int rank, std::span<const MaskB
       SampledVoxel sv;
       sv.bit = b.voxels[static_cast<size_t>(v)];
       sv.neighbours.assign(words, 0);
+      sv.missing.assign(words, 0);
       for (size_t j = 0; j < pool.size(); ++j) {
         const int64_t delta = mask_neighbour_delta(pool[j], c, b.shape, rank);
+        if (delta == 0) sv.missing[j / 64] |= uint64_t{1} << (j % 64);
         if (delta != 0 && b.voxels[static_cast<size_t>(v + delta)]) sv.neighbours[j / 64] |= uint64_t{1} << (j % 64);
       }
       sample.push_back(std::move(sv));
@@ -112,7 +119,10 @@ MaskContextTemplate choose_mask_context_template(int rank, std::span<const MaskB
   double bits_now = conditional_bits(counts, nlogn);
   int used_now = used_contexts(counts);
   const double scale = static_cast<double>(step) / 8.0;  // sample bits -> section bytes
-  auto neighbour_bit = [&](size_t i, size_t j) { return static_cast<uint32_t>((sample[i].neighbours[j / 64] >> (j % 64)) & 1u); };
+  auto is_missing = [&](size_t i, size_t j) { return ((sample[i].missing[j / 64] >> (j % 64)) & 1u) != 0; };
+  auto neighbour_bit = [&](size_t i, size_t j) {
+    return is_missing(i, j) ? sample[i].fallback : static_cast<uint32_t>((sample[i].neighbours[j / 64] >> (j % 64)) & 1u);
+  };
   bool primary_done = false;
   while (static_cast<int>(tmpl.offsets.size()) < kMaskTemplateMax) {
     double best_bits = bits_now;
@@ -144,6 +154,10 @@ MaskContextTemplate choose_mask_context_template(int rank, std::span<const MaskB
     for (size_t i = 0; i < sample.size(); ++i) {
       const uint32_t key = 2 * context_id[i] + neighbour_bit(i, j);
       context_id[i] = relabel.try_emplace(key, static_cast<uint32_t>(relabel.size())).first->second;
+      if (!sample[i].has_fallback && !is_missing(i, j)) {
+        sample[i].fallback = neighbour_bit(i, j);
+        sample[i].has_fallback = true;
+      }
     }
     ids = static_cast<uint32_t>(relabel.size());
     bits_now = best_bits;

@@ -1,6 +1,5 @@
 // The public face of the mask codec: scheme names, defaults, and dispatch to the schemes.
 #include <algorithm>
-#include <cmath>
 #include <string>
 
 #include "cspz/mask.h"
@@ -12,7 +11,9 @@ namespace cspz {
 
 namespace {
 
-constexpr int64_t kDefaultBlockVoxels = int64_t{1} << 20;
+// The default mask block's largest size: 12 Mi voxels (a decoded block of 12 MiB). The
+// inchworm's 19-sample axes give blocks of 6.9 M voxels at rank 6 and 10 M at rank 7.
+constexpr int64_t kDefaultBlockVoxels = int64_t{12} << 20;
 
 Result<BlockTiling> mask_tiling(const Grid& grid, const MaskOptions& options) {
   const std::vector<int64_t> edge = options.block_edge.empty() ? default_mask_block_edge(grid) : options.block_edge;
@@ -86,12 +87,21 @@ Result<MaskScheme> mask_scheme_from_name(std::string_view name) {
 
 std::vector<int64_t> default_mask_block_edge(const Grid& grid) {
   const int rank = grid.rank();
-  const auto target = static_cast<int64_t>(std::floor(std::pow(static_cast<double>(kDefaultBlockVoxels), 1.0 / rank) + 1e-9));
-  std::vector<int64_t> edge(static_cast<size_t>(rank));
-  for (int a = 0; a < rank; ++a) {
-    const int64_t s = grid.axis(a).samples;
-    const int64_t blocks = (s + target - 1) / std::max<int64_t>(target, 1);
-    edge[static_cast<size_t>(a)] = (s + blocks - 1) / blocks;
+  std::vector<int64_t> edge(static_cast<size_t>(rank)), blocks(static_cast<size_t>(rank), 1);
+  for (int a = 0; a < rank; ++a) edge[static_cast<size_t>(a)] = grid.axis(a).samples;
+  auto block_voxels = [&] {
+    int64_t n = 1;
+    for (int64_t e : edge) n *= e;
+    return n;
+  };
+  // Halve the block along axes 0, 1, ... in turn (each axis cut into twice as many near-equal
+  // blocks) until it holds at most kDefaultBlockVoxels: the last axes, along which the walk's
+  // rows run, stay whole longest.
+  for (int a = 0; block_voxels() > kDefaultBlockVoxels; a = (a + 1) % rank) {
+    const auto i = static_cast<size_t>(a);
+    if (edge[i] == 1) continue;
+    blocks[i] *= 2;
+    edge[i] = (grid.axis(a).samples + blocks[i] - 1) / blocks[i];
   }
   return edge;
 }

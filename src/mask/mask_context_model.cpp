@@ -9,15 +9,52 @@
 
 namespace cspz::detail {
 
-MaskContextModel MaskContextModel::train(int rank, std::span<const MaskBlockSample> blocks) {
+namespace {
+
+// The model with `tmpl` and each primary context's prior from its counts on `blocks`.
+MaskContextModel with_priors(const MaskContextTemplate& tmpl, std::span<const MaskBlockSample> blocks) {
   MaskContextModel m;
-  m.tmpl = choose_mask_context_template(rank, blocks);
+  m.tmpl = tmpl;
   std::vector<uint64_t> counts(2 * static_cast<size_t>(m.tmpl.primary_contexts()), 0);
   for (const MaskBlockSample& b : blocks) count_mixed_block_contexts(m.tmpl, b.shape, b.voxels, counts);
   m.prior_codes.resize(static_cast<size_t>(m.tmpl.primary_contexts()));
   for (size_t c = 0; c < m.prior_codes.size(); ++c) m.prior_codes[c] = prior_code_from_counts(counts[2 * c], counts[2 * c + 1]);
   m.primary_p0 = prior_p0_of_codes(m.prior_codes);
   return m;
+}
+
+// What the section costs with model m: its metadata text and every block's code.
+int64_t coded_bytes(const MaskContextModel& m, std::span<const MaskBlockSample> blocks) {
+  auto total = static_cast<int64_t>(m.to_json().dump().size());
+  std::vector<uint8_t> code;
+  for (const MaskBlockSample& b : blocks) {
+    code.clear();
+    encode_mixed_block(m.tmpl, b.shape, b.voxels, m.primary_p0, &code);
+    total += static_cast<int64_t>(code.size());
+  }
+  return total;
+}
+
+// The search's primary length assumes one static model per context; with the mixing predictor
+// a shorter primary context (fewer stored priors) often codes smaller. Try up to this many
+// shorter lengths, stopping at the first that codes larger.
+constexpr int kPrimaryLengthsTried = 3;
+
+}  // namespace
+
+MaskContextModel MaskContextModel::train(int rank, std::span<const MaskBlockSample> blocks) {
+  MaskContextTemplate tmpl = choose_mask_context_template(rank, blocks);
+  MaskContextModel best = with_priors(tmpl, blocks);
+  int64_t best_bytes = coded_bytes(best, blocks);
+  for (int shorter = 1; shorter <= kPrimaryLengthsTried && tmpl.primary > 0; ++shorter) {
+    --tmpl.primary;
+    MaskContextModel m = with_priors(tmpl, blocks);
+    const int64_t bytes = coded_bytes(m, blocks);
+    if (bytes >= best_bytes) break;
+    best = std::move(m);
+    best_bytes = bytes;
+  }
+  return best;
 }
 
 nlohmann::json MaskContextModel::to_json() const {

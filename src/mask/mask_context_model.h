@@ -19,7 +19,9 @@ struct MaskContextModel {
   std::vector<uint8_t> prior_codes;  // one per primary context
   std::vector<uint16_t> primary_p0;  // prior_p0_of_codes(prior_codes)
 
-  // Chooses the template on `blocks` and sets each context's prior from its counts there.
+  // Chooses the template on `blocks` (context_search.h), then the primary length: the search's,
+  // shortened by one offset at a time (at most 3) while that codes `blocks` plus the metadata
+  // smaller; each primary context's prior comes from its counts on `blocks`.
   static MaskContextModel train(int rank, std::span<const MaskBlockSample> blocks);
   // {"template": [[offset per axis], ...], "primary": K, "priors": base64 of the range-coded
   // prior codes (prior_table_coder.h)}

@@ -3,15 +3,19 @@
 // A block is walked in C order (the last axis, the "row" axis, fastest). A voxel's context is
 // the bits of up to kMaskTemplateMax neighbours at fixed offsets that come before it in that
 // order (the "template"); bit k of the context is the neighbour at offsets[k]. The first
-// `primary` offsets form the primary context (one stored prior each); all of them together the
-// secondary context (mixed_block_predictor.h). A neighbour
+// `primary` offsets form the primary context (one stored prior each); all of them together,
+// with the face bit below, the secondary context (mixed_block_predictor.h). A neighbour
 // outside the block is replaced by the nearest voxel inside it (mask_neighbour_delta), so a
-// block decodes from its own bytes only. The encoder
-// chooses the template per section (context_search.h) and stores it in the section metadata.
+// block decodes from its own bytes only; a neighbour with no such voxel is "missing" and reads
+// as the first non-missing neighbour in template order (0 when all are missing), and bit K of
+// the context (K = number of offsets), the face bit, says that some neighbour was missing. The
+// encoder chooses the template per section (context_search.h) and stores it in the section
+// metadata.
 #pragma once
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -21,7 +25,7 @@
 
 namespace cspz::detail {
 
-inline constexpr int kMaskTemplateMax = 16;
+inline constexpr int kMaskTemplateMax = 20;
 inline constexpr int kMaskPrimaryMax = 12;
 inline constexpr int kMaskPrimaryContextsMax = 1 << kMaskPrimaryMax;
 inline constexpr int kMaskOffsetReach = 2;  // |offset| <= 2 on every axis
@@ -46,13 +50,14 @@ bool mask_offset_is_causal(const MaskOffset& o, int rank);
 // Where the neighbour at offset `o` of voxel `c` (in a block of `shape`) is read from: the
 // voxel at c + o with each coordinate clamped into the block (so at a face the nearest voxel
 // inside stands in, as for a replicated border), provided that voxel precedes c in C order.
-// Returns its flat distance from c (negative), or 0 when no such voxel exists and the neighbour
-// counts as free. The walk below applies exactly this rule, row by row.
+// Returns its flat distance from c (negative), or 0 when no such voxel exists (the neighbour is
+// missing). The walk below applies exactly this rule, row by row.
 int64_t mask_neighbour_delta(const MaskOffset& o, const Coord& c, const Coord& shape, int rank);
 
 // Walks the voxels of a block of `shape` in C order. For each voxel calls
 // `int bit = next_bit(context, flat_offset)` and stores it in voxels[flat_offset]; the context
-// reads only voxels stored before. Encoders return the voxel's known bit, decoders the decoded
+// (K + 1 bits: the K neighbours, missing ones replaced as above, and the face bit) reads only
+// voxels stored before. Encoders return the voxel's known bit, decoders the decoded
 // one, statistics passes count. REQUIRES: tmpl.validate() is ok, tmpl.rank is the block's
 // rank, voxels holds the block's voxel count.
 template <int kCount, typename NextBit>
@@ -97,6 +102,7 @@ void walk_mixed_block_fixed(const MaskContextTemplate& tmpl, const Coord& shape,
     const int64_t base = r * row_len;
     uint8_t* row = voxels + base;
     int64_t lo = 0, hi = row_len;  // on [lo, hi) no kept offset needs clamping along the row
+    int first_usable = -1;
     for (int k = 0; k < k_count; ++k) {
       row_delta[k] = row_axis == 0 ? 0 : prefix_delta[row_axis - 1][k];
       row_order[k] = row_axis == 0 ? 0 : prefix_order[row_axis - 1][k];
@@ -106,16 +112,34 @@ void walk_mixed_block_fixed(const MaskContextTemplate& tmpl, const Coord& shape,
       if (usable) {
         lo = std::max<int64_t>(lo, -row_shift[k]);
         hi = std::min<int64_t>(hi, row_len - row_shift[k]);
+        if (first_usable < 0) first_usable = k;
       }
     }
-    // Branch-free: every read stays inside the block (clamped); unusable neighbours are masked.
+    // On [lo, hi) the usable neighbours are the row's kept ones: a missing one reads the first
+    // kept one, and the face bit is set when any is missing.
+    uint32_t row_face = 0;
+    for (int k = 0; k < k_count; ++k) {
+      if (keep[k]) continue;
+      row_face = uint32_t{1} << k_count;
+      if (first_usable >= 0) {
+        src[k] = src[first_usable];
+        keep[k] = 1;
+      }
+    }
+    // Every read stays inside the block (clamped); missing neighbours are masked, then filled.
     auto context_checked = [&](int64_t i) {
-      uint32_t ctx = 0;
-#pragma GCC unroll 16
+      uint32_t ctx = 0, usable_bits = 0;
+#pragma GCC unroll 20
       for (int k = 0; k < k_count; ++k) {
         const int64_t j = std::clamp<int64_t>(i + row_shift[k], 0, row_len - 1);
         const bool usable = row_order[k] < 0 || (row_order[k] == 0 && j < i);
         ctx |= static_cast<uint32_t>(row[row_delta[k] + j] & (usable ? 1 : 0)) << k;
+        usable_bits |= static_cast<uint32_t>(usable) << k;
+      }
+      const uint32_t all = (uint32_t{1} << k_count) - 1;
+      if (usable_bits != all) {
+        if (usable_bits != 0 && ((ctx >> std::countr_zero(usable_bits)) & 1u) != 0) ctx |= all & ~usable_bits;
+        ctx |= uint32_t{1} << k_count;
       }
       return ctx;
     };
@@ -124,9 +148,9 @@ void walk_mixed_block_fixed(const MaskContextTemplate& tmpl, const Coord& shape,
     for (; i < lo && i < row_len; ++i) row[i] = static_cast<uint8_t>(next_bit(context_checked(i), base + i));
     for (; i < mid_end; ++i) {
       uint32_t ctx = 0;
-#pragma GCC unroll 16
+#pragma GCC unroll 20
       for (int k = 0; k < k_count; ++k) ctx |= static_cast<uint32_t>(src[k][i] & keep[k]) << k;
-      row[i] = static_cast<uint8_t>(next_bit(ctx, base + i));
+      row[i] = static_cast<uint8_t>(next_bit(ctx | row_face, base + i));
     }
     for (; i < row_len; ++i) row[i] = static_cast<uint8_t>(next_bit(context_checked(i), base + i));
     for (int a = row_axis - 1; a >= 0; --a) {

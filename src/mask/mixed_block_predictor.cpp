@@ -14,15 +14,17 @@ AdaptiveBit prior_model(int max_shift, uint16_t p0) { return p0 == 0 ? AdaptiveB
 }  // namespace
 
 MixedBlockPredictor::MixedBlockPredictor()
-    : secondary_(size_t{1} << kMaskTemplateMax), secondary_used_(size_t{1} << kMaskTemplateMax), mixer_(kInitialWeights, kMixerRateShift) {}
+    : secondary_(size_t{2} << kMaskTemplateMax), secondary_used_(size_t{2} << kMaskTemplateMax), mixer_(kInitialWeights, kMixerRateShift) {}
 
 void MixedBlockPredictor::start_block(const MaskContextTemplate& tmpl, std::span<const uint16_t> primary_p0) {
   for (size_t c = 0; c < primary_p0.size(); ++c) {
     fast_[c] = prior_model(kMaskFastShift, primary_p0[c]);
     slow_[c] = prior_model(kMaskSlowShift, primary_p0[c]);
   }
-  std::fill(secondary_used_.begin(), secondary_used_.begin() + (ptrdiff_t{1} << tmpl.offsets.size()), uint8_t{0});
+  // The secondary context: the neighbours and the face bit.
+  std::fill(secondary_used_.begin(), secondary_used_.begin() + (ptrdiff_t{2} << tmpl.offsets.size()), uint8_t{0});
   mixer_ = LogisticMixer<4, 4>(kInitialWeights, kMixerRateShift);
+  refiner_.reset(1u << kRefinerContextBits);
   primary_mask_ = static_cast<uint32_t>(tmpl.primary_contexts() - 1);
   primary_ = 0;
   interior_ = true;

@@ -1,16 +1,21 @@
 // The probability model of the mixed-block coder: for each voxel, P(forbidden) from its
-// context (mixed_block_context.h), by logistic mixing of three adaptive models.
+// context (mixed_block_context.h), by logistic mixing of three adaptive models and a refining
+// stage.
 //
 //   fast:      one model per primary context, adaptation limit 2^-4 (tracks the block locally);
 //   slow:      one model per primary context, adaptation limit 2^-7;
-//   secondary: one model per secondary context (all template offsets, up to 16), created at
-//              its first use with the fast model's probability and a fresh rate, limit 2^-4.
+//   secondary: one model per secondary context (all template offsets, up to 20, and the face
+//              bit), created at its first use with the fast model's probability and a fresh
+//              rate, limit 2^-4.
 // Both primary models start from the section's prior for their context (settled), or at 1/2
 // with a fresh rate for a context the section never saw. The mixer (entropy/logistic_mixer.h)
 // weighs the three stretched probabilities and a constant; its weight set is chosen by how many
-// bits the secondary model has seen (0, 1, 2-3, 4+). Voxels whose primary context is all free
-// or all forbidden (the block's interior) skip the secondary model and the mixer and are coded
-// with the fast model's probability: most voxels are such, and this keeps decoding fast.
+// bits the secondary model has seen (0, 1, 2-3, 4+). The mix is then refined
+// (probability_refiner.h) in the context of the first kRefinerContextBits neighbours, and the
+// voxel is coded at the mean of the mix and its refinement. Voxels whose primary context is all
+// free or all forbidden (the block's interior), or where both primary models are confident,
+// skip the secondary model, the mixer and the refiner and are coded with the fast model's
+// probability: most voxels are such, and this keeps decoding fast.
 //
 // Encoder and decoder run the same integer arithmetic, so they predict identically.
 #pragma once
@@ -25,11 +30,13 @@
 #include "entropy/binary_range_coder.h"
 #include "entropy/logistic_mixer.h"
 #include "mask/mixed_block_context.h"
+#include "mask/probability_refiner.h"
 
 namespace cspz::detail {
 
 inline constexpr int kMaskFastShift = 4;
 inline constexpr int kMaskSlowShift = 7;
+inline constexpr int kRefinerContextBits = 6;
 
 class MixedBlockPredictor {
  public:
@@ -40,7 +47,8 @@ class MixedBlockPredictor {
   // REQUIRES: tmpl.validate() is ok; primary_p0 has tmpl.primary_contexts() entries.
   void start_block(const MaskContextTemplate& tmpl, std::span<const uint16_t> primary_p0);
 
-  // P(voxel = 0) in units of 2^-16, in [1, 65535], for a voxel with context `ctx`.
+  // P(voxel = 0) in units of 2^-16, in [1, 65535], for a voxel with context `ctx` (as the walk
+  // gives it: the neighbours and the face bit).
   uint32_t p0(uint32_t ctx) {
     primary_ = ctx & primary_mask_;
     const uint32_t fast = fast_[primary_].p0();
@@ -57,6 +65,7 @@ class MixedBlockPredictor {
     if (interior_) return;
     secondary_[secondary_ctx_].update(bit);
     mixer_.update(bit);
+    refiner_.update(bit);
   }
 
  private:
@@ -74,13 +83,16 @@ class MixedBlockPredictor {
     const int set = std::min(3, static_cast<int>(std::bit_width(static_cast<unsigned>(secondary.seen()))));
     const std::array<int32_t, 4> inputs = {stretch16(65536u - fast.p0()), stretch16(65536u - slow_[primary_].p0()),
                                            stretch16(65536u - secondary.p0()), kBiasInput};
-    return 65536u - static_cast<uint32_t>(mixer_.mix(inputs, set));
+    const auto mixed = static_cast<uint32_t>(mixer_.mix(inputs, set));
+    const uint32_t refined = refiner_.refine(mixed, ctx & ((1u << kRefinerContextBits) - 1));
+    return 65536u - ((mixed + refined) >> 1);
   }
 
   std::array<AdaptiveBit, kMaskPrimaryContextsMax> fast_, slow_;
   std::vector<AdaptiveBit> secondary_;
   std::vector<uint8_t> secondary_used_;
   LogisticMixer<4, 4> mixer_;
+  ProbabilityRefiner refiner_;
   uint32_t primary_mask_ = 0;
   uint32_t primary_ = 0, secondary_ctx_ = 0;
   bool interior_ = true;

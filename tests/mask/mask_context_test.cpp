@@ -6,11 +6,13 @@
 #include <cmath>
 #include <random>
 
+#include "entropy/logistic_mixer.h"
 #include "mask/base64.h"
 #include "mask/context_prior.h"
 #include "mask/context_search.h"
 #include "mask/mixed_block_context.h"
 #include "mask/prior_table_coder.h"
+#include "mask/probability_refiner.h"
 
 namespace cspz::detail {
 namespace {
@@ -45,10 +47,24 @@ TEST(MaskContext, WalkMatchesTheNeighbourRuleAtEveryVoxel) {
           c[a] = rest % shape[a];
           rest /= shape[a];
         }
-        uint32_t want = 0;
-        for (size_t k = 0; k < tmpl.offsets.size(); ++k) {
+        // The documented rule: each neighbour by mask_neighbour_delta; a missing one (delta 0)
+        // reads the first present neighbour in template order (0 when none is); bit K says
+        // some neighbour was missing.
+        const size_t count = tmpl.offsets.size();
+        std::vector<int> value(count, -1);
+        int first_present = 0;
+        bool found = false;
+        for (size_t k = 0; k < count; ++k) {
           const int64_t d = mask_neighbour_delta(tmpl.offsets[k], c, shape, rank);
-          if (d != 0) want |= static_cast<uint32_t>(truth[static_cast<size_t>(i + d)]) << k;
+          if (d == 0) continue;
+          value[k] = truth[static_cast<size_t>(i + d)];
+          if (!found) first_present = value[k];
+          found = true;
+        }
+        uint32_t want = 0;
+        for (size_t k = 0; k < count; ++k) {
+          want |= static_cast<uint32_t>(value[k] < 0 ? first_present : value[k]) << k;
+          if (value[k] < 0) want |= uint32_t{1} << count;
         }
         EXPECT_EQ(ctx, want) << "rank " << rank << " voxel " << i;
         ++visited;
@@ -129,6 +145,28 @@ TEST(MaskContext, PriorCodesFollowTheCounts) {
   const double p = prior_code_q1(prior_code_from_counts(999, 1)) / 65536.0;
   EXPECT_NEAR(p, 1.5 / 1001.0, 1.5 / 1001.0 * 0.1);
   EXPECT_GT(prior_code_q1(prior_code_from_counts(1, 999)), 65000u);
+}
+
+TEST(MaskContext, RefinerStartsAsTheIdentityAndLearnsWhatFollows) {
+  ProbabilityRefiner r;
+  r.reset(2);
+  // Fresh: knot i holds squash16 at logit (i - 16) * 256, and p is refined to the linear
+  // interpolation at stretch16(p) between the two knots around it (computed here in doubles from
+  // the logistic function; squash16's own knots are rounded and interpolated, so allow 16 units).
+  for (uint32_t p = 16; p < 65536; p += 997) {
+    const int32_t st = stretch16(p) + 4096;
+    const double f = (st & 255) / 256.0, x0 = ((st >> 8) - 16) * 256.0;
+    auto logistic = [](double x) { return 65536.0 / (1.0 + std::exp(-x / 256.0)); };
+    const double want = (1 - f) * logistic(x0) + f * logistic(x0 + 256.0);
+    EXPECT_NEAR(static_cast<double>(r.refine(p, 1)), want, 16.0) << p;
+  }
+  // A probability of 1/2 always followed by 1 in context 0 moves towards 1 there, not in context 1.
+  for (int i = 0; i < 200; ++i) {
+    r.refine(32768, 0);
+    r.update(1);
+  }
+  EXPECT_GT(r.refine(32768, 0), 60000u);
+  EXPECT_NEAR(static_cast<double>(r.refine(32768, 1)), 32768.0, 300.0);
 }
 
 TEST(MaskContext, Base64RoundTripsAndRejectsJunk) {

@@ -69,6 +69,21 @@ TEST(MaskLossless, UniformBlocksAreOneByteAndAnswerWithoutDecoding) {
   }
 }
 
+TEST(MaskLossless, DefaultBlocksCutTheLeadingAxesFirst) {
+  auto edges_for = [](std::vector<int64_t> samples) {
+    std::vector<Axis> axes;
+    for (int64_t s : samples) axes.push_back(Axis{0.0, s > 1 ? 1.0 : 0.0, s});
+    return default_mask_block_edge(Grid::make(axes).value());
+  };
+  // At most 12 * 2^20 = 12,582,912 voxels, halving axes 0, 1, ... in turn.
+  EXPECT_EQ(edges_for({19, 19, 19, 19, 19}), (std::vector<int64_t>{19, 19, 19, 19, 19}));  // 2,476,099: whole
+  // 47.0 M -> 24.8 M -> 13.0 M -> 6,859,000
+  EXPECT_EQ(edges_for({19, 19, 19, 19, 19, 19}), (std::vector<int64_t>{10, 10, 10, 19, 19, 19}));
+  EXPECT_EQ(edges_for(std::vector<int64_t>(7, 19)), std::vector<int64_t>(7, 10));  // ... -> 19.0 M -> 10^7
+  EXPECT_EQ(edges_for({1, 9000, 3000}), (std::vector<int64_t>{1, 4500, 1500}));     // axis 0 cannot be cut: 27 M -> 13.5 M -> 6.75 M
+  EXPECT_EQ(edges_for({3, 3000, 3000}), (std::vector<int64_t>{2, 1500, 3000}));     // 27 M -> 18 M -> 9 M
+}
+
 TEST(MaskLossless, SmoothMasksCodeFarBelowOneBitPerVoxel) {
   const SampledSpace sp = testing::smooth_space({40, 40, 40}, 3);
   auto enc = encode_mask(sp, MaskOptions{});
@@ -113,11 +128,13 @@ TEST(MaskLossless, MalformedMetadataIsRejected) {
   auto enc = encode_mask(sp, MaskOptions{});
   ASSERT_TRUE(enc.is_ok());
   nlohmann::json j = enc->metadata;
-  for (int version : {1, 3}) {  // 1: the single-model coder this build no longer reads; 3: newer
+  // 1 and 2: the coders this build no longer reads (they ask for a new compression); 4: newer.
+  for (int version : {1, 2, 4}) {
     j["codec_version"] = version;
     const Status s = MaskSectionDecoder::make(j, enc->tiling, sp.grid, "").status();
     EXPECT_EQ(s.code(), StatusCode::kUnsupported);
-    EXPECT_NE(s.message().find("this build reads 2"), std::string::npos) << s.message();
+    EXPECT_NE(s.message().find("this build reads 3"), std::string::npos) << s.message();
+    EXPECT_EQ(s.message().find("compress the space again") != std::string::npos, version < 3) << s.message();
   }
   j = enc->metadata;
   j["scheme"] = "zip";
