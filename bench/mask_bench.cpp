@@ -1,6 +1,7 @@
 // The mask codec against peer compressors on the same mask in the same run.
 //   cspz_mask_bench [--dof-min 3] [--dof-max 6] [--samples 19] [--hull 0|1] [--urdf DOF]
 //                   [--approx 0|1|2]   (conservative rows: none, tolerance 0.01 only, all)
+//                   [--mask-block B]   (one mask block edge for all axes; 0: the default)
 // For each inchworm (and, with --urdf, the DOF-joint inchworm built through the URDF path: KDL
 // kinematics, FCL collision checks):
 // lossless bytes against zstd -19 and xz -9e on the bit-packed mask and CRoaring with run
@@ -121,7 +122,7 @@ void print_approximation(const char* name, const cspz::Result<cspz::EncodedMask>
               enc->errors.false_forbidden_fraction());
 }
 
-int run(const cspz::RobotModel& model, const std::string& label, int64_t samples, bool hull, int approx) {
+int run(const cspz::RobotModel& model, const std::string& label, int64_t samples, bool hull, int approx, int64_t mask_block) {
   auto grid = cspz::Grid::make(model.default_axes(samples));
   if (!grid.is_ok()) return 2;
   auto t0 = Clock::now();
@@ -140,7 +141,9 @@ int run(const cspz::RobotModel& model, const std::string& label, int64_t samples
   const size_t best_peer = std::min({z.size(), xz, roaring});
 
   t0 = Clock::now();
-  auto lossless = cspz::encode_mask(*sp, cspz::MaskOptions{});
+  cspz::MaskOptions lossless_options;
+  if (mask_block > 0) lossless_options.block_edge = {mask_block};
+  auto lossless = cspz::encode_mask(*sp, lossless_options);
   const double enc_s = seconds_since(t0);
   if (!lossless.is_ok()) {
     std::fprintf(stderr, "%s\n", lossless.status().to_string().c_str());
@@ -165,9 +168,11 @@ int run(const cspz::RobotModel& model, const std::string& label, int64_t samples
   std::printf("| CRoaring, run-optimised | %zu | %.3f |\n", roaring, static_cast<double>(roaring) / best_peer);
   std::printf("| cspz lossless (blocks + metadata) | %lld | **%.3f** |\n", static_cast<long long>(lossless->total_bytes()),
               static_cast<double>(lossless->total_bytes()) / best_peer);
-  std::printf("\nlossless: %lld blocks of edge %lld (%lld mixed, %lld uniform), metadata %lld bytes, encode %.1f s; "
+  std::string edges;
+  for (int a = 0; a < grid->rank(); ++a) edges += (a ? "x" : "") + std::to_string(lossless->tiling.edge()[a]);
+  std::printf("\nlossless: %lld blocks of edges %s (%lld mixed, %lld uniform), metadata %lld bytes, encode %.1f s; "
               "mixed-block decode %.1f Mvoxel/s, zstd decompress %.1f Mvoxel/s (ratio %.2f); class of a block %.1f ns\n",
-              static_cast<long long>(lossless->tiling.block_count()), static_cast<long long>(lossless->tiling.edge()[0]),
+              static_cast<long long>(lossless->tiling.block_count()), edges.c_str(),
               static_cast<long long>(speed.mixed_blocks), static_cast<long long>(speed.uniform_blocks),
               static_cast<long long>(lossless->metadata.dump().size()), enc_s, speed.mixed_mvox_per_s, zstd_mvox,
               speed.mixed_mvox_per_s / zstd_mvox, speed.class_ns_per_block);
@@ -215,7 +220,21 @@ int run(const cspz::RobotModel& model, const std::string& label, int64_t samples
 
 int main(int argc, char** argv) {
   int dof_min = 3, dof_max = 6, hull = 1, urdf_dof = 0, approx = 2;
-  int64_t samples = 19;
+  int64_t samples = 19, mask_block = 0;
+  for (int i = 1; i < argc; ++i) {
+    if (std::string(argv[i]) == "--help") {
+      std::printf("usage: cspz_mask_bench [--dof-min 3] [--dof-max 6] [--samples 19] [--hull 0|1] [--urdf DOF]\n"
+                  "                       [--approx 0|1|2] [--mask-block B]\n"
+                  "The mask codec against zstd -19, xz -9e and CRoaring on the inchworm masks (markdown on stdout).\n"
+                  "--approx: conservative rows none, tolerance 0.01 only, or all; --mask-block: one lossless block edge\n"
+                  "for all axes (0: the default tiling).\n");
+      return 0;
+    }
+  }
+  if (argc % 2 == 0) {
+    std::fprintf(stderr, "cspz_mask_bench: every flag needs a value (--help)\n");
+    return 2;
+  }
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string flag = argv[i];
     const long long v = std::atoll(argv[i + 1]);
@@ -225,6 +244,7 @@ int main(int argc, char** argv) {
     else if (flag == "--hull") hull = static_cast<int>(v);
     else if (flag == "--urdf") urdf_dof = static_cast<int>(v);
     else if (flag == "--approx") approx = static_cast<int>(v);
+    else if (flag == "--mask-block") mask_block = v;
     else {
       std::fprintf(stderr, "unknown flag %s\n", flag.c_str());
       return 2;
@@ -235,7 +255,7 @@ int main(int argc, char** argv) {
     params.links = dof;
     auto model = cspz::make_inchworm(params, cspz::Scene::default_scene());
     if (!model.is_ok()) return 2;
-    if (int rc = run(**model, "inchworm, " + std::to_string(dof) + " joints", samples, hull != 0, approx)) return rc;
+    if (int rc = run(**model, "inchworm, " + std::to_string(dof) + " joints", samples, hull != 0, approx, mask_block)) return rc;
   }
   if (urdf_dof > 0) {
     cspz::InchwormParams params;
@@ -249,7 +269,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "%s\n", model.status().to_string().c_str());
       return 2;
     }
-    if (int rc = run(**model, "inchworm as URDF (KDL + FCL), " + std::to_string(urdf_dof) + " joints", samples, hull != 0, approx)) return rc;
+    if (int rc = run(**model, "inchworm as URDF (KDL + FCL), " + std::to_string(urdf_dof) + " joints", samples, hull != 0, approx, mask_block)) return rc;
   }
   return 0;
 }
