@@ -15,7 +15,7 @@ int64_t voxel_count(int rank, const Coord& shape) {
   return n;
 }
 
-// The calling thread's predictor: its tables (about 700 kB) are allocated once per thread.
+// The calling thread's predictor: its tables (about 18 MB) are allocated once per thread.
 MixedBlockPredictor& thread_predictor() {
   thread_local std::unique_ptr<MixedBlockPredictor> predictor = std::make_unique<MixedBlockPredictor>();
   return *predictor;
