@@ -21,8 +21,10 @@ void MixedBlockPredictor::start_block(const MaskContextTemplate& tmpl, std::span
     fast_[c] = prior_model(kMaskFastShift, primary_p0[c]);
     slow_[c] = prior_model(kMaskSlowShift, primary_p0[c]);
   }
-  std::fill(secondary_used_.begin(), secondary_used_.begin() + (ptrdiff_t{1} << tmpl.offsets.size()), uint8_t{0});
+  // The secondary context: the neighbours and the face bit.
+  std::fill(secondary_used_.begin(), secondary_used_.begin() + (ptrdiff_t{2} << tmpl.offsets.size()), uint8_t{0});
   mixer_ = LogisticMixer<4, 4>(kInitialWeights, kMixerRateShift);
+  refiner_.reset(1u << kRefinerContextBits);
   primary_mask_ = static_cast<uint32_t>(tmpl.primary_contexts() - 1);
   primary_ = 0;
   interior_ = true;
