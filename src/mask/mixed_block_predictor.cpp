@@ -24,7 +24,7 @@ void MixedBlockPredictor::start_block(const MaskContextTemplate& tmpl, std::span
   // The secondary context: the neighbours and the face bit.
   std::fill(secondary_used_.begin(), secondary_used_.begin() + (ptrdiff_t{2} << tmpl.offsets.size()), uint8_t{0});
   mixer_ = LogisticMixer<4, 4>(kInitialWeights, kMixerRateShift);
-  refiner_.reset(1u << kRefinerContextBits);
+  refiner_.reset();
   primary_mask_ = static_cast<uint32_t>(tmpl.primary_contexts() - 1);
   primary_ = 0;
   interior_ = true;

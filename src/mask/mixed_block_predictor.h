@@ -99,7 +99,7 @@ class MixedBlockPredictor {
   std::array<SecondarySlot, size_t{2} << kMaskTemplateMax> secondary_;  // the neighbours and the face bit
   std::array<uint8_t, size_t{2} << kMaskTemplateMax> secondary_used_{};
   LogisticMixer<4, 4> mixer_;
-  ProbabilityRefiner refiner_;
+  ProbabilityRefiner<1u << kRefinerContextBits> refiner_;
   uint32_t primary_mask_ = 0;
   uint32_t primary_ = 0, secondary_ctx_ = 0;
   bool interior_ = true;

@@ -10,24 +10,26 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <vector>
+#include <array>
+#include <cstddef>
 
 #include "entropy/logistic_mixer.h"
 
 namespace cspz::detail {
 
+// kContexts contexts, held inline (no allocation: a predictor lives in caller scratch memory).
+template <uint32_t kContexts>
 class ProbabilityRefiner {
  public:
   static constexpr int kKnots = 33;
   static constexpr int kRateShift = 6;
 
-  // Resets `contexts` contexts to the identity map.
-  void reset(uint32_t contexts) {
-    knots_.resize(static_cast<size_t>(contexts) * kKnots);
+  // Resets every context to the identity map.
+  void reset() {
     for (size_t i = 0; i < knots_.size(); ++i) knots_[i] = squash16(static_cast<int32_t>(i % kKnots) * 256 - 4096);
   }
   // The refined P(1) (units of 2^-16, in [1, 65535]) of p1 in context `ctx`; remembers where for
-  // update(). REQUIRES: ctx below the contexts of the last reset; p1 in [1, 65535].
+  // update(). REQUIRES: reset() was called; ctx < kContexts; p1 in [1, 65535].
   uint32_t refine(uint32_t p1, uint32_t ctx) {
     const int32_t st = stretch16(p1) + 4096;  // 1 .. 8191
     index_ = ctx * kKnots + static_cast<uint32_t>(st >> 8);
@@ -42,7 +44,7 @@ class ProbabilityRefiner {
   }
 
  private:
-  std::vector<int32_t> knots_;
+  std::array<int32_t, size_t{kContexts} * kKnots> knots_;
   uint32_t index_ = 0;
   int32_t weight_ = 0;
 };

@@ -148,8 +148,8 @@ TEST(MaskContext, PriorCodesFollowTheCounts) {
 }
 
 TEST(MaskContext, RefinerStartsAsTheIdentityAndLearnsWhatFollows) {
-  ProbabilityRefiner r;
-  r.reset(2);
+  ProbabilityRefiner<2> r;
+  r.reset();
   // Fresh: knot i holds squash16 at logit (i - 16) * 256, and p is refined to the linear
   // interpolation at stretch16(p) between the two knots around it (computed here in doubles from
   // the logistic function; squash16's own knots are rounded and interpolated, so allow 16 units).
