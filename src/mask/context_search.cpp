@@ -1,6 +1,7 @@
 #include "mask/context_search.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <unordered_map>
 
@@ -72,12 +73,21 @@ std::vector<MaskOffset> mask_offset_candidates(int rank) {
   return out;
 }
 
+int mask_template_limit(int64_t block_voxels) {
+  return std::min(kMaskTemplateMax, static_cast<int>(std::bit_width(static_cast<uint64_t>(std::max<int64_t>(1, block_voxels)))) + 2);
+}
+
 MaskContextTemplate choose_mask_context_template(int rank, std::span<const MaskBlockSample> blocks,
                                                  int64_t max_sampled_voxels) {
   const std::vector<MaskOffset> pool = mask_offset_candidates(rank);
   const size_t words = (pool.size() + 63) / 64;
   int64_t total = 0;
-  for (const MaskBlockSample& b : blocks) total += static_cast<int64_t>(b.voxels.size());
+  int64_t largest = 1;
+  for (const MaskBlockSample& b : blocks) {
+    total += static_cast<int64_t>(b.voxels.size());
+    largest = std::max<int64_t>(largest, static_cast<int64_t>(b.voxels.size()));
+  }
+  const int max_offsets = mask_template_limit(largest);
   // The search costs about (sample size) x (pool size) per added offset: keep that bounded.
   const int64_t budget = std::max<int64_t>(20000, std::min<int64_t>(max_sampled_voxels, kSearchWork / static_cast<int64_t>(pool.size())));
   const int64_t step = std::max<int64_t>(1, (total + budget - 1) / budget);
@@ -124,7 +134,7 @@ MaskContextTemplate choose_mask_context_template(int rank, std::span<const MaskB
     return is_missing(i, j) ? sample[i].fallback : static_cast<uint32_t>((sample[i].neighbours[j / 64] >> (j % 64)) & 1u);
   };
   bool primary_done = false;
-  while (static_cast<int>(tmpl.offsets.size()) < kMaskTemplateMax) {
+  while (static_cast<int>(tmpl.offsets.size()) < max_offsets) {
     double best_bits = bits_now;
     int best_used = used_now;
     int best = -1;

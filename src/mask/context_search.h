@@ -6,9 +6,9 @@
 // later link's absolute angle, so such neighbours predict far better than axis neighbours. Starting from the empty template, each step adds the
 // candidate that most lowers the conditional entropy H(voxel | context) measured on a sample of
 // the mixed blocks' voxels (with the walk's block-local rule: a missing neighbour reads as the
-// first offset taken so far whose neighbour is not missing); it stops at kMaskTemplateMax offsets or when the saving, scaled to all mixed voxels,
+// first offset taken so far whose neighbour is not missing); it stops at mask_template_limit offsets or when the saving, scaled to all mixed voxels,
 // no longer pays for the prior bytes the larger context table adds: those offsets are the
-// primary context (at most kMaskPrimaryMax). The search then goes on up to kMaskTemplateMax
+// primary context (at most kMaskPrimaryMax). The search then goes on up to mask_template_limit
 // offsets in all (the secondary context, which stores no priors) while an offset's saving, scaled
 // to all mixed voxels, exceeds the 2 * rank + 3 bytes its text takes in the metadata. The
 // primary length is then settled by coding (MaskContextModel::train).
@@ -31,6 +31,13 @@ struct MaskBlockSample {
 
 // The candidate offsets for `rank`, in a fixed order.
 std::vector<MaskOffset> mask_offset_candidates(int rank);
+
+// The most offsets a template may take for mixed blocks of at most `block_voxels` voxels:
+// bit_width(block_voxels) + 2, at most kMaskTemplateMax. A block visits at most block_voxels of
+// the 2^(offsets + 1) secondary contexts and the models restart with every block, so a larger
+// table learns little more, while it costs the decoder its memory: 2^21 models (8 MB) at 20
+// offsets against 256 kB at the 15 that blocks of 4^6 voxels allow.
+int mask_template_limit(int64_t block_voxels);
 
 // REQUIRES: rank in 1..kMaxRank; every block's shape has that rank.
 MaskContextTemplate choose_mask_context_template(int rank, std::span<const MaskBlockSample> blocks,

@@ -97,7 +97,8 @@ class MixedBlockPredictor {
     AdaptiveBit bit;
   };
   std::array<SecondarySlot, size_t{2} << kMaskTemplateMax> secondary_;  // the neighbours and the face bit
-  std::array<uint8_t, size_t{2} << kMaskTemplateMax> secondary_used_{};
+  // Not initialised: start_block clears the 2^(offsets + 1) flags the section's template uses.
+  std::array<uint8_t, size_t{2} << kMaskTemplateMax> secondary_used_;
   LogisticMixer<4, 4> mixer_;
   ProbabilityRefiner<1u << kRefinerContextBits> refiner_;
   uint32_t primary_mask_ = 0;

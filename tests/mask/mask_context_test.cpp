@@ -169,6 +169,15 @@ TEST(MaskContext, RefinerStartsAsTheIdentityAndLearnsWhatFollows) {
   EXPECT_NEAR(static_cast<double>(r.refine(32768, 1)), 32768.0, 300.0);
 }
 
+TEST(MaskContext, TemplateLengthIsBoundedByTheBlockSize) {
+  // The limit: bit_width(voxels) + 2, at most kMaskTemplateMax (20).
+  EXPECT_EQ(mask_template_limit(1), 3);
+  EXPECT_EQ(mask_template_limit(4096), 15);  // 4^6: bit_width 13
+  EXPECT_EQ(mask_template_limit(4095), 14);
+  EXPECT_EQ(mask_template_limit(1'000'000), 20);  // bit_width 20, capped
+  EXPECT_EQ(mask_template_limit(6'859'000), 20);
+}
+
 TEST(MaskContext, Base64RoundTripsAndRejectsJunk) {
   std::mt19937 rng(2);
   for (size_t n = 0; n < 10; ++n) {
