@@ -130,7 +130,7 @@ class TreeWalk {
     }
     // The nodes one and two steps back along the axes before d that exist (a missing one adds
     // nothing to the sums below), and |prefix|_1.
-    int32_t near_nodes[kMaxRank], far_nodes[kMaxRank];
+    int32_t near_nodes[kMaxRank] = {}, far_nodes[kMaxRank] = {};
     int near_count = 0, far_count = 0;
     int64_t prefix_l1 = 0;
     for (int a = 0; a < d; ++a) {

@@ -26,7 +26,9 @@ class ProbabilityRefiner {
 
   // Resets every context to the identity map.
   void reset() {
-    for (size_t i = 0; i < knots_.size(); ++i) knots_[i] = squash16(static_cast<int32_t>(i % kKnots) * 256 - 4096);
+    std::array<int32_t, kKnots> identity;
+    for (int i = 0; i < kKnots; ++i) identity[static_cast<size_t>(i)] = squash16(i * 256 - 4096);
+    for (size_t c = 0; c < kContexts; ++c) std::copy(identity.begin(), identity.end(), knots_.begin() + static_cast<ptrdiff_t>(c * kKnots));
   }
   // The refined P(1) (units of 2^-16, in [1, 65535]) of p1 in context `ctx`; remembers where for
   // update(). REQUIRES: reset() was called; ctx < kContexts; p1 in [1, 65535].

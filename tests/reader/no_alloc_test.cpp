@@ -5,6 +5,7 @@
 #include <random>
 
 #include "alloc_counter.h"
+#include "../robot/test_scale.h"
 #include "cspz/reader.h"
 #include "dct_test_file.h"
 #include "reader/block_cache.h"
@@ -37,10 +38,13 @@ TEST(NoAllocation, AMillionCachePinsWithMissesAndEvictions) {
   EXPECT_GT(sum, 0u);
 }
 
-// A million mixed queries (nearest and linear values, free-ness, neighbourhoods) on an open
-// reader: the count of allocations they make. REQUIRES: the reader's budget makes them load and
-// evict blocks.
-uint64_t allocations_of_a_million_queries(const Reader& reader, const Grid& grid) {
+// A million mixed queries (a tenth of that under the sanitizers, CSPZ_TEST_SCALE=small), each
+// one of: nearest and linear values, free-ness, neighbourhoods.
+const int kQueries = test::scaled(1000000, 100000);
+
+// kQueries queries on an open reader: the count of allocations they make. REQUIRES: the
+// reader's budget makes them load and evict blocks.
+uint64_t allocations_of_the_queries(const Reader& reader, const Grid& grid) {
   std::mt19937_64 rng(6);
   std::vector<std::vector<double>> qs(4096, std::vector<double>(4));
   for (auto& q : qs) {
@@ -58,7 +62,7 @@ uint64_t allocations_of_a_million_queries(const Reader& reader, const Grid& grid
   double sum = 0;
   int failures = 0;
   const uint64_t before = g_allocations.load();
-  for (int i = 0; i < 1000000; ++i) {
+  for (int i = 0; i < kQueries; ++i) {
     const auto& q = qs[static_cast<size_t>(i) % qs.size()];
     float v = 0;
     bool free = false;
@@ -81,8 +85,8 @@ TEST(NoAllocation, AMillionReaderQueriesOnceOpen) {
   const auto bytes = test::pack(space, {3, 3, 3, 3}, {4, 2, 7, 5});
   // A budget of about half the blocks, so that queries keep loading and evicting.
   auto r = Reader::open_memory(bytes, {.cache_bytes = 40000}).value();
-  EXPECT_EQ(allocations_of_a_million_queries(*r, space.grid), 0u);
-  EXPECT_GT(r->stats().evictions, 1000u);
+  EXPECT_EQ(allocations_of_the_queries(*r, space.grid), 0u);
+  EXPECT_GT(r->stats().evictions, static_cast<uint64_t>(kQueries / 1000));
 }
 
 // The same on a DCT field (blocks loaded in sparse form, decoded in place by the cost rule,
@@ -96,11 +100,11 @@ TEST(NoAllocation, AMillionReaderQueriesOnADctFieldAndALosslessMask) {
   auto r = Reader::open_memory(bytes, {.cache_bytes = 16000}).value();
   ASSERT_EQ(r->container().metadata().section(Section::kField).codec, kDctCodecName);
   ASSERT_EQ(r->container().metadata().section(Section::kMask).codec, mask_codec_name(MaskScheme::kLossless));
-  EXPECT_EQ(allocations_of_a_million_queries(*r, space.grid), 0u);
+  EXPECT_EQ(allocations_of_the_queries(*r, space.grid), 0u);
   const ReaderStats stats = r->stats();
-  EXPECT_GT(stats.evictions, 1000u);
-  EXPECT_GT(stats.blocks_sparse, 1000u);   // field blocks loaded sparse, again and again
-  EXPECT_GT(stats.blocks_decoded, 1000u);  // field blocks decoded in place, mixed mask blocks
+  EXPECT_GT(stats.evictions, static_cast<uint64_t>(kQueries / 1000));
+  EXPECT_GT(stats.blocks_sparse, static_cast<uint64_t>(kQueries / 1000));   // field blocks loaded sparse, again and again
+  EXPECT_GT(stats.blocks_decoded, static_cast<uint64_t>(kQueries / 1000));  // field blocks decoded in place, mixed mask blocks
 }
 
 }  // namespace
