@@ -3,22 +3,17 @@
 // the mask the sampler produced (on its threads, over its own tiling) at every voxel.
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <random>
 #include <string>
 
 #include "../robot/default_inchworm.h"
+#include "../robot/test_scale.h"
 #include "cspz/mask.h"
 #include "cspz/robot.h"
 #include "cspz/sampler.h"
 
 namespace cspz {
 namespace {
-
-bool small_scale() {
-  const char* s = std::getenv("CSPZ_TEST_SCALE");
-  return s != nullptr && std::string(s) == "small";
-}
 
 // The URDF inchworm sampled with two worker threads (so that evaluators run side by side); the
 // space carries the robot's JSON as a file would.
@@ -61,7 +56,7 @@ TEST(MaskUrdfAnalytic, EqualsTheSampledMaskEverywhere) {
 }
 
 TEST(MaskUrdfAnalytic, FiveJointsAtRandomVoxels) {
-  if (small_scale()) GTEST_SKIP() << "sampling the 5-joint URDF space (2.5 million voxels through FCL) is too slow under sanitizers";
+  if (test::small_scale()) GTEST_SKIP() << "sampling the 5-joint URDF space (2.5 million voxels through FCL) is too slow under sanitizers";
   const SampledSpace sp = sample_urdf_inchworm(5);
   // Blocks of one voxel: each query evaluates exactly its configuration.
   const BlockTiling tiling = BlockTiling::make(sp.grid, std::vector<int64_t>{1}).value();

@@ -6,9 +6,12 @@
 
 namespace cspz::test {
 
-inline int scaled(int full, int small) {
+// Whether CSPZ_TEST_SCALE=small (the sanitizer build).
+inline bool small_scale() {
   const char* s = std::getenv("CSPZ_TEST_SCALE");
-  return s && std::strcmp(s, "small") == 0 ? small : full;
+  return s && std::strcmp(s, "small") == 0;
 }
+
+inline int scaled(int full, int small) { return small_scale() ? small : full; }
 
 }  // namespace cspz::test
