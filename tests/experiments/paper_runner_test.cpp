@@ -12,6 +12,7 @@
 #include <sstream>
 #include <zfp.h>
 
+#include "../robot/test_scale.h"
 #include "cspz/robot.h"
 #include "cspz/sampler.h"
 #include "csv_file.h"
@@ -24,11 +25,6 @@ namespace {
 
 using testing::CsvFile;
 using testing::read_csv_file;
-
-bool small_scale() {
-  const char* s = std::getenv("CSPZ_TEST_SCALE");
-  return s != nullptr && std::string(s) == "small";
-}
 
 InchwormParams inchworm_params(int joints) {
   InchwormParams p;
@@ -54,14 +50,14 @@ class PaperRunner : public ::testing::Test {
     PaperOptions o;
     o.out_dir = *dir_;
     o.table_joints = {3, 4};
-    o.samples_per_joint = small_scale() ? 10 : 19;
+    o.samples_per_joint = test::small_scale() ? 10 : 19;
     // The 4-joint table rows stream (analytic mask), the 3-joint ones do not.
     o.stream_above_voxels = o.samples_per_joint * o.samples_per_joint * o.samples_per_joint;
     o.zfp_joints = {3};
     o.entropy_joints = 4;
-    o.entropy_steps_deg = small_scale() ? std::vector<double>{30, 36} : std::vector<double>{15, 20, 30, 36};
+    o.entropy_steps_deg = test::small_scale() ? std::vector<double>{30, 36} : std::vector<double>{15, 20, 30, 36};
     o.roadmap_joints = 4;
-    o.anchors = small_scale() ? 6 : 15;
+    o.anchors = test::small_scale() ? 6 : 15;
     o.roadmap_seeds = {1, 2};
     options_ = new PaperOptions(o);
     status_ = new Status(run_paper_experiment(o, [](const std::string&) {}));

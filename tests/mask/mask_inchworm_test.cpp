@@ -6,17 +6,13 @@
 #include <random>
 #include <string>
 
+#include "../robot/test_scale.h"
 #include "cspz/mask.h"
 #include "cspz/robot.h"
 #include "cspz/sampler.h"
 
 namespace cspz {
 namespace {
-
-bool small_scale() {
-  const char* s = std::getenv("CSPZ_TEST_SCALE");
-  return s != nullptr && std::string(s) == "small";
-}
 
 struct Inchworm {
   std::unique_ptr<RobotModel> model;
@@ -68,12 +64,12 @@ void expect_conservative(const SampledSpace& sp, const MaskOptions& opt) {
 }
 
 TEST(MaskInchworm, ConservativeNeverCallsForbiddenFree) {
-  const int max_links = small_scale() ? 4 : 5;
+  const int max_links = test::small_scale() ? 4 : 5;
   for (int links = 3; links <= max_links; ++links) {
     SCOPED_TRACE(std::to_string(links) + " joints");
     const Inchworm w = sample_inchworm(links);
     // Under sanitizers only one tolerance: each encode searches its context template.
-    for (double tol : small_scale() ? std::vector<double>{0.05} : std::vector<double>{0.0, 0.05}) {
+    for (double tol : test::small_scale() ? std::vector<double>{0.05} : std::vector<double>{0.0, 0.05}) {
       MaskOptions opt;
       opt.scheme = MaskScheme::kConservative;
       opt.max_free_loss = tol;
@@ -90,7 +86,7 @@ TEST(MaskInchworm, ConservativeNeverCallsForbiddenFree) {
 }
 
 TEST(MaskInchworm, ConservativeSixJoints) {
-  if (small_scale()) GTEST_SKIP() << "the 6-joint mask (47 million voxels) is too slow under sanitizers";
+  if (test::small_scale()) GTEST_SKIP() << "the 6-joint mask (47 million voxels) is too slow under sanitizers";
   const Inchworm w = sample_inchworm(6);
   MaskOptions opt;
   opt.scheme = MaskScheme::kConservative;
@@ -119,7 +115,7 @@ TEST(MaskInchworm, AnalyticEqualsTheSampledMaskEverywhere) {
 }
 
 TEST(MaskInchworm, AnalyticSixJointsAtRandomVoxels) {
-  if (small_scale()) GTEST_SKIP() << "sampling the 6-joint space (47 million voxels) is too slow under sanitizers";
+  if (test::small_scale()) GTEST_SKIP() << "sampling the 6-joint space (47 million voxels) is too slow under sanitizers";
   const Inchworm w = sample_inchworm(6);
   // Blocks of one voxel: each query evaluates exactly its configuration.
   const BlockTiling tiling = BlockTiling::make(w.space.grid, std::vector<int64_t>{1}).value();
