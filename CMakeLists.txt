@@ -10,7 +10,17 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 
+# What to build. The core library is always built; doc/design.md says what each part holds.
+include(CMakeDependentOption)
+option(CSPZ_BUILD_ROBOTICS "Build cspz_robotics: robot models (URDF via urdfdom, KDL, FCL), sampler, planners (OMPL)" ON)
+cmake_dependent_option(CSPZ_BUILD_TOOLS "Build the cspz command-line tool and the paper's experiments" ON
+                       "CSPZ_BUILD_ROBOTICS" OFF)
+cmake_dependent_option(CSPZ_BUILD_TESTS "Build the tests (they run the command-line tool)" ${PROJECT_IS_TOP_LEVEL}
+                       "CSPZ_BUILD_TOOLS" OFF)
+cmake_dependent_option(CSPZ_BUILD_BENCH "Build the benchmarks and their peer compressors" ${PROJECT_IS_TOP_LEVEL}
+                       "CSPZ_BUILD_TOOLS" OFF)
 option(CSPZ_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
 if(CSPZ_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
@@ -21,41 +31,44 @@ set(CSPZ_VERSION "${PROJECT_VERSION}")
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 find_package(nlohmann_json REQUIRED)
-find_package(fmt REQUIRED)
-find_package(CLI11 REQUIRED)
-find_package(GTest REQUIRED)
 
-enable_testing()
+# The libraries: cspz (the core), cspz_c (the C API), cspz_robotics; src/CMakeLists.txt.
+add_subdirectory(src)
+include(cmake/install.cmake)
 
-# Every library module (src/<module>) adds its target to this interface library, so that the
-# tool and the tests link the whole of cspz without listing the modules.
-add_library(cspz_all INTERFACE)
+# Applications, outside the library: the tool, the paper's experiments, benchmarks and peers.
+if(CSPZ_BUILD_TOOLS OR CSPZ_BUILD_BENCH)
+  find_package(fmt REQUIRED)
+  find_package(CLI11 REQUIRED)
+  add_subdirectory(bench/peers)
+  add_subdirectory(experiments)
+  add_subdirectory(tools/cspz)
+  # Everything in-tree at once, for the tests and the benchmarks.
+  add_library(cspz_all INTERFACE)
+  target_link_libraries(cspz_all INTERFACE cspz cspz_c cspz_robotics cspz_experiments cspz_peers)
+endif()
 
-# cspz_add_test(NAME SOURCES... [LIBS ...]): a GoogleTest executable registered with CTest.
-function(cspz_add_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
-  add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE cspz_all GTest::gtest GTest::gtest_main ${T_LIBS})
-  target_compile_definitions(${name} PRIVATE CSPZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                             CSPZ_TOOL="$<TARGET_FILE:cspz>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
-endfunction()
-include(GoogleTest)
+if(CSPZ_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  enable_testing()
+  # cspz_add_test(NAME SOURCES... [LIBS ...]): a GoogleTest executable registered with CTest.
+  function(cspz_add_test name)
+    cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+    add_executable(${name} ${T_SOURCES})
+    target_link_libraries(${name} PRIVATE cspz_all GTest::gtest GTest::gtest_main ${T_LIBS})
+    target_compile_definitions(${name} PRIVATE CSPZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                               CSPZ_TOOL="$<TARGET_FILE:cspz_tool>")
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  endfunction()
+  file(GLOB cspz_test_dirs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/*/CMakeLists.txt)
+  foreach(m ${cspz_test_dirs})
+    get_filename_component(dir ${m} DIRECTORY)
+    add_subdirectory(${dir})
+  endforeach()
+  add_subdirectory(bench/peers/tests)
+endif()
 
-file(GLOB cspz_modules CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*/CMakeLists.txt)
-foreach(m ${cspz_modules})
-  get_filename_component(dir ${m} DIRECTORY)
-  add_subdirectory(${dir})
-endforeach()
-
-add_subdirectory(tools/cspz)
-
-file(GLOB cspz_test_dirs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/*/CMakeLists.txt)
-foreach(m ${cspz_test_dirs})
-  get_filename_component(dir ${m} DIRECTORY)
-  add_subdirectory(${dir})
-endforeach()
-
-if(EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)
+if(CSPZ_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

@@ -1,5 +1,5 @@
 // cspz's field codec against zfp (fixed accuracy, folded to at most 4-D, at the largest
-// tolerance that meets the same bound: src/peers/zfp_peer) on the same arrays in one run, plus
+// tolerance that meets the same bound: bench/peers/zfp_peer) on the same arrays in one run, plus
 // the range coder against zstd on the same quantised symbols and a table over block edges.
 // Prints markdown tables for BENCHMARKS.md ("## Field codec").
 //
@@ -176,7 +176,7 @@ void compare(const std::string& name, const SampledSpace& s, const std::vector<d
     run_cspz(s, e, {}, &c);
     // The same search as `cspz experiment paper`: the largest tolerance that meets e; decoding
     // timed as cspz's is, the best of two runs.
-    const Result<detail::ZfpResult> z = detail::zfp_to_max_error(s, e, /*decompress_runs=*/2);
+    const Result<peers::ZfpResult> z = peers::zfp_to_max_error(s, e, /*decompress_runs=*/2);
     if (!z.is_ok()) {
       std::fprintf(stderr, "zfp: %s\n", z.status().to_string().c_str());
       std::exit(1);

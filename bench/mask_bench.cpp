@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "cspz/mask.h"
+#include "mask/mask_section_decoder.h"
 #include "cspz/robot.h"
 #include "cspz/sampler.h"
 
@@ -80,7 +81,7 @@ struct DecodeSpeed {
 
 DecodeSpeed time_decode(const cspz::EncodedMask& enc, const cspz::SampledSpace& sp) {
   DecodeSpeed d;
-  auto dec = cspz::MaskSectionDecoder::make(enc.metadata, enc.tiling, sp.grid, sp.robot_json);
+  auto dec = cspz::detail::MaskSectionDecoder::from_text(enc.metadata, enc.tiling, sp.grid, sp.robot_json);
   if (!dec.is_ok()) return d;
   std::vector<uint8_t> out(static_cast<size_t>(enc.tiling.max_block_voxels()));
   int64_t voxels = 0;
@@ -131,7 +132,7 @@ int run(const cspz::RobotModel& model, const std::string& label, int64_t samples
     std::fprintf(stderr, "%s\n", sp.status().to_string().c_str());
     return 1;
   }
-  sp->robot_json = model.to_json().dump();
+  sp->robot_json = model.to_json();
   std::fprintf(stderr, "%s: sampled %lld voxels in %.1f s\n", label.c_str(), static_cast<long long>(grid->size()), seconds_since(t0));
 
   const std::vector<uint8_t> packed = bit_pack(sp->forbidden);
@@ -174,7 +175,7 @@ int run(const cspz::RobotModel& model, const std::string& label, int64_t samples
               "mixed-block decode %.1f Mvoxel/s, zstd decompress %.1f Mvoxel/s (ratio %.2f); class of a block %.1f ns\n",
               static_cast<long long>(lossless->tiling.block_count()), edges.c_str(),
               static_cast<long long>(speed.mixed_blocks), static_cast<long long>(speed.uniform_blocks),
-              static_cast<long long>(lossless->metadata.dump().size()), enc_s, speed.mixed_mvox_per_s, zstd_mvox,
+              static_cast<long long>(lossless->metadata.size()), enc_s, speed.mixed_mvox_per_s, zstd_mvox,
               speed.mixed_mvox_per_s / zstd_mvox, speed.class_ns_per_block);
 
   std::printf("\n| approximation | bytes | false-free | false-forbidden |\n|---|---:|---:|---:|\n");

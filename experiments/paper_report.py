@@ -1,5 +1,5 @@
 """The paper experiment's plots and report: reads the CSV files `cspz experiment paper` wrote
-into DIR (src/experiments/sections.h lists their columns) and writes PNGs and DIR/report.md.
+into DIR (experiments/sections.h lists their columns) and writes PNGs and DIR/report.md.
 
 Usage: paper_report.py DIR
 A section whose CSV is absent is reported as missing, with the reason sections.json gives.

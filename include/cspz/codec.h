@@ -61,9 +61,23 @@ class FieldDecoder {
   }
 };
 
+// What a mask block holds, readable without decoding it.
+enum class MaskBlockClass : uint8_t { kAllFree = 0, kAllForbidden = 1, kMixed = 2 };
+
+// What a mask codec whose blocks say cheaply whether they are uniform offers a reader: a block
+// known to be all free or all forbidden is never decoded.
+class MaskBlockClassifier {
+ public:
+  virtual ~MaskBlockClassifier() = default;
+  // The class of block `block` from its stored bytes. Corruption when the bytes are bad.
+  virtual Result<MaskBlockClass> block_class(int64_t block, std::span<const uint8_t> bytes) const = 0;
+};
+
 class MaskDecoder {
  public:
   virtual ~MaskDecoder() = default;
+  // The codec's block classifier, or nullptr when it has none.
+  virtual const MaskBlockClassifier* classifier() const { return nullptr; }
   // As FieldDecoder::decode_block; writes 1 for a forbidden voxel, 0 for a free one.
   virtual Status decode_block(int64_t block, std::span<const uint8_t> bytes, std::span<uint8_t> out) const = 0;
 

@@ -146,9 +146,8 @@ class StreamingFieldCompressor {
   // Waits for every block; an error when a block is missing.
   Result<CompressResult> finish();
 
-  class Impl;
-
  private:
+  class Impl;
   explicit StreamingFieldCompressor(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };

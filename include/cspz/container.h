@@ -8,7 +8,6 @@
 #include <array>
 #include <cstdint>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <span>
 #include <string>
 #include <string_view>
@@ -32,7 +31,7 @@ struct SectionLayout {
   std::string codec;                         // the codec's name, e.g. "raw"
   uint32_t codec_id = 0;                     // per section; 0 is never a valid id
   std::vector<int64_t> block_edge;           // one edge per axis
-  nlohmann::json params = nlohmann::json::object();  // the codec's own parameters
+  std::string params = "{}";                 // the codec's own parameters: a JSON object's text
 };
 
 // What the metadata section holds.
@@ -54,6 +53,10 @@ struct ContainerMetadata {
   // The tiling of a section. REQUIRES: the metadata passed from_json or ContainerWriter::commit.
   Result<BlockTiling> tiling(Section s) const;
 };
+
+// The grid's axes as the metadata writes them, JSON text:
+// [{"min_deg": -90.0, "max_deg": 90.0, "samples": 19}, ...].
+std::string axes_json(const Grid& grid);
 
 // One block's place in the file.
 struct BlockEntry {

@@ -38,10 +38,6 @@ const char* fill_method_names();
 // An invalid-argument error naming the choices when `name` is none of them.
 Result<FillMethod> parse_fill_method(std::string_view name);
 
-namespace detail {
-struct FillBuffers;
-}
-
 // Buffers that fill_forbidden reuses from call to call, so that filling block after block
 // allocates only when a block is larger than any before it. One scratch per thread.
 class FillScratch {
@@ -59,11 +55,12 @@ class FillScratch {
   // range of the block's free values; 0 when that range is 0 or after the other methods.
   double last_relative_residual() const;
 
-  // The buffers themselves (src/fill/fill_buffers.h), for the fills and their tests.
-  detail::FillBuffers& buffers() { return *buffers_; }
+  // The buffers themselves, defined inside the library for the fills and their tests.
+  struct Buffers;
+  Buffers& buffers() { return *buffers_; }
 
  private:
-  std::unique_ptr<detail::FillBuffers> buffers_;
+  std::unique_ptr<Buffers> buffers_;
 };
 
 // A (bi)harmonic solve stops when max |r_v| / A_vv (above) is at most this fraction of the

@@ -1,8 +1,8 @@
 // A whole .cspz map file: the field through the block DCT codec (compressor.h), the mask through
 // a mask scheme (mask.h), and the metadata that names both (doc/format.md). Made from a space in
-// memory, or from a robot sampled block by block straight into the streaming compressor (the
-// mask is then analytic: readers rerun the robot's collision check), so that a 7-joint space
-// never has to sit in memory whole. `cspz compress` and the paper experiment both write this way.
+// memory, or from a stream of blocks (the field through StreamingFieldCompressor, then
+// commit_streamed_map), so that a 7-joint space never has to sit in memory whole. `cspz
+// compress` and the paper experiment both write this way.
 #pragma once
 
 #include <cstdint>
@@ -11,8 +11,6 @@
 #include "cspz/container.h"
 #include "cspz/field.h"
 #include "cspz/mask.h"
-#include "cspz/robot.h"
-#include "cspz/sampler.h"
 #include "cspz/status.h"
 
 namespace cspz {
@@ -35,10 +33,11 @@ Result<MapSummary> write_map(const SampledSpace& space, const CompressOptions& f
 Result<MapSummary> write_map(const SampledSpace& space, const CompressOptions& field, const EncodedMask& mask,
                              ContainerWriter& writer);
 
-// Samples `model` on `grid` (sampling.field, sampling.threads, sampling.progress) into the
-// streaming field compressor (field.threads workers), stores an analytic mask, and commits.
-// REQUIRES: validate_options(grid, field) is ok; field.rate is not kTargetBytes (one pass).
-Result<MapSummary> write_sampled_map(const RobotModel& model, const Grid& grid, const SampleOptions& sampling,
-                                     const CompressOptions& field, ContainerWriter& writer);
+// Commits a file whose field blocks a StreamingFieldCompressor already wrote to `writer` (its
+// result is `field`), with the mask `mask`, of a space with `forbidden_voxels` forbidden
+// voxels. write_sampled_map (cspz/sampler.h) streams a robot's space this way.
+Result<MapSummary> commit_streamed_map(const Grid& grid, const FieldInfo& info, const std::string& robot_json,
+                                       CompressResult field, const EncodedMask& mask, int64_t forbidden_voxels,
+                                       ContainerWriter& writer);
 
 }  // namespace cspz

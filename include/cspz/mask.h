@@ -2,8 +2,9 @@
 //
 // A mask section has its own block tiling (its edge chosen for access speed, independent of the
 // field's). The encoder turns a SampledSpace's mask into one byte string per block plus a JSON
-// metadata object for the section; a MaskSectionDecoder built from that metadata (and the
-// tiling) decodes any one block from that block's bytes alone. Schemes (doc/mask.md):
+// metadata object for the section; a decoder built from that metadata (and the tiling) decodes
+// any one block from that block's bytes alone; readers reach it through the
+// codec registry (cspz/codec.h). Schemes (doc/mask.md):
 //   lossless      exact; per block all-free / all-forbidden / mixed, mixed blocks coded with an
 //                 adaptive binary range coder, each voxel predicted by mixing three models of
 //                 its n-D context (chosen per section) and refining the mix;
@@ -11,7 +12,8 @@
 //                 or a tolerance on the fraction of free space lost;
 //   hull          the paper's scheme: a few convex hulls of sampled forbidden voxels (qhull),
 //                 refined by a genetic algorithm; errs both ways; the metadata holds the hulls;
-//   analytic      no mask bytes: the reader reruns the robot model's collision check.
+//   analytic      no mask bytes: the reader reruns the robot model's collision check (through
+//                 the ForbiddenOracle of cspz/forbidden_oracle.h, which cspz_robotics provides).
 #pragma once
 
 #include <cstdint>
@@ -20,8 +22,6 @@
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "cspz/codec.h"
 #include "cspz/field.h"
@@ -62,9 +62,6 @@ struct MaskOptions {
 // a region read more: a read decodes every block it touches.
 std::vector<int64_t> default_mask_block_edge(const Grid& grid);
 
-// What a block holds, readable from its first byte without decoding (mask_block_class).
-enum class MaskBlockClass : uint8_t { kAllFree = 0, kAllForbidden = 1, kMixed = 2 };
-
 // How a decoded mask differs from the true one (all counts are voxels).
 struct MaskErrors {
   int64_t free_voxels = 0;       // free in the true mask
@@ -81,7 +78,7 @@ struct MaskErrors {
 struct EncodedMask {
   MaskScheme scheme = MaskScheme::kLossless;
   BlockTiling tiling;
-  nlohmann::json metadata;                   // the section's metadata; holds "scheme"
+  std::string metadata;                      // the section's metadata, compact JSON; names "scheme"
   std::vector<std::vector<uint8_t>> blocks;  // one per block of `tiling`; none for "analytic"
   MaskErrors errors;                         // measured by the encoder against the input
 
@@ -102,21 +99,5 @@ Result<EncodedMask> encode_mask(const SampledSpace& space, const MaskOptions& op
 Result<EncodedMask> encode_analytic_mask(const Grid& grid, std::string_view robot_json);
 
 std::string_view mask_codec_name(MaskScheme scheme);
-
-// Reads one mask section. Safe to share between threads: decode_block keeps no state.
-class MaskSectionDecoder : public MaskDecoder {
- public:
-  // `grid` and `robot_json` are the file's (analytic rebuilds the robot from robot_json).
-  // Corruption or unsupported when the metadata is malformed or from a newer codec.
-  static Result<std::unique_ptr<MaskSectionDecoder>> make(const nlohmann::json& metadata, const BlockTiling& tiling,
-                                                          const Grid& grid, std::string_view robot_json);
-
-  virtual MaskScheme scheme() const = 0;
-  // The block's class without decoding it (analytic: always kMixed).
-  virtual Result<MaskBlockClass> block_class(int64_t block, std::span<const uint8_t> bytes) const = 0;
-  // Writes the block's voxels into `out` (C order over the block's shape, 1 = forbidden).
-  // REQUIRES: out.size() >= tiling.block_voxels(block). Corruption when the bytes are bad.
-  Status decode_block(int64_t block, std::span<const uint8_t> bytes, std::span<uint8_t> out) const override = 0;
-};
 
 }  // namespace cspz

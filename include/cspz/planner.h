@@ -177,7 +177,7 @@ struct ClimbingTask {
 // The default task for a space sampled from the built-in inchworm, whose model and scene are
 // `robot_json` (as stored with the space): the foot from the model's forward kinematics, the
 // truss face from the scene, contact_band = two capsule radii, and obstacle_top_y = the highest
-// top of the scene's boxes. An error (naming --from/--to) for another robot, or a scene
+// top of the scene's boxes. kInvalidArgument for another robot, or a scene
 // without a truss or a box.
 Result<ClimbingTask> default_climbing_task(const SpaceView& space, const std::string& robot_json);
 

@@ -45,10 +45,10 @@ class RawWriter {
   // Closes the file and renames it into place. Destroying an uncommitted writer removes it.
   Status commit();
 
-  struct Impl;
-  explicit RawWriter(std::unique_ptr<Impl> impl);
 
  private:
+  struct Impl;
+  explicit RawWriter(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };
 
@@ -69,10 +69,10 @@ class RawReader {
   // REQUIRES: both spans hold box.voxels() entries.
   Status read_box(const IndexBox& box, std::span<float> field, std::span<uint8_t> forbidden);
 
+ private:
   struct Impl;
   explicit RawReader(std::unique_ptr<Impl> impl);
-
- private:
+  static Result<std::unique_ptr<Impl>> open_impl(const std::string& path);
   std::unique_ptr<Impl> impl_;
 };
 

@@ -86,10 +86,6 @@ struct Region {
   std::vector<uint8_t> forbidden;  // 1 = forbidden, 0 = free
 };
 
-namespace detail {
-class SectionCaches;
-}
-
 class Reader final : public SpaceView {
  public:
   // Maps a file (kNotFound, kInvalidArgument for a directory, kCorruption for a damaged or
@@ -140,13 +136,14 @@ class Reader final : public SpaceView {
   // The bytes the cache holds decoded blocks in (the budget rounded to whole blocks).
   size_t cache_bytes() const;
 
-  Reader(std::unique_ptr<ContainerReader> container, ReaderOptions options,
-         std::unique_ptr<detail::SectionCaches> caches);
 
  private:
+  struct Caches;  // the field and mask block caches
+  Reader(std::unique_ptr<ContainerReader> container, ReaderOptions options, std::unique_ptr<Caches> caches);
+
   std::unique_ptr<ContainerReader> container_;
   ReaderOptions options_;
-  std::unique_ptr<detail::SectionCaches> caches_;
+  std::unique_ptr<Caches> caches_;
 };
 
 }  // namespace cspz

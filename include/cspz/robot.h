@@ -10,7 +10,6 @@
 #include <array>
 #include <cstdint>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <span>
 #include <string>
 #include <string_view>
@@ -53,6 +52,8 @@ class ConfigEvaluator {
                               std::span<uint8_t> forbidden) = 0;
 };
 
+struct InchwormParams;
+
 class RobotModel {
  public:
   virtual ~RobotModel() = default;
@@ -60,8 +61,14 @@ class RobotModel {
   // One axis per joint over the joint's range, `samples` samples each (REQUIRES: samples >= 2).
   virtual std::vector<Axis> default_axes(int64_t samples) const = 0;
   virtual std::unique_ptr<ConfigEvaluator> make_evaluator(FieldKind kind) const = 0;
-  // The model and its scene; robot_from_json(to_json()) rebuilds an equal model.
-  virtual nlohmann::json to_json() const = 0;
+  // The model and its scene as compact JSON text; robot_from_json(to_json()) rebuilds an equal
+  // model.
+  virtual std::string to_json() const = 0;
+  // The obstacles the model is checked against.
+  virtual const Scene& scene() const = 0;
+  // The built-in inchworm's parameters (the default climbing task needs its kinematics), or
+  // nullptr for any other model.
+  virtual const InchwormParams* inchworm_params() const { return nullptr; }
 
   // Conveniences that build an evaluator per call (planners that query often keep one).
   // REQUIRES: q_deg.size() == dof().
@@ -70,8 +77,14 @@ class RobotModel {
   bool is_forbidden(std::span<const double> q_deg) const;
 };
 
-// Rebuilds a model from its to_json() form ("model": "inchworm" or "urdf").
-Result<std::unique_ptr<RobotModel>> robot_from_json(const nlohmann::json& j);
+// Rebuilds a model from its to_json() form ("model": "inchworm" or "urdf"). kInvalidArgument
+// when the text is not JSON or does not describe a model.
+Result<std::unique_ptr<RobotModel>> robot_from_json(std::string_view json_text);
+
+// Installs the robot models' ForbiddenOracle (cspz/forbidden_oracle.h), so that files whose mask
+// is analytic can be read and written. Idempotent and thread-safe; a program that links
+// cspz_robotics and reads such files calls it once (the robot factories below call it too).
+void install_robot_models();
 
 // ---- The inchworm climber (DESIGN.md §3) ----
 

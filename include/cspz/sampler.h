@@ -10,8 +10,11 @@
 #include <functional>
 #include <span>
 
+#include "cspz/compressor.h"
+#include "cspz/container.h"
 #include "cspz/field.h"
 #include "cspz/grid.h"
+#include "cspz/map_file.h"
 #include "cspz/robot.h"
 #include "cspz/status.h"
 
@@ -46,5 +49,11 @@ Result<SampledSpace> sample_in_memory(const RobotModel& model, const Grid& grid,
 // `target_voxels` voxels each (contiguous runs of the C-order array, long runs of the last
 // joints for the models to reuse work along).
 BlockTiling sampling_tiling(const Grid& grid, int64_t target_voxels = int64_t{1} << 18);
+
+// Samples `model` on `grid` (sampling.field, sampling.threads, sampling.progress) into the
+// streaming field compressor (field.threads workers), stores an analytic mask, and commits.
+// REQUIRES: validate_options(grid, field) is ok; field.rate is not kTargetBytes (one pass).
+Result<MapSummary> write_sampled_map(const RobotModel& model, const Grid& grid, const SampleOptions& sampling,
+                                     const CompressOptions& field, ContainerWriter& writer);
 
 }  // namespace cspz

@@ -7,9 +7,9 @@
 // doc/scene.md specifies the JSON form.
 #pragma once
 
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "cspz/status.h"
@@ -32,9 +32,11 @@ struct Scene {
 
   // DESIGN.md §3: truss x < 0, one box x in [0, 0.08], y in [0.20, 0.24].
   static Scene default_scene();
-  // Reads the JSON form; unknown keys, non-finite numbers and empty boxes are errors.
-  static Result<Scene> from_json(const nlohmann::json& j);
-  nlohmann::json to_json() const;
+  // Reads the JSON form (text); malformed JSON, unknown keys, non-finite numbers and empty
+  // boxes are errors.
+  static Result<Scene> from_json(std::string_view json_text);
+  // The JSON form as compact text.
+  std::string to_json() const;
 
   bool operator==(const Scene&) const = default;
 };

@@ -30,28 +30,28 @@ int resolved_threads(int threads) {
 Status validate_options(const Grid& grid, const CompressOptions& o) {
   const double v = o.rate.value;
   if (!(v > 0.0) || !std::isfinite(v)) {
-    return Status::invalid_argument("the rate control value must be a positive number, got " + std::to_string(v));
+    return Status::invalid_argument("CompressOptions::rate: the value must be a positive number, got " + std::to_string(v));
   }
   if (o.rate.mode == RateMode::kTargetBytes && (v < 1.0 || v != std::floor(v))) {
-    return Status::invalid_argument("--target-bytes must be a whole number of bytes >= 1");
+    return Status::invalid_argument("CompressOptions::rate: target bytes must be a whole number of bytes >= 1");
   }
   const size_t n = o.block_edge.size();
   if (n != 0 && n != 1 && n != static_cast<size_t>(grid.rank())) {
-    return Status::invalid_argument("--block needs 1 or " + std::to_string(grid.rank()) + " edges, got " + std::to_string(n));
+    return Status::invalid_argument("CompressOptions::block_edge needs 1 or " + std::to_string(grid.rank()) + " edges, got " + std::to_string(n));
   }
   for (size_t i = 0; i < n; ++i) {
     for (int a = 0; a < grid.rank(); ++a) {
       if (n != 1 && static_cast<size_t>(a) != i) continue;
       const int64_t e = o.block_edge[i];
       if (e < 1 || e > grid.axis(a).samples) {
-        return Status::invalid_argument("block edge " + std::to_string(e) + " on axis " + std::to_string(a) +
+        return Status::invalid_argument("CompressOptions::block_edge " + std::to_string(e) + " on axis " + std::to_string(a) +
                                         " outside [1, " + std::to_string(grid.axis(a).samples) + "]");
       }
     }
   }
-  if (!(o.dead_zone >= 0.5 && o.dead_zone <= 4.0)) return Status::invalid_argument("dead zone outside [0.5, 4]");
-  if (!(o.slope >= 0.0 && o.slope <= 1e6)) return Status::invalid_argument("quantiser slope outside [0, 1e6]");
-  if (o.threads < 0) return Status::invalid_argument("threads must be >= 0");
+  if (!(o.dead_zone >= 0.5 && o.dead_zone <= 4.0)) return Status::invalid_argument("CompressOptions::dead_zone outside [0.5, 4]");
+  if (!(o.slope >= 0.0 && o.slope <= 1e6)) return Status::invalid_argument("CompressOptions::slope outside [0, 1e6]");
+  if (o.threads < 0) return Status::invalid_argument("CompressOptions::threads must be >= 0");
   return Status::ok();
 }
 
@@ -65,9 +65,10 @@ Result<BlockTiling> tiling_for(const Grid& grid, const CompressOptions& o) {
   return BlockTiling::make(grid, edge);
 }
 
-class StreamingFieldCompressor::Impl {
+// The block compressor behind StreamingFieldCompressor, also run directly by compress_field.
+class FieldBlockStream {
  public:
-  Impl(const Grid& grid, BlockTiling tiling, const CompressOptions& options, BlockSink& sink,
+  FieldBlockStream(const Grid& grid, BlockTiling tiling, const CompressOptions& options, BlockSink& sink,
        std::optional<double> fixed_normalisation, double fixed_step)
       : tiling_(std::move(tiling)),
         options_(options),
@@ -145,6 +146,11 @@ class StreamingFieldCompressor::Impl {
   detail::BlockPipeline pipeline_;  // last: its workers stop before the members above go
 };
 
+class StreamingFieldCompressor::Impl final : public FieldBlockStream {
+ public:
+  using FieldBlockStream::FieldBlockStream;
+};
+
 StreamingFieldCompressor::StreamingFieldCompressor(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 StreamingFieldCompressor::~StreamingFieldCompressor() = default;
 
@@ -153,7 +159,7 @@ Result<std::unique_ptr<StreamingFieldCompressor>> StreamingFieldCompressor::make
                                                                                  BlockSink& sink) {
   CSPZ_RETURN_IF_ERROR(validate_options(grid, options));
   if (options.rate.mode == RateMode::kTargetBytes) {
-    return Status::invalid_argument("--target-bytes needs the whole field in memory (a raw file), not a stream");
+    return Status::invalid_argument("CompressOptions::rate: target bytes needs the whole field in memory (a raw file), not a stream");
   }
   CSPZ_ASSIGN_OR_RETURN(BlockTiling tiling, tiling_for(grid, options));
   return std::unique_ptr<StreamingFieldCompressor>(new StreamingFieldCompressor(
@@ -175,7 +181,7 @@ namespace {
 Result<CompressResult> compress_pass(const SampledSpace& space, const BlockTiling& tiling,
                                      const CompressOptions& options, double normalisation, double fixed_step,
                                      BlockSink& sink) {
-  StreamingFieldCompressor::Impl impl(space.grid, tiling, options, sink, normalisation, fixed_step);
+  FieldBlockStream impl(space.grid, tiling, options, sink, normalisation, fixed_step);
   std::vector<float> values;
   std::vector<uint8_t> forbidden;
   for (int64_t b = 0; b < tiling.block_count(); ++b) {
@@ -212,7 +218,7 @@ Result<double> step_for_target(const SampledSpace& space, const BlockTiling& til
   double hi = scale * 1e12;
   CSPZ_ASSIGN_OR_RETURN(int64_t smallest, bytes_at(hi));
   if (static_cast<double>(smallest) > target) {
-    return Status::invalid_argument("--target-bytes " + std::to_string(static_cast<int64_t>(target)) +
+    return Status::invalid_argument("CompressOptions::rate: target bytes " + std::to_string(static_cast<int64_t>(target)) +
                                     " is below the smallest encoding of this field (" + std::to_string(smallest) +
                                     " bytes of blocks)");
   }

@@ -184,7 +184,7 @@ Status DctFieldDecoder::evaluate(int64_t block, std::span<const uint8_t> bytes, 
 
 Result<std::unique_ptr<FieldDecoder>> make_dct_field_decoder(const DecoderContext& ctx) {
   const SectionLayout& layout = ctx.metadata.section(ctx.section);
-  CSPZ_ASSIGN_OR_RETURN(FieldCodecParams params, FieldCodecParams::from_json(layout.params.dump()));
+  CSPZ_ASSIGN_OR_RETURN(FieldCodecParams params, FieldCodecParams::from_json(layout.params));
   if (ctx.tiling.rank() < 1) return Status::corruption("dct field section: empty tiling");
   return std::unique_ptr<FieldDecoder>(std::make_unique<DctFieldDecoder>(params, ctx.tiling));
 }

@@ -19,9 +19,12 @@ Result<std::string> ContainerMetadata::to_json() const {
   json sections_json = json::object();
   for (Section s : kSections) {
     const SectionLayout& l = section(s);
+    json params = l.params.empty() ? json::object() : json::parse(l.params, nullptr, /*allow_exceptions=*/false);
+    if (!params.is_object()) {
+      return Status::invalid_argument(std::string("the ") + section_name(s) + " section's params are not a JSON object");
+    }
     sections_json[section_name(s)] = {
-        {"codec", l.codec}, {"codec_id", l.codec_id}, {"block_edge", l.block_edge},
-        {"params", l.params.is_null() ? json::object() : l.params}};
+        {"codec", l.codec}, {"codec_id", l.codec_id}, {"block_edge", l.block_edge}, {"params", std::move(params)}};
   }
   const json j = {{"format_version", kFormatVersion},
                   {"tool_version", tool_version},
@@ -78,13 +81,15 @@ Result<ContainerMetadata> ContainerMetadata::from_json(std::string_view text) {
     auto t = m.tiling(s);
     if (!t.is_ok()) return Status::corruption("metadata " + path + ": " + t.status().message());
     CSPZ_ASSIGN_OR_RETURN(const json* params, section_fields.object("params"));
-    l.params = *params;
+    l.params = params->dump();
   }
 
   CSPZ_ASSIGN_OR_RETURN(const json* robot, top.member("robot"));
   if (!robot->is_null()) m.robot_json = robot->dump();
   return m;
 }
+
+std::string axes_json(const Grid& grid) { return detail::axes_to_json(grid).dump(); }
 
 Result<BlockTiling> ContainerMetadata::tiling(Section s) const { return BlockTiling::make(grid, section(s).block_edge); }
 

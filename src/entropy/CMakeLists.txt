@@ -1,5 +1,3 @@
 # cspz_entropy: the adaptive binary range coder shared by the field and mask codecs, and the
 # logistic mixer of the mask codec.
-add_library(cspz_entropy STATIC binary_range_coder.cpp)
-target_link_libraries(cspz_entropy PUBLIC cspz_core)
-target_link_libraries(cspz_all INTERFACE cspz_entropy)
+cspz_module(cspz_entropy SOURCES binary_range_coder.cpp PUBLIC cspz_core)

@@ -32,7 +32,7 @@ Result<FillMethod> parse_fill_method(std::string_view name) {
                                   fill_method_names() + ")");
 }
 
-FillScratch::FillScratch() : buffers_(std::make_unique<detail::FillBuffers>()) {}
+FillScratch::FillScratch() : buffers_(std::make_unique<Buffers>()) {}
 FillScratch::~FillScratch() = default;
 FillScratch::FillScratch(FillScratch&&) noexcept = default;
 FillScratch& FillScratch::operator=(FillScratch&&) noexcept = default;

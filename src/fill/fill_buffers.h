@@ -8,12 +8,12 @@
 #include "cspz/fill.h"
 #include "fill/block_stencil.h"
 
-namespace cspz::detail {
+namespace cspz {
 
 // Invariant: every vector only grows (resize, never shrink), so a scratch that has seen a block
 // of a given size fills further blocks of at most that size without allocating.
-struct FillBuffers {
-  BlockStencil stencil;
+struct FillScratch::Buffers {
+  detail::BlockStencil stencil;
   std::vector<int32_t> label;     // per voxel: region stamp (mean) or pass number (neighbour)
   std::vector<int32_t> queue;     // voxels in breadth-first order
   std::vector<float> direction;   // per voxel: the CG search direction (0 at free voxels)
@@ -26,6 +26,10 @@ struct FillBuffers {
   double last_relative_residual = 0.0;
 };
 
+namespace detail {
+
+using FillBuffers = FillScratch::Buffers;
+
 // The fills proper. REQUIRES (besides fill_forbidden's): buffers.stencil is reset to the
 // block's shape; the block has at least one free and one forbidden voxel.
 void fill_mean(std::span<float> values, std::span<const uint8_t> forbidden, FillBuffers& buffers);
@@ -35,4 +39,5 @@ int64_t fill_neighbour(std::span<float> values, std::span<const uint8_t> forbidd
 void fill_harmonic(std::span<float> values, std::span<const uint8_t> forbidden, FillBuffers& buffers);
 void fill_biharmonic(std::span<float> values, std::span<const uint8_t> forbidden, FillBuffers& buffers);
 
-}  // namespace cspz::detail
+}  // namespace detail
+}  // namespace cspz

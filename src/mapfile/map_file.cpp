@@ -1,6 +1,5 @@
 #include "cspz/map_file.h"
 
-#include <nlohmann/json.hpp>
 #include <utility>
 
 namespace cspz {
@@ -32,7 +31,7 @@ Status commit_map(const Grid& grid, const FieldInfo& info, const std::string& ro
   f.codec = kDctCodecName;
   CSPZ_ASSIGN_OR_RETURN(f.codec_id, codec_id_of(Section::kField, kDctCodecName));
   f.block_edge.assign(r.tiling.edge().begin(), r.tiling.edge().begin() + grid.rank());
-  f.params = nlohmann::json::parse(r.params.to_json());
+  f.params = r.params.to_json();
   CSPZ_ASSIGN_OR_RETURN(m.section(Section::kMask), mask_layout(enc, grid.rank()));
   return writer.commit(m);
 }
@@ -47,20 +46,6 @@ MapSummary summary_of(CompressResult field, const EncodedMask& enc, int64_t forb
   s.forbidden_voxels = forbidden_voxels;
   return s;
 }
-
-// Feeds the sampler's blocks to the field compressor and counts forbidden voxels.
-class StreamToCompressor final : public BlockConsumer {
- public:
-  explicit StreamToCompressor(StreamingFieldCompressor& c) : compressor_(c) {}
-  Status consume(int64_t block, const IndexBox&, std::span<const float> field, std::span<const uint8_t> forbidden) override {
-    for (const uint8_t f : forbidden) forbidden_voxels += f;
-    return compressor_.consume(block, field, forbidden);
-  }
-  int64_t forbidden_voxels = 0;
-
- private:
-  StreamingFieldCompressor& compressor_;
-};
 
 }  // namespace
 
@@ -80,18 +65,11 @@ Result<MapSummary> write_map(const SampledSpace& space, const CompressOptions& f
   return summary_of(std::move(r), enc, forbidden);
 }
 
-Result<MapSummary> write_sampled_map(const RobotModel& model, const Grid& grid, const SampleOptions& sampling,
-                                     const CompressOptions& field, ContainerWriter& writer) {
-  const std::string robot_json = model.to_json().dump();
-  FieldSectionSink sink(writer);
-  CSPZ_ASSIGN_OR_RETURN(auto compressor, StreamingFieldCompressor::make(grid, field, sink));
-  StreamToCompressor consumer(*compressor);
-  CSPZ_RETURN_IF_ERROR(sample_space(model, grid, compressor->tiling(), sampling, consumer));
-  CSPZ_ASSIGN_OR_RETURN(CompressResult r, compressor->finish());
-  CSPZ_ASSIGN_OR_RETURN(const EncodedMask enc, encode_analytic_mask(grid, robot_json));
-  CSPZ_RETURN_IF_ERROR(
-      commit_map(grid, field_info_for(sampling.field), robot_json, r, enc, consumer.forbidden_voxels, writer));
-  return summary_of(std::move(r), enc, consumer.forbidden_voxels);
+Result<MapSummary> commit_streamed_map(const Grid& grid, const FieldInfo& info, const std::string& robot_json,
+                                       CompressResult field, const EncodedMask& mask, int64_t forbidden_voxels,
+                                       ContainerWriter& writer) {
+  CSPZ_RETURN_IF_ERROR(commit_map(grid, info, robot_json, field, mask, forbidden_voxels, writer));
+  return summary_of(std::move(field), mask, forbidden_voxels);
 }
 
 }  // namespace cspz

@@ -1,9 +1,8 @@
 #include "mask/analytic_mask_scheme.h"
 
 #include <string>
-#include <vector>
 
-#include "cspz/robot.h"
+#include "cspz/forbidden_oracle.h"
 
 namespace cspz::detail {
 
@@ -11,22 +10,20 @@ namespace {
 
 constexpr int kCodecVersion = 1;
 
-Result<std::unique_ptr<RobotModel>> robot_for(const Grid& grid, std::string_view robot_json) {
+Result<std::unique_ptr<ForbiddenOracle>> oracle_for(const Grid& grid, std::string_view robot_json) {
   if (robot_json.empty()) return Status::invalid_argument("the analytic mask needs the robot model, and the space has none");
-  const nlohmann::json j = nlohmann::json::parse(robot_json, nullptr, /*allow_exceptions=*/false);
-  if (j.is_discarded()) return Status::corruption("the robot description is not JSON");
-  CSPZ_ASSIGN_OR_RETURN(auto robot, robot_from_json(j));
-  if (robot->dof() != grid.rank()) {
-    return Status::invalid_argument("the robot has " + std::to_string(robot->dof()) + " joints but the grid " +
-                                    std::to_string(grid.rank()) + " axes");
+  const ForbiddenOracleFactory factory = forbidden_oracle_factory();
+  if (factory == nullptr) {
+    return Status::unsupported("the analytic mask reruns the robot model, and this program has no robot models "
+                               "(cspz_robotics' install_robot_models())");
   }
-  return robot;
+  return factory(grid, robot_json);
 }
 
 class AnalyticMaskDecoder final : public MaskSectionDecoder {
  public:
-  AnalyticMaskDecoder(std::unique_ptr<RobotModel> robot, Grid grid, BlockTiling tiling)
-      : robot_(std::move(robot)), grid_(std::move(grid)), tiling_(std::move(tiling)) {}
+  AnalyticMaskDecoder(std::unique_ptr<ForbiddenOracle> oracle, int rank, BlockTiling tiling)
+      : oracle_(std::move(oracle)), rank_(rank), tiling_(std::move(tiling)) {}
 
   MaskScheme scheme() const override { return MaskScheme::kAnalytic; }
 
@@ -38,28 +35,25 @@ class AnalyticMaskDecoder final : public MaskSectionDecoder {
   Status decode_block(int64_t block, std::span<const uint8_t>, std::span<uint8_t> out) const override {
     if (block < 0 || block >= tiling_.block_count()) return Status::invalid_argument("mask block " + std::to_string(block) + " does not exist");
     const IndexBox box = tiling_.block_box(block);
-    const auto n = static_cast<size_t>(box.voxels(grid_.rank()));
+    const auto n = static_cast<size_t>(box.voxels(rank_));
     if (out.size() < n) return Status::invalid_argument("mask block output holds fewer voxels than the block");
-    std::vector<float> field(n);
-    // The weight kind does not change the collision check; tau1 is the cheapest.
-    auto evaluator = robot_->make_evaluator(FieldKind::kTau1);
-    return evaluator->evaluate_box(grid_, box, field, out.first(n)).with_context("analytic mask block " + std::to_string(block));
+    return oracle_->forbidden_box(box, out.first(n)).with_context("analytic mask block " + std::to_string(block));
   }
 
  private:
-  std::unique_ptr<RobotModel> robot_;
-  Grid grid_;
+  std::unique_ptr<ForbiddenOracle> oracle_;
+  int rank_;
   BlockTiling tiling_;
 };
 
 }  // namespace
 
 Result<EncodedMask> encode_analytic_mask(const Grid& grid, std::string_view robot_json, const BlockTiling& tiling) {
-  CSPZ_RETURN_IF_ERROR(robot_for(grid, robot_json).status());
+  CSPZ_RETURN_IF_ERROR(oracle_for(grid, robot_json).status());
   EncodedMask enc;
   enc.scheme = MaskScheme::kAnalytic;
   enc.tiling = tiling;
-  enc.metadata = {{"scheme", "analytic"}, {"codec_version", kCodecVersion}};
+  enc.metadata = nlohmann::json{{"scheme", "analytic"}, {"codec_version", kCodecVersion}}.dump();
   return enc;
 }
 
@@ -70,8 +64,8 @@ Result<std::unique_ptr<MaskSectionDecoder>> make_analytic_mask_decoder(const nlo
                                " is not supported (this build reads 1)");
   }
   if (grid.shape() != tiling.grid_shape()) return Status::corruption("analytic mask tiling does not tile the file's grid");
-  CSPZ_ASSIGN_OR_RETURN(auto robot, robot_for(grid, robot_json));
-  return std::unique_ptr<MaskSectionDecoder>(std::make_unique<AnalyticMaskDecoder>(std::move(robot), grid, tiling));
+  CSPZ_ASSIGN_OR_RETURN(auto oracle, oracle_for(grid, robot_json));
+  return std::unique_ptr<MaskSectionDecoder>(std::make_unique<AnalyticMaskDecoder>(std::move(oracle), grid.rank(), tiling));
 }
 
 }  // namespace cspz::detail

@@ -205,8 +205,11 @@ Result<EncodedMask> encode_coded_mask(const SampledSpace& space, const BlockTili
     CSPZ_RETURN_IF_ERROR(choose_levels(options, free_voxels, fixed_bytes, choices, &pick));
     for (size_t i = 0; i < choices.size(); ++i) enc.blocks[static_cast<size_t>(choice_block[i])] = std::move(choices[i][pick[i]].bytes);
   }
-  enc.metadata = {{"scheme", std::string(mask_scheme_name(options.scheme))}, {"codec_version", kCodecVersion}, {"rank", rank},
-                  {"context", model.to_json()}};
+  enc.metadata = nlohmann::json{{"scheme", std::string(mask_scheme_name(options.scheme))},
+                                {"codec_version", kCodecVersion},
+                                {"rank", rank},
+                                {"context", model.to_json()}}
+                     .dump();
   return enc;
 }
 

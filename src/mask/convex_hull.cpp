@@ -4,10 +4,6 @@
 #include <cstdio>
 #include <string>
 
-extern "C" {
-#include <libqhull_r/qhull_ra.h>
-}
-
 namespace cspz::detail {
 
 namespace {
@@ -27,27 +23,7 @@ Result<ConvexHull> ConvexHull::of(int dim, std::span<const double> points) {
     std::sort(h.vertices_.begin(), h.vertices_.end());
     return h;
   }
-  std::vector<double> coords(points.begin(), points.end());  // qhull wants a mutable array
-  qhT qh_storage;
-  qhT* qh = &qh_storage;
-  FILE* null_err = std::fopen("/dev/null", "w");
-  qh_zero(qh, null_err);
-  char options[] = "qhull Qt";
-  const int exit_code = qh_new_qhull(qh, dim, count, coords.data(), False, options, nullptr, null_err);
-  if (exit_code == 0) {
-    facetT* facet;
-    FORALLfacets {
-      for (int a = 0; a < dim; ++a) h.planes_.push_back(facet->normal[a]);
-      h.planes_.push_back(facet->offset);
-    }
-    vertexT* vertex;
-    FORALLvertices h.vertices_.push_back(qh_pointid(qh, vertex->point));
-  }
-  qh_freeqhull(qh, !qh_ALL);
-  int cur_long = 0, tot_long = 0;
-  qh_memfreeshort(qh, &cur_long, &tot_long);
-  if (null_err != nullptr) std::fclose(null_err);
-  if (exit_code != 0 || h.planes_.empty()) return Status::invalid_argument("qhull found no " + std::to_string(dim) + "-D hull (flat points)");
+  CSPZ_RETURN_IF_ERROR(facets_of(dim, points, &h.planes_, &h.vertices_));
   std::sort(h.vertices_.begin(), h.vertices_.end());
   return h;
 }

@@ -1,4 +1,4 @@
-// A convex hull in n-D (qhull, libqhull_r) as the half-spaces of its facets, for the hull
+// A convex hull in n-D (through qhull, libqhull_r) as the half-spaces of its facets, for the hull
 // mask scheme.
 #pragma once
 
@@ -35,5 +35,10 @@ class ConvexHull {
   std::vector<double> planes_;  // per facet: outward normal (dim), offset; inside: n.x + off <= 0
   std::vector<int> vertices_;
 };
+
+// The facets of the hull of `points` (dim >= 2) as planes (per facet: outward normal, offset)
+// and the indices of its vertices in any order: qhull's work (convex_hull_qhull.cpp), or
+// kUnsupported in a build without qhull (convex_hull_unavailable.cpp).
+Status facets_of(int dim, std::span<const double> points, std::vector<double>* planes, std::vector<int>* vertices);
 
 }  // namespace cspz::detail

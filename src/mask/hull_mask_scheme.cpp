@@ -257,14 +257,15 @@ Result<EncodedMask> encode_hull_mask(const SampledSpace& space, const BlockTilin
     }
     hulls.push_back(base64_encode(bytes));
   }
-  enc.metadata = {{"scheme", "hull"},
-                  {"codec_version", kCodecVersion},
-                  {"rank", rank},
-                  {"hulls", std::move(hulls)},
-                  {"samples", options.samples},
-                  {"population", options.population},
-                  {"generations", options.generations},
-                  {"seed", options.seed}};
+  const nlohmann::json metadata = {{"scheme", "hull"},
+                                   {"codec_version", kCodecVersion},
+                                   {"rank", rank},
+                                   {"hulls", std::move(hulls)},
+                                   {"samples", options.samples},
+                                   {"population", options.population},
+                                   {"generations", options.generations},
+                                   {"seed", options.seed}};
+  enc.metadata = metadata.dump();
   for (int64_t b = 0; b < tiling.block_count(); ++b) enc.blocks.push_back({static_cast<uint8_t>(classify_block(best, tiling.block_box(b), rank))});
 
   // Errors: exact on small grids, else on a random sample of voxels (the fractions then are
@@ -272,7 +273,7 @@ Result<EncodedMask> encode_hull_mask(const SampledSpace& space, const BlockTilin
   MaskErrors& e = enc.errors;
   const bool exact = grid.size() <= kExactErrorVoxels;
   const int64_t n = exact ? grid.size() : kErrorSampleVoxels;
-  auto dec = make_hull_mask_decoder(enc.metadata, tiling);
+  auto dec = make_hull_mask_decoder(metadata, tiling);
   if (!dec) return dec.status();
   double x[kMaxRank];
   for (int64_t i = 0; i < n; ++i) {

@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "cspz/mask.h"
+#include "mask/mask_section_decoder.h"
 
 namespace cspz::detail {
 

@@ -5,6 +5,7 @@
 #include "cspz/mask.h"
 #include "mask/analytic_mask_scheme.h"
 #include "mask/coded_mask_scheme.h"
+#include "mask/mask_section_decoder.h"
 #include "mask/hull_mask_scheme.h"
 
 namespace cspz {
@@ -18,14 +19,14 @@ constexpr int64_t kDefaultBlockVoxels = int64_t{12} << 20;
 Result<BlockTiling> mask_tiling(const Grid& grid, const MaskOptions& options) {
   const std::vector<int64_t> edge = options.block_edge.empty() ? default_mask_block_edge(grid) : options.block_edge;
   if (edge.size() != 1 && edge.size() != static_cast<size_t>(grid.rank())) {
-    return Status::invalid_argument("mask block edge needs 1 or " + std::to_string(grid.rank()) + " values, got " +
+    return Status::invalid_argument("MaskOptions::block_edge needs 1 or " + std::to_string(grid.rank()) + " values, got " +
                                     std::to_string(edge.size()));
   }
   // An edge larger than an axis makes that axis one block.
   std::vector<int64_t> clamped(static_cast<size_t>(grid.rank()));
   for (int a = 0; a < grid.rank(); ++a) {
     const int64_t e = edge.size() == 1 ? edge[0] : edge[static_cast<size_t>(a)];
-    if (e < 1) return Status::invalid_argument("mask block edge must be at least 1");
+    if (e < 1) return Status::invalid_argument("MaskOptions::block_edge must be at least 1");
     clamped[static_cast<size_t>(a)] = std::min(e, grid.axis(a).samples);
   }
   return BlockTiling::make(grid, clamped);
@@ -37,7 +38,7 @@ Status measure_errors(const SampledSpace& space, EncodedMask* enc) {
   e = MaskErrors{};
   e.forbidden_voxels = std::count(space.forbidden.begin(), space.forbidden.end(), uint8_t{1});
   e.free_voxels = static_cast<int64_t>(space.forbidden.size()) - e.forbidden_voxels;
-  CSPZ_ASSIGN_OR_RETURN(auto decoder, MaskSectionDecoder::make(enc->metadata, enc->tiling, space.grid, space.robot_json));
+  CSPZ_ASSIGN_OR_RETURN(auto decoder, detail::MaskSectionDecoder::from_text(enc->metadata, enc->tiling, space.grid, space.robot_json));
   std::vector<uint8_t> truth(static_cast<size_t>(enc->tiling.max_block_voxels()));
   std::vector<uint8_t> decoded(truth.size());
   const std::vector<uint8_t> none;
@@ -119,7 +120,7 @@ int64_t EncodedMask::block_bytes() const {
   return n;
 }
 
-int64_t EncodedMask::total_bytes() const { return block_bytes() + static_cast<int64_t>(metadata.dump().size()); }
+int64_t EncodedMask::total_bytes() const { return block_bytes() + static_cast<int64_t>(metadata.size()); }
 
 Result<EncodedMask> encode_analytic_mask(const Grid& grid, std::string_view robot_json) {
   CSPZ_ASSIGN_OR_RETURN(const BlockTiling tiling, mask_tiling(grid, MaskOptions{}));
@@ -128,9 +129,9 @@ Result<EncodedMask> encode_analytic_mask(const Grid& grid, std::string_view robo
 
 Result<EncodedMask> encode_mask(const SampledSpace& space, const MaskOptions& options) {
   CSPZ_RETURN_IF_ERROR(space.validate());
-  if (options.budget_bytes < 0) return Status::invalid_argument("mask budget must not be negative");
+  if (options.budget_bytes < 0) return Status::invalid_argument("MaskOptions::budget_bytes must not be negative");
   if (!(options.max_free_loss >= 0.0 && options.max_free_loss <= 1.0)) {
-    return Status::invalid_argument("mask tolerance (fraction of free space lost) must lie in [0, 1]");
+    return Status::invalid_argument("MaskOptions::max_free_loss (fraction of free space lost) must lie in [0, 1]");
   }
   CSPZ_ASSIGN_OR_RETURN(const BlockTiling tiling, mask_tiling(space.grid, options));
   Result<EncodedMask> enc = Status::internal("mask scheme not dispatched");
@@ -152,6 +153,8 @@ Result<EncodedMask> encode_mask(const SampledSpace& space, const MaskOptions& op
   return enc;
 }
 
+namespace detail {
+
 Result<std::unique_ptr<MaskSectionDecoder>> MaskSectionDecoder::make(const nlohmann::json& metadata, const BlockTiling& tiling,
                                                                      const Grid& grid, std::string_view robot_json) {
   if (!metadata.is_object() || !metadata.contains("scheme") || !metadata["scheme"].is_string()) {
@@ -161,11 +164,20 @@ Result<std::unique_ptr<MaskSectionDecoder>> MaskSectionDecoder::make(const nlohm
   if (!scheme) return Status::unsupported("mask section: " + scheme.status().message());
   switch (*scheme) {
     case MaskScheme::kLossless:
-    case MaskScheme::kConservative: return detail::make_coded_mask_decoder(*scheme, metadata, tiling);
-    case MaskScheme::kAnalytic: return detail::make_analytic_mask_decoder(metadata, tiling, grid, robot_json);
-    case MaskScheme::kHull: return detail::make_hull_mask_decoder(metadata, tiling);
+    case MaskScheme::kConservative: return make_coded_mask_decoder(*scheme, metadata, tiling);
+    case MaskScheme::kAnalytic: return make_analytic_mask_decoder(metadata, tiling, grid, robot_json);
+    case MaskScheme::kHull: return make_hull_mask_decoder(metadata, tiling);
   }
   return Status::internal("mask scheme not dispatched");
 }
+
+Result<std::unique_ptr<MaskSectionDecoder>> MaskSectionDecoder::from_text(std::string_view metadata, const BlockTiling& tiling,
+                                                                          const Grid& grid, std::string_view robot_json) {
+  const nlohmann::json j = nlohmann::json::parse(metadata, nullptr, /*allow_exceptions=*/false);
+  if (j.is_discarded()) return Status::corruption("mask metadata is not JSON");
+  return make(j, tiling, grid, robot_json);
+}
+
+}  // namespace detail
 
 }  // namespace cspz

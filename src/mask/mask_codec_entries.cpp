@@ -3,6 +3,7 @@
 #include <string>
 
 #include "cspz/mask.h"
+#include "mask/mask_section_decoder.h"
 
 namespace cspz::detail {
 
@@ -10,7 +11,7 @@ namespace {
 
 // The section's params must name the scheme its codec name promises.
 Result<std::unique_ptr<MaskDecoder>> make_for(MaskScheme scheme, const DecoderContext& ctx) {
-  const nlohmann::json& params = ctx.metadata.section(ctx.section).params;
+  const nlohmann::json params = nlohmann::json::parse(ctx.metadata.section(ctx.section).params, nullptr, /*allow_exceptions=*/false);
   if (!params.is_object() || !params.contains("scheme") || params["scheme"] != mask_scheme_name(scheme)) {
     return Status::corruption(std::string(mask_codec_name(scheme)) + " section params do not name scheme '" +
                               std::string(mask_scheme_name(scheme)) + "'");

@@ -8,26 +8,25 @@
 #include "cspz/planner.h"
 #include "cspz/robot.h"
 #include "robot/inchworm_chain.h"
-#include "robot/inchworm_model.h"
 
 namespace cspz {
 
 Result<ClimbingTask> default_climbing_task(const SpaceView& space, const std::string& robot_json) {
-  const std::string give_ends = "; give --from and --to";
-  if (robot_json.empty()) return Status::invalid_argument("the space names no robot, so there is no default task" + give_ends);
-  const nlohmann::json j = nlohmann::json::parse(robot_json, nullptr, false);
-  if (j.is_discarded()) return Status::invalid_argument("the space's robot description is not JSON" + give_ends);
-  CSPZ_ASSIGN_OR_RETURN(const std::unique_ptr<RobotModel> model, robot_from_json(j));
-  const auto* inchworm = dynamic_cast<const detail::InchwormModel*>(model.get());
-  if (inchworm == nullptr) return Status::invalid_argument("the default task is the inchworm's climbing step" + give_ends);
-  const InchwormParams& params = inchworm->params();
-  const Scene& scene = inchworm->scene();
+  if (robot_json.empty()) return Status::invalid_argument("the space names no robot, so there is no default task");
+  if (nlohmann::json::parse(robot_json, nullptr, false).is_discarded()) {
+    return Status::invalid_argument("the space's robot description is not JSON");
+  }
+  CSPZ_ASSIGN_OR_RETURN(const std::unique_ptr<RobotModel> model, robot_from_json(robot_json));
+  const InchwormParams* inchworm = model->inchworm_params();
+  if (inchworm == nullptr) return Status::invalid_argument("the default task is the inchworm's climbing step");
+  const InchwormParams& params = *inchworm;
+  const Scene& scene = model->scene();
   if (params.links != space.grid().rank()) {
     return Status::invalid_argument("the robot has " + std::to_string(params.links) + " joints, the space " +
                                     std::to_string(space.grid().rank()));
   }
   if (!scene.truss_x || scene.boxes.empty()) {
-    return Status::invalid_argument("the default task needs a truss and an obstacle box in the scene" + give_ends);
+    return Status::invalid_argument("the default task needs a truss and an obstacle box in the scene");
   }
   ClimbingScene climbing;
   climbing.truss_face_x = *scene.truss_x;

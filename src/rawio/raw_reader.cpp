@@ -73,7 +73,17 @@ Result<std::string> optional_string(hid_t root, const char* name, std::string fa
   return detail::read_string_attribute(root, name);
 }
 
-Result<std::unique_ptr<RawReader::Impl>> open_impl(const std::string& path) {
+// HDF5's conversion callback: a value outside the memory type's range stops the read and
+// sets *flag (the default would clip it); other exceptions keep HDF5's default handling.
+H5T_conv_ret_t abort_on_range_exception(H5T_conv_except_t kind, hid_t, hid_t, void*, void*, void* flag) {
+  if (kind != H5T_CONV_EXCEPT_RANGE_HI && kind != H5T_CONV_EXCEPT_RANGE_LOW) return H5T_CONV_UNHANDLED;
+  *static_cast<bool*>(flag) = true;
+  return H5T_CONV_ABORT;
+}
+
+}  // namespace
+
+Result<std::unique_ptr<RawReader::Impl>> RawReader::open_impl(const std::string& path) {
   CSPZ_RETURN_IF_ERROR(detail::check_input_file(path));
   if (H5Fis_hdf5(path.c_str()) <= 0) return Status::invalid_argument("not an HDF5 file");
   auto impl = std::make_unique<RawReader::Impl>();
@@ -100,16 +110,6 @@ Result<std::unique_ptr<RawReader::Impl>> open_impl(const std::string& path) {
   return impl;
 }
 
-// HDF5's conversion callback: a value outside the memory type's range stops the read and
-// sets *flag (the default would clip it); other exceptions keep HDF5's default handling.
-H5T_conv_ret_t abort_on_range_exception(H5T_conv_except_t kind, hid_t, hid_t, void*, void*, void* flag) {
-  if (kind != H5T_CONV_EXCEPT_RANGE_HI && kind != H5T_CONV_EXCEPT_RANGE_LOW) return H5T_CONV_UNHANDLED;
-  *static_cast<bool*>(flag) = true;
-  return H5T_CONV_ABORT;
-}
-
-}  // namespace
-
 Result<std::unique_ptr<RawReader>> RawReader::open(const std::string& path) {
   detail::silence_hdf5_errors();
   auto impl = open_impl(path);
@@ -118,7 +118,7 @@ Result<std::unique_ptr<RawReader>> RawReader::open(const std::string& path) {
     // messages from check_input_file already start with the path
     return st.message().rfind(path, 0) == 0 ? st : st.with_context(path);
   }
-  return std::make_unique<RawReader>(std::move(impl).value());
+  return std::unique_ptr<RawReader>(new RawReader(std::move(impl).value()));
 }
 
 Status RawReader::read_box(const IndexBox& box, std::span<float> field, std::span<uint8_t> forbidden) {

@@ -101,7 +101,7 @@ Result<std::unique_ptr<RawWriter>> RawWriter::create(const std::string& path, co
   CSPZ_RETURN_IF_ERROR(detail::write_string_attribute(f, "field_name", info.name));
   CSPZ_RETURN_IF_ERROR(detail::write_string_attribute(f, "field_unit", info.unit));
   if (!robot_json.empty()) CSPZ_RETURN_IF_ERROR(detail::write_string_attribute(f, "robot", robot_json));
-  return std::make_unique<RawWriter>(std::move(impl));
+  return std::unique_ptr<RawWriter>(new RawWriter(std::move(impl)));
 }
 
 Status RawWriter::write_box(const IndexBox& box, std::span<const float> field, std::span<const uint8_t> forbidden) {

@@ -12,8 +12,11 @@ namespace cspz {
 using detail::BlockCache;
 using detail::locate_voxel;
 
-Reader::Reader(std::unique_ptr<ContainerReader> container, ReaderOptions options,
-               std::unique_ptr<detail::SectionCaches> caches)
+struct Reader::Caches {
+  std::unique_ptr<detail::SectionCaches> sections;
+};
+
+Reader::Reader(std::unique_ptr<ContainerReader> container, ReaderOptions options, std::unique_ptr<Caches> caches)
     : container_(std::move(container)), options_(options), caches_(std::move(caches)) {}
 
 Reader::~Reader() = default;
@@ -36,7 +39,8 @@ Result<std::unique_ptr<Reader>> Reader::open(std::shared_ptr<RandomAccessFile> f
   CSPZ_ASSIGN_OR_RETURN(auto container, ContainerReader::open(std::move(file)));
   CSPZ_ASSIGN_OR_RETURN(auto caches, detail::SectionCaches::make(*container, options.cache_bytes, options.sparse_evaluation,
                                                                   options.decode_scratches, memory));
-  return std::make_unique<Reader>(std::move(container), options, std::move(caches));
+  return std::unique_ptr<Reader>(
+      new Reader(std::move(container), options, std::make_unique<Caches>(Caches{std::move(caches)})));
 }
 
 size_t Reader::cache_memory_bytes(const ContainerReader& container, const ReaderOptions& options) {
@@ -47,9 +51,9 @@ size_t Reader::cache_memory_bytes(const ContainerReader& container, const Reader
 const Grid& Reader::grid() const { return container_->metadata().grid; }
 
 Status Reader::value_at(const Coord& voxel, float* value) const {
-  const auto spot = locate_voxel(caches_->field_tiling(), voxel);
+  const auto spot = locate_voxel(caches_->sections->field_tiling(), voxel);
   detail::FieldPin pin;
-  CSPZ_RETURN_IF_ERROR(caches_->pin_field(spot.block, 1, &pin));
+  CSPZ_RETURN_IF_ERROR(caches_->sections->pin_field(spot.block, 1, &pin));
   *value = pin.value(spot, voxel);
   return Status::ok();
 }
@@ -76,7 +80,7 @@ Status forbidden_at(const detail::SectionCaches& caches, const detail::BlockSpot
 Status Reader::is_free_at(const Coord& voxel, bool* free) const {
   BlockCache::Pin pin;
   bool forbidden = false;
-  CSPZ_RETURN_IF_ERROR(forbidden_at(*caches_, locate_voxel(caches_->mask_tiling(), voxel), &pin, &forbidden));
+  CSPZ_RETURN_IF_ERROR(forbidden_at(*caches_->sections, locate_voxel(caches_->sections->mask_tiling(), voxel), &pin, &forbidden));
   *free = !forbidden;
   return Status::ok();
 }
@@ -154,7 +158,7 @@ Status Reader::value(std::span<const double> deg, Interpolation interpolation, f
     BlockCache::Pin pin;
     for (unsigned c = 0; c < corners; ++c) {
       bool forbidden = false;
-      CSPZ_RETURN_IF_ERROR(forbidden_at(*caches_, locate_voxel(caches_->mask_tiling(), cell.corner(c)), &pin, &forbidden));
+      CSPZ_RETURN_IF_ERROR(forbidden_at(*caches_->sections, locate_voxel(caches_->sections->mask_tiling(), cell.corner(c)), &pin, &forbidden));
       if (!forbidden) free_corner[c / 64] |= uint64_t{1} << (c % 64);
     }
   }
@@ -165,8 +169,8 @@ Status Reader::value(std::span<const double> deg, Interpolation interpolation, f
     for (unsigned c = 0; c < corners; ++c) {
       if (((free_corner[c / 64] >> (c % 64)) & 1) == 0) continue;
       const Coord corner = cell.corner(c);
-      const auto spot = locate_voxel(caches_->field_tiling(), corner);
-      CSPZ_RETURN_IF_ERROR(caches_->pin_field(spot.block, 1, &pin));
+      const auto spot = locate_voxel(caches_->sections->field_tiling(), corner);
+      CSPZ_RETURN_IF_ERROR(caches_->sections->pin_field(spot.block, 1, &pin));
       const double w = cell.weight(c);
       sum += w * static_cast<double>(pin.value(spot, corner));
       weights += w;
@@ -210,22 +214,22 @@ Status Reader::read_box(const IndexBox& box, std::span<float> field, std::span<u
   const int rank = grid().rank();
   {
     detail::FieldPin pin;
-    CSPZ_RETURN_IF_ERROR(detail::for_each_block_in_box(caches_->field_tiling(), box, [&](int64_t b) {
-      const IndexBox block_box = caches_->field_tiling().block_box(b);
-      return caches_->copy_field_part(b, intersection(rank, box, block_box), block_box, box, field.data(), &pin);
+    CSPZ_RETURN_IF_ERROR(detail::for_each_block_in_box(caches_->sections->field_tiling(), box, [&](int64_t b) {
+      const IndexBox block_box = caches_->sections->field_tiling().block_box(b);
+      return caches_->sections->copy_field_part(b, intersection(rank, box, block_box), block_box, box, field.data(), &pin);
     }));
   }
   BlockCache::Pin pin;
-  return detail::for_each_block_in_box(caches_->mask_tiling(), box, [&](int64_t b) {
-    const IndexBox block_box = caches_->mask_tiling().block_box(b);
+  return detail::for_each_block_in_box(caches_->sections->mask_tiling(), box, [&](int64_t b) {
+    const IndexBox block_box = caches_->sections->mask_tiling().block_box(b);
     const IndexBox part = intersection(rank, box, block_box);
     int uniform = -1;
-    CSPZ_RETURN_IF_ERROR(caches_->mask_uniform(b, &uniform));
+    CSPZ_RETURN_IF_ERROR(caches_->sections->mask_uniform(b, &uniform));
     if (uniform >= 0) {
       detail::fill_block_part(rank, part, box, static_cast<uint8_t>(uniform), forbidden.data());
       return Status::ok();
     }
-    CSPZ_RETURN_IF_ERROR(caches_->pin_mask(b, &pin));
+    CSPZ_RETURN_IF_ERROR(caches_->sections->pin_mask(b, &pin));
     detail::copy_block_part(rank, part, block_box, pin.data(), box, forbidden.data());
     return Status::ok();
   });
@@ -261,11 +265,11 @@ Status Reader::neighbourhood(std::span<const double> deg, int64_t radius, Region
 }
 
 ReaderStats Reader::stats() const {
-  const auto f = caches_->field_stats(), m = caches_->mask_stats();
-  const uint64_t sparse = caches_->sparse_loads();
-  return {f.loads + m.loads - sparse, sparse, f.hits + m.hits, f.evictions + m.evictions, caches_->bytes_read()};
+  const auto f = caches_->sections->field_stats(), m = caches_->sections->mask_stats();
+  const uint64_t sparse = caches_->sections->sparse_loads();
+  return {f.loads + m.loads - sparse, sparse, f.hits + m.hits, f.evictions + m.evictions, caches_->sections->bytes_read()};
 }
 
-size_t Reader::cache_bytes() const { return caches_->cache_bytes(); }
+size_t Reader::cache_bytes() const { return caches_->sections->cache_bytes(); }
 
 }  // namespace cspz

@@ -76,7 +76,7 @@ SectionCaches::SectionCaches(const ContainerReader& container, std::unique_ptr<F
       field_decoder_(std::move(field)),
       mask_decoder_(std::move(mask)),
       sparse_(sparse ? field_decoder_->sparse_form() : nullptr),
-      mask_classifier_(dynamic_cast<const MaskSectionDecoder*>(mask_decoder_.get())),
+      mask_classifier_(mask_decoder_->classifier()),
       mask_class_(static_cast<size_t>(mask_tiling().block_count()), memory) {
   const CacheLayout l = layout_of(container, sparse_ != nullptr, budget_bytes);
   sparse_only_ = l.sparse_only;

@@ -107,7 +107,7 @@ class SectionCaches {
   std::unique_ptr<FieldDecoder> field_decoder_;
   std::unique_ptr<MaskDecoder> mask_decoder_;
   const SparseFieldForm* sparse_;               // the field codec's, or nullptr
-  const MaskSectionDecoder* mask_classifier_;   // the mask codec, when it tells uniform blocks
+  const MaskBlockClassifier* mask_classifier_;   // the mask codec, when it tells uniform blocks
   bool sparse_only_ = false;  // field slots smaller than a decoded block: every block stays sparse
   std::unique_ptr<BlockCache> field_cache_;
   std::unique_ptr<BlockCache> mask_cache_;

@@ -6,6 +6,7 @@
 #include "robot/box_walk.h"
 #include "robot/inchworm_chain.h"
 #include "container/json_fields.h"
+#include "robot/scene_json.h"
 #include "robot/sample_table.h"
 
 namespace cspz {
@@ -82,8 +83,8 @@ std::unique_ptr<ConfigEvaluator> InchwormModel::make_evaluator(FieldKind kind) c
   return std::make_unique<InchwormEvaluator>(params_, scene_, kind);
 }
 
-nlohmann::json InchwormModel::to_json() const {
-  return {{"model", "inchworm"},
+std::string InchwormModel::to_json() const {
+  return nlohmann::json{{"model", "inchworm"},
           {"links", params_.links},
           {"link_length", params_.link_length},
           {"radius", params_.radius},
@@ -94,7 +95,8 @@ nlohmann::json InchwormModel::to_json() const {
           {"gravity", params_.gravity},
           {"joint_min_deg", params_.joint_min_deg},
           {"joint_max_deg", params_.joint_max_deg},
-          {"scene", scene_.to_json()}};
+          {"scene", scene_to_json(scene_)}}
+      .dump();
 }
 
 Result<std::unique_ptr<RobotModel>> inchworm_from_json(const nlohmann::json& j) {
@@ -113,7 +115,7 @@ Result<std::unique_ptr<RobotModel>> inchworm_from_json(const nlohmann::json& j) 
   f.ignore("model");
   Scene scene = Scene::default_scene();
   if (j.contains("scene")) {
-    CSPZ_ASSIGN_OR_RETURN(scene, Scene::from_json(j.at("scene")));
+    CSPZ_ASSIGN_OR_RETURN(scene, scene_from_json(j.at("scene")));
     f.ignore("scene");
   }
   CSPZ_RETURN_IF_ERROR(f.finish());
@@ -124,6 +126,7 @@ Result<std::unique_ptr<RobotModel>> inchworm_from_json(const nlohmann::json& j) 
 
 Result<std::unique_ptr<RobotModel>> make_inchworm(const InchwormParams& params, const Scene& scene) {
   CSPZ_RETURN_IF_ERROR(params.validate());
+  install_robot_models();
   return std::unique_ptr<RobotModel>(std::make_unique<detail::InchwormModel>(params, scene));
 }
 

@@ -3,6 +3,8 @@
 
 #include <memory>
 
+#include <nlohmann/json.hpp>
+
 #include "cspz/robot.h"
 
 namespace cspz::detail {
@@ -15,10 +17,11 @@ class InchwormModel final : public RobotModel {
   int dof() const override { return params_.links; }
   std::vector<Axis> default_axes(int64_t samples) const override;
   std::unique_ptr<ConfigEvaluator> make_evaluator(FieldKind kind) const override;
-  nlohmann::json to_json() const override;
+  std::string to_json() const override;
 
   const InchwormParams& params() const { return params_; }
-  const Scene& scene() const { return scene_; }
+  const Scene& scene() const override { return scene_; }
+  const InchwormParams* inchworm_params() const override { return &params_; }
 
  private:
   InchwormParams params_;

@@ -1,6 +1,8 @@
 #include <string>
 
 #include "cspz/robot.h"
+#include <nlohmann/json.hpp>
+
 #include "robot/inchworm_model.h"
 #include "robot/urdf_model.h"
 
@@ -17,7 +19,9 @@ bool RobotModel::is_forbidden(std::span<const double> q_deg) const {
   return forbidden;
 }
 
-Result<std::unique_ptr<RobotModel>> robot_from_json(const nlohmann::json& j) {
+Result<std::unique_ptr<RobotModel>> robot_from_json(std::string_view json_text) {
+  const nlohmann::json j = nlohmann::json::parse(json_text, nullptr, /*allow_exceptions=*/false);
+  if (j.is_discarded()) return Status::invalid_argument("the robot description is not valid JSON");
   if (!j.is_object() || !j.contains("model") || !j.at("model").is_string()) {
     return Status::invalid_argument("robot JSON needs a \"model\" string");
   }

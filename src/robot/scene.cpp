@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "container/json_fields.h"
+#include "robot/scene_json.h"
 
 namespace cspz {
 
@@ -32,7 +33,9 @@ Status read_range(const nlohmann::json& j, const std::string& where, double* lo,
 
 }  // namespace
 
-Result<Scene> Scene::from_json(const nlohmann::json& j) {
+namespace detail {
+
+Result<Scene> scene_from_json(const nlohmann::json& j) {
   Scene s;
   detail::JsonFields f = detail::JsonFields::document(j, "scene");
   if (j.is_object() && j.contains("truss_x") && !j.at("truss_x").is_null()) {
@@ -61,13 +64,23 @@ Result<Scene> Scene::from_json(const nlohmann::json& j) {
   return s;
 }
 
-nlohmann::json Scene::to_json() const {
+nlohmann::json scene_to_json(const Scene& scene) {
   nlohmann::json boxes = nlohmann::json::array();
-  for (const SceneBox& b : this->boxes) boxes.push_back({{"x", {b.x_min, b.x_max}}, {"y", {b.y_min, b.y_max}}});
+  for (const SceneBox& b : scene.boxes) boxes.push_back({{"x", {b.x_min, b.x_max}}, {"y", {b.y_min, b.y_max}}});
   nlohmann::json j{{"boxes", boxes}};
-  j["truss_x"] = truss_x ? nlohmann::json(*truss_x) : nlohmann::json(nullptr);
+  j["truss_x"] = scene.truss_x ? nlohmann::json(*scene.truss_x) : nlohmann::json(nullptr);
   return j;
 }
+
+}  // namespace detail
+
+Result<Scene> Scene::from_json(std::string_view json_text) {
+  const nlohmann::json j = nlohmann::json::parse(json_text, nullptr, /*allow_exceptions=*/false);
+  if (j.is_discarded()) return Status::invalid_argument("scene is not valid JSON");
+  return detail::scene_from_json(j);
+}
+
+std::string Scene::to_json() const { return detail::scene_to_json(*this).dump(); }
 
 Result<Scene> load_scene_file(const std::string& path) {
   std::ifstream in(path);
@@ -76,7 +89,7 @@ Result<Scene> load_scene_file(const std::string& path) {
   text << in.rdbuf();
   const nlohmann::json j = nlohmann::json::parse(text.str(), nullptr, /*allow_exceptions=*/false);
   if (j.is_discarded()) return Status::invalid_argument("scene file " + path + " is not valid JSON");
-  Result<Scene> s = Scene::from_json(j);
+  Result<Scene> s = detail::scene_from_json(j);
   if (!s.is_ok()) return s.status().with_context(path);
   return s;
 }

@@ -4,6 +4,7 @@
 #include <kdl/chaindynparam.hpp>
 
 #include "container/json_fields.h"
+#include "robot/scene_json.h"
 #include "robot/sample_table.h"
 #include "robot/urdf_evaluator.h"
 
@@ -69,12 +70,17 @@ std::unique_ptr<ConfigEvaluator> UrdfRobot::make_evaluator(FieldKind kind) const
   return std::make_unique<UrdfEvaluator>(chain_, plan_, torque_joint_, kind);
 }
 
-nlohmann::json UrdfRobot::to_json() const {
+std::string UrdfRobot::to_json() const {
   nlohmann::json pairs = nlohmann::json::array();
   for (const auto& [a, b] : spec_.allowed_pairs) pairs.push_back({a, b});
-  return {{"model", "urdf"},          {"urdf", spec_.urdf_text},   {"base", spec_.base_link},
-          {"tip", spec_.tip_link},    {"torque_joint", spec_.torque_joint}, {"allowed_pairs", pairs},
-          {"scene", spec_.scene.to_json()}};
+  return nlohmann::json{{"model", "urdf"},
+                        {"urdf", spec_.urdf_text},
+                        {"base", spec_.base_link},
+                        {"tip", spec_.tip_link},
+                        {"torque_joint", spec_.torque_joint},
+                        {"allowed_pairs", pairs},
+                        {"scene", scene_to_json(spec_.scene)}}
+      .dump();
 }
 
 Result<std::unique_ptr<RobotModel>> urdf_robot_from_json(const nlohmann::json& j) {
@@ -96,7 +102,7 @@ Result<std::unique_ptr<RobotModel>> urdf_robot_from_json(const nlohmann::json& j
   }
   if (j.contains("scene")) {
     f.ignore("scene");
-    CSPZ_ASSIGN_OR_RETURN(spec.scene, Scene::from_json(j.at("scene")));
+    CSPZ_ASSIGN_OR_RETURN(spec.scene, scene_from_json(j.at("scene")));
   }
   CSPZ_RETURN_IF_ERROR(f.finish());
   return make_urdf_robot(spec);
@@ -104,6 +110,9 @@ Result<std::unique_ptr<RobotModel>> urdf_robot_from_json(const nlohmann::json& j
 
 }  // namespace detail
 
-Result<std::unique_ptr<RobotModel>> make_urdf_robot(const UrdfRobotSpec& spec) { return detail::UrdfRobot::make(spec); }
+Result<std::unique_ptr<RobotModel>> make_urdf_robot(const UrdfRobotSpec& spec) {
+  install_robot_models();
+  return detail::UrdfRobot::make(spec);
+}
 
 }  // namespace cspz

@@ -7,6 +7,8 @@
 #include <utility>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "cspz/robot.h"
 #include "robot/urdf_chain.h"
 
@@ -43,7 +45,8 @@ class UrdfRobot final : public RobotModel {
   int dof() const override { return static_cast<int>(chain_.joints.size()); }
   std::vector<Axis> default_axes(int64_t samples) const override;
   std::unique_ptr<ConfigEvaluator> make_evaluator(FieldKind kind) const override;
-  nlohmann::json to_json() const override;
+  std::string to_json() const override;
+  const Scene& scene() const override { return spec_.scene; }
 
  private:
   UrdfRobot(UrdfRobotSpec spec, UrdfChain chain) : spec_(std::move(spec)), chain_(std::move(chain)) {}

@@ -25,7 +25,7 @@ Result<SampledSpace> sample_in_memory(const RobotModel& model, const Grid& grid,
   SampledSpace space;
   space.grid = grid;
   space.info = field_info_for(options.field);
-  space.robot_json = model.to_json().dump();
+  space.robot_json = model.to_json();
   try {
     space.field.resize(static_cast<size_t>(grid.size()));
     space.forbidden.resize(static_cast<size_t>(grid.size()));

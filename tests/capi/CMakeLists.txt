@@ -8,7 +8,7 @@ add_executable(capi_test capi_test.c)
 set_source_files_properties(capi_test.c PROPERTIES LANGUAGE C)
 target_compile_options(capi_test PRIVATE -std=c99 -pedantic-errors)
 target_compile_definitions(capi_test PRIVATE _POSIX_C_SOURCE=200112L)
-target_link_libraries(capi_test PRIVATE cspz_all m)
+target_link_libraries(capi_test PRIVATE cspz_c m)
 set_target_properties(capi_test PROPERTIES LINKER_LANGUAGE CXX)
 
 set(capi_fixture ${CMAKE_CURRENT_BINARY_DIR}/capi_fixture.cspz)

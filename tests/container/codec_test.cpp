@@ -6,9 +6,9 @@
 
 #include <random>
 
-#include "container/box_decoder.h"
+#include "cspz/box_decoder.h"
 #include "container/raw_codec.h"
-#include "container/raw_pack.h"
+#include "cspz/raw_pack.h"
 
 namespace cspz {
 namespace {
@@ -74,9 +74,9 @@ TEST(BoxDecoder, AnyBoxMatchesTheSourceForEveryRank) {
     }
     std::vector<uint8_t> bytes;
     auto w = ContainerWriter::create(std::make_unique<MemoryAppendFile>(&bytes)).value();
-    ASSERT_TRUE(detail::pack_raw({s.grid, s.info, "", fe, me, ""}, detail::box_source_of(s), *w).is_ok());
+    ASSERT_TRUE(pack_raw({s.grid, s.info, "", fe, me, ""}, box_source_of(s), *w).is_ok());
     auto r = ContainerReader::open(MemoryFile::borrowing(bytes)).value();
-    auto dec = detail::BoxDecoder::make(*r).value();
+    auto dec = BoxDecoder::make(*r).value();
     for (int trial = 0; trial < 20; ++trial) {
       IndexBox box;
       for (int a = 0; a < rank; ++a) {

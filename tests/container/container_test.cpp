@@ -5,9 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <nlohmann/json.hpp>
 
-#include "container/box_decoder.h"
-#include "container/raw_pack.h"
+#include "cspz/box_decoder.h"
+#include "cspz/raw_pack.h"
 #include "container_patch.h"
 
 namespace cspz {
@@ -37,8 +38,8 @@ SampledSpace small_space() {
 std::vector<uint8_t> pack_in_memory(const SampledSpace& s, std::vector<int64_t> field_edge, std::vector<int64_t> mask_edge) {
   std::vector<uint8_t> bytes;
   auto w = ContainerWriter::create(std::make_unique<MemoryAppendFile>(&bytes)).value();
-  const detail::RawPackInput in{s.grid, s.info, s.robot_json, std::move(field_edge), std::move(mask_edge), ""};
-  EXPECT_TRUE(detail::pack_raw(in, detail::box_source_of(s), *w).is_ok());
+  const RawPackInput in{s.grid, s.info, s.robot_json, std::move(field_edge), std::move(mask_edge), ""};
+  EXPECT_TRUE(pack_raw(in, box_source_of(s), *w).is_ok());
   return bytes;
 }
 
@@ -73,7 +74,7 @@ TEST(Container, RoundTripOfTheRawCodecs) {
       mask_bytes += static_cast<uint64_t>((r->tiling(Section::kMask).block_voxels(b) + 7) / 8);
     }
     EXPECT_EQ(r->section_bytes(Section::kMask), mask_bytes);
-    const SampledSpace back = detail::decode_space(*r).value();
+    const SampledSpace back = decode_space(*r).value();
     EXPECT_EQ(back.field, s.field);
     EXPECT_EQ(back.forbidden, s.forbidden);
   }
@@ -112,7 +113,7 @@ TEST(Container, SectionWithoutBlocksAndInterleaving) {
   ContainerMetadata m;
   m.grid = s.grid;
   m.section(Section::kField) = {"raw", 1, {5, 4, 3}, {}};
-  m.section(Section::kMask) = {"analytic", 7, {1, 1, 1}, {{"robot", "inchworm"}}};
+  m.section(Section::kMask) = {"analytic", 7, {1, 1, 1}, R"({"robot":"inchworm"})"};
   std::vector<uint8_t> bytes;
   auto w = ContainerWriter::create(std::make_unique<MemoryAppendFile>(&bytes)).value();
   const std::vector<uint8_t> block(240, 3);
@@ -120,14 +121,14 @@ TEST(Container, SectionWithoutBlocksAndInterleaving) {
   ASSERT_TRUE(w->commit(m).is_ok());
   auto r = ContainerReader::open(MemoryFile::borrowing(bytes)).value();
   EXPECT_FALSE(r->stores_blocks(Section::kMask));
-  EXPECT_EQ(r->metadata().section(Section::kMask).params["robot"], "inchworm");
+  EXPECT_EQ(nlohmann::json::parse(r->metadata().section(Section::kMask).params)["robot"], "inchworm");
   EXPECT_TRUE(r->verify().is_ok());
   std::span<const uint8_t> got;
   EXPECT_TRUE(r->read_block(Section::kMask, 5, nullptr, &got).is_ok());
   EXPECT_TRUE(got.empty());
   EXPECT_FALSE(r->read_block(Section::kMask, 60, nullptr, &got).is_ok());
   // an unknown codec opens and verifies, but does not decode
-  const auto dec = detail::BoxDecoder::make(*r);
+  const auto dec = BoxDecoder::make(*r);
   EXPECT_EQ(dec.status().code(), StatusCode::kUnsupported);
   EXPECT_NE(dec.status().message().find("analytic"), std::string::npos) << dec.status().message();
 

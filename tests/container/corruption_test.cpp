@@ -2,8 +2,8 @@
 // verify with a message, or decodes to exactly the original (never a silent difference).
 #include <gtest/gtest.h>
 
-#include "container/box_decoder.h"
-#include "container/raw_pack.h"
+#include "cspz/box_decoder.h"
+#include "cspz/raw_pack.h"
 #include "cspz/container.h"
 
 namespace cspz {
@@ -24,7 +24,7 @@ SampledSpace tiny_space() {
 Status open_verify_decode(const std::vector<uint8_t>& bytes, const SampledSpace& original) {
   CSPZ_ASSIGN_OR_RETURN(auto r, ContainerReader::open(MemoryFile::borrowing(bytes, "c.cspz")));
   CSPZ_RETURN_IF_ERROR(r->verify());
-  CSPZ_ASSIGN_OR_RETURN(const SampledSpace back, detail::decode_space(*r));
+  CSPZ_ASSIGN_OR_RETURN(const SampledSpace back, decode_space(*r));
   if (back.field != original.field || back.forbidden != original.forbidden || !(back.grid == original.grid)) {
     return Status::internal("decoded a damaged file to different values without an error");
   }
@@ -35,7 +35,7 @@ TEST(Corruption, EveryFlippedByteAndEveryTruncation) {
   const SampledSpace s = tiny_space();
   std::vector<uint8_t> good;
   auto w = ContainerWriter::create(std::make_unique<MemoryAppendFile>(&good)).value();
-  ASSERT_TRUE(detail::pack_raw({s.grid, s.info, s.robot_json, {2, 3, 1}, {3, 2, 1}, ""}, detail::box_source_of(s), *w).is_ok());
+  ASSERT_TRUE(pack_raw({s.grid, s.info, s.robot_json, {2, 3, 1}, {3, 2, 1}, ""}, box_source_of(s), *w).is_ok());
   ASSERT_TRUE(open_verify_decode(good, s).is_ok());
   size_t rejected = 0;
   for (size_t i = 0; i < good.size(); ++i) {

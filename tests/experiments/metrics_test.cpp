@@ -8,7 +8,7 @@
 #include "experiments/quantised_entropy.h"
 #include "experiments/restoration_error.h"
 
-namespace cspz::detail {
+namespace cspz::experiments {
 namespace {
 
 SampledSpace random_space(uint64_t seed, std::vector<Axis> axes) {
@@ -105,4 +105,4 @@ TEST(QuantisedEntropy, TwoEqualLevelsGiveOneBit) {
 }
 
 }  // namespace
-}  // namespace cspz::detail
+}  // namespace cspz::experiments

@@ -7,7 +7,7 @@
 #include "csv_file.h"
 #include "experiments/motion_figure.h"
 
-namespace cspz::detail {
+namespace cspz::experiments {
 namespace {
 
 TEST(MotionFigure, StraightAndBentPosesByHand) {
@@ -54,4 +54,4 @@ TEST(MotionFigure, CommandLineErrorsExitTwo) {
 }
 
 }  // namespace
-}  // namespace cspz::detail
+}  // namespace cspz::experiments

@@ -20,7 +20,7 @@
 #include "experiments/compressed_map.h"
 #include "experiments/paper_experiment.h"
 
-namespace cspz::detail {
+namespace cspz::experiments {
 namespace {
 
 using testing::CsvFile;
@@ -328,4 +328,4 @@ TEST(PaperRunnerOnly, RunsTheSectionsAskedForAndIgnoresStaleFiles) {
 }
 
 }  // namespace
-}  // namespace cspz::detail
+}  // namespace cspz::experiments

@@ -1,7 +1,7 @@
 #include "golden_spaces.h"
 
 #include "../container/container_patch.h"
-#include "container/raw_pack.h"
+#include "cspz/raw_pack.h"
 #include "cspz/container.h"
 
 namespace cspz::golden {
@@ -37,8 +37,8 @@ std::vector<uint8_t> golden_container(int rank) {
   auto writer = ContainerWriter::create(std::make_unique<MemoryAppendFile>(&bytes)).value();
   const std::vector<int64_t> field_edge(static_cast<size_t>(rank), rank == 3 ? 4 : 2);
   const std::vector<int64_t> mask_edge(static_cast<size_t>(rank), rank == 3 ? 3 : 2);
-  const detail::RawPackInput in{s.grid, s.info, s.robot_json, field_edge, mask_edge, kToolVersion};
-  const Status st = detail::pack_raw(in, detail::box_source_of(s), *writer);
+  const RawPackInput in{s.grid, s.info, s.robot_json, field_edge, mask_edge, kToolVersion};
+  const Status st = pack_raw(in, box_source_of(s), *writer);
   return st.is_ok() ? bytes : std::vector<uint8_t>();
 }
 

@@ -7,7 +7,7 @@
 
 #include "../cli/run_tool.h"
 #include "../container/temp_dir.h"
-#include "container/box_decoder.h"
+#include "cspz/box_decoder.h"
 #include "cspz/container.h"
 #include "golden_spaces.h"
 
@@ -27,7 +27,7 @@ TEST(Golden, FilesDecodeToTheirSpacesAndAreStillWrittenTheSame) {
     ASSERT_TRUE(r.is_ok()) << r.status().to_string();
     ASSERT_TRUE(r.value()->verify().is_ok());
     const SampledSpace want = golden::golden_space(rank);
-    const SampledSpace got = detail::decode_space(*r.value()).value();
+    const SampledSpace got = decode_space(*r.value()).value();
     EXPECT_EQ(got.grid, want.grid);
     EXPECT_EQ(got.field, want.field);
     EXPECT_EQ(got.forbidden, want.forbidden);

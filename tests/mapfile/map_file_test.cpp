@@ -9,6 +9,7 @@
 #include "../robot/default_inchworm.h"
 #include "cspz/file.h"
 #include "cspz/map_file.h"
+#include "cspz/sampler.h"
 #include "cspz/reader.h"
 
 namespace cspz {

@@ -4,6 +4,7 @@
 #include <random>
 
 #include "cspz/mask.h"
+#include "mask/mask_section_decoder.h"
 #include "mask/convex_hull.h"
 #include "test_masks.h"
 
@@ -56,7 +57,7 @@ TEST(MaskHull, SchemeDecodesWhatItMeasuredAndCoversConvexRegionsWell) {
   auto enc = encode_mask(sp, opt);
   ASSERT_TRUE(enc.is_ok()) << enc.status().to_string();
   EXPECT_EQ(enc->errors.measured_voxels, sp.grid.size());
-  auto dec = MaskSectionDecoder::make(enc->metadata, enc->tiling, sp.grid, "");
+  auto dec = detail::MaskSectionDecoder::from_text(enc->metadata, enc->tiling, sp.grid, "");
   ASSERT_TRUE(dec.is_ok()) << dec.status().to_string();
   std::vector<uint8_t> full(static_cast<size_t>(sp.grid.size()));
   std::vector<uint8_t> out(125);
@@ -85,7 +86,7 @@ TEST(MaskHull, WorksOnEveryTestMask) {
     opt.hull.generations = 1;
     auto enc = encode_mask(m.space, opt);
     ASSERT_TRUE(enc.is_ok()) << enc.status().to_string();
-    ASSERT_TRUE(MaskSectionDecoder::make(enc->metadata, enc->tiling, m.space.grid, "").is_ok());
+    ASSERT_TRUE(detail::MaskSectionDecoder::from_text(enc->metadata, enc->tiling, m.space.grid, "").is_ok());
   }
 }
 

@@ -8,6 +8,7 @@
 
 #include "../robot/test_scale.h"
 #include "cspz/mask.h"
+#include "mask/mask_section_decoder.h"
 #include "cspz/robot.h"
 #include "cspz/sampler.h"
 
@@ -26,13 +27,13 @@ Inchworm sample_inchworm(int links) {
   w.model = make_inchworm(p, Scene::default_scene()).value();
   const Grid grid = Grid::make(w.model->default_axes(19)).value();
   w.space = sample_in_memory(*w.model, grid, SampleOptions{}).value();
-  w.space.robot_json = w.model->to_json().dump();
+  w.space.robot_json = w.model->to_json();
   return w;
 }
 
 // Decodes every block from its own bytes into the full grid.
 std::vector<uint8_t> decode_all(const EncodedMask& enc, const SampledSpace& sp) {
-  auto dec = MaskSectionDecoder::make(enc.metadata, enc.tiling, sp.grid, sp.robot_json);
+  auto dec = detail::MaskSectionDecoder::from_text(enc.metadata, enc.tiling, sp.grid, sp.robot_json);
   EXPECT_TRUE(dec.is_ok()) << dec.status().to_string();
   std::vector<uint8_t> full(static_cast<size_t>(sp.grid.size()), 7);
   std::vector<uint8_t> out(static_cast<size_t>(enc.tiling.max_block_voxels()));
@@ -119,7 +120,7 @@ TEST(MaskInchworm, AnalyticSixJointsAtRandomVoxels) {
   const Inchworm w = sample_inchworm(6);
   // Blocks of one voxel: each query evaluates exactly its configuration.
   const BlockTiling tiling = BlockTiling::make(w.space.grid, std::vector<int64_t>{1}).value();
-  auto dec = MaskSectionDecoder::make({{"scheme", "analytic"}, {"codec_version", 1}}, tiling, w.space.grid, w.space.robot_json);
+  auto dec = detail::MaskSectionDecoder::make({{"scheme", "analytic"}, {"codec_version", 1}}, tiling, w.space.grid, w.space.robot_json);
   ASSERT_TRUE(dec.is_ok()) << dec.status().to_string();
   std::mt19937_64 rng(6);
   int64_t mismatches = 0;

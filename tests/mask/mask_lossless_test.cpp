@@ -1,9 +1,11 @@
 // The lossless mask scheme: exact round trips, block independence, corrupt input.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
 #include <random>
 
 #include "cspz/mask.h"
+#include "mask/mask_section_decoder.h"
 #include "test_masks.h"
 
 namespace cspz {
@@ -13,7 +15,7 @@ using testing::all_test_masks;
 
 // Decodes the whole mask block by block, each from a buffer holding only that block's bytes.
 std::vector<uint8_t> decode_all(const EncodedMask& enc, const Grid& grid) {
-  auto decoder = MaskSectionDecoder::make(enc.metadata, enc.tiling, grid, "");
+  auto decoder = detail::MaskSectionDecoder::from_text(enc.metadata, enc.tiling, grid, "");
   EXPECT_TRUE(decoder.is_ok()) << decoder.status().to_string();
   std::vector<uint8_t> full(static_cast<size_t>(grid.size()), 7);
   for (int64_t b = 0; b < enc.tiling.block_count(); ++b) {
@@ -48,7 +50,7 @@ TEST(MaskLossless, UniformBlocksAreOneByteAndAnswerWithoutDecoding) {
   opt.block_edge = {4};
   auto enc = encode_mask(sp, opt);
   ASSERT_TRUE(enc.is_ok());
-  auto dec = MaskSectionDecoder::make(enc->metadata, enc->tiling, sp.grid, "");
+  auto dec = detail::MaskSectionDecoder::from_text(enc->metadata, enc->tiling, sp.grid, "");
   ASSERT_TRUE(dec.is_ok());
   for (int64_t b = 0; b < enc->tiling.block_count(); ++b) {
     const Coord bc = enc->tiling.block_coord(b);
@@ -98,7 +100,7 @@ TEST(MaskLossless, CorruptBlocksAreRejectedOrDecodeWithoutCrashing) {
   opt.block_edge = {9};
   auto enc = encode_mask(sp, opt);
   ASSERT_TRUE(enc.is_ok());
-  auto dec = MaskSectionDecoder::make(enc->metadata, enc->tiling, sp.grid, "");
+  auto dec = detail::MaskSectionDecoder::from_text(enc->metadata, enc->tiling, sp.grid, "");
   ASSERT_TRUE(dec.is_ok());
   std::mt19937 rng(1);
   int checked = 0;
@@ -127,32 +129,33 @@ TEST(MaskLossless, MalformedMetadataIsRejected) {
   const SampledSpace sp = testing::smooth_space({9, 9}, 1);
   auto enc = encode_mask(sp, MaskOptions{});
   ASSERT_TRUE(enc.is_ok());
-  nlohmann::json j = enc->metadata;
+  const nlohmann::json stored = nlohmann::json::parse(enc->metadata);
+  nlohmann::json j = stored;
   // 1 and 2: the coders this build no longer reads (they ask for a new compression); 4: newer.
   for (int version : {1, 2, 4}) {
     j["codec_version"] = version;
-    const Status s = MaskSectionDecoder::make(j, enc->tiling, sp.grid, "").status();
+    const Status s = detail::MaskSectionDecoder::make(j, enc->tiling, sp.grid, "").status();
     EXPECT_EQ(s.code(), StatusCode::kUnsupported);
     EXPECT_NE(s.message().find("this build reads 3"), std::string::npos) << s.message();
     EXPECT_EQ(s.message().find("compress the space again") != std::string::npos, version < 3) << s.message();
   }
-  j = enc->metadata;
+  j = stored;
   j["scheme"] = "zip";
-  EXPECT_EQ(MaskSectionDecoder::make(j, enc->tiling, sp.grid, "").status().code(), StatusCode::kUnsupported);
-  j = enc->metadata;
+  EXPECT_EQ(detail::MaskSectionDecoder::make(j, enc->tiling, sp.grid, "").status().code(), StatusCode::kUnsupported);
+  j = stored;
   j["context"]["priors"] = "AAA";
-  EXPECT_EQ(MaskSectionDecoder::make(j, enc->tiling, sp.grid, "").status().code(), StatusCode::kCorruption);
-  j = enc->metadata;
+  EXPECT_EQ(detail::MaskSectionDecoder::make(j, enc->tiling, sp.grid, "").status().code(), StatusCode::kCorruption);
+  j = stored;
   j["context"]["template"] = nlohmann::json::array({nlohmann::json::array({1, 0})});
-  EXPECT_EQ(MaskSectionDecoder::make(j, enc->tiling, sp.grid, "").status().code(), StatusCode::kCorruption);
-  for (int primary : {-1, 13, static_cast<int>(enc->metadata["context"]["template"].size()) + 1}) {
-    j = enc->metadata;
+  EXPECT_EQ(detail::MaskSectionDecoder::make(j, enc->tiling, sp.grid, "").status().code(), StatusCode::kCorruption);
+  for (int primary : {-1, 13, static_cast<int>(stored["context"]["template"].size()) + 1}) {
+    j = stored;
     j["context"]["primary"] = primary;
-    EXPECT_EQ(MaskSectionDecoder::make(j, enc->tiling, sp.grid, "").status().code(), StatusCode::kCorruption) << primary;
+    EXPECT_EQ(detail::MaskSectionDecoder::make(j, enc->tiling, sp.grid, "").status().code(), StatusCode::kCorruption) << primary;
   }
-  j = enc->metadata;
+  j = stored;
   j["context"].erase("primary");
-  EXPECT_EQ(MaskSectionDecoder::make(j, enc->tiling, sp.grid, "").status().code(), StatusCode::kCorruption);
+  EXPECT_EQ(detail::MaskSectionDecoder::make(j, enc->tiling, sp.grid, "").status().code(), StatusCode::kCorruption);
 }
 
 TEST(MaskLossless, BadOptionsAreInvalidArguments) {

@@ -9,6 +9,7 @@
 #include "../robot/default_inchworm.h"
 #include "../robot/test_scale.h"
 #include "cspz/mask.h"
+#include "mask/mask_section_decoder.h"
 #include "cspz/robot.h"
 #include "cspz/sampler.h"
 
@@ -27,8 +28,8 @@ SampledSpace sample_urdf_inchworm(int links) {
   return space;
 }
 
-std::unique_ptr<MaskSectionDecoder> analytic_decoder(const SampledSpace& sp, const BlockTiling& tiling) {
-  auto dec = MaskSectionDecoder::make({{"scheme", "analytic"}, {"codec_version", 1}}, tiling, sp.grid, sp.robot_json);
+std::unique_ptr<detail::MaskSectionDecoder> analytic_decoder(const SampledSpace& sp, const BlockTiling& tiling) {
+  auto dec = detail::MaskSectionDecoder::make({{"scheme", "analytic"}, {"codec_version", 1}}, tiling, sp.grid, sp.robot_json);
   EXPECT_TRUE(dec.is_ok()) << dec.status().to_string();
   return dec.is_ok() ? std::move(*dec) : nullptr;
 }

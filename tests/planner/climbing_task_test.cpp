@@ -58,7 +58,7 @@ TEST(DefaultClimbingTask, InchwormStepMatchesAScanWithThePublicKinematics) {
   const Grid grid = Grid::make(model->default_axes(19)).value();
   const SampledSpace s = sample_in_memory(*model, grid, SampleOptions{}).value();
   const InMemorySpace view(s);
-  const ClimbingTask task = default_climbing_task(view, model->to_json().dump()).value();
+  const ClimbingTask task = default_climbing_task(view, model->to_json()).value();
 
   // The same choice, written out with inchworm_joint_positions.
   double best_start = INFINITY, best_goal = INFINITY;
@@ -88,9 +88,12 @@ TEST(DefaultClimbingTask, InchwormStepMatchesAScanWithThePublicKinematics) {
 TEST(DefaultClimbingTask, NeedsTheInchworm) {
   const SampledSpace s = plane();
   const InMemorySpace view(s);
-  EXPECT_NE(default_climbing_task(view, "").status().message().find("--from"), std::string::npos);
+  // The library names no command-line flag: the tool adds "give --from and --to" itself.
+  const std::string no_robot = default_climbing_task(view, "").status().message();
+  EXPECT_NE(no_robot.find("names no robot"), std::string::npos);
+  EXPECT_EQ(no_robot.find("--"), std::string::npos);
   EXPECT_EQ(default_climbing_task(view, "{not json").status().code(), StatusCode::kInvalidArgument);
-  const std::string six = make_inchworm(InchwormParams{}, Scene::default_scene()).value()->to_json().dump();
+  const std::string six = make_inchworm(InchwormParams{}, Scene::default_scene()).value()->to_json();
   EXPECT_NE(default_climbing_task(view, six).status().message().find("joints"), std::string::npos);
 }
 

@@ -89,7 +89,7 @@ TEST(PlanCli, DefaultTaskIsTheInchwormsClimbingStep) {
   params.links = 4;  // 3 links do not reach above the obstacle
   const auto model = make_inchworm(params, Scene::default_scene()).value();
   SampledSpace s = sample_in_memory(*model, Grid::make(model->default_axes(19)).value(), SampleOptions{}).value();
-  s.robot_json = model->to_json().dump();
+  s.robot_json = model->to_json();
   ASSERT_TRUE(write_raw(dir.file("inchworm.h5"), s).is_ok());
   const auto run = run_tool({"plan", dir.file("inchworm.h5"), "--anchors", "10", "--json"});
   const InMemorySpace view(s);

@@ -11,7 +11,7 @@
 #include "codec/block_payload.h"
 #include "codec/rate_control.h"
 #include "codec/sparse_block.h"
-#include "container/box_decoder.h"
+#include "cspz/box_decoder.h"
 #include "cspz/codec.h"
 #include "cspz/compressor.h"
 #include "cspz/container.h"
@@ -54,7 +54,7 @@ inline std::vector<uint8_t> pack_dct(const SampledSpace& s, std::vector<int64_t>
   m.forbidden_fraction = s.forbidden_fraction();
   const auto edges_of = [](const BlockTiling& t) { return std::vector<int64_t>(t.edge().begin(), t.edge().begin() + t.rank()); };
   m.section(Section::kField) = {kDctCodecName, codec_id_of(Section::kField, kDctCodecName).value(), edges_of(field.tiling),
-                                nlohmann::json::parse(field.params.to_json())};
+                                field.params.to_json()};
   const std::string mask_codec(mask_codec_name(mask.scheme));
   m.section(Section::kMask) = {mask_codec, codec_id_of(Section::kMask, mask_codec).value(), edges_of(mask.tiling), mask.metadata};
   if (!writer->commit(m).is_ok()) return {};
@@ -64,7 +64,7 @@ inline std::vector<uint8_t> pack_dct(const SampledSpace& s, std::vector<int64_t>
 // The whole file decoded block by block by the container's decoders: what the reader must equal.
 inline SampledSpace full_decode(const std::vector<uint8_t>& bytes) {
   auto c = ContainerReader::open(MemoryFile::borrowing(bytes)).value();
-  return detail::decode_space(*c).value();
+  return decode_space(*c).value();
 }
 
 // How far a sparse answer may lie from the decoded one at a voxel of field block `block`. The
@@ -82,7 +82,7 @@ inline double sparse_tolerance(const std::vector<uint8_t>& bytes, int64_t block)
   detail::QuantizedBlock q;
   const Coord shape = t.block_shape(block);
   if (!detail::read_block_payload(t.rank(), shape, stored, &q).is_ok() || !detail::has_sparse_form(q)) return 0.0;
-  const auto params = FieldCodecParams::from_json(c->metadata().section(Section::kField).params.dump()).value();
+  const auto params = FieldCodecParams::from_json(c->metadata().section(Section::kField).params).value();
   CompressOptions o;
   o.slope = params.slope;
   o.norm = params.norm;

@@ -8,7 +8,7 @@
 #include <random>
 #include <thread>
 
-#include "container/box_decoder.h"
+#include "cspz/box_decoder.h"
 #include "test_space.h"
 
 namespace cspz {
@@ -31,7 +31,7 @@ std::vector<Case> cases() {
 // What the reader is compared with: the whole file decoded at once by the container's decoder.
 SampledSpace full_decompress(const std::vector<uint8_t>& bytes) {
   auto c = ContainerReader::open(MemoryFile::borrowing(bytes)).value();
-  return detail::decode_space(*c).value();
+  return decode_space(*c).value();
 }
 
 bool same_bits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "container/raw_pack.h"
+#include "cspz/raw_pack.h"
 #include "cspz/container.h"
 #include "cspz/field.h"
 #include "cspz/file.h"
@@ -31,13 +31,13 @@ inline SampledSpace irregular_space(std::vector<Axis> axes) {
 inline std::vector<uint8_t> pack(const SampledSpace& s, std::vector<int64_t> field_edge, std::vector<int64_t> mask_edge) {
   std::vector<uint8_t> bytes;
   auto w = ContainerWriter::create(std::make_unique<MemoryAppendFile>(&bytes)).value();
-  detail::RawPackInput in;
+  RawPackInput in;
   in.grid = s.grid;
   in.info = s.info;
   in.robot_json = s.robot_json;
   in.field_edge = std::move(field_edge);
   in.mask_edge = std::move(mask_edge);
-  const Status st = detail::pack_raw(in, detail::box_source_of(s), *w);
+  const Status st = pack_raw(in, box_source_of(s), *w);
   if (!st.is_ok()) return {};
   return bytes;
 }

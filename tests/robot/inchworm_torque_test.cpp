@@ -1,4 +1,5 @@
 // The inchworm's torques against closed forms written out by hand for 1, 2 and 3 links.
+#include <nlohmann/json.hpp>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -139,12 +140,13 @@ TEST(InchwormModel, BadParametersAreRejected) {
   p.links = 3;
   p.radius = -1;
   EXPECT_FALSE(make_inchworm(p, Scene{}).is_ok());
-  nlohmann::json j = make_inchworm(InchwormParams{}, Scene{}).value()->to_json();
+  nlohmann::json j = nlohmann::json::parse(make_inchworm(InchwormParams{}, Scene{}).value()->to_json());
   j["lenght"] = 1;
-  const auto r = robot_from_json(j);
+  const auto r = robot_from_json(j.dump());
   ASSERT_FALSE(r.is_ok());
   EXPECT_NE(r.status().message().find("lenght"), std::string::npos) << r.status().message();
-  EXPECT_FALSE(robot_from_json(nlohmann::json{{"model", "snake"}}).is_ok());
+  EXPECT_FALSE(robot_from_json(R"({"model": "snake"})").is_ok());
+  EXPECT_EQ(robot_from_json("{not json").status().code(), StatusCode::kInvalidArgument);
 }
 
 TEST(FieldKind, NamesRoundTrip) {

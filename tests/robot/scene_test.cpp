@@ -17,15 +17,14 @@ TEST(Scene, DefaultIsDesignsScene) {
 }
 
 TEST(Scene, JsonRoundTripAndSchema) {
-  const auto j = nlohmann::json::parse(R"({"truss_x": -0.5, "boxes": [{"x": [0, 1], "y": [2, 3.5]}]})");
-  const auto s = Scene::from_json(j);
+  const auto s = Scene::from_json(R"({"truss_x": -0.5, "boxes": [{"x": [0, 1], "y": [2, 3.5]}]})");
   ASSERT_TRUE(s.is_ok()) << s.status().to_string();
   EXPECT_EQ(*s->truss_x, -0.5);
   EXPECT_EQ(s->boxes[0], (SceneBox{0, 1, 2, 3.5}));
   EXPECT_EQ(Scene::from_json(s->to_json()).value(), *s);
   // Omitted or null truss: none.
-  EXPECT_FALSE(Scene::from_json(nlohmann::json::object()).value().truss_x.has_value());
-  EXPECT_FALSE(Scene::from_json(nlohmann::json::parse(R"({"truss_x": null})")).value().truss_x.has_value());
+  EXPECT_FALSE(Scene::from_json("{}").value().truss_x.has_value());
+  EXPECT_FALSE(Scene::from_json(R"({"truss_x": null})").value().truss_x.has_value());
 }
 
 TEST(Scene, BadDocumentsNameTheProblem) {
@@ -37,12 +36,13 @@ TEST(Scene, BadDocumentsNameTheProblem) {
       R"({"boxes": [{"x": [0, 1]}]})",
       R"({"boxes": [{"x": [1, 0], "y": [0, 1]}]})",
       R"({"boxes": [{"x": [0, 1], "y": [0, 1], "z": [0, 1]}]})",
+      R"({"truss_x": )",
   };
   for (const char* text : bad) {
-    const auto s = Scene::from_json(nlohmann::json::parse(text));
+    const auto s = Scene::from_json(text);
     EXPECT_EQ(s.status().code(), StatusCode::kInvalidArgument) << text;
   }
-  EXPECT_NE(Scene::from_json(nlohmann::json::parse(R"({"truss": 0})")).status().message().find("truss"),
+  EXPECT_NE(Scene::from_json(R"({"truss": 0})").status().message().find("truss"),
             std::string::npos);
 }
 

@@ -1,6 +1,7 @@
 // A hand-written 3-joint URDF with offsets, tilted axes, a fixed joint and off-axis centres of
 // mass, against a direct sum of moments (Eigen forward kinematics, no KDL), and its sphere
 // collisions against centre distances. Then URDFs that must be rejected.
+#include <nlohmann/json.hpp>
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -128,7 +129,7 @@ TEST(UrdfArm, TorquesMatchADirectSumOfMoments) {
   ASSERT_TRUE(robot.is_ok()) << robot.status().to_string();
   ASSERT_EQ((*robot)->dof(), 3);
   // j1's axis is vertical: no gravity torque at any pose, so the default torque joint is j2.
-  EXPECT_EQ((*robot)->to_json()["torque_joint"], "j2");
+  EXPECT_EQ(nlohmann::json::parse((*robot)->to_json())["torque_joint"], "j2");
   const auto axes = (*robot)->default_axes(5);
   EXPECT_NEAR(axes[0].min_deg, -2.0 * 180 / std::numbers::pi, 1e-8);
   EXPECT_EQ(axes[2].min_deg, -180);  // continuous

@@ -1,5 +1,6 @@
 // Two independent implementations checking each other: the built-in inchworm against its URDF
 // sampled through urdfdom, KDL and FCL.
+#include <nlohmann/json.hpp>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -75,7 +76,7 @@ void compare(int links, int64_t samples) {
   ASSERT_TRUE(urdf.is_ok()) << urdf.status().to_string();
   ASSERT_EQ((*urdf)->dof(), links);
   // The default torque joint is joint 1 (its axis is horizontal).
-  EXPECT_EQ((*urdf)->to_json()["torque_joint"], "joint_1");
+  EXPECT_EQ(nlohmann::json::parse((*urdf)->to_json())["torque_joint"], "joint_1");
 
   const Grid grid = Grid::make(builtin->default_axes(samples)).value();
   ASSERT_EQ(Grid::make((*urdf)->default_axes(samples)).value(), grid);  // limits read back as -90..90
@@ -118,11 +119,11 @@ void compare(int links, int64_t samples) {
 // in the URDF text or the scene would move a contact boundary).
 TEST(UrdfInchworm, JsonTextRoundTripRebuildsTheSameRobot) {
   const auto robot = testing::urdf_inchworm(4);
-  const nlohmann::json stored = robot->to_json();
-  const auto back = robot_from_json(nlohmann::json::parse(stored.dump()));
+  const std::string stored = robot->to_json();
+  const auto back = robot_from_json(stored);
   ASSERT_TRUE(back.is_ok()) << back.status().to_string();
   EXPECT_EQ((*back)->to_json(), stored);
-  EXPECT_EQ(stored["urdf"], inchworm_urdf(InchwormParams{.links = 4}));
+  EXPECT_EQ(nlohmann::json::parse(stored)["urdf"], inchworm_urdf(InchwormParams{.links = 4}));
   const Grid grid = Grid::make(robot->default_axes(test::scaled(19, 9))).value();
   ASSERT_EQ(Grid::make((*back)->default_axes(test::scaled(19, 9))).value(), grid);
   IndexBox all;

@@ -39,7 +39,7 @@ TEST(SampleCli, InchwormFileMatchesTheLibrary) {
   EXPECT_EQ(file->field, expected.field);
   EXPECT_EQ(file->forbidden, expected.forbidden);
   EXPECT_EQ(file->info.name, "max-torque");
-  EXPECT_EQ(robot_from_json(nlohmann::json::parse(file->robot_json)).value()->to_json(), model->to_json());
+  EXPECT_EQ(robot_from_json(file->robot_json).value()->to_json(), model->to_json());
 }
 
 TEST(SampleCli, StepKeepsBothEnds) {

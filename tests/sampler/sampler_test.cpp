@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cmath>
 #include <numeric>
 #include <vector>
 
@@ -88,7 +89,7 @@ TEST(Sampler, EveryVoxelAsTheModelEvaluatesItAlone) {
   const auto space = sample_in_memory(*model, grid, o);
   ASSERT_TRUE(space.is_ok()) << space.status().to_string();
   EXPECT_EQ(space->info.name, "max-torque");
-  EXPECT_EQ(robot_from_json(nlohmann::json::parse(space->robot_json)).value()->to_json(), model->to_json());
+  EXPECT_EQ(robot_from_json(space->robot_json).value()->to_json(), model->to_json());
   std::vector<double> q(4);
   int64_t forbidden = 0;
   for (int64_t i = 0; i < grid.size(); ++i) {
@@ -112,7 +113,8 @@ TEST(Sampler, BlocksInFlightStayBounded) {
     explicit Counting(const RobotModel& m) : inner(m) {}
     int dof() const override { return inner.dof(); }
     std::vector<Axis> default_axes(int64_t s) const override { return inner.default_axes(s); }
-    nlohmann::json to_json() const override { return inner.to_json(); }
+    std::string to_json() const override { return inner.to_json(); }
+    const Scene& scene() const override { return inner.scene(); }
     std::unique_ptr<ConfigEvaluator> make_evaluator(FieldKind k) const override {
       struct E final : ConfigEvaluator {
         std::unique_ptr<ConfigEvaluator> in;

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "command.h"
-#include "container/box_decoder.h"
+#include "cspz/box_decoder.h"
 #include "cspz/codec.h"
 #include "cspz/reader.h"
 
@@ -170,7 +170,7 @@ Status bench_query(const BenchQueryArgs& args, nlohmann::ordered_json* out) {
   const ReaderStats stats = reader->stats();
 
   // The peer: the same warm queries on the field decoded into a plain array.
-  CSPZ_ASSIGN_OR_RETURN(const SampledSpace full, detail::decode_space(reader->container()));
+  CSPZ_ASSIGN_OR_RETURN(const SampledSpace full, decode_space(reader->container()));
   watch = Stopwatch();
   for (size_t i = 0; i < warm_q.size(); ++i) {
     CSPZ_ASSIGN_OR_RETURN(const Coord v, grid.nearest_voxel(warm_q[i]));

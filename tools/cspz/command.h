@@ -35,7 +35,11 @@ struct RegisteredCommand {
 // Every registered subcommand, sorted by order then name.
 std::vector<RegisteredCommand> registered_commands();
 
-// Prints "cspz <command>: <message>" on stderr.
+// The library's messages name options (CompressOptions::block_edge); the user gave flags.
+// Replaces each option name the tool sets from a flag with that flag (--block).
+std::string flags_for_options(std::string message);
+
+// Prints "cspz <command>: <message>" on stderr, options named as flags.
 void print_error(const std::string& command, const std::string& message);
 
 // True when stderr is a terminal (progress is shown only then).

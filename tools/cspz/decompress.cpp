@@ -3,7 +3,7 @@
 #include <iostream>
 
 #include "command.h"
-#include "container/box_decoder.h"
+#include "cspz/box_decoder.h"
 #include "cspz/container.h"
 #include "cspz/raw_io.h"
 
@@ -17,7 +17,7 @@ struct DecompressOptions {
 
 Status decompress_to_hdf5(const ContainerReader& r, const std::string& output) {
   const ContainerMetadata& m = r.metadata();
-  CSPZ_ASSIGN_OR_RETURN(auto decoder, detail::BoxDecoder::make(r));
+  CSPZ_ASSIGN_OR_RETURN(auto decoder, BoxDecoder::make(r));
   CSPZ_ASSIGN_OR_RETURN(auto writer, RawWriter::create(output, m.grid, m.info, m.robot_json));
   const BlockTiling& tiling = r.tiling(Section::kField);
   std::vector<float> field;
@@ -41,7 +41,7 @@ Status decompress_to_hdf5(const ContainerReader& r, const std::string& output) {
 Status decompress(const DecompressOptions& o) {
   CSPZ_ASSIGN_OR_RETURN(auto reader, ContainerReader::open(o.input));
   if (!is_npy_path(o.output)) return decompress_to_hdf5(*reader, o.output);
-  CSPZ_ASSIGN_OR_RETURN(const SampledSpace space, detail::decode_space(*reader));
+  CSPZ_ASSIGN_OR_RETURN(const SampledSpace space, decode_space(*reader));
   return write_npy(o.output, space);
 }
 

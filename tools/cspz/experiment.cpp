@@ -36,7 +36,7 @@ struct MotionArgs {
 };
 
 int run_paper(const PaperArgs& args) {
-  detail::PaperOptions options = detail::PaperOptions::paper(args.quick);
+  experiments::PaperOptions options = experiments::PaperOptions::paper(args.quick);
   options.out_dir = args.out;
   options.threads = args.threads;
   options.plots = !args.no_plots;
@@ -46,7 +46,7 @@ int run_paper(const PaperArgs& args) {
     for (int seed = 1; seed <= args.seeds; ++seed) options.roadmap_seeds.push_back(static_cast<uint64_t>(seed));
   }
   const bool progress = stderr_is_terminal();
-  const Status s = detail::run_paper_experiment(options, [progress](const std::string& line) {
+  const Status s = experiments::run_paper_experiment(options, [progress](const std::string& line) {
     if (progress) std::cerr << "cspz experiment: " << line << "\n";
   });
   if (!s.is_ok()) {
@@ -69,7 +69,7 @@ int run_motion(const MotionArgs& args) {
     }
     text.assign(std::istreambuf_iterator<char>(in), {});
   }
-  const Status s = detail::write_motion_figure(text, args.out, /*plots=*/true);
+  const Status s = experiments::write_motion_figure(text, args.out, /*plots=*/true);
   if (!s.is_ok()) {
     print_error("experiment", (args.plan + ": ") + s.message());
     return exit_code_for(s);

@@ -6,7 +6,6 @@
 
 #include "command.h"
 #include "container_input.h"
-#include "container/json_fields.h"
 #include "cspz/container.h"
 
 namespace cspz::tool {
@@ -20,7 +19,7 @@ nlohmann::json describe(const ContainerReader& r) {
   nlohmann::json j = {{"format_version", kFormatVersion},
                       {"tool_version", m.tool_version},
                       {"rank", m.grid.rank()},
-                      {"axes", detail::axes_to_json(m.grid)},
+                      {"axes", nlohmann::json::parse(axes_json(m.grid))},
                       {"voxels", m.grid.size()},
                       {"field_name", m.info.name},
                       {"field_unit", m.info.unit},

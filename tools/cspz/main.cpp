@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include "command.h"
+#include "cspz/robot.h"
 
 namespace cspz::tool {
 
@@ -28,7 +29,7 @@ std::vector<RegisteredCommand> registered_commands() {
 }
 
 void print_error(const std::string& command, const std::string& message) {
-  std::cerr << "cspz " << command << ": " << message << "\n";
+  std::cerr << "cspz " << command << ": " << flags_for_options(message) << "\n";
 }
 
 bool stderr_is_terminal() { return isatty(STDERR_FILENO) == 1; }
@@ -40,6 +41,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("cspz ") + CSPZ_VERSION);
   app.require_subcommand(1);
   int exit_code = 0;
+  // Files whose mask is analytic rerun the robot model's collision check.
+  cspz::install_robot_models();
   for (const auto& c : cspz::tool::registered_commands()) c.setup(app, exit_code);
   try {
     app.parse(argc, argv);

@@ -3,7 +3,7 @@
 #include <iostream>
 
 #include "command.h"
-#include "container/raw_pack.h"
+#include "cspz/raw_pack.h"
 #include "cspz/container.h"
 #include "cspz/raw_io.h"
 
@@ -38,14 +38,14 @@ Result<std::vector<int64_t>> edges_for(const Grid& grid, const std::vector<int64
 Status pack(const PackOptions& o) {
   SampledSpace in_memory;
   std::unique_ptr<RawReader> reader;
-  detail::RawPackInput input;
-  detail::BoxSource source;
+  RawPackInput input;
+  BoxSource source;
   if (is_npy_path(o.input)) {
     CSPZ_ASSIGN_OR_RETURN(in_memory, read_npy(o.input));
     input.grid = in_memory.grid;
     input.info = in_memory.info;
     input.robot_json = in_memory.robot_json;
-    source = detail::box_source_of(in_memory);
+    source = box_source_of(in_memory);
   } else {
     CSPZ_ASSIGN_OR_RETURN(reader, RawReader::open(o.input));
     input.grid = reader->grid();
@@ -68,7 +68,7 @@ Status pack(const PackOptions& o) {
     };
   }
   CSPZ_ASSIGN_OR_RETURN(auto writer, ContainerWriter::create(o.output));
-  return detail::pack_raw(input, source, *writer);
+  return pack_raw(input, source, *writer);
 }
 
 CommandRegistration reg{"pack", 25, [](CLI::App& root, int& exit_code) {

@@ -114,8 +114,9 @@ Result<std::pair<std::vector<double>, std::vector<double>>> endpoints_deg(const 
   const Grid& grid = space.view->grid();
   if (args.from.empty() != args.to.empty()) return Status::invalid_argument("give both --from and --to, or neither");
   if (args.from.empty()) {
-    CSPZ_ASSIGN_OR_RETURN(const ClimbingTask task, default_climbing_task(*space.view, space.robot_json));
-    return std::pair{degrees_of(grid, task.start), degrees_of(grid, task.goal)};
+    Result<ClimbingTask> task = default_climbing_task(*space.view, space.robot_json);
+    if (!task) return Status(task.status().code(), task.status().message() + "; give --from and --to");
+    return std::pair{degrees_of(grid, task->start), degrees_of(grid, task->goal)};
   }
   CSPZ_ASSIGN_OR_RETURN(auto from, parse_angles(args.from, "--from", grid.rank()));
   CSPZ_ASSIGN_OR_RETURN(auto to, parse_angles(args.to, "--to", grid.rank()));

@@ -1,4 +1,5 @@
 // cspz robot: describe the built-in robot, or write it as URDF for the URDF/KDL/FCL path.
+#include <nlohmann/json.hpp>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -58,7 +59,7 @@ int run_robot_inchworm(const RobotArgs& args) {
     }
   }
   if (args.json) {
-    std::cout << (*model)->to_json().dump(2) << "\n";
+    std::cout << nlohmann::json::parse((*model)->to_json()).dump(2) << "\n";
   } else if (args.urdf_out.empty()) {
     std::cout << "inchworm: " << args.dof << " joints, " << params.link_length << " m links, joints "
               << params.joint_min_deg << ".." << params.joint_max_deg << " degrees (--json for the model, --urdf to export)\n";

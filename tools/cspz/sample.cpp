@@ -137,7 +137,7 @@ Status run_sample(const SampleArgs& a, nlohmann::json* summary) {
   CSPZ_ASSIGN_OR_RETURN(const Grid grid, build_grid(a, *model));
 
   const auto start = std::chrono::steady_clock::now();
-  CSPZ_ASSIGN_OR_RETURN(auto writer, RawWriter::create(a.output, grid, field_info_for(kind), model->to_json().dump()));
+  CSPZ_ASSIGN_OR_RETURN(auto writer, RawWriter::create(a.output, grid, field_info_for(kind), model->to_json()));
   RawFileConsumer consumer(*writer);
   SampleOptions options;
   options.field = kind;
@@ -154,7 +154,7 @@ Status run_sample(const SampleArgs& a, nlohmann::json* summary) {
   nlohmann::json samples = nlohmann::json::array();
   for (const Axis& ax : grid.axes()) samples.push_back(ax.samples);
   *summary = {{"output", a.output},
-              {"robot", model->to_json().at("model")},
+              {"robot", nlohmann::json::parse(model->to_json()).at("model")},
               {"joints", grid.rank()},
               {"samples", samples},
               {"configurations", grid.size()},

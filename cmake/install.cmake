@@ -1,0 +1,25 @@
+# `cmake --install`: the public headers, the libraries, and the package that lets a consumer
+# write find_package(cspz) and link cspz::cspz (C++), cspz::cspz_c (the C API) or
+# cspz::robotics. The module libraries each layer consists of are installed beside them.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+get_property(cspz_installed_targets GLOBAL PROPERTY CSPZ_INSTALLED_TARGETS)
+install(TARGETS ${cspz_installed_targets} EXPORT cspzTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+
+set(cspz_robotics_headers planner.h robot.h sampler.h scene.h)
+if(CSPZ_BUILD_ROBOTICS)
+  set(cspz_header_filter)
+else()
+  list(TRANSFORM cspz_robotics_headers PREPEND "PATTERN;" OUTPUT_VARIABLE cspz_header_filter)
+  list(APPEND cspz_header_filter EXCLUDE)
+endif()
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/cspz DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} ${cspz_header_filter})
+
+set(cspz_config_dir ${CMAKE_INSTALL_LIBDIR}/cmake/cspz)
+install(EXPORT cspzTargets NAMESPACE cspz:: DESTINATION ${cspz_config_dir})
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/cspzConfig.cmake.in
+                              ${PROJECT_BINARY_DIR}/cspzConfig.cmake INSTALL_DESTINATION ${cspz_config_dir})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/cspzConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/cspzConfig.cmake ${PROJECT_BINARY_DIR}/cspzConfigVersion.cmake
+        DESTINATION ${cspz_config_dir})

@@ -1,0 +1,42 @@
+// A robot's space sampled block by block straight into the streaming field compressor, with an
+// analytic mask: the whole space never sits in memory.
+#include <string>
+
+#include "cspz/mask.h"
+#include "cspz/sampler.h"
+
+namespace cspz {
+
+namespace {
+
+// Feeds the sampler's blocks to the field compressor and counts forbidden voxels.
+class StreamToCompressor final : public BlockConsumer {
+ public:
+  explicit StreamToCompressor(StreamingFieldCompressor& c) : compressor_(c) {}
+  Status consume(int64_t block, const IndexBox&, std::span<const float> field, std::span<const uint8_t> forbidden) override {
+    for (const uint8_t f : forbidden) forbidden_voxels += f;
+    return compressor_.consume(block, field, forbidden);
+  }
+  int64_t forbidden_voxels = 0;
+
+ private:
+  StreamingFieldCompressor& compressor_;
+};
+
+}  // namespace
+
+Result<MapSummary> write_sampled_map(const RobotModel& model, const Grid& grid, const SampleOptions& sampling,
+                                     const CompressOptions& field, ContainerWriter& writer) {
+  install_robot_models();
+  const std::string robot_json = model.to_json();
+  FieldSectionSink sink(writer);
+  CSPZ_ASSIGN_OR_RETURN(auto compressor, StreamingFieldCompressor::make(grid, field, sink));
+  StreamToCompressor consumer(*compressor);
+  CSPZ_RETURN_IF_ERROR(sample_space(model, grid, compressor->tiling(), sampling, consumer));
+  CSPZ_ASSIGN_OR_RETURN(CompressResult r, compressor->finish());
+  CSPZ_ASSIGN_OR_RETURN(const EncodedMask enc, encode_analytic_mask(grid, robot_json));
+  return commit_streamed_map(grid, field_info_for(sampling.field), robot_json, std::move(r), enc,
+                             consumer.forbidden_voxels, writer);
+}
+
+}  // namespace cspz
