@@ -1,4 +1,4 @@
-// The default inchworm (DESIGN.md §3) with n joints on a grid of a given resolution, sampled in
+// The default inchworm (doc/design.md) with n joints on a grid of a given resolution, sampled in
 // memory, and what the climbing task needs of it (its foot's position and the scene's facts).
 #pragma once
 

@@ -1,5 +1,5 @@
 // The picture of a planned motion: the configurations of a `cspz plan --json` result drawn as
-// poses of the default inchworm (DESIGN.md §3, as many links as the path has joints) in the
+// poses of the default inchworm (doc/design.md, as many links as the path has joints) in the
 // default scene. Writes motion_poses.csv (pose_table.h) and motion_scene.json into a folder, then
 // runs experiments/motion_report.py, which draws motion.png and writes report.md there.
 #pragma once

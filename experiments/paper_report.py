@@ -287,7 +287,7 @@ def main(out):
     meta = read_json(path("sections.json"), {})
     sections, options = meta.get("sections", {}), meta.get("options", {})
     lines = ["# The paper's experiments, rerun by `cspz experiment paper`", "",
-             "Sampling: the default inchworm of DESIGN.md §3 (tau1 at joint 1), %s samples per joint unless "
+             "Sampling: the default inchworm of doc/design.md (tau1 at joint 1), %s samples per joint unless "
              "stated. Errors are over free voxels, normalised by max |raw| over free voxels." %
              options.get("samples_per_joint", 19), ""]
     for section in (tables, entropy, slices, roadmap, zfp):

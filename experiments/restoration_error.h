@@ -1,4 +1,4 @@
-// How far restored data lies from the raw data, on free voxels only (DESIGN.md §3, "Error
+// How far restored data lies from the raw data, on free voxels only (doc/design.md, "Error
 // figures"): errors are divided by max |raw| over the free voxels.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Raw (uncompressed) configuration spaces on disk: the HDF5 layout of DESIGN.md §3, and .npy for
+// Raw (uncompressed) configuration spaces on disk: the HDF5 layout of doc/design.md, and .npy for
 // numpy users.
 //
 // HDF5: dataset /field (float class, read as float32) of the grid's shape; dataset /forbidden

@@ -1,7 +1,7 @@
 // Robot models: for a configuration (joint angles in degrees) a weight and whether the
 // configuration is forbidden (self-collision or collision with the scene).
 //
-// Two models: the built-in planar inchworm climber of DESIGN.md §3, and any serial chain of
+// Two models: the built-in planar inchworm climber of doc/design.md, and any serial chain of
 // revolute joints described in URDF (kinematics and gravity through KDL, collision through FCL).
 // A model serialises to JSON (model + scene), which travels into raw and compressed files and
 // rebuilds the same model through robot_from_json.
@@ -86,7 +86,7 @@ Result<std::unique_ptr<RobotModel>> robot_from_json(std::string_view json_text);
 // cspz_robotics and reads such files calls it once (the robot factories below call it too).
 void install_robot_models();
 
-// ---- The inchworm climber (DESIGN.md §3) ----
+// ---- The inchworm climber (doc/design.md) ----
 
 inline constexpr int kInchwormMaxLinks = kMaxRank;
 

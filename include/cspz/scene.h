@@ -1,7 +1,7 @@
 // The obstacles around a robot: the truss it climbs on (a half-space) and boxes.
 //
 // A scene lives in the robot's vertical plane: x horizontal, pointing away from the truss, and
-// y up (DESIGN.md §3). A URDF robot meets the same scene in its base link's frame with that
+// y up (doc/design.md). A URDF robot meets the same scene in its base link's frame with that
 // plane mapped to the base's x–z plane (URDF's z is up): scene x = base x, scene y = base z, and
 // each box extends kSceneBoxDepth / 2 to either side of the plane along the base's y axis.
 // doc/scene.md specifies the JSON form.
@@ -30,7 +30,7 @@ struct Scene {
   std::optional<double> truss_x;
   std::vector<SceneBox> boxes;
 
-  // DESIGN.md §3: truss x < 0, one box x in [0, 0.08], y in [0.20, 0.24].
+  // doc/design.md, "The default robot": truss x < 0, one box x in [0, 0.08], y in [0.20, 0.24].
   static Scene default_scene();
   // Reads the JSON form (text); malformed JSON, unknown keys, non-finite numbers and empty
   // boxes are errors.

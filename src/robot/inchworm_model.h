@@ -1,4 +1,4 @@
-// The built-in inchworm model (DESIGN.md §3) and its JSON form.
+// The built-in inchworm model (doc/design.md) and its JSON form.
 #pragma once
 
 #include <memory>

@@ -39,7 +39,7 @@ std::string sphere(double x, double r) {
 std::string inchworm_urdf(const InchwormParams& p) {
   const double L = p.link_length, r = p.radius;
   const double deg = 3.14159265358979323846 / 180.0;
-  std::string s = "<?xml version=\"1.0\"?>\n<!-- The cspz inchworm climber (DESIGN.md section 3), " +
+  std::string s = "<?xml version=\"1.0\"?>\n<!-- The cspz inchworm climber (doc/design.md), " +
                   std::to_string(p.links) +
                   " links, in the x-z plane (z up). Each capsule is a cylinder plus two end spheres. -->\n"
                   "<robot name=\"inchworm_" + std::to_string(p.links) + "\">\n  <link name=\"foot\"/>\n";

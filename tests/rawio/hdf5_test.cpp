@@ -1,4 +1,4 @@
-// The HDF5 layout of DESIGN.md §3: exact round trips, streaming by boxes, the attributes as an
+// The HDF5 layout of doc/design.md: exact round trips, streaming by boxes, the attributes as an
 // independent HDF5 read sees them, and the bad inputs a reader must reject.
 #include <hdf5.h>
 
@@ -67,7 +67,7 @@ TEST(RawHdf5, WholeRoundTripIsExact) {
   EXPECT_EQ(back.info.unit, "N");
   EXPECT_EQ(back.robot_json, s.robot_json);
 
-  // the attributes as DESIGN.md names them, read without cspz
+  // the attributes as doc/design.md names them, read without cspz
   const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   int64_t samples[4] = {};
   const hid_t a = H5Aopen(f, "axis_samples", H5P_DEFAULT);

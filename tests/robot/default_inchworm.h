@@ -1,4 +1,4 @@
-// The default inchworm of DESIGN.md §3 with `links` links in the default scene, for tests: the
+// The default inchworm of doc/design.md with `links` links in the default scene, for tests: the
 // built-in model, and the same robot written as URDF and rebuilt through urdfdom, KDL and FCL.
 #pragma once
 

@@ -48,7 +48,7 @@ double segment_distance(V a, V b, V c, V d) {
 }
 
 // How far the configuration is from changing its verdict: the smallest |distance - limit| over
-// every condition of DESIGN.md §3.
+// every condition of doc/design.md.
 double clearance(const InchwormParams& p, const std::vector<double>& q) {
   const auto pts = inchworm_joint_positions(p, q);
   const int n = p.links;

@@ -144,7 +144,7 @@ CommandRegistration reg{"compress", 20, [](CLI::App& root, int& exit_code) {
   auto a = std::make_shared<CompressArgs>();
   auto* cmd = root.add_subcommand("compress", "Compress a configuration space into a .cspz file (block DCT field codec)");
   cmd->footer(kCompressFooter);
-  cmd->add_option("input", a->input, "RAW.h5 (DESIGN.md layout) or X.npy; or use --robot");
+  cmd->add_option("input", a->input, "RAW.h5 (doc/design.md's layout) or X.npy; or use --robot");
   cmd->add_option("-o,--output", a->output, "The .cspz file to write")->required();
   cmd->add_option("--robot", a->robot, "Sample a built-in robot instead of reading a file: inchworm");
   cmd->add_option("--dof", a->dof, "Joints of the built-in robot (default 6)");

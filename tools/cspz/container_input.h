@@ -11,7 +11,7 @@ namespace cspz::tool {
 
 // REQUIRES: `open_error` is the non-ok status ContainerReader::open returned for `path`.
 // Returns a status naming the problem: invalid argument when `path` is a directory, an HDF5
-// file (the raw layout of DESIGN.md) or a .npy array; corruption, as the reader says, for an
+// file (the raw layout of doc/design.md) or a .npy array; corruption, as the reader says, for an
 // empty file (verify's bad-file contract: a file that is there but not sound exits 1);
 // otherwise `open_error`.
 Status explain_not_a_container(const std::string& path, const Status& open_error);

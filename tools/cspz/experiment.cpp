@@ -99,7 +99,7 @@ CommandRegistration registration{"experiment", 90, [](CLI::App& root, int& exit_
 
   auto motion = std::make_shared<MotionArgs>();
   CLI::App* m = cmd->add_subcommand("motion", "Draw a `cspz plan --json` path as inchworm poses (motion.png)");
-  m->footer("Draws the default inchworm (DESIGN.md §3) with as many links as the path has joints, in the\n"
+  m->footer("Draws the default inchworm (doc/design.md) with as many links as the path has joints, in the\n"
             "default scene, and writes motion_poses.csv, motion.png and report.md into --out.");
   m->add_option("plan", motion->plan, "PLAN.json from `cspz plan --json` (- for stdin)")->required();
   m->add_option("--out", motion->out, "output folder (created when missing)")->required();

@@ -74,7 +74,7 @@ Status pack(const PackOptions& o) {
 CommandRegistration reg{"pack", 25, [](CLI::App& root, int& exit_code) {
   auto opts = std::make_shared<PackOptions>();
   auto* cmd = root.add_subcommand("pack", "Store a raw space (HDF5 or .npy) in a .cspz file, uncompressed (raw codecs)");
-  cmd->add_option("input", opts->input, "RAW.h5 (DESIGN.md layout) or X.npy (+ X.mask.npy, X.meta.json)")->required();
+  cmd->add_option("input", opts->input, "RAW.h5 (doc/design.md's layout) or X.npy (+ X.mask.npy, X.meta.json)")->required();
   cmd->add_option("-o,--output", opts->output, "The .cspz file to write")->required();
   cmd->add_option("--block", opts->block, "Block edge, one for all axes or one per axis (default 8, at most the axis)")
       ->delimiter(',');

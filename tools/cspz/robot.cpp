@@ -11,7 +11,7 @@
 namespace cspz::tool {
 namespace {
 
-constexpr const char* kRobotFooter = R"(Writes the inchworm of DESIGN.md section 3 as URDF: base link "foot", links link_1..link_N
+constexpr const char* kRobotFooter = R"(Writes the inchworm of doc/design.md as URDF: base link "foot", links link_1..link_N
 (each capsule a cylinder plus two end spheres), tip link "free_foot"; the robot lies in the
 base's x-z plane with z up. Sample it with
   cspz sample --urdf OUT --base foot --tip free_foot -o RAW.h5
@@ -71,7 +71,7 @@ CommandRegistration reg{"robot", 15, [](CLI::App& root, int& exit_code) {
   auto* cmd = root.add_subcommand("robot", "Describe the built-in robot or write it as URDF");
   cmd->require_subcommand(1);
   auto args = std::make_shared<RobotArgs>();
-  auto* inch = cmd->add_subcommand("inchworm", "The inchworm climber of DESIGN.md section 3");
+  auto* inch = cmd->add_subcommand("inchworm", "The inchworm climber of doc/design.md");
   inch->footer(kRobotFooter);
   inch->add_option("--dof", args->dof, "Joints (links), 1..8; the paper's range is 3..7")->capture_default_str();
   inch->add_option("--urdf", args->urdf_out, "Write the robot as URDF to this file");

@@ -17,7 +17,7 @@
 namespace cspz::tool {
 namespace {
 
-constexpr const char* kSampleFooter = R"(Robots: --robot inchworm --dof N (the climber of DESIGN.md section 3, N = 1..8), or
+constexpr const char* kSampleFooter = R"(Robots: --robot inchworm --dof N (the climber of doc/design.md, N = 1..8), or
 --urdf FILE --base LINK --tip LINK (a serial chain of revolute/continuous/fixed joints; joint
 ranges from the URDF limits, continuous joints -180..180; gravity torques by KDL, collisions
 by FCL on sphere/box/cylinder shapes; --allow-pair A,B never checks links A and B).
