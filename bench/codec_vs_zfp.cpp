@@ -181,8 +181,8 @@ void compare(const std::string& name, const SampledSpace& s, const std::vector<d
       std::fprintf(stderr, "zfp: %s\n", z.status().to_string().c_str());
       std::exit(1);
     }
-    std::printf("| %s | %.0e | %lld | %lld | %.1f | %lld | %.3g | %.3g | %.1f / %.1f | %.1f / %.1f | %.2f |\n", name.c_str(), e,
-                static_cast<long long>(c.bytes), static_cast<long long>(c.zstd_bytes),
+    std::printf("| %s | %.0e | %lld | %lld | %.1f | %lld | %.3g | %.3g | %.1f / %.1f | %.1f / %.1f | %.2f |\n",
+                name.c_str(), e, static_cast<long long>(c.bytes), static_cast<long long>(c.zstd_bytes),
                 static_cast<double>(c.zstd_bytes) / static_cast<double>(c.bytes), static_cast<long long>(z->bytes),
                 static_cast<double>(z->bytes) / static_cast<double>(c.bytes), c.max_error, mb / c.compress_s,
                 mb / z->compress_seconds, mb / c.decompress_s, mb / z->decompress_seconds,
@@ -212,7 +212,10 @@ void edge_table(const SampledSpace& s, double e) {
       for (int a = 0; a < s.grid.rank(); ++a) local[a] = v[a] - origin[a];
       double value = 0.0;
       auto t0 = Clock::now();
-      if (!dec.evaluate(b, c.sink.blocks[static_cast<size_t>(b)], std::span<const Coord>(&local, 1), std::span<double>(&value, 1)).is_ok()) std::abort();
+      if (!dec.evaluate(b, c.sink.blocks[static_cast<size_t>(b)], std::span<const Coord>(&local, 1),
+                        std::span<double>(&value, 1))
+               .is_ok())
+        std::abort();
       sparse_s += seconds_since(t0);
       if (i < 20) {
         block.resize(static_cast<size_t>(t.block_voxels(b)));
@@ -238,24 +241,32 @@ int main(int argc, char** argv) {
   int edges_dof = 5;
   bool extra = true;
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--dofs") && i + 1 < argc) dofs = parse_list(argv[++i]);
-    else if (!std::strcmp(argv[i], "--errors") && i + 1 < argc) errors = parse_list(argv[++i]);
-    else if (!std::strcmp(argv[i], "--edges-dof") && i + 1 < argc) edges_dof = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--no-extra")) extra = false;
+    if (!std::strcmp(argv[i], "--dofs") && i + 1 < argc)
+      dofs = parse_list(argv[++i]);
+    else if (!std::strcmp(argv[i], "--errors") && i + 1 < argc)
+      errors = parse_list(argv[++i]);
+    else if (!std::strcmp(argv[i], "--edges-dof") && i + 1 < argc)
+      edges_dof = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--no-extra"))
+      extra = false;
     else if (!std::strcmp(argv[i], "--fill") && i + 1 < argc) {
       auto f = parse_fill_method(argv[++i]);
       if (!f.is_ok()) return 2;
       g_fill = *f;
-    }
-    else {
-      std::fprintf(stderr, "usage: %s [--dofs 3,4,5,6] [--errors 1e-2,1e-3,1e-4] [--edges-dof N] [--no-extra]\n", argv[0]);
+    } else {
+      std::fprintf(stderr, "usage: %s [--dofs 3,4,5,6] [--errors 1e-2,1e-3,1e-4] [--edges-dof N] [--no-extra]\n",
+                   argv[0]);
       return 2;
     }
   }
-  std::printf("| map | max error | cspz bytes | zstd on cspz symbols | zstd/cspz | zfp bytes | zfp/cspz | cspz max err | compress MB/s cspz / zfp | decompress MB/s cspz / zfp | decompress speed cspz/zfp |\n");
+  std::printf(
+      "| map | max error | cspz bytes | zstd on cspz symbols | zstd/cspz | zfp bytes | zfp/cspz | cspz max err | "
+      "compress MB/s cspz / zfp | decompress MB/s cspz / zfp | decompress speed cspz/zfp |\n");
   std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
   std::fflush(stdout);
-  for (double d : dofs) compare("tau1 " + std::to_string(static_cast<int>(d)) + " joints", inchworm(static_cast<int>(d), FieldKind::kTau1), errors);
+  for (double d : dofs)
+    compare("tau1 " + std::to_string(static_cast<int>(d)) + " joints", inchworm(static_cast<int>(d), FieldKind::kTau1),
+            errors);
   if (extra) {
     compare("max-torque 6 joints", inchworm(6, FieldKind::kMaxTorque), errors);
     SampledSpace noisy = inchworm(6, FieldKind::kTau1);
@@ -273,7 +284,9 @@ int main(int argc, char** argv) {
   }
   if (edges_dof > 0) {
     std::printf("\nBlock edges, tau1 %d joints, max error 1e-3:\n\n", edges_dof);
-    std::printf("| block edge | blocks | bytes | one value, sparse (us) | one block decode (us) | compress s |\n|---|---|---|---|---|---|\n");
+    std::printf(
+        "| block edge | blocks | bytes | one value, sparse (us) | one block decode (us) | compress s "
+        "|\n|---|---|---|---|---|---|\n");
     edge_table(inchworm(edges_dof, FieldKind::kTau1), 1e-3);
   }
   return 0;

@@ -21,9 +21,9 @@
 #include <vector>
 
 #include "cspz/mask.h"
-#include "mask/mask_section_decoder.h"
 #include "cspz/robot.h"
 #include "cspz/sampler.h"
+#include "mask/mask_section_decoder.h"
 
 namespace {
 
@@ -89,7 +89,8 @@ DecodeSpeed time_decode(const cspz::EncodedMask& enc, const cspz::SampledSpace& 
   int64_t classes = 0;
   // Analytic sections hold no blocks: every block is then decoded from no bytes.
   auto bytes_of = [&](int64_t b) {
-    return enc.blocks.empty() ? std::span<const uint8_t>() : std::span<const uint8_t>(enc.blocks[static_cast<size_t>(b)]);
+    return enc.blocks.empty() ? std::span<const uint8_t>()
+                              : std::span<const uint8_t>(enc.blocks[static_cast<size_t>(b)]);
   };
   const double t_class = thread_cpu_seconds();
   for (int rep = 0; rep < 100; ++rep) {
@@ -98,7 +99,8 @@ DecodeSpeed time_decode(const cspz::EncodedMask& enc, const cspz::SampledSpace& 
       classes += c.is_ok() && *c != cspz::MaskBlockClass::kMixed;
     }
   }
-  d.class_ns_per_block = (thread_cpu_seconds() - t_class) * 1e9 / (100.0 * static_cast<double>(enc.tiling.block_count()));
+  d.class_ns_per_block =
+      (thread_cpu_seconds() - t_class) * 1e9 / (100.0 * static_cast<double>(enc.tiling.block_count()));
   d.uniform_blocks = classes / 100;
   for (int64_t b = 0; b < enc.tiling.block_count(); ++b) {
     const auto bytes = bytes_of(b);
@@ -119,11 +121,12 @@ void print_approximation(const char* name, const cspz::Result<cspz::EncodedMask>
     std::printf("| %s | failed: %s | | |\n", name, enc.status().to_string().c_str());
     return;
   }
-  std::printf("| %s | %lld | %.6f | %.6f |\n", name, static_cast<long long>(enc->total_bytes()), enc->errors.false_free_fraction(),
-              enc->errors.false_forbidden_fraction());
+  std::printf("| %s | %lld | %.6f | %.6f |\n", name, static_cast<long long>(enc->total_bytes()),
+              enc->errors.false_free_fraction(), enc->errors.false_forbidden_fraction());
 }
 
-int run(const cspz::RobotModel& model, const std::string& label, int64_t samples, bool hull, int approx, int64_t mask_block) {
+int run(const cspz::RobotModel& model, const std::string& label, int64_t samples, bool hull, int approx,
+        int64_t mask_block) {
   auto grid = cspz::Grid::make(model.default_axes(samples));
   if (!grid.is_ok()) return 2;
   auto t0 = Clock::now();
@@ -133,7 +136,8 @@ int run(const cspz::RobotModel& model, const std::string& label, int64_t samples
     return 1;
   }
   sp->robot_json = model.to_json();
-  std::fprintf(stderr, "%s: sampled %lld voxels in %.1f s\n", label.c_str(), static_cast<long long>(grid->size()), seconds_since(t0));
+  std::fprintf(stderr, "%s: sampled %lld voxels in %.1f s\n", label.c_str(), static_cast<long long>(grid->size()),
+               seconds_since(t0));
 
   const std::vector<uint8_t> packed = bit_pack(sp->forbidden);
   const std::vector<uint8_t> z = zstd19(packed);
@@ -167,19 +171,22 @@ int run(const cspz::RobotModel& model, const std::string& label, int64_t samples
   std::printf("| zstd -19 (bit-packed) | %zu | %.3f |\n", z.size(), static_cast<double>(z.size()) / best_peer);
   std::printf("| xz -9e (bit-packed) | %zu | %.3f |\n", xz, static_cast<double>(xz) / best_peer);
   std::printf("| CRoaring, run-optimised | %zu | %.3f |\n", roaring, static_cast<double>(roaring) / best_peer);
-  std::printf("| cspz lossless (blocks + metadata) | %lld | **%.3f** |\n", static_cast<long long>(lossless->total_bytes()),
+  std::printf("| cspz lossless (blocks + metadata) | %lld | **%.3f** |\n",
+              static_cast<long long>(lossless->total_bytes()),
               static_cast<double>(lossless->total_bytes()) / best_peer);
   std::string edges;
   for (int a = 0; a < grid->rank(); ++a) edges += (a ? "x" : "") + std::to_string(lossless->tiling.edge()[a]);
-  std::printf("\nlossless: %lld blocks of edges %s (%lld mixed, %lld uniform), metadata %lld bytes, encode %.1f s; "
-              "mixed-block decode %.1f Mvoxel/s, zstd decompress %.1f Mvoxel/s (ratio %.2f); class of a block %.1f ns\n",
-              static_cast<long long>(lossless->tiling.block_count()), edges.c_str(),
-              static_cast<long long>(speed.mixed_blocks), static_cast<long long>(speed.uniform_blocks),
-              static_cast<long long>(lossless->metadata.size()), enc_s, speed.mixed_mvox_per_s, zstd_mvox,
-              speed.mixed_mvox_per_s / zstd_mvox, speed.class_ns_per_block);
+  std::printf(
+      "\nlossless: %lld blocks of edges %s (%lld mixed, %lld uniform), metadata %lld bytes, encode %.1f s; "
+      "mixed-block decode %.1f Mvoxel/s, zstd decompress %.1f Mvoxel/s (ratio %.2f); class of a block %.1f ns\n",
+      static_cast<long long>(lossless->tiling.block_count()), edges.c_str(), static_cast<long long>(speed.mixed_blocks),
+      static_cast<long long>(speed.uniform_blocks), static_cast<long long>(lossless->metadata.size()), enc_s,
+      speed.mixed_mvox_per_s, zstd_mvox, speed.mixed_mvox_per_s / zstd_mvox, speed.class_ns_per_block);
 
   std::printf("\n| approximation | bytes | false-free | false-forbidden |\n|---|---:|---:|---:|\n");
-  const std::vector<double> tolerances = approx >= 2 ? std::vector<double>{0.001, 0.01, 0.05} : (approx == 1 ? std::vector<double>{0.01} : std::vector<double>{});
+  const std::vector<double> tolerances = approx >= 2
+                                             ? std::vector<double>{0.001, 0.01, 0.05}
+                                             : (approx == 1 ? std::vector<double>{0.01} : std::vector<double>{});
   for (double tol : tolerances) {
     cspz::MaskOptions o;
     o.scheme = cspz::MaskScheme::kConservative;
@@ -224,11 +231,12 @@ int main(int argc, char** argv) {
   int64_t samples = 19, mask_block = 0;
   for (int i = 1; i < argc; ++i) {
     if (std::string(argv[i]) == "--help") {
-      std::printf("usage: cspz_mask_bench [--dof-min 3] [--dof-max 6] [--samples 19] [--hull 0|1] [--urdf DOF]\n"
-                  "                       [--approx 0|1|2] [--mask-block B]\n"
-                  "The mask codec against zstd -19, xz -9e and CRoaring on the inchworm masks (markdown on stdout).\n"
-                  "--approx: conservative rows none, tolerance 0.01 only, or all; --mask-block: one lossless block edge\n"
-                  "for all axes (0: the default tiling).\n");
+      std::printf(
+          "usage: cspz_mask_bench [--dof-min 3] [--dof-max 6] [--samples 19] [--hull 0|1] [--urdf DOF]\n"
+          "                       [--approx 0|1|2] [--mask-block B]\n"
+          "The mask codec against zstd -19, xz -9e and CRoaring on the inchworm masks (markdown on stdout).\n"
+          "--approx: conservative rows none, tolerance 0.01 only, or all; --mask-block: one lossless block edge\n"
+          "for all axes (0: the default tiling).\n");
       return 0;
     }
   }
@@ -239,13 +247,20 @@ int main(int argc, char** argv) {
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string flag = argv[i];
     const long long v = std::atoll(argv[i + 1]);
-    if (flag == "--dof-min") dof_min = static_cast<int>(v);
-    else if (flag == "--dof-max") dof_max = static_cast<int>(v);
-    else if (flag == "--samples") samples = v;
-    else if (flag == "--hull") hull = static_cast<int>(v);
-    else if (flag == "--urdf") urdf_dof = static_cast<int>(v);
-    else if (flag == "--approx") approx = static_cast<int>(v);
-    else if (flag == "--mask-block") mask_block = v;
+    if (flag == "--dof-min")
+      dof_min = static_cast<int>(v);
+    else if (flag == "--dof-max")
+      dof_max = static_cast<int>(v);
+    else if (flag == "--samples")
+      samples = v;
+    else if (flag == "--hull")
+      hull = static_cast<int>(v);
+    else if (flag == "--urdf")
+      urdf_dof = static_cast<int>(v);
+    else if (flag == "--approx")
+      approx = static_cast<int>(v);
+    else if (flag == "--mask-block")
+      mask_block = v;
     else {
       std::fprintf(stderr, "unknown flag %s\n", flag.c_str());
       return 2;
@@ -256,7 +271,8 @@ int main(int argc, char** argv) {
     params.links = dof;
     auto model = cspz::make_inchworm(params, cspz::Scene::default_scene());
     if (!model.is_ok()) return 2;
-    if (int rc = run(**model, "inchworm, " + std::to_string(dof) + " joints", samples, hull != 0, approx, mask_block)) return rc;
+    if (int rc = run(**model, "inchworm, " + std::to_string(dof) + " joints", samples, hull != 0, approx, mask_block))
+      return rc;
   }
   if (urdf_dof > 0) {
     cspz::InchwormParams params;
@@ -270,7 +286,9 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "%s\n", model.status().to_string().c_str());
       return 2;
     }
-    if (int rc = run(**model, "inchworm as URDF (KDL + FCL), " + std::to_string(urdf_dof) + " joints", samples, hull != 0, approx, mask_block)) return rc;
+    if (int rc = run(**model, "inchworm as URDF (KDL + FCL), " + std::to_string(urdf_dof) + " joints", samples,
+                     hull != 0, approx, mask_block))
+      return rc;
   }
   return 0;
 }

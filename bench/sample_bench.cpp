@@ -27,7 +27,8 @@ double seconds_since(Clock::time_point t0) { return std::chrono::duration<double
 double process_cpu_seconds() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
-  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
 // Counts forbidden voxels and keeps nothing.
@@ -51,10 +52,14 @@ int main(int argc, char** argv) {
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string flag = argv[i];
     const long long v = std::atoll(argv[i + 1]);
-    if (flag == "--dof") dof = static_cast<int>(v);
-    else if (flag == "--samples") samples = v;
-    else if (flag == "--threads") threads = static_cast<int>(v);
-    else if (flag == "--peer-configs") peer_configs = v;
+    if (flag == "--dof")
+      dof = static_cast<int>(v);
+    else if (flag == "--samples")
+      samples = v;
+    else if (flag == "--threads")
+      threads = static_cast<int>(v);
+    else if (flag == "--peer-configs")
+      peer_configs = v;
     else {
       std::fprintf(stderr, "unknown flag %s\n", flag.c_str());
       return 2;
@@ -111,10 +116,12 @@ int main(int argc, char** argv) {
   const double peer_rate = static_cast<double>(peer_n) / peer_wall;
   std::printf("inchworm dof=%d samples=%lld configs=%lld threads=%d\n", dof, static_cast<long long>(samples),
               static_cast<long long>(total), threads);
-  std::printf("sampler: %.3f s wall, %.3g configs/s, %.3g configs/s per thread; %.3f s CPU, %.3g configs per CPU second\n",
-              wall, rate, rate / threads, cpu, static_cast<double>(total) / cpu);
+  std::printf(
+      "sampler: %.3f s wall, %.3g configs/s, %.3g configs/s per thread; %.3f s CPU, %.3g configs per CPU second\n",
+      wall, rate, rate / threads, cpu, static_cast<double>(total) / cpu);
   std::printf("forbidden: %lld of %lld = %.6f%%\n", static_cast<long long>(consumer.forbidden_),
-              static_cast<long long>(total), 100.0 * static_cast<double>(consumer.forbidden_) / static_cast<double>(total));
+              static_cast<long long>(total),
+              100.0 * static_cast<double>(consumer.forbidden_) / static_cast<double>(total));
   std::printf("peer (one config at a time, 1 thread, %lld configs): %.3g configs/s, %.3g per CPU second\n",
               static_cast<long long>(peer_n), peer_rate, static_cast<double>(peer_n) / peer_cpu);
   std::printf("sampler / peer: %.2f per thread (wall), %.2f per CPU second\n", rate / threads / peer_rate,

@@ -36,18 +36,21 @@ Result<CompressedMap> compress_to_memory(const SampledSpace& space, const Encode
                                          FieldLayout layout, int threads) {
   std::vector<uint8_t> file;
   CSPZ_ASSIGN_OR_RETURN(auto writer, ContainerWriter::create(std::make_unique<MemoryAppendFile>(&file)));
-  CSPZ_ASSIGN_OR_RETURN(const MapSummary summary, write_map(space, experiment_options(rate, layout, threads), mask, *writer));
+  CSPZ_ASSIGN_OR_RETURN(const MapSummary summary,
+                        write_map(space, experiment_options(rate, layout, threads), mask, *writer));
   writer.reset();
   return summarised(std::move(file), summary);
 }
 
-Result<CompressedMap> stream_to_memory(const RobotModel& model, const Grid& grid, const RateControl& rate, int threads) {
+Result<CompressedMap> stream_to_memory(const RobotModel& model, const Grid& grid, const RateControl& rate,
+                                       int threads) {
   std::vector<uint8_t> file;
   CSPZ_ASSIGN_OR_RETURN(auto writer, ContainerWriter::create(std::make_unique<MemoryAppendFile>(&file)));
   SampleOptions sampling;
   sampling.threads = threads;
-  CSPZ_ASSIGN_OR_RETURN(const MapSummary summary,
-                        write_sampled_map(model, grid, sampling, experiment_options(rate, FieldLayout::kBlocks8, threads), *writer));
+  CSPZ_ASSIGN_OR_RETURN(
+      const MapSummary summary,
+      write_sampled_map(model, grid, sampling, experiment_options(rate, FieldLayout::kBlocks8, threads), *writer));
   writer.reset();
   return summarised(std::move(file), summary);
 }

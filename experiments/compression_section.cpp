@@ -14,8 +14,8 @@
 namespace cspz::experiments {
 
 std::vector<std::string> compression_columns() {
-  return {"joints",      "voxels",       "free_voxels",      "rate_mode",      "rate_value",          "file_bytes",
-          "field_bytes", "mask_bytes",   "ratio_vs_float32", "ratio_vs_8bit",  "normalised_mse",      "normalised_max_error",
+  return {"joints",      "voxels",     "free_voxels",      "rate_mode",     "rate_value",     "file_bytes",
+          "field_bytes", "mask_bytes", "ratio_vs_float32", "ratio_vs_8bit", "normalised_mse", "normalised_max_error",
           "mask_codec",  "seconds"};
 }
 
@@ -47,7 +47,8 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 class CompareWithReader final : public BlockConsumer {
  public:
   explicit CompareWithReader(const Reader& reader) : reader_(reader) {}
-  Status consume(int64_t, const IndexBox& box, std::span<const float> field, std::span<const uint8_t> forbidden) override {
+  Status consume(int64_t, const IndexBox& box, std::span<const float> field,
+                 std::span<const uint8_t> forbidden) override {
     restored_.resize(field.size());
     restored_mask_.resize(field.size());
     CSPZ_RETURN_IF_ERROR(reader_.read_box(box, restored_, restored_mask_));
@@ -99,7 +100,8 @@ Status add_streamed_compression_rows(const PaperOptions& options, const Inchworm
     CompareWithReader compare(*reader);
     SampleOptions sampling;
     sampling.threads = options.threads;
-    CSPZ_ASSIGN_OR_RETURN(const BlockTiling tiling, BlockTiling::make(setup.grid, reader->metadata().section(Section::kField).block_edge));
+    CSPZ_ASSIGN_OR_RETURN(const BlockTiling tiling,
+                          BlockTiling::make(setup.grid, reader->metadata().section(Section::kField).block_edge));
     CSPZ_RETURN_IF_ERROR(sample_space(*setup.model, setup.grid, tiling, sampling, compare));
     add_row(setup.grid, rate, map, compare.sum.result(), seconds, table);
   }

@@ -1,8 +1,8 @@
 #include "experiments/csv_table.h"
 
+#include <fmt/format.h>
 #include <cstdio>
 #include <filesystem>
-#include <fmt/format.h>
 #include <fstream>
 
 namespace cspz::experiments {

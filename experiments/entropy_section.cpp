@@ -5,8 +5,8 @@
 namespace cspz::experiments {
 
 Status run_entropy_section(const PaperOptions& options, const std::string& dir) {
-  CsvTable table({"step_deg", "samples", "voxels", "free_voxels", "value_entropy_bits", "difference_entropy_bits",
-                  "differences"});
+  CsvTable table(
+      {"step_deg", "samples", "voxels", "free_voxels", "value_entropy_bits", "difference_entropy_bits", "differences"});
   for (const double step : options.entropy_steps_deg) {
     CSPZ_ASSIGN_OR_RETURN(const int64_t samples, samples_for_step(step));
     CSPZ_ASSIGN_OR_RETURN(const InchwormSetup setup, make_inchworm_setup(options.entropy_joints, samples));

@@ -50,14 +50,22 @@ Status write_json(const nlohmann::json& j, const std::string& path) {
 }
 
 nlohmann::json options_json(const PaperOptions& o) {
-  return {{"table_joints", o.table_joints},       {"samples_per_joint", o.samples_per_joint},
-          {"thresholds", o.thresholds},           {"max_errors", o.max_errors},
-          {"figure6_threshold", o.figure6_threshold}, {"stream_above_voxels", o.stream_above_voxels},
-          {"zfp_joints", o.zfp_joints},           {"entropy_joints", o.entropy_joints},
-          {"entropy_steps_deg", o.entropy_steps_deg}, {"slice_joints", o.slice_joints},
-          {"slice_joint1_deg", o.slice_joint1_deg}, {"slice_thresholds", o.slice_thresholds},
-          {"roadmap_joints", o.roadmap_joints},   {"anchors", o.anchors},
-          {"roadmap_seeds", o.roadmap_seeds},     {"roadmap_max_error", o.roadmap_max_error}};
+  return {{"table_joints", o.table_joints},
+          {"samples_per_joint", o.samples_per_joint},
+          {"thresholds", o.thresholds},
+          {"max_errors", o.max_errors},
+          {"figure6_threshold", o.figure6_threshold},
+          {"stream_above_voxels", o.stream_above_voxels},
+          {"zfp_joints", o.zfp_joints},
+          {"entropy_joints", o.entropy_joints},
+          {"entropy_steps_deg", o.entropy_steps_deg},
+          {"slice_joints", o.slice_joints},
+          {"slice_joint1_deg", o.slice_joint1_deg},
+          {"slice_thresholds", o.slice_thresholds},
+          {"roadmap_joints", o.roadmap_joints},
+          {"anchors", o.anchors},
+          {"roadmap_seeds", o.roadmap_seeds},
+          {"roadmap_max_error", o.roadmap_max_error}};
 }
 
 Status run_tables(const PaperOptions& options, const ExperimentLog& log, const std::string& dir) {
@@ -76,7 +84,8 @@ Status run_tables(const PaperOptions& options, const ExperimentLog& log, const s
 }
 
 Status run_slices(const PaperOptions& options, const std::string& dir) {
-  CSPZ_ASSIGN_OR_RETURN(const InchwormSetup setup, make_inchworm_setup(options.slice_joints, options.samples_per_joint));
+  CSPZ_ASSIGN_OR_RETURN(const InchwormSetup setup,
+                        make_inchworm_setup(options.slice_joints, options.samples_per_joint));
   CSPZ_ASSIGN_OR_RETURN(const SampledSpace raw, sample_setup(setup, options.threads));
   std::vector<SampledSpace> restored;
   std::vector<int64_t> bytes;
@@ -97,7 +106,8 @@ Status run_slices(const PaperOptions& options, const std::string& dir) {
 }
 
 Status run_roadmap(const PaperOptions& options, const std::string& dir) {
-  CSPZ_ASSIGN_OR_RETURN(const InchwormSetup setup, make_inchworm_setup(options.roadmap_joints, options.samples_per_joint));
+  CSPZ_ASSIGN_OR_RETURN(const InchwormSetup setup,
+                        make_inchworm_setup(options.roadmap_joints, options.samples_per_joint));
   CSPZ_ASSIGN_OR_RETURN(const SampledSpace raw, sample_setup(setup, options.threads));
   const RateControl rate{RateMode::kMaxError, options.roadmap_max_error};
   CSPZ_ASSIGN_OR_RETURN(const EncodedMask mask, encode_experiment_mask(raw));

@@ -19,9 +19,9 @@ namespace cspz::experiments {
 
 // Data as a planner or a plot sees it: the raw arrays or a decoded file.
 struct DataLevel {
-  std::string label;  // "raw", "t=10", "e=0.001", ...
-  std::string rate;   // the rate control that made it ("" for raw)
-  int64_t bytes = 0;  // the bytes that store it (float32 array for raw)
+  std::string label;                    // "raw", "t=10", "e=0.001", ...
+  std::string rate;                     // the rate control that made it ("" for raw)
+  int64_t bytes = 0;                    // the bytes that store it (float32 array for raw)
   const SampledSpace* space = nullptr;  // field and mask on the raw grid
 };
 

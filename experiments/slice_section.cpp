@@ -14,7 +14,8 @@ Status write_slices(const PaperOptions& options, const SampledSpace& raw, std::s
   CsvTable slices({"level", "joint1_deg", "joint2_deg", "joint3_deg", "value", "free"});
   for (const DataLevel& level : levels) {
     const RestorationError err = restoration_error(raw, level.space->field);
-    summary.add_row({level.label, level.rate, cell(level.bytes), cell(err.normalised_mse), cell(err.normalised_max_error)});
+    summary.add_row(
+        {level.label, level.rate, cell(level.bytes), cell(err.normalised_mse), cell(err.normalised_max_error)});
     for (const double q1 : options.slice_joint1_deg) {
       const int64_t i = grid.axis(0).nearest_index(q1);
       for (int64_t j = 0; j < grid.shape()[1]; ++j) {

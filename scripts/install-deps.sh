@@ -11,6 +11,7 @@ packages=(
   liburdfdom-dev liborocos-kdl-dev libfcl-dev libompl-dev libtbb-dev
   libzfp-dev libroaring-dev libqhull-dev
   python3 python3-matplotlib
+  clang-format-14
 )
 
 missing=()

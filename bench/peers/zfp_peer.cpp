@@ -36,10 +36,18 @@ std::unique_ptr<zfp_field, FieldDeleter> folded_field(const Grid& g, float* data
   std::reverse(dims.begin(), dims.end());
   zfp_field* f = nullptr;
   switch (dims.size()) {
-    case 1: f = zfp_field_1d(data, zfp_type_float, dims[0]); break;
-    case 2: f = zfp_field_2d(data, zfp_type_float, dims[0], dims[1]); break;
-    case 3: f = zfp_field_3d(data, zfp_type_float, dims[0], dims[1], dims[2]); break;
-    default: f = zfp_field_4d(data, zfp_type_float, dims[0], dims[1], dims[2], dims[3]); break;
+    case 1:
+      f = zfp_field_1d(data, zfp_type_float, dims[0]);
+      break;
+    case 2:
+      f = zfp_field_2d(data, zfp_type_float, dims[0], dims[1]);
+      break;
+    case 3:
+      f = zfp_field_3d(data, zfp_type_float, dims[0], dims[1], dims[2]);
+      break;
+    default:
+      f = zfp_field_4d(data, zfp_type_float, dims[0], dims[1], dims[2], dims[3]);
+      break;
   }
   return std::unique_ptr<zfp_field, FieldDeleter>(f);
 }

@@ -13,11 +13,11 @@
 namespace cspz::peers {
 
 struct ZfpResult {
-  int64_t bytes = 0;           // the compressed stream
-  double tolerance = 0.0;      // zfp's absolute tolerance: the largest tried that met the bound
-  double max_error = 0.0;      // measured: max |decoded - field| over free voxels / max |field| over free voxels
-  int tries = 0;               // zfp runs made by the search
-  double compress_seconds = 0.0;    // the run at `tolerance`
+  int64_t bytes = 0;              // the compressed stream
+  double tolerance = 0.0;         // zfp's absolute tolerance: the largest tried that met the bound
+  double max_error = 0.0;         // measured: max |decoded - field| over free voxels / max |field| over free voxels
+  int tries = 0;                  // zfp runs made by the search
+  double compress_seconds = 0.0;  // the run at `tolerance`
   // The run at `tolerance`: the fastest of its `decompress_runs` decompressions, each into an
   // output buffer that was already written.
   double decompress_seconds = 0.0;

@@ -50,9 +50,9 @@ const char* quantizer_norm_name(QuantizerNorm norm);
 // What a decoder needs besides the tiling: fixed for the whole field.
 struct FieldCodecParams {
   int codec_version = kDctCodecVersion;
-  double slope = 0.0;                      // Q(k) = step * (1 + slope * ||k||_p)
+  double slope = 0.0;  // Q(k) = step * (1 + slope * ||k||_p)
   QuantizerNorm norm = QuantizerNorm::kL2;
-  double normalisation = 0.0;              // max |field| over free voxels (errors are relative to it)
+  double normalisation = 0.0;  // max |field| over free voxels (errors are relative to it)
 
   // {"codec_version":2,"slope":0,"norm":"2","normalisation":12.5}
   std::string to_json() const;
@@ -111,8 +111,8 @@ class FieldSectionSink final : public BlockSink {
 
 struct CompressStats {
   int64_t blocks = 0;
-  int64_t empty_blocks = 0;  // no free voxel
-  int64_t raw_blocks = 0;    // stored as floats: no step met the bound
+  int64_t empty_blocks = 0;   // no free voxel
+  int64_t raw_blocks = 0;     // stored as floats: no step met the bound
   int64_t payload_bytes = 0;  // the sum of the blocks' bytes
   int64_t free_voxels = 0;
   double max_abs_error = 0.0;  // over free voxels, measured by decoding every block

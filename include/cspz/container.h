@@ -28,10 +28,10 @@ const char* section_name(Section s);  // "field", "mask"
 
 // How one section is cut and coded.
 struct SectionLayout {
-  std::string codec;                         // the codec's name, e.g. "raw"
-  uint32_t codec_id = 0;                     // per section; 0 is never a valid id
-  std::vector<int64_t> block_edge;           // one edge per axis
-  std::string params = "{}";                 // the codec's own parameters: a JSON object's text
+  std::string codec;                // the codec's name, e.g. "raw"
+  uint32_t codec_id = 0;            // per section; 0 is never a valid id
+  std::vector<int64_t> block_edge;  // one edge per axis
+  std::string params = "{}";        // the codec's own parameters: a JSON object's text
 };
 
 // What the metadata section holds.
@@ -40,7 +40,7 @@ struct ContainerMetadata {
   FieldInfo info;
   std::string robot_json;  // empty when unknown; otherwise a JSON value
   double forbidden_fraction = 0.0;
-  std::string tool_version;  // the writer's; ContainerWriter fills it in when empty
+  std::string tool_version;               // the writer's; ContainerWriter fills it in when empty
   std::array<SectionLayout, 2> sections;  // indexed by Section
 
   SectionLayout& section(Section s) { return sections[static_cast<size_t>(s)]; }
@@ -105,7 +105,9 @@ class ContainerReader {
   // False for a section that stores no block (its codec needs none).
   bool stores_blocks(Section s) const { return !entries_[static_cast<size_t>(s)].empty(); }
   // REQUIRES: stores_blocks(s) and 0 <= block < tiling(s).block_count().
-  const BlockEntry& entry(Section s, int64_t block) const { return entries_[static_cast<size_t>(s)][static_cast<size_t>(block)]; }
+  const BlockEntry& entry(Section s, int64_t block) const {
+    return entries_[static_cast<size_t>(s)][static_cast<size_t>(block)];
+  }
   // The bytes of all of a section's blocks.
   uint64_t section_bytes(Section s) const { return section_bytes_[static_cast<size_t>(s)]; }
   // The largest block of a section: the scratch read_block needs.

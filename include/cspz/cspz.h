@@ -41,11 +41,11 @@ typedef enum cspz_status {
   CSPZ_OK = 0,
   CSPZ_INVALID_ARGUMENT = 1, /* bad angles, a null pointer, bad options */
   CSPZ_NOT_FOUND = 2,
-  CSPZ_CORRUPTION = 3,       /* the file's bytes disagree with the format or a checksum */
-  CSPZ_UNSUPPORTED = 4,      /* a newer format or a codec this build does not know */
+  CSPZ_CORRUPTION = 3,  /* the file's bytes disagree with the format or a checksum */
+  CSPZ_UNSUPPORTED = 4, /* a newer format or a codec this build does not know */
   CSPZ_IO_ERROR = 5,
   CSPZ_INTERNAL = 6,
-  CSPZ_WORK_TOO_SMALL = 7    /* the work memory is smaller than cspz_work_size reports */
+  CSPZ_WORK_TOO_SMALL = 7 /* the work memory is smaller than cspz_work_size reports */
 } cspz_status;
 
 typedef enum cspz_interpolation {

@@ -18,7 +18,7 @@ struct FieldInfo {
 
 struct SampledSpace {
   Grid grid;
-  std::vector<float> field;       // grid.size() values, C order
+  std::vector<float> field;        // grid.size() values, C order
   std::vector<uint8_t> forbidden;  // grid.size() entries, 1 = forbidden, 0 = free
   FieldInfo info;
   std::string robot_json;  // the model and scene that produced it, as JSON; empty when unknown

@@ -28,7 +28,8 @@ class ForbiddenOracle {
 
 // Builds the oracle of the model described by `robot_json` on `grid`. kInvalidArgument when the
 // description is empty or does not match the grid; kCorruption when it is malformed.
-using ForbiddenOracleFactory = Result<std::unique_ptr<ForbiddenOracle>> (*)(const Grid& grid, std::string_view robot_json);
+using ForbiddenOracleFactory = Result<std::unique_ptr<ForbiddenOracle>> (*)(const Grid& grid,
+                                                                            std::string_view robot_json);
 
 // Installs the factory that analytic mask decoders use (one for the whole process; installing
 // again replaces it). Thread-safe.

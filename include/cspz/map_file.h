@@ -19,9 +19,9 @@ namespace cspz {
 struct MapSummary {
   CompressResult field;  // the field's tiling, codec parameters and measured errors
   MaskScheme mask_scheme = MaskScheme::kLossless;
-  std::string mask_codec;       // the mask section's codec name
-  int64_t mask_bytes = 0;       // the mask section's blocks (0 for analytic)
-  MaskErrors mask_errors;       // measured by the mask encoder (zero for lossless and analytic)
+  std::string mask_codec;        // the mask section's codec name
+  int64_t mask_bytes = 0;        // the mask section's blocks (0 for analytic)
+  MaskErrors mask_errors;        // measured by the mask encoder (zero for lossless and analytic)
   int64_t forbidden_voxels = 0;  // in the true mask
 };
 

@@ -162,9 +162,9 @@ using FootPosition = std::function<std::array<double, 2>(std::span<const double>
 
 // The scene facts the task needs.
 struct ClimbingScene {
-  double truss_face_x = 0.0;    // the truss fills x < truss_face_x
-  double contact_band = 0.03;   // a foot within this distance of the truss face touches it
-  double obstacle_top_y = 0.24; // the top of the obstacle box
+  double truss_face_x = 0.0;     // the truss fills x < truss_face_x
+  double contact_band = 0.03;    // a foot within this distance of the truss face touches it
+  double obstacle_top_y = 0.24;  // the top of the obstacle box
 };
 
 struct ClimbingTask {
@@ -185,7 +185,6 @@ Result<ClimbingTask> default_climbing_task(const SpaceView& space, const std::st
 // [truss_face_x, truss_face_x + contact_band], the one with the lowest foot y. Goal: among those
 // with foot y > obstacle_top_y, the one with the lowest foot y. Ties go to the smaller flat
 // index. An error when either set is empty.
-Result<ClimbingTask> choose_climbing_task(const SpaceView& space, const FootPosition& foot,
-                                          const ClimbingScene& scene);
+Result<ClimbingTask> choose_climbing_task(const SpaceView& space, const FootPosition& foot, const ClimbingScene& scene);
 
 }  // namespace cspz

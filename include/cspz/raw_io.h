@@ -45,7 +45,6 @@ class RawWriter {
   // Closes the file and renames it into place. Destroying an uncommitted writer removes it.
   Status commit();
 
-
  private:
   struct Impl;
   explicit RawWriter(std::unique_ptr<Impl> impl);

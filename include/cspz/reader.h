@@ -81,7 +81,7 @@ struct ReaderStats {
 // A dense box of the space, C order over the box.
 struct Region {
   IndexBox box;
-  Coord shape{};                   // box.hi - box.lo on each axis (1 past the rank)
+  Coord shape{};  // box.hi - box.lo on each axis (1 past the rank)
   std::vector<float> field;
   std::vector<uint8_t> forbidden;  // 1 = forbidden, 0 = free
 };
@@ -135,7 +135,6 @@ class Reader final : public SpaceView {
   ReaderStats stats() const;
   // The bytes the cache holds decoded blocks in (the budget rounded to whole blocks).
   size_t cache_bytes() const;
-
 
  private:
   struct Caches;  // the field and mask block caches

@@ -61,7 +61,7 @@ int exit_code_for(const Status& status);
 template <typename T>
 class Result {
  public:
-  Result(T value) : v_(std::move(value)) {}  // NOLINT(google-explicit-constructor)
+  Result(T value) : v_(std::move(value)) {}        // NOLINT(google-explicit-constructor)
   Result(Status status) : v_(std::move(status)) {  // NOLINT(google-explicit-constructor)
     assert(!std::get<Status>(v_).is_ok() && "a Result built from a Status needs an error");
   }
@@ -88,9 +88,9 @@ class Result {
 }  // namespace cspz
 
 // Returns from the enclosing function when `expr` (a Status) is not ok.
-#define CSPZ_RETURN_IF_ERROR(expr)            \
-  do {                                        \
-    ::cspz::Status cspz_status_ = (expr);     \
+#define CSPZ_RETURN_IF_ERROR(expr)                  \
+  do {                                              \
+    ::cspz::Status cspz_status_ = (expr);           \
     if (!cspz_status_.is_ok()) return cspz_status_; \
   } while (0)
 
@@ -99,8 +99,7 @@ class Result {
 
 // Declares `lhs` from a Result, or returns its Status from the enclosing function.
 //   CSPZ_ASSIGN_OR_RETURN(auto file, open_file(path));
-#define CSPZ_ASSIGN_OR_RETURN(lhs, expr) \
-  CSPZ_ASSIGN_OR_RETURN_IMPL_(CSPZ_CONCAT_(cspz_result_, __LINE__), lhs, expr)
+#define CSPZ_ASSIGN_OR_RETURN(lhs, expr) CSPZ_ASSIGN_OR_RETURN_IMPL_(CSPZ_CONCAT_(cspz_result_, __LINE__), lhs, expr)
 #define CSPZ_ASSIGN_OR_RETURN_IMPL_(tmp, lhs, expr) \
   auto tmp = (expr);                                \
   if (!tmp.is_ok()) return tmp.status();            \

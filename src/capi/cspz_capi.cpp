@@ -27,13 +27,20 @@ constexpr size_t kHeadBytes = (sizeof(cspz_reader) + kWorkAlignment - 1) / kWork
 
 cspz_status status_of(cspz::StatusCode code) {
   switch (code) {
-    case cspz::StatusCode::kOk: return CSPZ_OK;
-    case cspz::StatusCode::kInvalidArgument: return CSPZ_INVALID_ARGUMENT;
-    case cspz::StatusCode::kNotFound: return CSPZ_NOT_FOUND;
-    case cspz::StatusCode::kCorruption: return CSPZ_CORRUPTION;
-    case cspz::StatusCode::kUnsupported: return CSPZ_UNSUPPORTED;
-    case cspz::StatusCode::kIOError: return CSPZ_IO_ERROR;
-    case cspz::StatusCode::kInternal: return CSPZ_INTERNAL;
+    case cspz::StatusCode::kOk:
+      return CSPZ_OK;
+    case cspz::StatusCode::kInvalidArgument:
+      return CSPZ_INVALID_ARGUMENT;
+    case cspz::StatusCode::kNotFound:
+      return CSPZ_NOT_FOUND;
+    case cspz::StatusCode::kCorruption:
+      return CSPZ_CORRUPTION;
+    case cspz::StatusCode::kUnsupported:
+      return CSPZ_UNSUPPORTED;
+    case cspz::StatusCode::kIOError:
+      return CSPZ_IO_ERROR;
+    case cspz::StatusCode::kInternal:
+      return CSPZ_INTERNAL;
   }
   return CSPZ_INTERNAL;
 }
@@ -51,9 +58,7 @@ cspz_status report(const cspz::Status& st, cspz_error* error) {
   return fail(error, status_of(st.code()), st.to_string().c_str());
 }
 
-std::span<const uint8_t> bytes_of(const void* file, size_t size) {
-  return {static_cast<const uint8_t*>(file), size};
-}
+std::span<const uint8_t> bytes_of(const void* file, size_t size) { return {static_cast<const uint8_t*>(file), size}; }
 
 }  // namespace
 
@@ -61,7 +66,8 @@ extern "C" {
 
 cspz_status cspz_work_size(const void* file, size_t file_size, size_t cache_bytes, size_t* work_size,
                            cspz_error* error) {
-  if (file == nullptr || work_size == nullptr) return fail(error, CSPZ_INVALID_ARGUMENT, "file and work_size must not be NULL");
+  if (file == nullptr || work_size == nullptr)
+    return fail(error, CSPZ_INVALID_ARGUMENT, "file and work_size must not be NULL");
   try {
     auto container = cspz::ContainerReader::open(cspz::MemoryFile::borrowing(bytes_of(file, file_size)));
     if (!container.is_ok()) return report(container.status(), error);
@@ -140,14 +146,22 @@ cspz_status cspz_is_free(const cspz_reader* reader, const double* angles_deg, si
 
 const char* cspz_status_name(cspz_status status) {
   switch (status) {
-    case CSPZ_OK: return "ok";
-    case CSPZ_INVALID_ARGUMENT: return "invalid argument";
-    case CSPZ_NOT_FOUND: return "not found";
-    case CSPZ_CORRUPTION: return "corruption";
-    case CSPZ_UNSUPPORTED: return "unsupported";
-    case CSPZ_IO_ERROR: return "I/O error";
-    case CSPZ_INTERNAL: return "internal error";
-    case CSPZ_WORK_TOO_SMALL: return "work memory too small";
+    case CSPZ_OK:
+      return "ok";
+    case CSPZ_INVALID_ARGUMENT:
+      return "invalid argument";
+    case CSPZ_NOT_FOUND:
+      return "not found";
+    case CSPZ_CORRUPTION:
+      return "corruption";
+    case CSPZ_UNSUPPORTED:
+      return "unsupported";
+    case CSPZ_IO_ERROR:
+      return "I/O error";
+    case CSPZ_INTERNAL:
+      return "internal error";
+    case CSPZ_WORK_TOO_SMALL:
+      return "work memory too small";
   }
   return "unknown status";
 }

@@ -9,7 +9,7 @@ namespace cspz::detail {
 
 namespace {
 
-constexpr int kBisections = 7;       // the step ends within 2^(1/128) of the largest passing one
+constexpr int kBisections = 7;        // the step ends within 2^(1/128) of the largest passing one
 constexpr int kMaxBracketSteps = 60;  // factor 2 each: from any start to any float step
 }  // namespace
 
@@ -60,8 +60,8 @@ bool BlockEncoder::meets(const BlockTarget& target) const {
 }
 
 Status BlockEncoder::encode(const QuantizerShape& qs, int rank, const Coord& shape, std::span<const float> values,
-                            std::span<const uint8_t> forbidden, const BlockTarget& target,
-                            std::vector<uint8_t>* bytes, BlockErrorStats* stats) {
+                            std::span<const uint8_t> forbidden, const BlockTarget& target, std::vector<uint8_t>* bytes,
+                            BlockErrorStats* stats) {
   qs_ = qs;
   rank_ = rank;
   shape_ = shape;
@@ -140,8 +140,8 @@ Status BlockEncoder::encode(const QuantizerShape& qs, int rank, const Coord& sha
   }
   // Decode what will be stored, and measure that.
   QuantizedBlock parsed;
-  CSPZ_RETURN_IF_ERROR(read_block_payload(rank, shape_, *bytes, &parsed)
-                           .with_context("internal: re-reading a block just encoded"));
+  CSPZ_RETURN_IF_ERROR(
+      read_block_payload(rank, shape_, *bytes, &parsed).with_context("internal: re-reading a block just encoded"));
   measure(parsed, stats);
   const bool bounded = target.bound != BlockBound::kFixedStep;
   if (bounded && found) {

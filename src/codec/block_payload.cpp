@@ -92,7 +92,8 @@ Status read_block_payload(int rank, const Coord& shape, std::span<const uint8_t>
   switch (kind) {
     case static_cast<uint8_t>(BlockKind::kMeanOnly):
       block->kind = BlockKind::kMeanOnly;
-      if (!r.f32(&block->mean) || r.remaining() != 0) return Status::corruption("field block: mean-only block is not 5 bytes");
+      if (!r.f32(&block->mean) || r.remaining() != 0)
+        return Status::corruption("field block: mean-only block is not 5 bytes");
       return Status::ok();
     case static_cast<uint8_t>(BlockKind::kCoefficients): {
       block->kind = BlockKind::kCoefficients;
@@ -113,7 +114,8 @@ Status read_block_payload(int rank, const Coord& shape, std::span<const uint8_t>
     case static_cast<uint8_t>(BlockKind::kRaw): {
       block->kind = BlockKind::kRaw;
       const int64_t n = box_voxels(rank, shape);
-      if (r.remaining() != static_cast<size_t>(n) * 4) return Status::corruption("field block: raw block of wrong size");
+      if (r.remaining() != static_cast<size_t>(n) * 4)
+        return Status::corruption("field block: raw block of wrong size");
       block->raw.resize(static_cast<size_t>(n));
       for (auto& v : block->raw) r.f32(&v);
       return Status::ok();

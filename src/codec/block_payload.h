@@ -31,8 +31,8 @@ struct QuantizedBlock {
   BlockKind kind = BlockKind::kEmpty;
   float mean = 0.0f;
   float step = 0.0f;
-  Coord box{};                // kCoefficients: the box of coded coefficients
-  CoefficientTree q;          // kCoefficients: the nonzero coefficients of the box
+  Coord box{};                  // kCoefficients: the box of coded coefficients
+  CoefficientTree q;            // kCoefficients: the nonzero coefficients of the box
   std::pmr::vector<float> raw;  // kRaw: the block's voxels, C order
 };
 

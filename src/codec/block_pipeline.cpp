@@ -4,9 +4,12 @@
 
 namespace cspz::detail {
 
-BlockPipeline::BlockPipeline(const QuantizerShape& qs, std::optional<FillMethod> fill, int rank, int threads,
-                             Emit emit)
-    : qs_(qs), fill_(fill), rank_(rank), emit_(std::move(emit)), capacity_(threads <= 1 ? 1 : 2 * static_cast<size_t>(threads)) {
+BlockPipeline::BlockPipeline(const QuantizerShape& qs, std::optional<FillMethod> fill, int rank, int threads, Emit emit)
+    : qs_(qs),
+      fill_(fill),
+      rank_(rank),
+      emit_(std::move(emit)),
+      capacity_(threads <= 1 ? 1 : 2 * static_cast<size_t>(threads)) {
   if (threads > 1) {
     for (int i = 0; i < threads; ++i) workers_.emplace_back([this] { work(); });
   }
@@ -27,9 +30,10 @@ void BlockPipeline::encode(Worker& worker, BlockJob& job, BlockOutcome* outcome)
   if (fill) {
     fill_forbidden(fill_.value_or(FillMethod::kBiharmonic), rank_, job.shape, job.values, job.forbidden, &worker.fill);
   }
-  outcome->status = worker.encoder.encode(qs_, rank_, job.shape, job.values, job.forbidden, job.target,
-                                          &outcome->bytes, &outcome->stats);
-  if (!outcome->status.is_ok()) outcome->status = outcome->status.with_context("field block " + std::to_string(job.block));
+  outcome->status = worker.encoder.encode(qs_, rank_, job.shape, job.values, job.forbidden, job.target, &outcome->bytes,
+                                          &outcome->stats);
+  if (!outcome->status.is_ok())
+    outcome->status = outcome->status.with_context("field block " + std::to_string(job.block));
 }
 
 void BlockPipeline::work() {

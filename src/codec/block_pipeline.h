@@ -5,11 +5,11 @@
 
 #include <condition_variable>
 #include <cstdint>
+#include <deque>
 #include <functional>
 #include <map>
 #include <mutex>
 #include <optional>
-#include <deque>
 #include <thread>
 #include <vector>
 
@@ -21,7 +21,7 @@ namespace cspz::detail {
 struct BlockJob {
   int64_t block = 0;
   Coord shape{};
-  std::vector<float> values;      // forbidden voxels are filled before encoding
+  std::vector<float> values;  // forbidden voxels are filled before encoding
   std::vector<uint8_t> forbidden;
   BlockTarget target;
 };

@@ -34,7 +34,8 @@ void reconstruct_block(const QuantizerShape& qs, int rank, const Coord& shape, c
     const std::span<const int32_t> q = tree.line(l);
     float* v = values.data() + l * line_len;
     for (k[rank - 1] = 0; k[rank - 1] < line_len; ++k[rank - 1]) {
-      v[k[rank - 1]] = dequantized_value(q[static_cast<size_t>(k[rank - 1])], block.step, frequency_weight(qs, rank, k));
+      v[k[rank - 1]] =
+          dequantized_value(q[static_cast<size_t>(k[rank - 1])], block.step, frequency_weight(qs, rank, k));
     }
   });
   dct_inverse_tree(shape, tree, values, block.mean, out, &scratch->inverse);

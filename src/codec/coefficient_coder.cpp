@@ -47,7 +47,7 @@ struct CoefficientModels {
   AdaptiveBit mirror_flipped[kBuckets];
   AdaptiveUIntModel magnitude_mirror[kBuckets];  // |q| - 1 when the sign differs
   AdaptiveBit mirror_above[kBuckets];
-  AdaptiveUIntModel mirror_delta[2][kBuckets];   // above: |q| - |m| - 1; below: |m| - |q| - 1
+  AdaptiveUIntModel mirror_delta[2][kBuckets];  // above: |q| - |m| - 1; below: |m| - |q| - 1
 };
 
 class EncodeSide {
@@ -157,7 +157,8 @@ class TreeWalk {
       const int band = static_cast<int>(std::min<int64_t>(l1, kSlabBands - 1));
       const int bn = std::min(bucket_of(near), kPairBuckets - 1), bf = std::min(bucket_of(far), kPairBuckets - 1);
       int32_t c = tree_.child(d, node, k);
-      AdaptiveBit& flag = mirror == 0 ? models_->slab[d][band][bn][bf] : models_->slab_mirror[d][mirror - 1][std::min(bn, 2)];
+      AdaptiveBit& flag =
+          mirror == 0 ? models_->slab[d][band][bn][bf] : models_->slab_mirror[d][mirror - 1][std::min(bn, 2)];
       const int f = side_.bit(flag, c >= 0);
       if (!f) continue;
       if (c < 0) c = tree_.add_child(d, node, k);
@@ -283,7 +284,8 @@ class TreeWalk {
       if (!side_.bit(nonzero, v != 0)) continue;
       const bool negative = side_.bit(models_->negative[near_sign][far_sign], v < 0) != 0;
       const uint32_t mag = side_.uint(models_->magnitude[bucket_of(near + 2 * far)][band_group(band)],
-                                      static_cast<uint32_t>(std::abs(v)) - 1) + 1;
+                                      static_cast<uint32_t>(std::abs(v)) - 1) +
+                           1;
       q[static_cast<size_t>(k)] = negative ? -static_cast<int32_t>(mag) : static_cast<int32_t>(mag);
       largest = std::max(largest, mag);
     }

@@ -23,8 +23,9 @@ CoefficientTree::CoefficientTree(std::pmr::memory_resource* memory, bool reserve
       children_{std::pmr::vector<int32_t>(memory), std::pmr::vector<int32_t>(memory), std::pmr::vector<int32_t>(memory),
                 std::pmr::vector<int32_t>(memory), std::pmr::vector<int32_t>(memory), std::pmr::vector<int32_t>(memory),
                 std::pmr::vector<int32_t>(memory), std::pmr::vector<int32_t>(memory)},
-      max_abs_{std::pmr::vector<uint32_t>(memory), std::pmr::vector<uint32_t>(memory), std::pmr::vector<uint32_t>(memory),
-               std::pmr::vector<uint32_t>(memory), std::pmr::vector<uint32_t>(memory), std::pmr::vector<uint32_t>(memory),
+      max_abs_{std::pmr::vector<uint32_t>(memory), std::pmr::vector<uint32_t>(memory),
+               std::pmr::vector<uint32_t>(memory), std::pmr::vector<uint32_t>(memory),
+               std::pmr::vector<uint32_t>(memory), std::pmr::vector<uint32_t>(memory),
                std::pmr::vector<uint32_t>(memory), std::pmr::vector<uint32_t>(memory)},
       values_(memory) {
   static_assert(kMaxRank == 8, "one initialiser per depth");

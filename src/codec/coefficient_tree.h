@@ -52,9 +52,7 @@ class CoefficientTree {
   // in C order of their prefixes (depth first), the slot is empty, depth < rank - 1.
   int32_t add_child(int depth, int32_t node, int64_t k);
 
-  uint32_t max_abs(int depth, int32_t node) const {
-    return node < 0 ? 0u : max_abs_[depth][static_cast<size_t>(node)];
-  }
+  uint32_t max_abs(int depth, int32_t node) const { return node < 0 ? 0u : max_abs_[depth][static_cast<size_t>(node)]; }
   void set_max_abs(int depth, int32_t node, uint32_t m) { max_abs_[depth][static_cast<size_t>(node)] = m; }
 
   // The box[rank - 1] coefficients of line l.

@@ -30,26 +30,30 @@ int resolved_threads(int threads) {
 Status validate_options(const Grid& grid, const CompressOptions& o) {
   const double v = o.rate.value;
   if (!(v > 0.0) || !std::isfinite(v)) {
-    return Status::invalid_argument("CompressOptions::rate: the value must be a positive number, got " + std::to_string(v));
+    return Status::invalid_argument("CompressOptions::rate: the value must be a positive number, got " +
+                                    std::to_string(v));
   }
   if (o.rate.mode == RateMode::kTargetBytes && (v < 1.0 || v != std::floor(v))) {
     return Status::invalid_argument("CompressOptions::rate: target bytes must be a whole number of bytes >= 1");
   }
   const size_t n = o.block_edge.size();
   if (n != 0 && n != 1 && n != static_cast<size_t>(grid.rank())) {
-    return Status::invalid_argument("CompressOptions::block_edge needs 1 or " + std::to_string(grid.rank()) + " edges, got " + std::to_string(n));
+    return Status::invalid_argument("CompressOptions::block_edge needs 1 or " + std::to_string(grid.rank()) +
+                                    " edges, got " + std::to_string(n));
   }
   for (size_t i = 0; i < n; ++i) {
     for (int a = 0; a < grid.rank(); ++a) {
       if (n != 1 && static_cast<size_t>(a) != i) continue;
       const int64_t e = o.block_edge[i];
       if (e < 1 || e > grid.axis(a).samples) {
-        return Status::invalid_argument("CompressOptions::block_edge " + std::to_string(e) + " on axis " + std::to_string(a) +
-                                        " outside [1, " + std::to_string(grid.axis(a).samples) + "]");
+        return Status::invalid_argument("CompressOptions::block_edge " + std::to_string(e) + " on axis " +
+                                        std::to_string(a) + " outside [1, " + std::to_string(grid.axis(a).samples) +
+                                        "]");
       }
     }
   }
-  if (!(o.dead_zone >= 0.5 && o.dead_zone <= 4.0)) return Status::invalid_argument("CompressOptions::dead_zone outside [0.5, 4]");
+  if (!(o.dead_zone >= 0.5 && o.dead_zone <= 4.0))
+    return Status::invalid_argument("CompressOptions::dead_zone outside [0.5, 4]");
   if (!(o.slope >= 0.0 && o.slope <= 1e6)) return Status::invalid_argument("CompressOptions::slope outside [0, 1e6]");
   if (o.threads < 0) return Status::invalid_argument("CompressOptions::threads must be >= 0");
   return Status::ok();
@@ -58,7 +62,8 @@ Status validate_options(const Grid& grid, const CompressOptions& o) {
 Result<BlockTiling> tiling_for(const Grid& grid, const CompressOptions& o) {
   std::vector<int64_t> edge(static_cast<size_t>(grid.rank()));
   for (int a = 0; a < grid.rank(); ++a) {
-    int64_t e = o.block_edge.empty() ? kDefaultBlockEdge : o.block_edge[o.block_edge.size() == 1 ? 0 : static_cast<size_t>(a)];
+    int64_t e =
+        o.block_edge.empty() ? kDefaultBlockEdge : o.block_edge[o.block_edge.size() == 1 ? 0 : static_cast<size_t>(a)];
     if (e == 0) e = grid.axis(a).samples;
     edge[static_cast<size_t>(a)] = std::min<int64_t>(e, grid.axis(a).samples);
   }
@@ -69,7 +74,7 @@ Result<BlockTiling> tiling_for(const Grid& grid, const CompressOptions& o) {
 class FieldBlockStream {
  public:
   FieldBlockStream(const Grid& grid, BlockTiling tiling, const CompressOptions& options, BlockSink& sink,
-       std::optional<double> fixed_normalisation, double fixed_step)
+                   std::optional<double> fixed_normalisation, double fixed_step)
       : tiling_(std::move(tiling)),
         options_(options),
         sink_(sink),
@@ -159,11 +164,12 @@ Result<std::unique_ptr<StreamingFieldCompressor>> StreamingFieldCompressor::make
                                                                                  BlockSink& sink) {
   CSPZ_RETURN_IF_ERROR(validate_options(grid, options));
   if (options.rate.mode == RateMode::kTargetBytes) {
-    return Status::invalid_argument("CompressOptions::rate: target bytes needs the whole field in memory (a raw file), not a stream");
+    return Status::invalid_argument(
+        "CompressOptions::rate: target bytes needs the whole field in memory (a raw file), not a stream");
   }
   CSPZ_ASSIGN_OR_RETURN(BlockTiling tiling, tiling_for(grid, options));
-  return std::unique_ptr<StreamingFieldCompressor>(new StreamingFieldCompressor(
-      std::make_unique<Impl>(grid, std::move(tiling), options, sink, std::nullopt, 0.0)));
+  return std::unique_ptr<StreamingFieldCompressor>(
+      new StreamingFieldCompressor(std::make_unique<Impl>(grid, std::move(tiling), options, sink, std::nullopt, 0.0)));
 }
 
 const BlockTiling& StreamingFieldCompressor::tiling() const { return impl_->tiling(); }
@@ -218,9 +224,9 @@ Result<double> step_for_target(const SampledSpace& space, const BlockTiling& til
   double hi = scale * 1e12;
   CSPZ_ASSIGN_OR_RETURN(int64_t smallest, bytes_at(hi));
   if (static_cast<double>(smallest) > target) {
-    return Status::invalid_argument("CompressOptions::rate: target bytes " + std::to_string(static_cast<int64_t>(target)) +
-                                    " is below the smallest encoding of this field (" + std::to_string(smallest) +
-                                    " bytes of blocks)");
+    return Status::invalid_argument(
+        "CompressOptions::rate: target bytes " + std::to_string(static_cast<int64_t>(target)) +
+        " is below the smallest encoding of this field (" + std::to_string(smallest) + " bytes of blocks)");
   }
   double lo = scale * 1e-7;
   CSPZ_ASSIGN_OR_RETURN(int64_t finest, bytes_at(lo));

@@ -1,7 +1,7 @@
 #include "codec/dct.h"
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -86,14 +86,14 @@ inline void rotate_pass_impl(const T* in, T* out, int64_t in_len, int64_t rest, 
 }
 
 __attribute__((target_clones("avx2", "default"))) void rotate_pass(const float* in, float* out, int64_t in_len,
-                                                                    int64_t rest, int64_t out_len, const float* mat,
-                                                                    int64_t mat_row, int64_t mat_col, float* tile) {
+                                                                   int64_t rest, int64_t out_len, const float* mat,
+                                                                   int64_t mat_row, int64_t mat_col, float* tile) {
   rotate_pass_impl(in, out, in_len, rest, out_len, mat, mat_row, mat_col, tile);
 }
 
 __attribute__((target_clones("avx2", "default"))) void rotate_pass(const double* in, double* out, int64_t in_len,
-                                                                    int64_t rest, int64_t out_len, const double* mat,
-                                                                    int64_t mat_row, int64_t mat_col, double* tile) {
+                                                                   int64_t rest, int64_t out_len, const double* mat,
+                                                                   int64_t mat_row, int64_t mat_col, double* tile) {
   rotate_pass_impl(in, out, in_len, rest, out_len, mat, mat_row, mat_col, tile);
 }
 
@@ -142,8 +142,8 @@ void dct_forward(int rank, const Coord& shape, std::span<T> data, std::span<T> s
 }
 
 template <typename T>
-void dct_inverse(int rank, const Coord& shape, const Coord& coef_shape, std::span<const T> coefs,
-                 std::span<T> out, std::span<T> scratch) {
+void dct_inverse(int rank, const Coord& shape, const Coord& coef_shape, std::span<const T> coefs, std::span<T> out,
+                 std::span<T> scratch) {
   run_passes<T>(rank, coef_shape, shape, coefs.data(), out.data(), scratch.data(), true);
 }
 

@@ -24,9 +24,13 @@ std::span<const float> dct_matrix_float(int64_t n);
 template <typename T>
 std::span<const T> dct_matrix(int64_t n);
 template <>
-inline std::span<const double> dct_matrix<double>(int64_t n) { return dct_matrix_double(n); }
+inline std::span<const double> dct_matrix<double>(int64_t n) {
+  return dct_matrix_double(n);
+}
 template <>
-inline std::span<const float> dct_matrix<float>(int64_t n) { return dct_matrix_float(n); }
+inline std::span<const float> dct_matrix<float>(int64_t n) {
+  return dct_matrix_float(n);
+}
 
 // Forward DCT-II of `data` (shape[0..rank), C order), in place. `scratch` holds at least as
 // many elements as `data`.
@@ -37,14 +41,14 @@ void dct_forward(int rank, const Coord& shape, std::span<T> data, std::span<T> s
 // shape[a]; coefficients outside the box are zero); writes the array of shape `shape` to
 // `out`. `scratch` holds at least as many elements as `out`. `coefs` may alias neither.
 template <typename T>
-void dct_inverse(int rank, const Coord& shape, const Coord& coef_shape, std::span<const T> coefs,
-                 std::span<T> out, std::span<T> scratch);
+void dct_inverse(int rank, const Coord& shape, const Coord& coef_shape, std::span<const T> coefs, std::span<T> out,
+                 std::span<T> scratch);
 
 extern template void dct_forward<float>(int, const Coord&, std::span<float>, std::span<float>);
 extern template void dct_forward<double>(int, const Coord&, std::span<double>, std::span<double>);
-extern template void dct_inverse<float>(int, const Coord&, const Coord&, std::span<const float>,
-                                        std::span<float>, std::span<float>);
-extern template void dct_inverse<double>(int, const Coord&, const Coord&, std::span<const double>,
-                                         std::span<double>, std::span<double>);
+extern template void dct_inverse<float>(int, const Coord&, const Coord&, std::span<const float>, std::span<float>,
+                                        std::span<float>);
+extern template void dct_inverse<double>(int, const Coord&, const Coord&, std::span<const double>, std::span<double>,
+                                         std::span<double>);
 
 }  // namespace cspz::detail

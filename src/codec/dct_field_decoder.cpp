@@ -122,7 +122,8 @@ Status DctFieldDecoder::load_block(int64_t block, std::span<const uint8_t> bytes
                                     std::to_string(voxels * sizeof(float)) + " bytes do not fit a slot of " +
                                     std::to_string(slot.size()) + " (and it has no sparse form that does)");
   }
-  reconstruct_block(qs_, rank, shape, d.block, std::span<float>(reinterpret_cast<float*>(slot.data()), voxels), &d.reconstruct);
+  reconstruct_block(qs_, rank, shape, d.block, std::span<float>(reinterpret_cast<float*>(slot.data()), voxels),
+                    &d.reconstruct);
   *form = BlockForm::kDecoded;
   return Status::ok();
 }

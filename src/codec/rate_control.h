@@ -11,8 +11,7 @@ namespace cspz::detail {
 
 // `normalisation` is max |field| over free voxels (or the streaming lower bound of it);
 // `fixed_step` is the step of kTargetBytes' current trial.
-BlockTarget block_target(const CompressOptions& options, double normalisation, int64_t block_voxels,
-                         double fixed_step);
+BlockTarget block_target(const CompressOptions& options, double normalisation, int64_t block_voxels, double fixed_step);
 
 QuantizerShape quantizer_shape(const CompressOptions& options);
 

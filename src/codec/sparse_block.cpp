@@ -26,7 +26,8 @@ int index_bytes_for(int rank, const Coord& shape) {
 }
 
 template <typename Index>
-void write_indices(const QuantizerShape& qs, int rank, const QuantizedBlock& block, uint8_t* form, SparseFormHeader* h) {
+void write_indices(const QuantizerShape& qs, int rank, const QuantizedBlock& block, uint8_t* form,
+                   SparseFormHeader* h) {
   float* coef = coefficients_of(form);
   auto* index = reinterpret_cast<Index*>(form + indices_offset(h->terms));
   block.q.for_each_nonzero([&](const Coord& k, int32_t v) {
@@ -101,7 +102,8 @@ double sparse_form_value(const uint8_t* form, const double* const* matrices, con
     column[a] = matrices[a] + local[a];
     stride[a] = h.shape[a];
   }
-  const double sum = h.index_bytes == 1 ? sum_terms<uint8_t>(h, form, column, stride) : sum_terms<uint32_t>(h, form, column, stride);
+  const double sum =
+      h.index_bytes == 1 ? sum_terms<uint8_t>(h, form, column, stride) : sum_terms<uint32_t>(h, form, column, stride);
   return h.mean + sum;
 }
 
@@ -130,7 +132,8 @@ double SparseBlock::value_at(const Coord& local) const {
 }
 
 int64_t SparseBlock::nonzero_count() const {
-  return form_.empty() ? 0 : static_cast<int64_t>(sparse_form_header(reinterpret_cast<const uint8_t*>(form_.data())).terms);
+  return form_.empty() ? 0
+                       : static_cast<int64_t>(sparse_form_header(reinterpret_cast<const uint8_t*>(form_.data())).terms);
 }
 
 }  // namespace cspz::detail

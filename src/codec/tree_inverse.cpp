@@ -9,9 +9,9 @@ namespace cspz::detail {
 
 namespace {
 
-constexpr int64_t kTileWidth = 16;          // positions of the deepest tiled stage per tile
+constexpr int64_t kTileWidth = 16;                 // positions of the deepest tiled stage per tile
 constexpr int64_t kTileBudget = int64_t{1} << 16;  // floats of intermediate tile values (256 KiB)
-constexpr int kRowBlock = 4;                // output rows (n) per register block
+constexpr int kRowBlock = 4;                       // output rows (n) per register block
 
 // Eight floats (GCC vector extension): one AVX register, or two SSE ones in the default clone.
 typedef float V8 __attribute__((vector_size(32)));
@@ -57,10 +57,18 @@ __attribute__((always_inline)) inline void combine_impl(int64_t n_out, int64_t t
         for (int64_t b = 0; b < nb; ++b) d[b] = dst + (n0 + b) * dst_n_stride + m * dst_row_stride + i0;
         const int64_t off = m * src_stride + i0;
         switch (nb) {
-          case 4: combine_16<4>(terms, coef, src, off, n0, init, d); break;
-          case 3: combine_16<3>(terms, coef, src, off, n0, init, d); break;
-          case 2: combine_16<2>(terms, coef, src, off, n0, init, d); break;
-          default: combine_16<1>(terms, coef, src, off, n0, init, d); break;
+          case 4:
+            combine_16<4>(terms, coef, src, off, n0, init, d);
+            break;
+          case 3:
+            combine_16<3>(terms, coef, src, off, n0, init, d);
+            break;
+          case 2:
+            combine_16<2>(terms, coef, src, off, n0, init, d);
+            break;
+          default:
+            combine_16<1>(terms, coef, src, off, n0, init, d);
+            break;
         }
       }
     }
@@ -75,9 +83,9 @@ __attribute__((always_inline)) inline void combine_impl(int64_t n_out, int64_t t
 }
 
 __attribute__((target_clones("avx2", "default"))) void combine(int64_t n_out, int64_t terms, const float* const* coef,
-                                                                const float* const* src, int64_t rows, int64_t width,
-                                                                int64_t src_stride, float* dst, int64_t dst_n_stride,
-                                                                int64_t dst_row_stride, float init) {
+                                                               const float* const* src, int64_t rows, int64_t width,
+                                                               int64_t src_stride, float* dst, int64_t dst_n_stride,
+                                                               int64_t dst_row_stride, float init) {
   combine_impl(n_out, terms, coef, src, rows, width, src_stride, dst, dst_n_stride, dst_row_stride, init);
 }
 
@@ -124,8 +132,8 @@ size_t TreeInverseScratch::bytes_for(int rank, const Coord& shape) {
          2 * (widest * sizeof(const float*) + kPadding);
 }
 
-void dct_inverse_tree(const Coord& shape, const CoefficientTree& tree, std::span<const float> line_values,
-                      float offset, std::span<float> out, TreeInverseScratch* scratch) {
+void dct_inverse_tree(const Coord& shape, const CoefficientTree& tree, std::span<const float> line_values, float offset,
+                      std::span<float> out, TreeInverseScratch* scratch) {
   const int rank = tree.rank();
   const int last = rank - 1;
   const Coord& box = tree.box();
@@ -228,7 +236,8 @@ void dct_inverse_tree(const Coord& shape, const CoefficientTree& tree, std::span
           combine(n, terms, coef.data(), src.data(), 1, child_size, 0, tile + tile_at[j] + node * n * rows[j] * w,
                   rows[j] * w, 0, 0.0f);
         } else {
-          combine(n, terms, coef.data(), src.data(), rows[0], w, w, out.data() + r0, rows[0] * slab[s], slab[s], offset);
+          combine(n, terms, coef.data(), src.data(), rows[0], w, w, out.data() + r0, rows[0] * slab[s], slab[s],
+                  offset);
         }
       }
     }

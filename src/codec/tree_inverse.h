@@ -9,7 +9,8 @@
 // their intermediate values stay in cache and only the output is written at full size.
 //
 // Every output value is a sum of float products in a fixed order (children by ascending digit,
-// starting from +0, or from the offset at the last stage), with no fused multiply-add, in every code path and on every machine.
+// starting from +0, or from the offset at the last stage), with no fused multiply-add, in every code path and on every
+// machine.
 #pragma once
 
 #include <memory_resource>
@@ -28,7 +29,10 @@ struct TreeInverseScratch {
   TreeInverseScratch() = default;
   // Buffers taken from `memory` (a decoder's scratch arena).
   explicit TreeInverseScratch(std::pmr::memory_resource* memory)
-      : stage{std::pmr::vector<float>(memory), std::pmr::vector<float>(memory)}, tile(memory), sources(memory), rows(memory) {}
+      : stage{std::pmr::vector<float>(memory), std::pmr::vector<float>(memory)},
+        tile(memory),
+        sources(memory),
+        rows(memory) {}
   // What dct_inverse_tree takes from a fresh scratch's memory for a block of `shape`, at most.
   static size_t bytes_for(int rank, const Coord& shape);
 
@@ -43,7 +47,7 @@ struct TreeInverseScratch {
 // offset + its sum of products, summed in the order above.
 // REQUIRES: tree.box()[a] <= shape[a]; line_values.size() == tree.values().size();
 // out.size() == prod shape.
-void dct_inverse_tree(const Coord& shape, const CoefficientTree& tree, std::span<const float> line_values,
-                      float offset, std::span<float> out, TreeInverseScratch* scratch);
+void dct_inverse_tree(const Coord& shape, const CoefficientTree& tree, std::span<const float> line_values, float offset,
+                      std::span<float> out, TreeInverseScratch* scratch);
 
 }  // namespace cspz::detail

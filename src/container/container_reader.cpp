@@ -88,8 +88,8 @@ class ContainerOpener {
     if (detail::checksum(meta) != f.metadata_checksum) {
       return Status::corruption("metadata at byte " + std::to_string(f.metadata_offset) + ": checksum mismatch");
     }
-    CSPZ_ASSIGN_OR_RETURN(r.metadata_, ContainerMetadata::from_json(std::string_view(
-                                           reinterpret_cast<const char*>(meta.data()), meta.size())));
+    CSPZ_ASSIGN_OR_RETURN(r.metadata_, ContainerMetadata::from_json(
+                                           std::string_view(reinterpret_cast<const char*>(meta.data()), meta.size())));
     for (Section s : kSections) {
       const auto i = static_cast<size_t>(s);
       if (r.metadata_.section(s).codec_id != codec_ids[i]) {
@@ -120,7 +120,8 @@ class ContainerOpener {
     const uint32_t flags = detail::get_u32(&h[12]);
     if (flags != 0) return Status::corruption("header: reserved flag bits set (0x" + hex(flags).substr(8) + ")");
     if (detail::get_u64(&h[16]) != 0) return Status::corruption("header: reserved field at byte 16 is not 0");
-    if (detail::get_u64(&h[24]) != detail::checksum(h.first(24))) return Status::corruption("header: checksum mismatch");
+    if (detail::get_u64(&h[24]) != detail::checksum(h.first(24)))
+      return Status::corruption("header: checksum mismatch");
     return Status::ok();
   }
 
@@ -141,8 +142,7 @@ class ContainerOpener {
       counts[i] = detail::get_u64(row + 8);
       if (counts[i] > room) return Status::corruption("index: entry count " + std::to_string(counts[i]) + " too large");
     }
-    if (counts[0] + counts[1] != room ||
-        index.size() != detail::kIndexFixedBytes + detail::kIndexEntryBytes * room) {
+    if (counts[0] + counts[1] != room || index.size() != detail::kIndexFixedBytes + detail::kIndexEntryBytes * room) {
       return Status::corruption("index size " + std::to_string(index.size()) + " does not fit its " +
                                 std::to_string(counts[0] + counts[1]) + " entries");
     }
@@ -180,9 +180,10 @@ class ContainerOpener {
         for (int i = 0; i < 2; ++i) {
           if (next[i] >= counts[i]) continue;
           const uint64_t off = r.entries_[i][next[i]].offset;
-          return Status::corruption(block_label(static_cast<Section>(i), static_cast<int64_t>(next[i]), off) +
-                                    (off < cursor ? ": overlaps another block" : ": does not follow the previous block") +
-                                    " (expected byte " + std::to_string(cursor) + ")");
+          return Status::corruption(
+              block_label(static_cast<Section>(i), static_cast<int64_t>(next[i]), off) +
+              (off < cursor ? ": overlaps another block" : ": does not follow the previous block") +
+              " (expected byte " + std::to_string(cursor) + ")");
         }
       }
       cursor += r.entries_[pick][next[pick]++].size;

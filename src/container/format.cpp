@@ -1,7 +1,7 @@
 #include "container/format.h"
 
-#include <algorithm>
 #include <xxhash.h>
+#include <algorithm>
 
 #include "io/little_endian.h"
 

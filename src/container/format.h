@@ -10,9 +10,9 @@ namespace cspz::detail {
 
 inline constexpr size_t kHeaderBytes = 32;
 inline constexpr size_t kFooterBytes = 64;
-inline constexpr size_t kIndexPreambleBytes = 8;   // section_count + reserved
-inline constexpr size_t kSectionRowBytes = 16;     // codec_id + reserved + entry_count
-inline constexpr size_t kIndexEntryBytes = 24;     // offset + size + checksum
+inline constexpr size_t kIndexPreambleBytes = 8;  // section_count + reserved
+inline constexpr size_t kSectionRowBytes = 16;    // codec_id + reserved + entry_count
+inline constexpr size_t kIndexEntryBytes = 24;    // offset + size + checksum
 inline constexpr size_t kSectionCount = 2;
 inline constexpr size_t kIndexFixedBytes = kIndexPreambleBytes + kSectionCount * kSectionRowBytes;
 

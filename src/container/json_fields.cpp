@@ -54,22 +54,32 @@ Status JsonFields::wrong_type(const std::string& key, const std::string& noun) {
 
 bool JsonFields::holds(const nlohmann::json& v, Kind kind) const {
   switch (kind) {
-    case Kind::kObject: return v.is_object();
-    case Kind::kString: return v.is_string();
-    case Kind::kNumber: return v.is_number() && (source_ == Source::kMetadata || std::isfinite(v.get<double>()));
-    case Kind::kInt64: return is_int64(v);
-    case Kind::kInt: return is_int(v);
+    case Kind::kObject:
+      return v.is_object();
+    case Kind::kString:
+      return v.is_string();
+    case Kind::kNumber:
+      return v.is_number() && (source_ == Source::kMetadata || std::isfinite(v.get<double>()));
+    case Kind::kInt64:
+      return is_int64(v);
+    case Kind::kInt:
+      return is_int(v);
   }
   return false;
 }
 
 const char* JsonFields::noun(Kind kind) const {
   switch (kind) {
-    case Kind::kObject: return "an object";
-    case Kind::kString: return "a string";
-    case Kind::kNumber: return source_ == Source::kMetadata ? "a number" : "a finite number";
-    case Kind::kInt64: return "a 64-bit integer";
-    case Kind::kInt: return "an integer";
+    case Kind::kObject:
+      return "an object";
+    case Kind::kString:
+      return "a string";
+    case Kind::kNumber:
+      return source_ == Source::kMetadata ? "a number" : "a finite number";
+    case Kind::kInt64:
+      return "a 64-bit integer";
+    case Kind::kInt:
+      return "an integer";
   }
   return "";
 }
@@ -185,7 +195,8 @@ Status JsonFields::finish() const {
 
 nlohmann::json axes_to_json(const Grid& grid) {
   nlohmann::json axes = nlohmann::json::array();
-  for (const Axis& a : grid.axes()) axes.push_back({{"min_deg", a.min_deg}, {"max_deg", a.max_deg}, {"samples", a.samples}});
+  for (const Axis& a : grid.axes())
+    axes.push_back({{"min_deg", a.min_deg}, {"max_deg", a.max_deg}, {"samples", a.samples}});
   return axes;
 }
 

@@ -21,7 +21,8 @@ Result<std::string> ContainerMetadata::to_json() const {
     const SectionLayout& l = section(s);
     json params = l.params.empty() ? json::object() : json::parse(l.params, nullptr, /*allow_exceptions=*/false);
     if (!params.is_object()) {
-      return Status::invalid_argument(std::string("the ") + section_name(s) + " section's params are not a JSON object");
+      return Status::invalid_argument(std::string("the ") + section_name(s) +
+                                      " section's params are not a JSON object");
     }
     sections_json[section_name(s)] = {
         {"codec", l.codec}, {"codec_id", l.codec_id}, {"block_edge", l.block_edge}, {"params", std::move(params)}};
@@ -91,6 +92,8 @@ Result<ContainerMetadata> ContainerMetadata::from_json(std::string_view text) {
 
 std::string axes_json(const Grid& grid) { return detail::axes_to_json(grid).dump(); }
 
-Result<BlockTiling> ContainerMetadata::tiling(Section s) const { return BlockTiling::make(grid, section(s).block_edge); }
+Result<BlockTiling> ContainerMetadata::tiling(Section s) const {
+  return BlockTiling::make(grid, section(s).block_edge);
+}
 
 }  // namespace cspz

@@ -14,12 +14,14 @@ std::string block_name(Section s, int64_t block) {
 
 Status check_stores_blocks(const DecoderContext& ctx) {
   if (ctx.stores_blocks) return Status::ok();
-  return Status::corruption(std::string(section_name(ctx.section)) + " section: the raw codec needs its blocks, none are stored");
+  return Status::corruption(std::string(section_name(ctx.section)) +
+                            " section: the raw codec needs its blocks, none are stored");
 }
 
 Status check_size(Section s, int64_t block, size_t got, size_t want) {
   if (got == want) return Status::ok();
-  return Status::corruption(block_name(s, block) + ": " + std::to_string(got) + " bytes, raw needs " + std::to_string(want));
+  return Status::corruption(block_name(s, block) + ": " + std::to_string(got) + " bytes, raw needs " +
+                            std::to_string(want));
 }
 
 class RawFieldDecoder final : public FieldDecoder {

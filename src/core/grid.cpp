@@ -6,9 +6,7 @@
 
 namespace cspz {
 
-double Axis::step_deg() const {
-  return samples > 1 ? (max_deg - min_deg) / static_cast<double>(samples - 1) : 0.0;
-}
+double Axis::step_deg() const { return samples > 1 ? (max_deg - min_deg) / static_cast<double>(samples - 1) : 0.0; }
 
 double Axis::angle_deg(int64_t i) const {
   if (i >= samples - 1) return max_deg;
@@ -23,9 +21,7 @@ int64_t Axis::nearest_index(double deg) const {
   return i < 0 ? 0 : (i >= samples ? samples - 1 : i);
 }
 
-bool Axis::contains(double deg, double tol) const {
-  return deg >= min_deg - tol && deg <= max_deg + tol;
-}
+bool Axis::contains(double deg, double tol) const { return deg >= min_deg - tol && deg <= max_deg + tol; }
 
 int64_t IndexBox::voxels(int rank) const {
   int64_t n = 1;

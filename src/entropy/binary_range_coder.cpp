@@ -106,7 +106,8 @@ void AdaptiveUIntModel::encode(BinaryRangeEncoder& enc, uint32_t value) {
   for (int i = 0; i < length; ++i) enc.encode(length_[i], 1);
   if (length < kMaxLength) enc.encode(length_[length], 0);
   const int modelled = std::min(length, kModelledBits);
-  for (int k = 0; k < modelled; ++k) enc.encode(mantissa_[length - 1][k], static_cast<int>((v >> (length - 1 - k)) & 1u));
+  for (int k = 0; k < modelled; ++k)
+    enc.encode(mantissa_[length - 1][k], static_cast<int>((v >> (length - 1 - k)) & 1u));
   const int rest = length - modelled;
   enc.encode_raw(static_cast<uint32_t>(v & ((uint64_t{1} << rest) - 1)), rest);
 }

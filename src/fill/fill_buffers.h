@@ -14,14 +14,14 @@ namespace cspz {
 // of a given size fills further blocks of at most that size without allocating.
 struct FillScratch::Buffers {
   detail::BlockStencil stencil;
-  std::vector<int32_t> label;     // per voxel: region stamp (mean) or pass number (neighbour)
-  std::vector<int32_t> queue;     // voxels in breadth-first order
-  std::vector<float> direction;   // per voxel: the CG search direction (0 at free voxels)
-  std::vector<float> residual;    // per forbidden voxel, in the order of `queue`
+  std::vector<int32_t> label;           // per voxel: region stamp (mean) or pass number (neighbour)
+  std::vector<int32_t> queue;           // voxels in breadth-first order
+  std::vector<float> direction;         // per voxel: the CG search direction (0 at free voxels)
+  std::vector<float> residual;          // per forbidden voxel, in the order of `queue`
   std::vector<float> inverse_diagonal;  // per forbidden voxel: the CG preconditioner
-  std::vector<float> product;     // per forbidden voxel: the system matrix times `direction`
-  std::vector<float> laplacian;   // per voxel (biharmonic): the Laplacian of `direction`
-  std::vector<int32_t> ring;      // biharmonic: the free voxels next to a forbidden voxel
+  std::vector<float> product;           // per forbidden voxel: the system matrix times `direction`
+  std::vector<float> laplacian;         // per voxel (biharmonic): the Laplacian of `direction`
+  std::vector<int32_t> ring;            // biharmonic: the free voxels next to a forbidden voxel
   int last_iterations = 0;
   double last_relative_residual = 0.0;
 };

@@ -1,5 +1,5 @@
-#include <cerrno>
 #include <unistd.h>
+#include <cerrno>
 
 #include "cspz/file.h"
 #include "io/temp_file.h"

@@ -4,7 +4,9 @@
 namespace cspz {
 
 MemoryFile::MemoryFile(std::vector<uint8_t> owned, std::span<const uint8_t> view, std::string name)
-    : owned_(std::move(owned)), view_(owned_.empty() ? view : std::span<const uint8_t>(owned_)), name_(std::move(name)) {}
+    : owned_(std::move(owned)),
+      view_(owned_.empty() ? view : std::span<const uint8_t>(owned_)),
+      name_(std::move(name)) {}
 
 std::shared_ptr<MemoryFile> MemoryFile::owning(std::vector<uint8_t> bytes, std::string name) {
   return std::make_shared<MemoryFile>(std::move(bytes), std::span<const uint8_t>(), std::move(name));

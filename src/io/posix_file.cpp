@@ -1,8 +1,8 @@
-#include <cerrno>
 #include <fcntl.h>
 #include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <cerrno>
 
 #include "cspz/file.h"
 #include "io/read_range.h"

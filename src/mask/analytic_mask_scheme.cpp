@@ -11,11 +11,13 @@ namespace {
 constexpr int kCodecVersion = 1;
 
 Result<std::unique_ptr<ForbiddenOracle>> oracle_for(const Grid& grid, std::string_view robot_json) {
-  if (robot_json.empty()) return Status::invalid_argument("the analytic mask needs the robot model, and the space has none");
+  if (robot_json.empty())
+    return Status::invalid_argument("the analytic mask needs the robot model, and the space has none");
   const ForbiddenOracleFactory factory = forbidden_oracle_factory();
   if (factory == nullptr) {
-    return Status::unsupported("the analytic mask reruns the robot model, and this program has no robot models "
-                               "(cspz_robotics' install_robot_models())");
+    return Status::unsupported(
+        "the analytic mask reruns the robot model, and this program has no robot models "
+        "(cspz_robotics' install_robot_models())");
   }
   return factory(grid, robot_json);
 }
@@ -28,12 +30,14 @@ class AnalyticMaskDecoder final : public MaskSectionDecoder {
   MaskScheme scheme() const override { return MaskScheme::kAnalytic; }
 
   Result<MaskBlockClass> block_class(int64_t block, std::span<const uint8_t>) const override {
-    if (block < 0 || block >= tiling_.block_count()) return Status::invalid_argument("mask block " + std::to_string(block) + " does not exist");
+    if (block < 0 || block >= tiling_.block_count())
+      return Status::invalid_argument("mask block " + std::to_string(block) + " does not exist");
     return MaskBlockClass::kMixed;
   }
 
   Status decode_block(int64_t block, std::span<const uint8_t>, std::span<uint8_t> out) const override {
-    if (block < 0 || block >= tiling_.block_count()) return Status::invalid_argument("mask block " + std::to_string(block) + " does not exist");
+    if (block < 0 || block >= tiling_.block_count())
+      return Status::invalid_argument("mask block " + std::to_string(block) + " does not exist");
     const IndexBox box = tiling_.block_box(block);
     const auto n = static_cast<size_t>(box.voxels(rank_));
     if (out.size() < n) return Status::invalid_argument("mask block output holds fewer voxels than the block");
@@ -57,15 +61,20 @@ Result<EncodedMask> encode_analytic_mask(const Grid& grid, std::string_view robo
   return enc;
 }
 
-Result<std::unique_ptr<MaskSectionDecoder>> make_analytic_mask_decoder(const nlohmann::json& metadata, const BlockTiling& tiling,
-                                                                       const Grid& grid, std::string_view robot_json) {
+Result<std::unique_ptr<MaskSectionDecoder>> make_analytic_mask_decoder(const nlohmann::json& metadata,
+                                                                       const BlockTiling& tiling, const Grid& grid,
+                                                                       std::string_view robot_json) {
   if (!metadata.contains("codec_version") || metadata["codec_version"] != kCodecVersion) {
-    return Status::unsupported("analytic mask codec version " + (metadata.contains("codec_version") ? metadata["codec_version"].dump() : std::string("(none)")) +
-                               " is not supported (this build reads 1)");
+    return Status::unsupported(
+        "analytic mask codec version " +
+        (metadata.contains("codec_version") ? metadata["codec_version"].dump() : std::string("(none)")) +
+        " is not supported (this build reads 1)");
   }
-  if (grid.shape() != tiling.grid_shape()) return Status::corruption("analytic mask tiling does not tile the file's grid");
+  if (grid.shape() != tiling.grid_shape())
+    return Status::corruption("analytic mask tiling does not tile the file's grid");
   CSPZ_ASSIGN_OR_RETURN(auto oracle, oracle_for(grid, robot_json));
-  return std::unique_ptr<MaskSectionDecoder>(std::make_unique<AnalyticMaskDecoder>(std::move(oracle), grid.rank(), tiling));
+  return std::unique_ptr<MaskSectionDecoder>(
+      std::make_unique<AnalyticMaskDecoder>(std::move(oracle), grid.rank(), tiling));
 }
 
 }  // namespace cspz::detail

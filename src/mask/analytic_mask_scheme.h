@@ -17,7 +17,8 @@ namespace cspz::detail {
 // unsupported when no oracle factory is installed.
 Result<EncodedMask> encode_analytic_mask(const Grid& grid, std::string_view robot_json, const BlockTiling& tiling);
 
-Result<std::unique_ptr<MaskSectionDecoder>> make_analytic_mask_decoder(const nlohmann::json& metadata, const BlockTiling& tiling,
-                                                                       const Grid& grid, std::string_view robot_json);
+Result<std::unique_ptr<MaskSectionDecoder>> make_analytic_mask_decoder(const nlohmann::json& metadata,
+                                                                       const BlockTiling& tiling, const Grid& grid,
+                                                                       std::string_view robot_json);
 
 }  // namespace cspz::detail

@@ -35,12 +35,14 @@ Coord coarse_shape(int rank, const Coord& shape, int level) {
 
 std::vector<uint8_t> coarsen_block(int rank, const Coord& shape, std::span<const uint8_t> voxels, int level) {
   std::vector<uint8_t> coarse(static_cast<size_t>(voxels_of(rank, coarse_shape(rank, shape, level))), 0);
-  for_each_fine_voxel(rank, shape, level, [&](int64_t f, int64_t c) { coarse[static_cast<size_t>(c)] |= voxels[static_cast<size_t>(f)]; });
+  for_each_fine_voxel(rank, shape, level,
+                      [&](int64_t f, int64_t c) { coarse[static_cast<size_t>(c)] |= voxels[static_cast<size_t>(f)]; });
   return coarse;
 }
 
 void expand_block(int rank, const Coord& shape, int level, std::span<const uint8_t> coarse, std::span<uint8_t> fine) {
-  for_each_fine_voxel(rank, shape, level, [&](int64_t f, int64_t c) { fine[static_cast<size_t>(f)] = coarse[static_cast<size_t>(c)]; });
+  for_each_fine_voxel(rank, shape, level,
+                      [&](int64_t f, int64_t c) { fine[static_cast<size_t>(f)] = coarse[static_cast<size_t>(c)]; });
 }
 
 int coarsest_level(int rank, const Coord& shape) {

@@ -29,8 +29,8 @@ MaskBlockClass classify(std::span<const uint8_t> voxels) {
 std::vector<uint8_t> block_bytes_at(MaskScheme scheme, const MaskContextModel& model, const Coord& shape,
                                     std::span<const uint8_t> voxels, int level) {
   const int rank = model.tmpl.rank;
-  const std::vector<uint8_t> coarse = level == 0 ? std::vector<uint8_t>(voxels.begin(), voxels.end())
-                                                 : coarsen_block(rank, shape, voxels, level);
+  const std::vector<uint8_t> coarse =
+      level == 0 ? std::vector<uint8_t>(voxels.begin(), voxels.end()) : coarsen_block(rank, shape, voxels, level);
   const MaskBlockClass cls = classify(coarse);
   std::vector<uint8_t> out{static_cast<uint8_t>(cls)};
   if (cls != MaskBlockClass::kMixed) return out;
@@ -53,8 +53,10 @@ class CodedMaskDecoder final : public MaskSectionDecoder {
   MaskScheme scheme() const override { return scheme_; }
 
   Result<MaskBlockClass> block_class(int64_t block, std::span<const uint8_t> bytes) const override {
-    if (block < 0 || block >= tiling_.block_count()) return Status::invalid_argument("mask block " + std::to_string(block) + " does not exist");
-    if (bytes.empty() || bytes[0] > 2) return Status::corruption("mask block " + std::to_string(block) + " has no valid class byte");
+    if (block < 0 || block >= tiling_.block_count())
+      return Status::invalid_argument("mask block " + std::to_string(block) + " does not exist");
+    if (bytes.empty() || bytes[0] > 2)
+      return Status::corruption("mask block " + std::to_string(block) + " has no valid class byte");
     return static_cast<MaskBlockClass>(bytes[0]);
   }
 
@@ -96,9 +98,12 @@ class CodedMaskDecoder final : public MaskSectionDecoder {
       return Status::ok();
     }
     // The block's name is built only for an error: a decode allocates nothing.
-    const auto named = [block](Status st) { return st.is_ok() ? st : st.with_context("mask block " + std::to_string(block)); };
+    const auto named = [block](Status st) {
+      return st.is_ok() ? st : st.with_context("mask block " + std::to_string(block));
+    };
     if (scheme_ == MaskScheme::kLossless) return named(mixed(shape, bytes.subspan(1), out));
-    if (bytes.size() < 2 || bytes[1] > coarsest_level(tiling_.rank(), shape)) return named(Status::corruption("bad coarsening level"));
+    if (bytes.size() < 2 || bytes[1] > coarsest_level(tiling_.rank(), shape))
+      return named(Status::corruption("bad coarsening level"));
     const int level = bytes[1];
     if (level == 0) return named(mixed(shape, bytes.subspan(2), out));
     const Coord cshape = coarse_shape(tiling_.rank(), shape, level);
@@ -146,11 +151,13 @@ Status choose_levels(const MaskOptions& options, int64_t free_voxels, int64_t fi
     if (best_ratio < 0) {
       if (options.budget_bytes > 0) {
         return Status::invalid_argument("mask budget of " + std::to_string(options.budget_bytes) +
-                                        " bytes is below the smallest conservative mask, " + std::to_string(total) + " bytes");
+                                        " bytes is below the smallest conservative mask, " + std::to_string(total) +
+                                        " bytes");
       }
       return Status::ok();
     }
-    total -= static_cast<int64_t>(choices[best_b][(*pick)[best_b]].bytes.size()) - static_cast<int64_t>(choices[best_b][best_l].bytes.size());
+    total -= static_cast<int64_t>(choices[best_b][(*pick)[best_b]].bytes.size()) -
+             static_cast<int64_t>(choices[best_b][best_l].bytes.size());
     lost += choices[best_b][best_l].lost - choices[best_b][(*pick)[best_b]].lost;
     (*pick)[best_b] = best_l;
   }
@@ -158,7 +165,8 @@ Status choose_levels(const MaskOptions& options, int64_t free_voxels, int64_t fi
 
 }  // namespace
 
-Result<EncodedMask> encode_coded_mask(const SampledSpace& space, const BlockTiling& tiling, const MaskOptions& options) {
+Result<EncodedMask> encode_coded_mask(const SampledSpace& space, const BlockTiling& tiling,
+                                      const MaskOptions& options) {
   const Grid& grid = space.grid;
   const int rank = grid.rank();
   EncodedMask enc;
@@ -203,7 +211,8 @@ Result<EncodedMask> encode_coded_mask(const SampledSpace& space, const BlockTili
     const int64_t free_voxels = std::count(space.forbidden.begin(), space.forbidden.end(), uint8_t{0});
     std::vector<size_t> pick(choices.size(), 0);
     CSPZ_RETURN_IF_ERROR(choose_levels(options, free_voxels, fixed_bytes, choices, &pick));
-    for (size_t i = 0; i < choices.size(); ++i) enc.blocks[static_cast<size_t>(choice_block[i])] = std::move(choices[i][pick[i]].bytes);
+    for (size_t i = 0; i < choices.size(); ++i)
+      enc.blocks[static_cast<size_t>(choice_block[i])] = std::move(choices[i][pick[i]].bytes);
   }
   enc.metadata = nlohmann::json{{"scheme", std::string(mask_scheme_name(options.scheme))},
                                 {"codec_version", kCodecVersion},
@@ -220,10 +229,12 @@ Result<std::unique_ptr<MaskSectionDecoder>> make_coded_mask_decoder(MaskScheme s
   }
   if (metadata["codec_version"].get<int64_t>() != kCodecVersion) {
     const bool older = metadata["codec_version"].get<int64_t>() < kCodecVersion;
-    return Status::unsupported("mask codec version " + metadata["codec_version"].dump() + " is not supported (this build reads " +
-                               std::to_string(kCodecVersion) + (older ? "; compress the space again" : "") + ")");
+    return Status::unsupported("mask codec version " + metadata["codec_version"].dump() +
+                               " is not supported (this build reads " + std::to_string(kCodecVersion) +
+                               (older ? "; compress the space again" : "") + ")");
   }
-  if (!metadata.contains("rank") || metadata["rank"] != tiling.rank()) return Status::corruption("mask metadata rank differs from the tiling's");
+  if (!metadata.contains("rank") || metadata["rank"] != tiling.rank())
+    return Status::corruption("mask metadata rank differs from the tiling's");
   if (!metadata.contains("context")) return Status::corruption("mask metadata lacks its context model");
   CSPZ_ASSIGN_OR_RETURN(MaskContextModel model, MaskContextModel::from_json(metadata["context"], tiling.rank()));
   return std::unique_ptr<MaskSectionDecoder>(std::make_unique<CodedMaskDecoder>(scheme, std::move(model), tiling));

@@ -14,9 +14,7 @@ uint32_t low_q1(int c) { return static_cast<uint32_t>((uint64_t{kEighthOctave[c 
 
 }  // namespace
 
-uint32_t prior_code_q1(uint8_t code) {
-  return code <= 120 ? low_q1(code) : 65536u - low_q1(kPriorCodeMax - code);
-}
+uint32_t prior_code_q1(uint8_t code) { return code <= 120 ? low_q1(code) : 65536u - low_q1(kPriorCodeMax - code); }
 
 uint8_t prior_code_from_counts(uint64_t n0, uint64_t n1) {
   if (n0 == 0 && n1 == 0) return kPriorUnused;
@@ -38,7 +36,8 @@ uint8_t prior_code_from_counts(uint64_t n0, uint64_t n1) {
 std::vector<uint16_t> prior_p0_of_codes(std::span<const uint8_t> codes) {
   std::vector<uint16_t> p0;
   p0.reserve(codes.size());
-  for (uint8_t c : codes) p0.push_back(c == kPriorUnused ? 0 : static_cast<uint16_t>(std::clamp(65536u - prior_code_q1(c), 1u, 65535u)));
+  for (uint8_t c : codes)
+    p0.push_back(c == kPriorUnused ? 0 : static_cast<uint16_t>(std::clamp(65536u - prior_code_q1(c), 1u, 65535u)));
   return p0;
 }
 

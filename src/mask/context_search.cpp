@@ -74,7 +74,8 @@ std::vector<MaskOffset> mask_offset_candidates(int rank) {
 }
 
 int mask_template_limit(int64_t block_voxels) {
-  return std::min(kMaskTemplateMax, static_cast<int>(std::bit_width(static_cast<uint64_t>(std::max<int64_t>(1, block_voxels)))) + 2);
+  return std::min(kMaskTemplateMax,
+                  static_cast<int>(std::bit_width(static_cast<uint64_t>(std::max<int64_t>(1, block_voxels)))) + 2);
 }
 
 MaskContextTemplate choose_mask_context_template(int rank, std::span<const MaskBlockSample> blocks,
@@ -89,7 +90,8 @@ MaskContextTemplate choose_mask_context_template(int rank, std::span<const MaskB
   }
   const int max_offsets = mask_template_limit(largest);
   // The search costs about (sample size) x (pool size) per added offset: keep that bounded.
-  const int64_t budget = std::max<int64_t>(20000, std::min<int64_t>(max_sampled_voxels, kSearchWork / static_cast<int64_t>(pool.size())));
+  const int64_t budget =
+      std::max<int64_t>(20000, std::min<int64_t>(max_sampled_voxels, kSearchWork / static_cast<int64_t>(pool.size())));
   const int64_t step = std::max<int64_t>(1, (total + budget - 1) / budget);
 
   std::vector<SampledVoxel> sample;
@@ -131,7 +133,8 @@ MaskContextTemplate choose_mask_context_template(int rank, std::span<const MaskB
   const double scale = static_cast<double>(step) / 8.0;  // sample bits -> section bytes
   auto is_missing = [&](size_t i, size_t j) { return ((sample[i].missing[j / 64] >> (j % 64)) & 1u) != 0; };
   auto neighbour_bit = [&](size_t i, size_t j) {
-    return is_missing(i, j) ? sample[i].fallback : static_cast<uint32_t>((sample[i].neighbours[j / 64] >> (j % 64)) & 1u);
+    return is_missing(i, j) ? sample[i].fallback
+                            : static_cast<uint32_t>((sample[i].neighbours[j / 64] >> (j % 64)) & 1u);
   };
   bool primary_done = false;
   while (static_cast<int>(tmpl.offsets.size()) < max_offsets) {
@@ -141,7 +144,8 @@ MaskContextTemplate choose_mask_context_template(int rank, std::span<const MaskB
     for (size_t j = 0; j < pool.size(); ++j) {
       if (taken[j]) continue;
       std::vector<uint64_t> c(size_t{4} * ids, 0);
-      for (size_t i = 0; i < sample.size(); ++i) ++c[4 * size_t{context_id[i]} + 2 * neighbour_bit(i, j) + static_cast<size_t>(sample[i].bit)];
+      for (size_t i = 0; i < sample.size(); ++i)
+        ++c[4 * size_t{context_id[i]} + 2 * neighbour_bit(i, j) + static_cast<size_t>(sample[i].bit)];
       const double bits = conditional_bits(c, nlogn);
       if (bits < best_bits) {
         best_bits = bits;

@@ -3,15 +3,14 @@
 // The candidates are every causal offset with entries in {-1, 0, 1} (at most 4 non-zero
 // entries at rank 8, to bound the search) and two steps back along each axis. Diagonal
 // offsets matter: for a serial chain, q + (-1 along joint a, +1 along joint a+1) keeps every
-// later link's absolute angle, so such neighbours predict far better than axis neighbours. Starting from the empty template, each step adds the
-// candidate that most lowers the conditional entropy H(voxel | context) measured on a sample of
-// the mixed blocks' voxels (with the walk's block-local rule: a missing neighbour reads as the
-// first offset taken so far whose neighbour is not missing); it stops at mask_template_limit offsets or when the saving, scaled to all mixed voxels,
-// no longer pays for the prior bytes the larger context table adds: those offsets are the
-// primary context (at most kMaskPrimaryMax). The search then goes on up to mask_template_limit
-// offsets in all (the secondary context, which stores no priors) while an offset's saving, scaled
-// to all mixed voxels, exceeds the 2 * rank + 3 bytes its text takes in the metadata. The
-// primary length is then settled by coding (MaskContextModel::train).
+// later link's absolute angle, so such neighbours predict far better than axis neighbours. Starting from the empty
+// template, each step adds the candidate that most lowers the conditional entropy H(voxel | context) measured on a
+// sample of the mixed blocks' voxels (with the walk's block-local rule: a missing neighbour reads as the first offset
+// taken so far whose neighbour is not missing); it stops at mask_template_limit offsets or when the saving, scaled to
+// all mixed voxels, no longer pays for the prior bytes the larger context table adds: those offsets are the primary
+// context (at most kMaskPrimaryMax). The search then goes on up to mask_template_limit offsets in all (the secondary
+// context, which stores no priors) while an offset's saving, scaled to all mixed voxels, exceeds the 2 * rank + 3 bytes
+// its text takes in the metadata. The primary length is then settled by coding (MaskContextModel::train).
 #pragma once
 
 #include <cstdint>

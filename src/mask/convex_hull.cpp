@@ -12,7 +12,9 @@ constexpr double kTolerance = 1e-9;
 
 Result<ConvexHull> ConvexHull::of(int dim, std::span<const double> points) {
   const auto count = static_cast<int>(points.size() / static_cast<size_t>(dim));
-  if (count < dim + 1) return Status::invalid_argument("a convex hull in " + std::to_string(dim) + "-D needs " + std::to_string(dim + 1) + " points");
+  if (count < dim + 1)
+    return Status::invalid_argument("a convex hull in " + std::to_string(dim) + "-D needs " + std::to_string(dim + 1) +
+                                    " points");
   ConvexHull h;
   h.dim_ = dim;
   if (dim == 1) {
@@ -42,7 +44,8 @@ bool ConvexHull::box_inside(const double* lo, const double* hi) const {
   const size_t stride = static_cast<size_t>(dim_) + 1;
   for (size_t f = 0; f < planes_.size(); f += stride) {
     double worst = planes_[f + static_cast<size_t>(dim_)];
-    for (int a = 0; a < dim_; ++a) worst += std::max(planes_[f + static_cast<size_t>(a)] * lo[a], planes_[f + static_cast<size_t>(a)] * hi[a]);
+    for (int a = 0; a < dim_; ++a)
+      worst += std::max(planes_[f + static_cast<size_t>(a)] * lo[a], planes_[f + static_cast<size_t>(a)] * hi[a]);
     if (worst > kTolerance) return false;
   }
   return true;
@@ -52,7 +55,8 @@ bool ConvexHull::box_outside(const double* lo, const double* hi) const {
   const size_t stride = static_cast<size_t>(dim_) + 1;
   for (size_t f = 0; f < planes_.size(); f += stride) {
     double best = planes_[f + static_cast<size_t>(dim_)];
-    for (int a = 0; a < dim_; ++a) best += std::min(planes_[f + static_cast<size_t>(a)] * lo[a], planes_[f + static_cast<size_t>(a)] * hi[a]);
+    for (int a = 0; a < dim_; ++a)
+      best += std::min(planes_[f + static_cast<size_t>(a)] * lo[a], planes_[f + static_cast<size_t>(a)] * hi[a]);
     if (best > kTolerance) return true;
   }
   return false;

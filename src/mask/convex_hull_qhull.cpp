@@ -32,7 +32,8 @@ Status facets_of(int dim, std::span<const double> points, std::vector<double>* p
   int cur_long = 0, tot_long = 0;
   qh_memfreeshort(qh, &cur_long, &tot_long);
   if (null_err != nullptr) std::fclose(null_err);
-  if (exit_code != 0 || planes->empty()) return Status::invalid_argument("qhull found no " + std::to_string(dim) + "-D hull (flat points)");
+  if (exit_code != 0 || planes->empty())
+    return Status::invalid_argument("qhull found no " + std::to_string(dim) + "-D hull (flat points)");
   return Status::ok();
 }
 

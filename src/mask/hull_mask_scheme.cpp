@@ -12,7 +12,7 @@ namespace cspz::detail {
 namespace {
 
 constexpr int kCodecVersion = 1;
-constexpr int64_t kFitnessVoxels = 4000;    // random voxels the GA scores individuals on
+constexpr int64_t kFitnessVoxels = 4000;                 // random voxels the GA scores individuals on
 constexpr int64_t kExactErrorVoxels = int64_t{1} << 21;  // larger grids: errors on a sample
 constexpr int64_t kErrorSampleVoxels = 200000;
 
@@ -37,7 +37,9 @@ HullSet build_hulls(int rank, const std::vector<double>& points, const std::vect
   set.rank = rank;
   for (const auto& members : clusters) {
     std::vector<double> pts;
-    for (int i : members) pts.insert(pts.end(), points.begin() + static_cast<long>(i) * rank, points.begin() + static_cast<long>(i + 1) * rank);
+    for (int i : members)
+      pts.insert(pts.end(), points.begin() + static_cast<long>(i) * rank,
+                 points.begin() + static_cast<long>(i + 1) * rank);
     auto hull = ConvexHull::of(rank, pts);
     if (!hull) continue;
     std::vector<uint16_t> v;
@@ -61,7 +63,9 @@ std::vector<std::vector<int>> assign(int rank, const std::vector<double>& points
     double best_d = 1e300;
     for (size_t c = 0; c < centres.size(); ++c) {
       double d = 0;
-      for (int a = 0; a < rank; ++a) d += (points[static_cast<size_t>(i * rank + a)] - centres[c][static_cast<size_t>(a)]) * (points[static_cast<size_t>(i * rank + a)] - centres[c][static_cast<size_t>(a)]);
+      for (int a = 0; a < rank; ++a)
+        d += (points[static_cast<size_t>(i * rank + a)] - centres[c][static_cast<size_t>(a)]) *
+             (points[static_cast<size_t>(i * rank + a)] - centres[c][static_cast<size_t>(a)]);
       if (d < best_d) {
         best_d = d;
         best = c;
@@ -78,7 +82,8 @@ Centres kmeans(int rank, const std::vector<double>& points, int k, int iteration
   Centres centres;
   for (int c = 0; c < k; ++c) {
     const int i = static_cast<int>(rng() % static_cast<uint64_t>(n));
-    centres.emplace_back(points.begin() + static_cast<long>(i) * rank, points.begin() + static_cast<long>(i + 1) * rank);
+    centres.emplace_back(points.begin() + static_cast<long>(i) * rank,
+                         points.begin() + static_cast<long>(i + 1) * rank);
   }
   for (int it = 0; it < iterations; ++it) {
     const auto clusters = assign(rank, points, centres);
@@ -102,8 +107,10 @@ class HullMaskDecoder final : public MaskSectionDecoder {
   MaskScheme scheme() const override { return MaskScheme::kHull; }
 
   Result<MaskBlockClass> block_class(int64_t block, std::span<const uint8_t> bytes) const override {
-    if (block < 0 || block >= tiling_.block_count()) return Status::invalid_argument("mask block " + std::to_string(block) + " does not exist");
-    if (bytes.size() != 1 || bytes[0] > 2) return Status::corruption("hull mask block " + std::to_string(block) + " is not one class byte");
+    if (block < 0 || block >= tiling_.block_count())
+      return Status::invalid_argument("mask block " + std::to_string(block) + " does not exist");
+    if (bytes.size() != 1 || bytes[0] > 2)
+      return Status::corruption("hull mask block " + std::to_string(block) + " is not one class byte");
     return static_cast<MaskBlockClass>(bytes[0]);
   }
 
@@ -151,14 +158,16 @@ MaskBlockClass classify_block(const HullSet& set, const IndexBox& box, int rank)
 
 }  // namespace
 
-Result<EncodedMask> encode_hull_mask(const SampledSpace& space, const BlockTiling& tiling, const MaskHullOptions& options) {
+Result<EncodedMask> encode_hull_mask(const SampledSpace& space, const BlockTiling& tiling,
+                                     const MaskHullOptions& options) {
   if (options.samples < 1 || options.population < 1 || options.generations < 0 || options.max_hulls < 1) {
     return Status::invalid_argument("hull options need samples, population and hulls >= 1 and generations >= 0");
   }
   const Grid& grid = space.grid;
   const int rank = grid.rank();
   for (int a = 0; a < rank; ++a) {
-    if (grid.axis(a).samples > 65535) return Status::invalid_argument("the hull scheme stores coordinates in 16 bits: an axis has too many samples");
+    if (grid.axis(a).samples > 65535)
+      return Status::invalid_argument("the hull scheme stores coordinates in 16 bits: an axis has too many samples");
   }
   std::mt19937_64 rng(options.seed);
   std::vector<int64_t> forbidden_ids;
@@ -178,7 +187,8 @@ Result<EncodedMask> encode_hull_mask(const SampledSpace& space, const BlockTilin
   // The voxels individuals are scored on: misclassified voxels, either way, count one each.
   std::vector<int64_t> scoring;
   const int64_t score_n = std::min(grid.size(), kFitnessVoxels);
-  for (int64_t i = 0; i < score_n; ++i) scoring.push_back(score_n == grid.size() ? i : static_cast<int64_t>(rng() % static_cast<uint64_t>(grid.size())));
+  for (int64_t i = 0; i < score_n; ++i)
+    scoring.push_back(score_n == grid.size() ? i : static_cast<int64_t>(rng() % static_cast<uint64_t>(grid.size())));
   auto fitness = [&](const HullSet& set) {
     int64_t wrong = 0;
     double x[kMaxRank];
@@ -266,7 +276,8 @@ Result<EncodedMask> encode_hull_mask(const SampledSpace& space, const BlockTilin
                                    {"generations", options.generations},
                                    {"seed", options.seed}};
   enc.metadata = metadata.dump();
-  for (int64_t b = 0; b < tiling.block_count(); ++b) enc.blocks.push_back({static_cast<uint8_t>(classify_block(best, tiling.block_box(b), rank))});
+  for (int64_t b = 0; b < tiling.block_count(); ++b)
+    enc.blocks.push_back({static_cast<uint8_t>(classify_block(best, tiling.block_box(b), rank))});
 
   // Errors: exact on small grids, else on a random sample of voxels (the fractions then are
   // estimates; measured_voxels says which).
@@ -296,19 +307,23 @@ Result<EncodedMask> encode_hull_mask(const SampledSpace& space, const BlockTilin
   return enc;
 }
 
-Result<std::unique_ptr<MaskSectionDecoder>> make_hull_mask_decoder(const nlohmann::json& metadata, const BlockTiling& tiling) {
+Result<std::unique_ptr<MaskSectionDecoder>> make_hull_mask_decoder(const nlohmann::json& metadata,
+                                                                   const BlockTiling& tiling) {
   if (!metadata.contains("codec_version") || metadata["codec_version"] != kCodecVersion) {
     return Status::unsupported("hull mask codec version is not supported (this build reads 1)");
   }
-  if (!metadata.contains("rank") || metadata["rank"] != tiling.rank()) return Status::corruption("hull mask metadata rank differs from the tiling's");
-  if (!metadata.contains("hulls") || !metadata["hulls"].is_array()) return Status::corruption("hull mask metadata lacks its hulls");
+  if (!metadata.contains("rank") || metadata["rank"] != tiling.rank())
+    return Status::corruption("hull mask metadata rank differs from the tiling's");
+  if (!metadata.contains("hulls") || !metadata["hulls"].is_array())
+    return Status::corruption("hull mask metadata lacks its hulls");
   const int rank = tiling.rank();
   std::vector<double> all;
   std::vector<std::vector<int>> clusters;
   for (const auto& h : metadata["hulls"]) {
     if (!h.is_string()) return Status::corruption("hull mask vertices are not a base64 string");
     CSPZ_ASSIGN_OR_RETURN(const std::vector<uint8_t> bytes, base64_decode(h.get<std::string>()));
-    if (bytes.size() % (2 * static_cast<size_t>(rank)) != 0) return Status::corruption("hull mask vertices do not come in whole points");
+    if (bytes.size() % (2 * static_cast<size_t>(rank)) != 0)
+      return Status::corruption("hull mask vertices do not come in whole points");
     std::vector<int> members;
     for (size_t i = 0; i < bytes.size(); i += 2) {
       if (i % (2 * static_cast<size_t>(rank)) == 0) members.push_back(static_cast<int>(all.size()) / rank);

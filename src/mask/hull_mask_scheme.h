@@ -13,8 +13,10 @@
 
 namespace cspz::detail {
 
-Result<EncodedMask> encode_hull_mask(const SampledSpace& space, const BlockTiling& tiling, const MaskHullOptions& options);
+Result<EncodedMask> encode_hull_mask(const SampledSpace& space, const BlockTiling& tiling,
+                                     const MaskHullOptions& options);
 
-Result<std::unique_ptr<MaskSectionDecoder>> make_hull_mask_decoder(const nlohmann::json& metadata, const BlockTiling& tiling);
+Result<std::unique_ptr<MaskSectionDecoder>> make_hull_mask_decoder(const nlohmann::json& metadata,
+                                                                   const BlockTiling& tiling);
 
 }  // namespace cspz::detail

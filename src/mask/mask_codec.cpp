@@ -5,8 +5,8 @@
 #include "cspz/mask.h"
 #include "mask/analytic_mask_scheme.h"
 #include "mask/coded_mask_scheme.h"
-#include "mask/mask_section_decoder.h"
 #include "mask/hull_mask_scheme.h"
+#include "mask/mask_section_decoder.h"
 
 namespace cspz {
 
@@ -19,8 +19,8 @@ constexpr int64_t kDefaultBlockVoxels = int64_t{12} << 20;
 Result<BlockTiling> mask_tiling(const Grid& grid, const MaskOptions& options) {
   const std::vector<int64_t> edge = options.block_edge.empty() ? default_mask_block_edge(grid) : options.block_edge;
   if (edge.size() != 1 && edge.size() != static_cast<size_t>(grid.rank())) {
-    return Status::invalid_argument("MaskOptions::block_edge needs 1 or " + std::to_string(grid.rank()) + " values, got " +
-                                    std::to_string(edge.size()));
+    return Status::invalid_argument("MaskOptions::block_edge needs 1 or " + std::to_string(grid.rank()) +
+                                    " values, got " + std::to_string(edge.size()));
   }
   // An edge larger than an axis makes that axis one block.
   std::vector<int64_t> clamped(static_cast<size_t>(grid.rank()));
@@ -38,7 +38,8 @@ Status measure_errors(const SampledSpace& space, EncodedMask* enc) {
   e = MaskErrors{};
   e.forbidden_voxels = std::count(space.forbidden.begin(), space.forbidden.end(), uint8_t{1});
   e.free_voxels = static_cast<int64_t>(space.forbidden.size()) - e.forbidden_voxels;
-  CSPZ_ASSIGN_OR_RETURN(auto decoder, detail::MaskSectionDecoder::from_text(enc->metadata, enc->tiling, space.grid, space.robot_json));
+  CSPZ_ASSIGN_OR_RETURN(
+      auto decoder, detail::MaskSectionDecoder::from_text(enc->metadata, enc->tiling, space.grid, space.robot_json));
   std::vector<uint8_t> truth(static_cast<size_t>(enc->tiling.max_block_voxels()));
   std::vector<uint8_t> decoded(truth.size());
   const std::vector<uint8_t> none;
@@ -61,20 +62,28 @@ Status measure_errors(const SampledSpace& space, EncodedMask* enc) {
 
 std::string_view mask_scheme_name(MaskScheme scheme) {
   switch (scheme) {
-    case MaskScheme::kLossless: return "lossless";
-    case MaskScheme::kConservative: return "conservative";
-    case MaskScheme::kHull: return "hull";
-    case MaskScheme::kAnalytic: return "analytic";
+    case MaskScheme::kLossless:
+      return "lossless";
+    case MaskScheme::kConservative:
+      return "conservative";
+    case MaskScheme::kHull:
+      return "hull";
+    case MaskScheme::kAnalytic:
+      return "analytic";
   }
   return "unknown";
 }
 
 std::string_view mask_codec_name(MaskScheme scheme) {
   switch (scheme) {
-    case MaskScheme::kLossless: return "mask-lossless";
-    case MaskScheme::kConservative: return "mask-conservative";
-    case MaskScheme::kHull: return "mask-hull";
-    case MaskScheme::kAnalytic: return "mask-analytic";
+    case MaskScheme::kLossless:
+      return "mask-lossless";
+    case MaskScheme::kConservative:
+      return "mask-conservative";
+    case MaskScheme::kHull:
+      return "mask-hull";
+    case MaskScheme::kAnalytic:
+      return "mask-analytic";
   }
   return "unknown";
 }
@@ -83,7 +92,8 @@ Result<MaskScheme> mask_scheme_from_name(std::string_view name) {
   for (MaskScheme s : {MaskScheme::kLossless, MaskScheme::kConservative, MaskScheme::kHull, MaskScheme::kAnalytic}) {
     if (name == mask_scheme_name(s)) return s;
   }
-  return Status::invalid_argument("unknown mask scheme '" + std::string(name) + "' (lossless, conservative, hull, analytic)");
+  return Status::invalid_argument("unknown mask scheme '" + std::string(name) +
+                                  "' (lossless, conservative, hull, analytic)");
 }
 
 std::vector<int64_t> default_mask_block_edge(const Grid& grid) {
@@ -137,15 +147,21 @@ Result<EncodedMask> encode_mask(const SampledSpace& space, const MaskOptions& op
   Result<EncodedMask> enc = Status::internal("mask scheme not dispatched");
   switch (options.scheme) {
     case MaskScheme::kLossless:
-    case MaskScheme::kConservative: enc = detail::encode_coded_mask(space, tiling, options); break;
-    case MaskScheme::kAnalytic: enc = detail::encode_analytic_mask(space.grid, space.robot_json, tiling); break;
-    case MaskScheme::kHull: return detail::encode_hull_mask(space, tiling, options.hull);
+    case MaskScheme::kConservative:
+      enc = detail::encode_coded_mask(space, tiling, options);
+      break;
+    case MaskScheme::kAnalytic:
+      enc = detail::encode_analytic_mask(space.grid, space.robot_json, tiling);
+      break;
+    case MaskScheme::kHull:
+      return detail::encode_hull_mask(space, tiling, options.hull);
   }
   if (!enc) return enc.status();
   // The hull encoder measures its own errors (on a sample for large grids: its decode is slow).
   if (options.scheme != MaskScheme::kHull) CSPZ_RETURN_IF_ERROR(measure_errors(space, &enc.value()));
   if (options.scheme != MaskScheme::kHull && enc->errors.false_free != 0) {
-    return Status::internal("mask scheme " + std::string(mask_scheme_name(options.scheme)) + " called a forbidden voxel free");
+    return Status::internal("mask scheme " + std::string(mask_scheme_name(options.scheme)) +
+                            " called a forbidden voxel free");
   }
   if (options.scheme == MaskScheme::kLossless && enc->errors.false_forbidden != 0) {
     return Status::internal("lossless mask did not round-trip");
@@ -155,8 +171,9 @@ Result<EncodedMask> encode_mask(const SampledSpace& space, const MaskOptions& op
 
 namespace detail {
 
-Result<std::unique_ptr<MaskSectionDecoder>> MaskSectionDecoder::make(const nlohmann::json& metadata, const BlockTiling& tiling,
-                                                                     const Grid& grid, std::string_view robot_json) {
+Result<std::unique_ptr<MaskSectionDecoder>> MaskSectionDecoder::make(const nlohmann::json& metadata,
+                                                                     const BlockTiling& tiling, const Grid& grid,
+                                                                     std::string_view robot_json) {
   if (!metadata.is_object() || !metadata.contains("scheme") || !metadata["scheme"].is_string()) {
     return Status::corruption("mask metadata lacks a scheme name");
   }
@@ -164,15 +181,19 @@ Result<std::unique_ptr<MaskSectionDecoder>> MaskSectionDecoder::make(const nlohm
   if (!scheme) return Status::unsupported("mask section: " + scheme.status().message());
   switch (*scheme) {
     case MaskScheme::kLossless:
-    case MaskScheme::kConservative: return make_coded_mask_decoder(*scheme, metadata, tiling);
-    case MaskScheme::kAnalytic: return make_analytic_mask_decoder(metadata, tiling, grid, robot_json);
-    case MaskScheme::kHull: return make_hull_mask_decoder(metadata, tiling);
+    case MaskScheme::kConservative:
+      return make_coded_mask_decoder(*scheme, metadata, tiling);
+    case MaskScheme::kAnalytic:
+      return make_analytic_mask_decoder(metadata, tiling, grid, robot_json);
+    case MaskScheme::kHull:
+      return make_hull_mask_decoder(metadata, tiling);
   }
   return Status::internal("mask scheme not dispatched");
 }
 
-Result<std::unique_ptr<MaskSectionDecoder>> MaskSectionDecoder::from_text(std::string_view metadata, const BlockTiling& tiling,
-                                                                          const Grid& grid, std::string_view robot_json) {
+Result<std::unique_ptr<MaskSectionDecoder>> MaskSectionDecoder::from_text(std::string_view metadata,
+                                                                          const BlockTiling& tiling, const Grid& grid,
+                                                                          std::string_view robot_json) {
   const nlohmann::json j = nlohmann::json::parse(metadata, nullptr, /*allow_exceptions=*/false);
   if (j.is_discarded()) return Status::corruption("mask metadata is not JSON");
   return make(j, tiling, grid, robot_json);

@@ -18,7 +18,8 @@ MaskContextModel with_priors(const MaskContextTemplate& tmpl, std::span<const Ma
   std::vector<uint64_t> counts(2 * static_cast<size_t>(m.tmpl.primary_contexts()), 0);
   for (const MaskBlockSample& b : blocks) count_mixed_block_contexts(m.tmpl, b.shape, b.voxels, counts);
   m.prior_codes.resize(static_cast<size_t>(m.tmpl.primary_contexts()));
-  for (size_t c = 0; c < m.prior_codes.size(); ++c) m.prior_codes[c] = prior_code_from_counts(counts[2 * c], counts[2 * c + 1]);
+  for (size_t c = 0; c < m.prior_codes.size(); ++c)
+    m.prior_codes[c] = prior_code_from_counts(counts[2 * c], counts[2 * c + 1]);
   m.primary_p0 = prior_p0_of_codes(m.prior_codes);
   return m;
 }
@@ -64,7 +65,9 @@ nlohmann::json MaskContextModel::to_json() const {
     for (int a = 0; a < tmpl.rank; ++a) row.push_back(static_cast<int>(o[a]));
     offsets.push_back(std::move(row));
   }
-  return {{"template", std::move(offsets)}, {"primary", tmpl.primary}, {"priors", base64_encode(encode_prior_table(prior_codes))}};
+  return {{"template", std::move(offsets)},
+          {"primary", tmpl.primary},
+          {"priors", base64_encode(encode_prior_table(prior_codes))}};
 }
 
 Result<MaskContextModel> MaskContextModel::from_json(const nlohmann::json& j, int rank) {
@@ -75,7 +78,8 @@ Result<MaskContextModel> MaskContextModel::from_json(const nlohmann::json& j, in
   MaskContextModel m;
   m.tmpl.rank = rank;
   const int64_t primary = j["primary"].get<int64_t>();
-  if (primary < 0 || primary > kMaskPrimaryMax) return Status::corruption("mask context primary length is outside 0..12");
+  if (primary < 0 || primary > kMaskPrimaryMax)
+    return Status::corruption("mask context primary length is outside 0..12");
   m.tmpl.primary = static_cast<int>(primary);
   for (const nlohmann::json& row : j["template"]) {
     if (!row.is_array() || row.size() != static_cast<size_t>(rank)) {
@@ -83,19 +87,23 @@ Result<MaskContextModel> MaskContextModel::from_json(const nlohmann::json& j, in
     }
     MaskOffset o{};
     for (int a = 0; a < rank; ++a) {
-      if (!row[static_cast<size_t>(a)].is_number_integer()) return Status::corruption("mask context offset entry is not an integer");
+      if (!row[static_cast<size_t>(a)].is_number_integer())
+        return Status::corruption("mask context offset entry is not an integer");
       const int v = row[static_cast<size_t>(a)].get<int>();
-      if (v < -kMaskOffsetReach || v > kMaskOffsetReach) return Status::corruption("mask context offset reaches beyond 2 voxels");
+      if (v < -kMaskOffsetReach || v > kMaskOffsetReach)
+        return Status::corruption("mask context offset reaches beyond 2 voxels");
       o[a] = static_cast<int8_t>(v);
     }
     m.tmpl.offsets.push_back(o);
-    if (m.tmpl.offsets.size() > static_cast<size_t>(kMaskTemplateMax)) return Status::corruption("mask context template is too long");
+    if (m.tmpl.offsets.size() > static_cast<size_t>(kMaskTemplateMax))
+      return Status::corruption("mask context template is too long");
   }
   if (Status s = m.tmpl.validate(); !s) return Status::corruption(s.message());
   CSPZ_ASSIGN_OR_RETURN(const std::vector<uint8_t> coded, base64_decode(j["priors"].get<std::string>()));
   CSPZ_ASSIGN_OR_RETURN(m.prior_codes, decode_prior_table(coded, static_cast<size_t>(m.tmpl.primary_contexts())));
   for (uint8_t c : m.prior_codes) {
-    if (c > kPriorCodeMax && c != kPriorUnused) return Status::corruption("mask prior code " + std::to_string(c) + " is unknown");
+    if (c > kPriorCodeMax && c != kPriorUnused)
+      return Status::corruption("mask prior code " + std::to_string(c) + " is unknown");
   }
   m.primary_p0 = prior_p0_of_codes(m.prior_codes);
   return m;

@@ -65,11 +65,12 @@ Status decode_mixed_block(const MaskContextTemplate& tmpl, const Coord& shape, s
   MixedBlockPredictor& predictor = *model;
   predictor.start_block(tmpl, primary_p0);
   BinaryRangeDecoder dec(bytes);
-  walk_mixed_block(tmpl, shape, out.data(), [&](uint32_t ctx, int64_t) __attribute__((always_inline)) {
-    const int bit = dec.decode_with_p0(predictor.p0(ctx));
-    predictor.update(bit);
-    return bit;
-  });
+  walk_mixed_block(
+      tmpl, shape, out.data(), [&](uint32_t ctx, int64_t) __attribute__((always_inline)) {
+        const int bit = dec.decode_with_p0(predictor.p0(ctx));
+        predictor.update(bit);
+        return bit;
+      });
   if (dec.overrun()) return Status::corruption("mask block code ends before the block");
   return Status::ok();
 }

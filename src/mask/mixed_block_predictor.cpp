@@ -9,12 +9,13 @@ namespace {
 constexpr std::array<int32_t, 4> kInitialWeights = {26214, 26214, 19661, 0};  // 0.4, 0.4, 0.3, 0
 constexpr int kMixerRateShift = 14;
 
-AdaptiveBit prior_model(int max_shift, uint16_t p0) { return p0 == 0 ? AdaptiveBit(max_shift) : AdaptiveBit(max_shift, p0, 255); }
+AdaptiveBit prior_model(int max_shift, uint16_t p0) {
+  return p0 == 0 ? AdaptiveBit(max_shift) : AdaptiveBit(max_shift, p0, 255);
+}
 
 }  // namespace
 
-MixedBlockPredictor::MixedBlockPredictor()
-    : mixer_(kInitialWeights, kMixerRateShift) {}
+MixedBlockPredictor::MixedBlockPredictor() : mixer_(kInitialWeights, kMixerRateShift) {}
 
 void MixedBlockPredictor::start_block(const MaskContextTemplate& tmpl, std::span<const uint16_t> primary_p0) {
   for (size_t c = 0; c < primary_p0.size(); ++c) {

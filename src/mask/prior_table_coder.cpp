@@ -56,7 +56,8 @@ Result<std::vector<uint8_t>> decode_prior_table(std::span<const uint8_t> bytes, 
   for (size_t c = 0; c < count; ++c) {
     const int cls = c == 0 ? 0 : code_class(codes[reference_of(c, count)]);
     uint32_t node = 1;
-    for (int b = 7; b >= 0; --b) node = 2 * node + static_cast<uint32_t>(dec.decode(m.node[static_cast<size_t>(cls)][node]));
+    for (int b = 7; b >= 0; --b)
+      node = 2 * node + static_cast<uint32_t>(dec.decode(m.node[static_cast<size_t>(cls)][node]));
     codes[c] = static_cast<uint8_t>(node - 256);
   }
   if (dec.overrun()) return Status::corruption("mask prior table ends before its codes do");

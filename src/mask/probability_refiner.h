@@ -9,9 +9,9 @@
 #pragma once
 
 #include <algorithm>
-#include <cstdint>
 #include <array>
 #include <cstddef>
+#include <cstdint>
 
 #include "entropy/logistic_mixer.h"
 
@@ -28,7 +28,8 @@ class ProbabilityRefiner {
   void reset() {
     std::array<int32_t, kKnots> identity;
     for (int i = 0; i < kKnots; ++i) identity[static_cast<size_t>(i)] = squash16(i * 256 - 4096);
-    for (size_t c = 0; c < kContexts; ++c) std::copy(identity.begin(), identity.end(), knots_.begin() + static_cast<ptrdiff_t>(c * kKnots));
+    for (size_t c = 0; c < kContexts; ++c)
+      std::copy(identity.begin(), identity.end(), knots_.begin() + static_cast<ptrdiff_t>(c * kKnots));
   }
   // The refined P(1) (units of 2^-16, in [1, 65535]) of p1 in context `ctx`; remembers where for
   // update(). REQUIRES: reset() was called; ctx < kContexts; p1 in [1, 65535].

@@ -2,8 +2,8 @@
 
 namespace cspz::detail {
 
-Status GreedyLocalPlanner::plan(const SpaceView& space, const Coord& from, const Coord& to,
-                                LocalPlanOutcome* outcome, std::vector<Coord>* path) const {
+Status GreedyLocalPlanner::plan(const SpaceView& space, const Coord& from, const Coord& to, LocalPlanOutcome* outcome,
+                                std::vector<Coord>* path) const {
   const int rank = grid_.rank();
   const Coord& shape = grid_.shape();
   *outcome = LocalPlanOutcome{};

@@ -13,8 +13,8 @@ namespace cspz::detail {
 
 struct LocalPlanOutcome {
   bool connected = false;
-  double cost = 0.0;   // the moves' costs summed (cspz/planner.h), when connected
-  int64_t moves = 0;   // moves made (up to where it stopped when not connected)
+  double cost = 0.0;  // the moves' costs summed (cspz/planner.h), when connected
+  int64_t moves = 0;  // moves made (up to where it stopped when not connected)
 };
 
 class GreedyLocalPlanner {

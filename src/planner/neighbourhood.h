@@ -11,9 +11,9 @@ namespace cspz::detail {
 
 // One neighbour offset: -1, 0 or +1 samples on each axis, not all 0.
 struct NeighbourOffset {
-  Coord step{};              // the offset in samples (entries past the rank are 0)
-  int64_t flat = 0;          // the offset of the flat index
-  double length_rad = 0.0;   // the move's joint-space length
+  Coord step{};             // the offset in samples (entries past the rank are 0)
+  int64_t flat = 0;         // the offset of the flat index
+  double length_rad = 0.0;  // the move's joint-space length
 };
 
 class Neighbourhood {

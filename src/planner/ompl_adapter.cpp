@@ -32,25 +32,24 @@ bool FreeVoxelValidityChecker::isValid(const ompl::base::State* state) const {
   return s.is_ok() && free;
 }
 
-void FreeCellsMotionValidator::first_forbidden(const ompl::base::State* s1, const ompl::base::State* s2,
-                                               double* t_bad, double* t_before) const {
+void FreeCellsMotionValidator::first_forbidden(const ompl::base::State* s1, const ompl::base::State* s2, double* t_bad,
+                                               double* t_before) const {
   const Grid& grid = space_.grid();
   *t_bad = -1.0;
   *t_before = 0.0;
   double t_last_free = 0.0;
-  for_each_segment_cell(grid, angles_of(s1, grid.rank()), angles_of(s2, grid.rank()),
-                        [&](const Coord& cell, double t) {
-                          bool free = false;
-                          const Status s = space_.is_free_at(cell, &free);
-                          errors_->record(s);
-                          if (s.is_ok() && free) {
-                            t_last_free = t;
-                            return true;
-                          }
-                          *t_bad = t;
-                          *t_before = t_last_free;
-                          return false;
-                        });
+  for_each_segment_cell(grid, angles_of(s1, grid.rank()), angles_of(s2, grid.rank()), [&](const Coord& cell, double t) {
+    bool free = false;
+    const Status s = space_.is_free_at(cell, &free);
+    errors_->record(s);
+    if (s.is_ok() && free) {
+      t_last_free = t;
+      return true;
+    }
+    *t_bad = t;
+    *t_before = t_last_free;
+    return false;
+  });
 }
 
 bool FreeCellsMotionValidator::checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const {

@@ -53,8 +53,7 @@ class FreeCellsMotionValidator final : public ompl::base::MotionValidator {
  private:
   // The t at which the segment enters its first forbidden cell (and the t where the cell
   // before it was entered), or a negative t when the whole segment is free.
-  void first_forbidden(const ompl::base::State* s1, const ompl::base::State* s2, double* t_bad,
-                       double* t_before) const;
+  void first_forbidden(const ompl::base::State* s1, const ompl::base::State* s2, double* t_bad, double* t_before) const;
 
   const SpaceView& space_;
   std::shared_ptr<SpaceReadError> errors_;

@@ -34,9 +34,12 @@ constexpr NamedPlanner kPlanners[] = {
 
 ob::PlannerPtr make_planner(OmplPlannerKind kind, const ob::SpaceInformationPtr& si) {
   switch (kind) {
-    case OmplPlannerKind::kPrmStar: return std::make_shared<og::PRMstar>(si);
-    case OmplPlannerKind::kLazyPrmStar: return std::make_shared<og::LazyPRMstar>(si);
-    case OmplPlannerKind::kRrtConnect: break;
+    case OmplPlannerKind::kPrmStar:
+      return std::make_shared<og::PRMstar>(si);
+    case OmplPlannerKind::kLazyPrmStar:
+      return std::make_shared<og::LazyPRMstar>(si);
+    case OmplPlannerKind::kRrtConnect:
+      break;
   }
   return std::make_shared<og::RRTConnect>(si);
 }

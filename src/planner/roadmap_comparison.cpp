@@ -14,7 +14,8 @@ Result<RoadmapComparison> compare_roadmaps(const SpaceView& raw, const SpaceView
     return Status::invalid_argument("the raw and the restored space have different grids");
   }
   for (const auto& [view, name] : {std::pair{&raw, "raw"}, std::pair{&restored, "restored"}}) {
-    CSPZ_RETURN_IF_ERROR(detail::check_endpoint(*view, start, "start").with_context(std::string("on ") + name + " data"));
+    CSPZ_RETURN_IF_ERROR(
+        detail::check_endpoint(*view, start, "start").with_context(std::string("on ") + name + " data"));
     CSPZ_RETURN_IF_ERROR(detail::check_endpoint(*view, goal, "goal").with_context(std::string("on ") + name + " data"));
   }
   RoadmapComparison c;

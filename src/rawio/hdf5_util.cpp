@@ -1,9 +1,9 @@
 #include "rawio/hdf5_util.h"
 
+#include <sys/stat.h>
 #include <array>
 #include <cerrno>
 #include <mutex>
-#include <sys/stat.h>
 
 #include "cspz/grid.h"
 #include "io/temp_file.h"
@@ -62,9 +62,11 @@ Result<H5Id> open_numeric_array(hid_t obj, const char* name, hssize_t* n) {
   if (!attr.valid()) return Status::invalid_argument(std::string("no attribute ") + name);
   H5Id type(H5Aget_type(attr.get()), H5Tclose);
   const H5T_class_t cls = H5Tget_class(type.get());
-  if (cls != H5T_INTEGER && cls != H5T_FLOAT) return Status::invalid_argument(std::string("attribute ") + name + " is not numeric");
+  if (cls != H5T_INTEGER && cls != H5T_FLOAT)
+    return Status::invalid_argument(std::string("attribute ") + name + " is not numeric");
   H5Id space(H5Aget_space(attr.get()), H5Sclose);
-  if (H5Sget_simple_extent_ndims(space.get()) > 1) return Status::invalid_argument(std::string("attribute ") + name + " is not 1-D");
+  if (H5Sget_simple_extent_ndims(space.get()) > 1)
+    return Status::invalid_argument(std::string("attribute ") + name + " is not 1-D");
   *n = H5Sget_simple_extent_npoints(space.get());
   return attr;
 }
@@ -73,7 +75,8 @@ template <typename T>
 Result<std::vector<T>> read_numeric_array(hid_t obj, const char* name, hid_t mem_type) {
   hssize_t n = 0;
   CSPZ_ASSIGN_OR_RETURN(H5Id attr, open_numeric_array(obj, name, &n));
-  if (n < 0 || n > 64) return Status::invalid_argument(std::string("attribute ") + name + " has " + std::to_string(n) + " values");
+  if (n < 0 || n > 64)
+    return Status::invalid_argument(std::string("attribute ") + name + " has " + std::to_string(n) + " values");
   std::vector<T> v(static_cast<size_t>(n));
   if (n > 0 && H5Aread(attr.get(), mem_type, v.data()) < 0) {
     return Status::invalid_argument(std::string("cannot read attribute ") + name + ": " + hdf5_error_text());
@@ -106,7 +109,8 @@ Result<std::string> read_string_attribute(hid_t obj, const char* name) {
   H5Id attr(H5Aopen(obj, name, H5P_DEFAULT), H5Aclose);
   if (!attr.valid()) return Status::invalid_argument(std::string("no attribute ") + name);
   H5Id type(H5Aget_type(attr.get()), H5Tclose);
-  if (H5Tget_class(type.get()) != H5T_STRING) return Status::invalid_argument(std::string("attribute ") + name + " is not a string");
+  if (H5Tget_class(type.get()) != H5T_STRING)
+    return Status::invalid_argument(std::string("attribute ") + name + " is not a string");
   H5Id space(H5Aget_space(attr.get()), H5Sclose);
   if (H5Sget_simple_extent_npoints(space.get()) != 1) {
     return Status::invalid_argument(std::string("attribute ") + name + " is not a single string");

@@ -59,7 +59,8 @@ Result<NpyArray> parse_npy(const RandomAccessFile& file) {
 
   at = value_of(h, "fortran_order");
   if (at == std::string::npos) return bad(name, ".npy header has no fortran_order");
-  if (h.compare(at, 4, "True") == 0) return bad(name, "the array is in Fortran order; cspz takes C order (np.ascontiguousarray)");
+  if (h.compare(at, 4, "True") == 0)
+    return bad(name, "the array is in Fortran order; cspz takes C order (np.ascontiguousarray)");
   if (h.compare(at, 5, "False") != 0) return bad(name, ".npy header has a broken fortran_order");
 
   at = value_of(h, "shape");
@@ -85,7 +86,8 @@ Result<NpyArray> parse_npy(const RandomAccessFile& file) {
                          std::to_string(kMaxRank) + " joints");
   }
   size_t item = 0;
-  if (out.descr.size() >= 2 && std::isdigit(static_cast<unsigned char>(out.descr.back()))) item = out.descr.back() - '0';
+  if (out.descr.size() >= 2 && std::isdigit(static_cast<unsigned char>(out.descr.back())))
+    item = out.descr.back() - '0';
   uint64_t bytes = item;
   for (const int64_t n : out.shape) {
     if (n == 0) return bad(name, "the array is empty");
@@ -94,7 +96,8 @@ Result<NpyArray> parse_npy(const RandomAccessFile& file) {
   }
   const size_t data_at = header_at + header_len;
   if (bytes != all.size() - data_at) {
-    return bad(name, "holds " + std::to_string(all.size() - data_at) + " data bytes, its header says " + std::to_string(bytes));
+    return bad(name, "holds " + std::to_string(all.size() - data_at) + " data bytes, its header says " +
+                         std::to_string(bytes));
   }
   out.data = all.subspan(data_at);
   return out;

@@ -13,8 +13,8 @@
 namespace cspz::detail {
 
 struct NpyArray {
-  std::string descr;           // e.g. "<f4", "|u1", "|b1"
-  std::vector<int64_t> shape;  // rank 1..8
+  std::string descr;              // e.g. "<f4", "|u1", "|b1"
+  std::vector<int64_t> shape;     // rank 1..8
   std::span<const uint8_t> data;  // a view into the file; exactly product(shape) * item size bytes
 };
 

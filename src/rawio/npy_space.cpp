@@ -1,7 +1,7 @@
 // A whole space as X.npy (field), X.mask.npy (mask) and X.meta.json (axes, names, robot).
+#include <sys/stat.h>
 #include <algorithm>
 #include <nlohmann/json.hpp>
-#include <sys/stat.h>
 
 #include "container/json_fields.h"
 #include "cspz/raw_io.h"
@@ -89,7 +89,8 @@ Result<SampledSpace> read_npy(const std::string& path) {
     CSPZ_ASSIGN_OR_RETURN(auto mask_file, open_input(mpath));
     CSPZ_ASSIGN_OR_RETURN(const detail::NpyArray mask, detail::parse_npy(*mask_file));
     if (mask.descr != "|u1" && mask.descr != "|b1") {
-      return Status::invalid_argument(mpath + ": the mask is '" + mask.descr + "'; cspz takes uint8 ('|u1') or bool ('|b1')");
+      return Status::invalid_argument(mpath + ": the mask is '" + mask.descr +
+                                      "'; cspz takes uint8 ('|u1') or bool ('|b1')");
     }
     if (mask.shape != field.shape) {
       return Status::invalid_argument(mpath + ": the mask's shape differs from the field's (" + path + ")");
@@ -109,8 +110,12 @@ Status write_npy(const std::string& path, const SampledSpace& space) {
     robot = json::parse(space.robot_json, nullptr, /*allow_exceptions=*/false);
     if (robot.is_discarded()) return Status::invalid_argument("the robot description is not valid JSON");
   }
-  const std::string meta =
-      json{{"axes", detail::axes_to_json(space.grid)}, {"field_name", space.info.name}, {"field_unit", space.info.unit}, {"robot", robot}}.dump(1) + "\n";
+  const std::string meta = json{{"axes", detail::axes_to_json(space.grid)},
+                                {"field_name", space.info.name},
+                                {"field_unit", space.info.unit},
+                                {"robot", robot}}
+                               .dump(1) +
+                           "\n";
 
   // All three are written before any is committed, so a failure leaves none behind.
   CSPZ_ASSIGN_OR_RETURN(auto field_out, AtomicFileWriter::create(path));
@@ -122,7 +127,8 @@ Status write_npy(const std::string& path, const SampledSpace& space) {
   CSPZ_RETURN_IF_ERROR(field_out->append(bytes));
   CSPZ_RETURN_IF_ERROR(mask_out->append(detail::npy_header("|u1", shape)));
   CSPZ_RETURN_IF_ERROR(mask_out->append(space.forbidden));
-  CSPZ_RETURN_IF_ERROR(meta_out->append(std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(meta.data()), meta.size())));
+  CSPZ_RETURN_IF_ERROR(
+      meta_out->append(std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(meta.data()), meta.size())));
   CSPZ_RETURN_IF_ERROR(field_out->commit());
   CSPZ_RETURN_IF_ERROR(mask_out->commit());
   return meta_out->commit();

@@ -27,7 +27,8 @@ const std::string& RawReader::robot_json() const { return impl_->robot_json; }
 namespace {
 
 // Opens dataset /name, checks its type class, returns it and its shape.
-Result<H5Id> open_dataset(hid_t file, const char* name, H5T_class_t want, const char* kind, std::vector<int64_t>* shape) {
+Result<H5Id> open_dataset(hid_t file, const char* name, H5T_class_t want, const char* kind,
+                          std::vector<int64_t>* shape) {
   H5Id ds(H5Dopen2(file, name, H5P_DEFAULT), H5Dclose);
   if (!ds.valid()) return Status::invalid_argument(std::string("cannot open dataset /") + name);
   H5Id type(H5Dget_type(ds.get()), H5Tclose);
@@ -95,7 +96,8 @@ Result<std::unique_ptr<RawReader::Impl>> RawReader::open_impl(const std::string&
   std::vector<int64_t> shape, mask_shape;
   CSPZ_ASSIGN_OR_RETURN(impl->field, open_dataset(f, "field", H5T_FLOAT, "a float dataset", &shape));
   if (H5Lexists(f, "forbidden", H5P_DEFAULT) > 0) {
-    CSPZ_ASSIGN_OR_RETURN(impl->forbidden, open_dataset(f, "forbidden", H5T_INTEGER, "an integer dataset", &mask_shape));
+    CSPZ_ASSIGN_OR_RETURN(impl->forbidden,
+                          open_dataset(f, "forbidden", H5T_INTEGER, "an integer dataset", &mask_shape));
     if (mask_shape != shape) {
       return Status::invalid_argument("/forbidden has shape " + shape_string(mask_shape) + ", /field " +
                                       shape_string(shape));

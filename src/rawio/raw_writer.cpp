@@ -49,7 +49,8 @@ Result<H5Id> create_dataset(hid_t file, const char* name, hid_t type, const Grid
   H5Id dapl(H5Pcreate(H5P_DATASET_ACCESS), H5Pclose);
   H5Pset_chunk_cache(dapl.get(), 12421, kChunkCacheBytes, 1.0);
   H5Id ds(H5Dcreate2(file, name, type, space.get(), H5P_DEFAULT, dcpl.get(), dapl.get()), H5Dclose);
-  if (!ds.valid()) return Status::io_error(std::string("cannot create dataset /") + name + ": " + detail::hdf5_error_text());
+  if (!ds.valid())
+    return Status::io_error(std::string("cannot create dataset /") + name + ": " + detail::hdf5_error_text());
   return ds;
 }
 
@@ -84,7 +85,8 @@ Result<std::unique_ptr<RawWriter>> RawWriter::create(const std::string& path, co
   impl->grid = grid;
   CSPZ_ASSIGN_OR_RETURN(impl->temp_path, detail::create_temp_beside(path, nullptr));
   impl->file = H5Id(H5Fcreate(impl->temp_path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
-  if (!impl->file.valid()) return Status::io_error("cannot create " + impl->temp_path + ": " + detail::hdf5_error_text());
+  if (!impl->file.valid())
+    return Status::io_error("cannot create " + impl->temp_path + ": " + detail::hdf5_error_text());
   const hid_t f = impl->file.get();
   CSPZ_ASSIGN_OR_RETURN(impl->field, create_dataset(f, "field", H5T_IEEE_F32LE, grid));
   CSPZ_ASSIGN_OR_RETURN(impl->forbidden, create_dataset(f, "forbidden", H5T_STD_U8LE, grid));
@@ -113,8 +115,9 @@ Status RawWriter::write_box(const IndexBox& box, std::span<const float> field, s
     for (int a = 0; a < rank; ++a) c[a] = box.hi[a] - box.lo[a];
     return c;
   }();
-  for (const auto& [ds, type, data] : {std::tuple{impl_->field.get(), H5T_NATIVE_FLOAT, static_cast<const void*>(field.data())},
-                                       std::tuple{impl_->forbidden.get(), H5T_NATIVE_UINT8, static_cast<const void*>(forbidden.data())}}) {
+  for (const auto& [ds, type, data] :
+       {std::tuple{impl_->field.get(), H5T_NATIVE_FLOAT, static_cast<const void*>(field.data())},
+        std::tuple{impl_->forbidden.get(), H5T_NATIVE_UINT8, static_cast<const void*>(forbidden.data())}}) {
     H5Id space(H5Dget_space(ds), H5Sclose);
     H5Id mem;
     CSPZ_RETURN_IF_ERROR(detail::select_box(space.get(), rank, box.lo.data(), count.data(), &mem));

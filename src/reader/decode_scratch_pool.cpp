@@ -25,7 +25,8 @@ size_t stride_of(const FieldDecoder& field, const MaskDecoder& mask, bool overla
 
 size_t DecodeScratchPool::memory_bytes(size_t count, const FieldDecoder& field, const MaskDecoder& mask,
                                        int64_t mask_block_voxels) {
-  return count * stride_of(field, mask, parts_overlap(mask, mask_block_voxels)) + count * sizeof(Entry) + 2 * kAlignment;
+  return count * stride_of(field, mask, parts_overlap(mask, mask_block_voxels)) + count * sizeof(Entry) +
+         2 * kAlignment;
 }
 
 size_t DecodeScratchPool::count_for(size_t requested) {

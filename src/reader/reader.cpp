@@ -37,8 +37,9 @@ Result<std::unique_ptr<Reader>> Reader::open(std::shared_ptr<RandomAccessFile> f
     return Status::unsupported(file->name() + ": the reader needs a file that reads in place (mapped or in memory)");
   }
   CSPZ_ASSIGN_OR_RETURN(auto container, ContainerReader::open(std::move(file)));
-  CSPZ_ASSIGN_OR_RETURN(auto caches, detail::SectionCaches::make(*container, options.cache_bytes, options.sparse_evaluation,
-                                                                  options.decode_scratches, memory));
+  CSPZ_ASSIGN_OR_RETURN(auto caches,
+                        detail::SectionCaches::make(*container, options.cache_bytes, options.sparse_evaluation,
+                                                    options.decode_scratches, memory));
   return std::unique_ptr<Reader>(
       new Reader(std::move(container), options, std::make_unique<Caches>(Caches{std::move(caches)})));
 }
@@ -80,7 +81,8 @@ Status forbidden_at(const detail::SectionCaches& caches, const detail::BlockSpot
 Status Reader::is_free_at(const Coord& voxel, bool* free) const {
   BlockCache::Pin pin;
   bool forbidden = false;
-  CSPZ_RETURN_IF_ERROR(forbidden_at(*caches_->sections, locate_voxel(caches_->sections->mask_tiling(), voxel), &pin, &forbidden));
+  CSPZ_RETURN_IF_ERROR(
+      forbidden_at(*caches_->sections, locate_voxel(caches_->sections->mask_tiling(), voxel), &pin, &forbidden));
   *free = !forbidden;
   return Status::ok();
 }
@@ -158,7 +160,8 @@ Status Reader::value(std::span<const double> deg, Interpolation interpolation, f
     BlockCache::Pin pin;
     for (unsigned c = 0; c < corners; ++c) {
       bool forbidden = false;
-      CSPZ_RETURN_IF_ERROR(forbidden_at(*caches_->sections, locate_voxel(caches_->sections->mask_tiling(), cell.corner(c)), &pin, &forbidden));
+      CSPZ_RETURN_IF_ERROR(forbidden_at(
+          *caches_->sections, locate_voxel(caches_->sections->mask_tiling(), cell.corner(c)), &pin, &forbidden));
       if (!forbidden) free_corner[c / 64] |= uint64_t{1} << (c % 64);
     }
   }
@@ -216,7 +219,8 @@ Status Reader::read_box(const IndexBox& box, std::span<float> field, std::span<u
     detail::FieldPin pin;
     CSPZ_RETURN_IF_ERROR(detail::for_each_block_in_box(caches_->sections->field_tiling(), box, [&](int64_t b) {
       const IndexBox block_box = caches_->sections->field_tiling().block_box(b);
-      return caches_->sections->copy_field_part(b, intersection(rank, box, block_box), block_box, box, field.data(), &pin);
+      return caches_->sections->copy_field_part(b, intersection(rank, box, block_box), block_box, box, field.data(),
+                                                &pin);
     }));
   }
   BlockCache::Pin pin;
@@ -267,7 +271,8 @@ Status Reader::neighbourhood(std::span<const double> deg, int64_t radius, Region
 ReaderStats Reader::stats() const {
   const auto f = caches_->sections->field_stats(), m = caches_->sections->mask_stats();
   const uint64_t sparse = caches_->sections->sparse_loads();
-  return {f.loads + m.loads - sparse, sparse, f.hits + m.hits, f.evictions + m.evictions, caches_->sections->bytes_read()};
+  return {f.loads + m.loads - sparse, sparse, f.hits + m.hits, f.evictions + m.evictions,
+          caches_->sections->bytes_read()};
 }
 
 size_t Reader::cache_bytes() const { return caches_->sections->cache_bytes(); }

@@ -40,19 +40,22 @@ CacheLayout layout_of(const ContainerReader& c, bool has_sparse, size_t budget) 
   l.sparse_only = has_sparse && budget > 0 && f > budget;
   if (l.sparse_only) {
     const size_t share = budget / 2;
-    l.field_slots = std::clamp<size_t>(share / kMinSparseSlotBytes, 1, std::min<size_t>(kSparseSlots, static_cast<size_t>(field_blocks)));
+    l.field_slots = std::clamp<size_t>(share / kMinSparseSlotBytes, 1,
+                                       std::min<size_t>(kSparseSlots, static_cast<size_t>(field_blocks)));
     l.field_slot_bytes = std::max(kMinSparseSlotBytes, share / l.field_slots);
     l.mask_slots = BlockCache::slots_for_budget(budget - share, m, mask_blocks);
     return l;
   }
-  const auto field_budget = static_cast<size_t>(static_cast<double>(budget) * static_cast<double>(f) / static_cast<double>(f + m));
+  const auto field_budget =
+      static_cast<size_t>(static_cast<double>(budget) * static_cast<double>(f) / static_cast<double>(f + m));
   l.field_slots = BlockCache::slots_for_budget(field_budget, f, field_blocks);
   l.mask_slots = BlockCache::slots_for_budget(budget - field_budget, m, mask_blocks);
   return l;
 }
 
 size_t mask_class_bytes(const ContainerReader& c) {
-  return static_cast<size_t>(c.tiling(Section::kMask).block_count()) * sizeof(std::atomic<uint8_t>) + BlockCache::kSlotAlignment;
+  return static_cast<size_t>(c.tiling(Section::kMask).block_count()) * sizeof(std::atomic<uint8_t>) +
+         BlockCache::kSlotAlignment;
 }
 
 }  // namespace
@@ -137,7 +140,8 @@ Status SectionCaches::pin_field(int64_t block, uint64_t asked, FieldPin* pin) co
       if (sparse_ == nullptr) {
         *tag = static_cast<uint8_t>(BlockForm::kDecoded);
         const std::span<float> out(reinterpret_cast<float*>(slot.data()), static_cast<size_t>(voxels));
-        return field_decoder_->decode_block_with(block, bytes, out, scratch.field()).with_context(container_.file().name());
+        return field_decoder_->decode_block_with(block, bytes, out, scratch.field())
+            .with_context(container_.file().name());
       }
       BlockForm form = BlockForm::kDecoded;
       CSPZ_RETURN_IF_ERROR(sparse_->load_block(block, bytes, max_sparse_terms, slot, scratch.field(), &form)
@@ -175,8 +179,8 @@ Status SectionCaches::copy_field_part(int64_t block, const IndexBox& part, const
     CSPZ_RETURN_IF_ERROR(read(Section::kField, block, &bytes));
     std::vector<float> decoded(static_cast<size_t>(voxels));
     const DecodeScratchPool::Lease scratch = scratch_pool_->borrow();
-    CSPZ_RETURN_IF_ERROR(
-        field_decoder_->decode_block_with(block, bytes, decoded, scratch.field()).with_context(container_.file().name()));
+    CSPZ_RETURN_IF_ERROR(field_decoder_->decode_block_with(block, bytes, decoded, scratch.field())
+                             .with_context(container_.file().name()));
     copy_block_part(rank, part, block_box, decoded.data(), box, out);
     return Status::ok();
   }
@@ -185,13 +189,17 @@ Status SectionCaches::copy_field_part(int64_t block, const IndexBox& part, const
 }
 
 Status SectionCaches::pin_mask(int64_t block, BlockCache::Pin* pin) const {
-  return mask_cache_->pin(block, [&](std::span<uint8_t> slot) {
-    std::span<const uint8_t> bytes;
-    CSPZ_RETURN_IF_ERROR(read(Section::kMask, block, &bytes));
-    const auto n = static_cast<size_t>(mask_tiling().block_voxels(block));
-    const DecodeScratchPool::Lease scratch = scratch_pool_->borrow();
-    return mask_decoder_->decode_block_with(block, bytes, slot.first(n), scratch.mask()).with_context(container_.file().name());
-  }, pin);
+  return mask_cache_->pin(
+      block,
+      [&](std::span<uint8_t> slot) {
+        std::span<const uint8_t> bytes;
+        CSPZ_RETURN_IF_ERROR(read(Section::kMask, block, &bytes));
+        const auto n = static_cast<size_t>(mask_tiling().block_voxels(block));
+        const DecodeScratchPool::Lease scratch = scratch_pool_->borrow();
+        return mask_decoder_->decode_block_with(block, bytes, slot.first(n), scratch.mask())
+            .with_context(container_.file().name());
+      },
+      pin);
 }
 
 Status SectionCaches::mask_uniform(int64_t block, int* uniform) const {
@@ -214,7 +222,8 @@ Status SectionCaches::mask_uniform(int64_t block, int* uniform) const {
 }
 
 size_t SectionCaches::cache_bytes() const {
-  return field_cache_->slot_bytes() * field_cache_->slot_count() + mask_cache_->slot_bytes() * mask_cache_->slot_count();
+  return field_cache_->slot_bytes() * field_cache_->slot_count() +
+         mask_cache_->slot_bytes() * mask_cache_->slot_count();
 }
 
 }  // namespace cspz::detail

@@ -97,8 +97,9 @@ class SectionCaches {
   uint64_t sparse_loads() const { return sparse_loads_.load(std::memory_order_relaxed); }
   size_t cache_bytes() const;
 
-  SectionCaches(const ContainerReader& container, std::unique_ptr<FieldDecoder> field, std::unique_ptr<MaskDecoder> mask,
-                size_t budget_bytes, bool sparse, size_t scratches, std::pmr::memory_resource* memory);
+  SectionCaches(const ContainerReader& container, std::unique_ptr<FieldDecoder> field,
+                std::unique_ptr<MaskDecoder> mask, size_t budget_bytes, bool sparse, size_t scratches,
+                std::pmr::memory_resource* memory);
 
  private:
   Status read(Section s, int64_t block, std::span<const uint8_t>* bytes) const;
@@ -107,8 +108,8 @@ class SectionCaches {
   std::unique_ptr<FieldDecoder> field_decoder_;
   std::unique_ptr<MaskDecoder> mask_decoder_;
   const SparseFieldForm* sparse_;               // the field codec's, or nullptr
-  const MaskBlockClassifier* mask_classifier_;   // the mask codec, when it tells uniform blocks
-  bool sparse_only_ = false;  // field slots smaller than a decoded block: every block stays sparse
+  const MaskBlockClassifier* mask_classifier_;  // the mask codec, when it tells uniform blocks
+  bool sparse_only_ = false;                    // field slots smaller than a decoded block: every block stays sparse
   std::unique_ptr<BlockCache> field_cache_;
   std::unique_ptr<BlockCache> mask_cache_;
   std::unique_ptr<DecodeScratchPool> scratch_pool_;

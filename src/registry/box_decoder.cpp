@@ -51,14 +51,16 @@ void copy_part(int rank, const IndexBox& part, const IndexBox& block_box, const 
 
 }  // namespace
 
-BoxDecoder::BoxDecoder(const ContainerReader& reader, std::unique_ptr<FieldDecoder> field, std::unique_ptr<MaskDecoder> mask)
+BoxDecoder::BoxDecoder(const ContainerReader& reader, std::unique_ptr<FieldDecoder> field,
+                       std::unique_ptr<MaskDecoder> mask)
     : reader_(reader), field_decoder_(std::move(field)), mask_decoder_(std::move(mask)) {
   field_.decoder = field_decoder_.get();
   mask_.decoder = mask_decoder_.get();
   field_.voxels.resize(static_cast<size_t>(reader.tiling(Section::kField).max_block_voxels()));
   mask_.voxels.resize(static_cast<size_t>(reader.tiling(Section::kMask).max_block_voxels()));
   if (!reader.file().reads_in_place()) {
-    scratch_.resize(static_cast<size_t>(std::max(reader.max_block_bytes(Section::kField), reader.max_block_bytes(Section::kMask))));
+    scratch_.resize(
+        static_cast<size_t>(std::max(reader.max_block_bytes(Section::kField), reader.max_block_bytes(Section::kMask))));
   }
 }
 

@@ -37,7 +37,8 @@ Result<std::unique_ptr<Decoder>> make_decoder(const CodecEntry<Decoder> (&codecs
                            std::to_string(layout.codec_id) + ")";
   for (const auto& c : codecs) {
     if (c.id != layout.codec_id) continue;
-    if (layout.codec != c.name) return Status::corruption(what + ": id " + std::to_string(c.id) + " is '" + c.name + "'");
+    if (layout.codec != c.name)
+      return Status::corruption(what + ": id " + std::to_string(c.id) + " is '" + c.name + "'");
     return c.make(ctx);
   }
   return Status::unsupported(what + " is not known to this cspz");
@@ -53,8 +54,12 @@ Result<uint32_t> find_id(const CodecEntry<Decoder> (&codecs)[N], Section s, std:
 
 }  // namespace
 
-Result<std::unique_ptr<FieldDecoder>> make_field_decoder(const DecoderContext& ctx) { return make_decoder(kFieldCodecs, ctx); }
-Result<std::unique_ptr<MaskDecoder>> make_mask_decoder(const DecoderContext& ctx) { return make_decoder(kMaskCodecs, ctx); }
+Result<std::unique_ptr<FieldDecoder>> make_field_decoder(const DecoderContext& ctx) {
+  return make_decoder(kFieldCodecs, ctx);
+}
+Result<std::unique_ptr<MaskDecoder>> make_mask_decoder(const DecoderContext& ctx) {
+  return make_decoder(kMaskCodecs, ctx);
+}
 
 Result<std::unique_ptr<FieldDecoder>> make_field_decoder(const ContainerReader& reader) {
   return make_field_decoder(DecoderContext{reader.metadata(), Section::kField, reader.tiling(Section::kField),

@@ -48,9 +48,7 @@ bool InchwormChain::link_collides(int k) const {
   return false;
 }
 
-double InchwormChain::torque(int i) const {
-  return gravity_ * ((moment_[n_] - moment_[i]) - mass_after_[i] * p_[i].x);
-}
+double InchwormChain::torque(int i) const { return gravity_ * ((moment_[n_] - moment_[i]) - mass_after_[i] * p_[i].x); }
 
 double InchwormChain::value(FieldKind kind) const {
   switch (kind) {

@@ -33,13 +33,13 @@ class InchwormChain {
   int n_;
   double length_, radius_, gravity_;
   bool has_truss_;
-  double truss_limit_;      // a capsule reaches the truss when an endpoint's x is below this
-  double self_limit2_;      // (2 r)^2: non-adjacent capsules overlap below this squared distance
-  double near_mid2_;        // (L + 2 r)^2: capsules whose midpoints are farther apart cannot overlap
+  double truss_limit_;  // a capsule reaches the truss when an endpoint's x is below this
+  double self_limit2_;  // (2 r)^2: non-adjacent capsules overlap below this squared distance
+  double near_mid2_;    // (L + 2 r)^2: capsules whose midpoints are farther apart cannot overlap
   std::vector<Box2> boxes_;
   double link_mass_;
-  double end_mass_[kInchwormMaxLinks];         // the mass at link k's far end: a servo or the foot
-  double mass_after_[kInchwormMaxLinks + 1];   // mass on links k.. (what joint k carries)
+  double end_mass_[kInchwormMaxLinks];        // the mass at link k's far end: a servo or the foot
+  double mass_after_[kInchwormMaxLinks + 1];  // mass on links k.. (what joint k carries)
   // Invariant after place(k): p_[0..k+1], d_[0..k], mid_[0..k], moment_[0..k+1] are current.
   Vec2 p_[kInchwormMaxLinks + 1];
   Vec2 d_[kInchwormMaxLinks];

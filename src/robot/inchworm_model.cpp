@@ -3,11 +3,11 @@
 #include <cmath>
 #include <string>
 
+#include "container/json_fields.h"
 #include "robot/box_walk.h"
 #include "robot/inchworm_chain.h"
-#include "container/json_fields.h"
-#include "robot/scene_json.h"
 #include "robot/sample_table.h"
+#include "robot/scene_json.h"
 
 namespace cspz {
 
@@ -18,7 +18,8 @@ Status InchwormParams::validate() const {
   }
   const double positive[] = {link_length, radius, gravity};
   for (double v : positive) {
-    if (!std::isfinite(v) || v <= 0) return Status::invalid_argument("inchworm lengths, radius and gravity must be positive");
+    if (!std::isfinite(v) || v <= 0)
+      return Status::invalid_argument("inchworm lengths, radius and gravity must be positive");
   }
   const double masses[] = {link_mass, servo_mass, foot_mass};
   for (double v : masses) {
@@ -76,7 +77,8 @@ class InchwormEvaluator final : public ConfigEvaluator {
 }  // namespace
 
 std::vector<Axis> InchwormModel::default_axes(int64_t samples) const {
-  return std::vector<Axis>(static_cast<size_t>(params_.links), Axis{params_.joint_min_deg, params_.joint_max_deg, samples});
+  return std::vector<Axis>(static_cast<size_t>(params_.links),
+                           Axis{params_.joint_min_deg, params_.joint_max_deg, samples});
 }
 
 std::unique_ptr<ConfigEvaluator> InchwormModel::make_evaluator(FieldKind kind) const {
@@ -85,17 +87,17 @@ std::unique_ptr<ConfigEvaluator> InchwormModel::make_evaluator(FieldKind kind) c
 
 std::string InchwormModel::to_json() const {
   return nlohmann::json{{"model", "inchworm"},
-          {"links", params_.links},
-          {"link_length", params_.link_length},
-          {"radius", params_.radius},
-          {"joint1_x", params_.joint1_x},
-          {"link_mass", params_.link_mass},
-          {"servo_mass", params_.servo_mass},
-          {"foot_mass", params_.foot_mass},
-          {"gravity", params_.gravity},
-          {"joint_min_deg", params_.joint_min_deg},
-          {"joint_max_deg", params_.joint_max_deg},
-          {"scene", scene_to_json(scene_)}}
+                        {"links", params_.links},
+                        {"link_length", params_.link_length},
+                        {"radius", params_.radius},
+                        {"joint1_x", params_.joint1_x},
+                        {"link_mass", params_.link_mass},
+                        {"servo_mass", params_.servo_mass},
+                        {"foot_mass", params_.foot_mass},
+                        {"gravity", params_.gravity},
+                        {"joint_min_deg", params_.joint_min_deg},
+                        {"joint_max_deg", params_.joint_max_deg},
+                        {"scene", scene_to_json(scene_)}}
       .dump();
 }
 

@@ -30,8 +30,8 @@ std::string inertial(double m1, double x1, double m2, double x2) {
 }
 
 std::string sphere(double x, double r) {
-  return "    <collision>\n      <origin xyz=\"" + num(x) + " 0 0\" rpy=\"0 0 0\"/>\n      <geometry><sphere radius=\"" +
-         num(r) + "\"/></geometry>\n    </collision>\n";
+  return "    <collision>\n      <origin xyz=\"" + num(x) +
+         " 0 0\" rpy=\"0 0 0\"/>\n      <geometry><sphere radius=\"" + num(r) + "\"/></geometry>\n    </collision>\n";
 }
 
 }  // namespace
@@ -42,7 +42,8 @@ std::string inchworm_urdf(const InchwormParams& p) {
   std::string s = "<?xml version=\"1.0\"?>\n<!-- The cspz inchworm climber (doc/design.md), " +
                   std::to_string(p.links) +
                   " links, in the x-z plane (z up). Each capsule is a cylinder plus two end spheres. -->\n"
-                  "<robot name=\"inchworm_" + std::to_string(p.links) + "\">\n  <link name=\"foot\"/>\n";
+                  "<robot name=\"inchworm_" +
+                  std::to_string(p.links) + "\">\n  <link name=\"foot\"/>\n";
   for (int k = 1; k <= p.links; ++k) {
     const std::string parent = k == 1 ? "foot" : "link_" + std::to_string(k - 1);
     s += "  <joint name=\"joint_" + std::to_string(k) + "\" type=\"revolute\">\n    <parent link=\"" + parent +
@@ -52,10 +53,9 @@ std::string inchworm_urdf(const InchwormParams& p) {
          "\" effort=\"10\" velocity=\"1\"/>\n  </joint>\n";
     // The servo of joint k + 1 sits at this link's far end; the last link's end mass is the foot.
     s += "  <link name=\"link_" + std::to_string(k) + "\">\n" +
-         inertial(p.link_mass, L / 2, k < p.links ? p.servo_mass : 0.0, L) +
-         "    <collision>\n      <origin xyz=\"" + num(L / 2) +
-         " 0 0\" rpy=\"0 1.5707963267948966 0\"/>\n      <geometry><cylinder radius=\"" + num(r) + "\" length=\"" +
-         num(L) + "\"/></geometry>\n    </collision>\n" + sphere(0, r) + sphere(L, r) + "  </link>\n";
+         inertial(p.link_mass, L / 2, k < p.links ? p.servo_mass : 0.0, L) + "    <collision>\n      <origin xyz=\"" +
+         num(L / 2) + " 0 0\" rpy=\"0 1.5707963267948966 0\"/>\n      <geometry><cylinder radius=\"" + num(r) +
+         "\" length=\"" + num(L) + "\"/></geometry>\n    </collision>\n" + sphere(0, r) + sphere(L, r) + "  </link>\n";
   }
   s += "  <joint name=\"free_foot_joint\" type=\"fixed\">\n    <parent link=\"link_" + std::to_string(p.links) +
        "\"/>\n    <child link=\"free_foot\"/>\n    <origin xyz=\"" + num(L) + " 0 0\" rpy=\"0 0 0\"/>\n  </joint>\n" +

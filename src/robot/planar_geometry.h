@@ -58,7 +58,8 @@ inline bool segment_near_box(Vec2 a, Vec2 b, const Box2& box, double r) {
   if (std::min(a.y, b.y) >= box.y_max + r || std::max(a.y, b.y) <= box.y_min - r) return false;
   const double r2 = r * r;
   if (point_box_dist2(a, box) < r2 || point_box_dist2(b, box) < r2) return true;
-  const Vec2 corners[4] = {{box.x_min, box.y_min}, {box.x_max, box.y_min}, {box.x_max, box.y_max}, {box.x_min, box.y_max}};
+  const Vec2 corners[4] = {
+      {box.x_min, box.y_min}, {box.x_max, box.y_min}, {box.x_max, box.y_max}, {box.x_min, box.y_max}};
   // The segment meets the box when its bounding box overlaps the box and the corners do not all
   // lie strictly on one side of its line.
   const bool overlap_x = std::min(a.x, b.x) <= box.x_max && std::max(a.x, b.x) >= box.x_min;

@@ -1,7 +1,7 @@
 #include <string>
 
-#include "cspz/robot.h"
 #include <nlohmann/json.hpp>
+#include "cspz/robot.h"
 
 #include "robot/inchworm_model.h"
 #include "robot/urdf_model.h"

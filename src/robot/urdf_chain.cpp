@@ -2,13 +2,13 @@
 
 #include <console_bridge/console.h>
 
+#include <urdf_parser/urdf_parser.h>
 #include <algorithm>
 #include <cmath>
 #include <kdl/rigidbodyinertia.hpp>
 #include <kdl/rotationalinertia.hpp>
 #include <kdl/segment.hpp>
 #include <numbers>
-#include <urdf_parser/urdf_parser.h>
 
 namespace cspz::detail {
 namespace {
@@ -91,7 +91,8 @@ Result<UrdfChain> build_urdf_chain(const std::string& urdf_text, const std::stri
     CapturedLog log;
     model = urdf::parseURDF(urdf_text);
     if (!model) {
-      return Status::invalid_argument("cannot parse the URDF" + (log.first_error().empty() ? "" : ": " + log.first_error()));
+      return Status::invalid_argument("cannot parse the URDF" +
+                                      (log.first_error().empty() ? "" : ": " + log.first_error()));
     }
   }
   if (!model->getLink(base)) return Status::not_found("the URDF has no link named '" + base + "' (base)");
@@ -103,7 +104,8 @@ Result<UrdfChain> build_urdf_chain(const std::string& urdf_text, const std::stri
     path.push_back(l);
     if (l->name == base) break;
   }
-  if (path.back()->name != base) return Status::invalid_argument("link '" + tip + "' is not below base link '" + base + "'");
+  if (path.back()->name != base)
+    return Status::invalid_argument("link '" + tip + "' is not below base link '" + base + "'");
   std::reverse(path.begin(), path.end());
 
   UrdfChain out;
@@ -136,8 +138,10 @@ Result<UrdfChain> build_urdf_chain(const std::string& urdf_text, const std::stri
           break;
         }
         default: {
-          const char* kind = j.type == urdf::Joint::PRISMATIC ? "prismatic" : j.type == urdf::Joint::FLOATING ? "floating"
-                             : j.type == urdf::Joint::PLANAR ? "planar" : "of unknown type";
+          const char* kind = j.type == urdf::Joint::PRISMATIC  ? "prismatic"
+                             : j.type == urdf::Joint::FLOATING ? "floating"
+                             : j.type == urdf::Joint::PLANAR   ? "planar"
+                                                               : "of unknown type";
           return Status::unsupported("joint '" + j.name + "' is " + kind +
                                      "; only revolute, continuous and fixed joints are supported");
         }
@@ -147,7 +151,8 @@ Result<UrdfChain> build_urdf_chain(const std::string& urdf_text, const std::stri
     cl.moved_by = static_cast<int>(out.joints.size());
     out.links.push_back(std::move(cl));
   }
-  if (out.joints.empty()) return Status::invalid_argument("the chain from '" + base + "' to '" + tip + "' has no movable joint");
+  if (out.joints.empty())
+    return Status::invalid_argument("the chain from '" + base + "' to '" + tip + "' has no movable joint");
   return out;
 }
 

@@ -1,9 +1,9 @@
-#include <algorithm>
-#include <cstdlib>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/halfspace.h>
 #include <fcl/geometry/shape/sphere.h>
+#include <algorithm>
+#include <cstdlib>
 #include <set>
 
 #include "robot/urdf_model.h"
@@ -50,11 +50,20 @@ std::vector<UrdfCollisionPlan::SceneObject> fcl_scene(const Scene& scene) {
 std::shared_ptr<fcl::CollisionGeometryd> copy_geometry(const fcl::CollisionGeometryd& g) {
   std::shared_ptr<fcl::CollisionGeometryd> copy;
   switch (g.getNodeType()) {
-    case fcl::GEOM_SPHERE: copy = std::make_shared<fcl::Sphered>(static_cast<const fcl::Sphered&>(g)); break;
-    case fcl::GEOM_BOX: copy = std::make_shared<fcl::Boxd>(static_cast<const fcl::Boxd&>(g)); break;
-    case fcl::GEOM_CYLINDER: copy = std::make_shared<fcl::Cylinderd>(static_cast<const fcl::Cylinderd&>(g)); break;
-    case fcl::GEOM_HALFSPACE: copy = std::make_shared<fcl::Halfspaced>(static_cast<const fcl::Halfspaced&>(g)); break;
-    default: std::abort();  // plan_urdf_collisions makes no other shape
+    case fcl::GEOM_SPHERE:
+      copy = std::make_shared<fcl::Sphered>(static_cast<const fcl::Sphered&>(g));
+      break;
+    case fcl::GEOM_BOX:
+      copy = std::make_shared<fcl::Boxd>(static_cast<const fcl::Boxd&>(g));
+      break;
+    case fcl::GEOM_CYLINDER:
+      copy = std::make_shared<fcl::Cylinderd>(static_cast<const fcl::Cylinderd&>(g));
+      break;
+    case fcl::GEOM_HALFSPACE:
+      copy = std::make_shared<fcl::Halfspaced>(static_cast<const fcl::Halfspaced&>(g));
+      break;
+    default:
+      std::abort();  // plan_urdf_collisions makes no other shape
   }
   return copy;
 }
@@ -78,7 +87,8 @@ Result<UrdfCollisionPlan> plan_urdf_collisions(const UrdfChain& chain, const Urd
 
   UrdfCollisionPlan plan;
   for (size_t l = 0; l < chain.links.size(); ++l) {
-    for (const CollisionShape& s : chain.links[l].shapes) plan.shapes.push_back({static_cast<int>(l), fcl_geometry(s), s.origin});
+    for (const CollisionShape& s : chain.links[l].shapes)
+      plan.shapes.push_back({static_cast<int>(l), fcl_geometry(s), s.origin});
   }
   plan.scene = fcl_scene(spec.scene);
   const size_t joints = chain.joints.size();
@@ -90,7 +100,8 @@ Result<UrdfCollisionPlan> plan_urdf_collisions(const UrdfChain& chain, const Urd
     const int moved_a = chain.links[static_cast<size_t>(la)].moved_by;
     // Links fixed to the base are mounted on the scene: only moving links meet it.
     if (moved_a > 0) {
-      for (int o = 0; o < static_cast<int>(plan.scene.size()); ++o) plan.scene_pairs[static_cast<size_t>(moved_a - 1)].push_back({a, o});
+      for (int o = 0; o < static_cast<int>(plan.scene.size()); ++o)
+        plan.scene_pairs[static_cast<size_t>(moved_a - 1)].push_back({a, o});
     }
     for (int b = a + 1; b < n_shapes; ++b) {
       const int lb = plan.shapes[static_cast<size_t>(b)].link;

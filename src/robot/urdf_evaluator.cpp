@@ -1,7 +1,7 @@
 #include "robot/urdf_evaluator.h"
 
-#include <cmath>
 #include <fcl/narrowphase/collision.h>
+#include <cmath>
 #include <limits>
 
 #include "robot/box_walk.h"
@@ -39,7 +39,8 @@ UrdfEvaluator::UrdfEvaluator(const UrdfChain& chain, const UrdfCollisionPlan& pl
     segment_joint_.push_back(moves ? movable++ : -1);
     const int moved_by = chain.links[static_cast<size_t>(s + 1)].moved_by;
     if (moved_by == 0) {
-      frames_[static_cast<size_t>(s + 1)] = frames_[static_cast<size_t>(s)] * kinematics_.getSegment(static_cast<unsigned>(s)).pose(0.0);
+      frames_[static_cast<size_t>(s + 1)] =
+          frames_[static_cast<size_t>(s)] * kinematics_.getSegment(static_cast<unsigned>(s)).pose(0.0);
     } else {
       segments_of_joint_[static_cast<size_t>(moved_by - 1)].push_back(s);
     }
@@ -83,7 +84,8 @@ bool UrdfEvaluator::place_radians(int joint, double q, bool prefix_forbidden) {
   for (int s : segments_of_joint_[static_cast<size_t>(joint)]) {
     const int j = segment_joint_[static_cast<size_t>(s)];
     const double qs = j < 0 ? 0.0 : q_(static_cast<unsigned>(j));
-    frames_[static_cast<size_t>(s + 1)] = frames_[static_cast<size_t>(s)] * kinematics_.getSegment(static_cast<unsigned>(s)).pose(qs);
+    frames_[static_cast<size_t>(s + 1)] =
+        frames_[static_cast<size_t>(s)] * kinematics_.getSegment(static_cast<unsigned>(s)).pose(qs);
     pose_link_shapes(s + 1);
   }
   if (joint == 0 && static_forbidden_) return true;

@@ -27,7 +27,8 @@ class UrdfEvaluator final : public ConfigEvaluator {
   UrdfEvaluator(const UrdfChain& chain, const UrdfCollisionPlan& plan, int torque_joint, FieldKind kind);
 
   Status evaluate(std::span<const double> q_deg, double* value, bool* forbidden) override;
-  Status evaluate_box(const Grid& grid, const IndexBox& box, std::span<float> field, std::span<uint8_t> forbidden) override;
+  Status evaluate_box(const Grid& grid, const IndexBox& box, std::span<float> field,
+                      std::span<uint8_t> forbidden) override;
 
   // The BoxWalk walker.
   bool place(int joint, int64_t sample, bool prefix_forbidden) {

@@ -4,8 +4,8 @@
 #include <kdl/chaindynparam.hpp>
 
 #include "container/json_fields.h"
-#include "robot/scene_json.h"
 #include "robot/sample_table.h"
+#include "robot/scene_json.h"
 #include "robot/urdf_evaluator.h"
 
 namespace cspz {

@@ -9,7 +9,8 @@ namespace {
 class InMemoryConsumer final : public BlockConsumer {
  public:
   explicit InMemoryConsumer(SampledSpace& space) : space_(space) {}
-  Status consume(int64_t, const IndexBox& box, std::span<const float> field, std::span<const uint8_t> forbidden) override {
+  Status consume(int64_t, const IndexBox& box, std::span<const float> field,
+                 std::span<const uint8_t> forbidden) override {
     copy_box_in(space_.grid, box, field.data(), space_.field.data());
     copy_box_in(space_.grid, box, forbidden.data(), space_.forbidden.data());
     return Status::ok();

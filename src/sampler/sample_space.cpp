@@ -27,7 +27,8 @@ class SamplingPool {
  public:
   SamplingPool(const RobotModel& model, const Grid& grid, const BlockTiling& tiling, const SampleOptions& options)
       : grid_(grid), tiling_(tiling), options_(options) {
-    threads_ = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    threads_ =
+        options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     threads_ = static_cast<int>(std::min<int64_t>(threads_, tiling.block_count()));
     window_ = 2 * threads_ + 2;
     slots_.resize(static_cast<size_t>(window_));
@@ -112,8 +113,8 @@ class SamplingPool {
   std::mutex mu_;
   std::condition_variable slot_freed_;   // a slot became free, or stop_
   std::condition_variable block_ready_;  // a slot became ready
-  int64_t next_ = 0;      // the next block to claim
-  int64_t consumed_ = 0;  // blocks handed to the consumer
+  int64_t next_ = 0;                     // the next block to claim
+  int64_t consumed_ = 0;                 // blocks handed to the consumer
   bool stop_ = false;
 };
 

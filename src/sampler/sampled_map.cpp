@@ -13,7 +13,8 @@ namespace {
 class StreamToCompressor final : public BlockConsumer {
  public:
   explicit StreamToCompressor(StreamingFieldCompressor& c) : compressor_(c) {}
-  Status consume(int64_t block, const IndexBox&, std::span<const float> field, std::span<const uint8_t> forbidden) override {
+  Status consume(int64_t block, const IndexBox&, std::span<const float> field,
+                 std::span<const uint8_t> forbidden) override {
     for (const uint8_t f : forbidden) forbidden_voxels += f;
     return compressor_.consume(block, field, forbidden);
   }

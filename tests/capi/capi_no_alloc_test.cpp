@@ -48,9 +48,15 @@ uint64_t allocations_of_queries(const std::vector<uint8_t>& file, const Grid& gr
     float v = 0;
     int is_free = 0;
     switch (i % 3) {
-      case 0: failures += cspz_value(r, q, rank, CSPZ_NEAREST, &v, &err) != CSPZ_OK; break;
-      case 1: failures += cspz_value(r, q, rank, CSPZ_LINEAR, &v, &err) != CSPZ_OK; break;
-      default: failures += cspz_is_free(r, q, rank, &is_free, &err) != CSPZ_OK; break;
+      case 0:
+        failures += cspz_value(r, q, rank, CSPZ_NEAREST, &v, &err) != CSPZ_OK;
+        break;
+      case 1:
+        failures += cspz_value(r, q, rank, CSPZ_LINEAR, &v, &err) != CSPZ_OK;
+        break;
+      default:
+        failures += cspz_is_free(r, q, rank, &is_free, &err) != CSPZ_OK;
+        break;
     }
     sum += v + is_free;
   }

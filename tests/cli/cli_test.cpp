@@ -71,7 +71,8 @@ TEST(Cli, PackInfoVerifyDecompressGiveBackTheInput) {
   const SampledSpace s = cli_space();
   ASSERT_TRUE(write_raw(dir.file("raw.h5"), s).is_ok());
   for (const std::string block : {"3", "2,5,4,1", "7"}) {
-    const auto pack = run_tool({"pack", dir.file("raw.h5"), "-o", dir.file("s.cspz"), "--block", block, "--mask-block", "4"});
+    const auto pack =
+        run_tool({"pack", dir.file("raw.h5"), "-o", dir.file("s.cspz"), "--block", block, "--mask-block", "4"});
     ASSERT_EQ(pack.exit_code, 0) << pack.err;
     const auto info = run_tool({"info", dir.file("s.cspz"), "--json"});
     ASSERT_EQ(info.exit_code, 0) << info.err;
@@ -164,7 +165,8 @@ TEST(Cli, BadInputsExit2WithOneLineAndLeaveNothing) {
   // the forbidden voxel's infinity is accepted, and decompressing onto a directory fails cleanly
   ASSERT_EQ(run_tool({"pack", dir.file("inf_forbidden.h5"), "-o", dir.file("ok.cspz")}).exit_code, 0);
   const auto after_pack = dir.entries();
-  expect_one_line_error(run_tool({"decompress", dir.file("ok.cspz"), "-o", dir.file("folder.h5")}), 2, "is a directory");
+  expect_one_line_error(run_tool({"decompress", dir.file("ok.cspz"), "-o", dir.file("folder.h5")}), 2,
+                        "is a directory");
   expect_one_line_error(run_tool({"decompress", dir.file("ok.cspz"), "-o", dir.file("folder.h5/../nowhere/x.npy")}), 2,
                         "nowhere");
   EXPECT_EQ(dir.entries(), after_pack);

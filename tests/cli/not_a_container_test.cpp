@@ -31,7 +31,8 @@ SampledSpace small_space() {
 
 void expect_one_line(const testing::ToolRun& run, const std::vector<std::string>& words, int exit_code = 2) {
   EXPECT_EQ(run.exit_code, exit_code) << run.err;
-  for (const std::string& w : words) EXPECT_NE(run.err.find(w), std::string::npos) << "missing '" << w << "' in " << run.err;
+  for (const std::string& w : words)
+    EXPECT_NE(run.err.find(w), std::string::npos) << "missing '" << w << "' in " << run.err;
   EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
   EXPECT_TRUE(run.out.empty()) << run.out;
 }
@@ -61,8 +62,8 @@ TEST(NotAContainer, DirectoriesAndEmptyFilesAreNamed) {
     SCOPED_TRACE(command);
     expect_one_line(run_tool({command, dir.file("folder.cspz")}), {"folder.cspz is a directory, not a cspz container"});
     // verify: a file that is there but not sound exits 1 (tests/golden's bad files).
-    expect_one_line(run_tool({command, dir.file("empty.cspz")}), {"empty.cspz is an empty file (0 bytes), not a cspz container"},
-                    command == "verify" ? 1 : 2);
+    expect_one_line(run_tool({command, dir.file("empty.cspz")}),
+                    {"empty.cspz is an empty file (0 bytes), not a cspz container"}, command == "verify" ? 1 : 2);
   }
 }
 

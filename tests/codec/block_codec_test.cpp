@@ -58,8 +58,8 @@ TEST(CoefficientTree, KeepsExactlyTheNonzeroCoefficientsOfTheBox) {
   std::vector<int32_t> full(60, 0);
   full[(0 * 4 + 1) * 5 + 2] = 7;
   full[(1 * 4 + 2) * 5 + 0] = -3;
-  full[(1 * 4 + 2) * 5 + 4] = 9;   // outside the box (k_2 = 4)
-  full[(2 * 4 + 0) * 5 + 0] = 5;   // outside the box (k_0 = 2)
+  full[(1 * 4 + 2) * 5 + 4] = 9;  // outside the box (k_2 = 4)
+  full[(2 * 4 + 0) * 5 + 0] = 5;  // outside the box (k_0 = 2)
   CoefficientTree tree;
   tree.assign_dense(3, box, shape, full);
   EXPECT_EQ(tree.line_count(), 2);
@@ -120,13 +120,26 @@ TEST(CoefficientCoder, RoundTripsNearlySymmetricCoefficients) {
       int32_t v = by_sorted[static_cast<size_t>(flat)];
       symmetric[static_cast<size_t>(i)] = v;
       switch (rng() % 12) {
-        case 0: v = -v; break;
-        case 1: v += 1; break;
-        case 2: v = v > 1 ? v - 1 : v + 3; break;
-        case 3: v = 0; break;
-        case 4: v = v == 0 ? 4 : v; break;
-        case 5: v *= 100; break;
-        default: break;
+        case 0:
+          v = -v;
+          break;
+        case 1:
+          v += 1;
+          break;
+        case 2:
+          v = v > 1 ? v - 1 : v + 3;
+          break;
+        case 3:
+          v = 0;
+          break;
+        case 4:
+          v = v == 0 ? 4 : v;
+          break;
+        case 5:
+          v *= 100;
+          break;
+        default:
+          break;
       }
       q[static_cast<size_t>(i)] = v;
     }
@@ -141,7 +154,8 @@ TEST(CoefficientCoder, RoundTripsNearlySymmetricCoefficients) {
     encode_coefficients(tree, &sym_bytes);
     tree.assign_dense(rank, box, box, shuffled);
     encode_coefficients(tree, &shuffled_bytes);
-    EXPECT_LT((rank >= 5 ? 2 : 1) * sym_bytes.size(), shuffled_bytes.size()) << sym_bytes.size() << " vs " << shuffled_bytes.size();
+    EXPECT_LT((rank >= 5 ? 2 : 1) * sym_bytes.size(), shuffled_bytes.size())
+        << sym_bytes.size() << " vs " << shuffled_bytes.size();
   }
 }
 
@@ -196,13 +210,17 @@ TEST(BlockEncoder, MaxAbsErrorHoldsOnEveryFreeVoxel) {
     dims[0] = 7;
     for (bool jump : {false, true}) {
       for (double tol : {1e-1, 1e-3, 1e-5}) {
-        for (const QuantizerShape qs : {QuantizerShape{0.0, FrequencyNorm::kL2}, QuantizerShape{0.5, FrequencyNorm::kL1}}) {
-          SCOPED_TRACE(testing::Message() << "rank " << rank << " jump " << jump << " tol " << tol << " slope " << qs.slope);
+        for (const QuantizerShape qs :
+             {QuantizerShape{0.0, FrequencyNorm::kL2}, QuantizerShape{0.5, FrequencyNorm::kL1}}) {
+          SCOPED_TRACE(testing::Message()
+                       << "rank " << rank << " jump " << jump << " tol " << tol << " slope " << qs.slope);
           const TestBlock t = make_block(rank, dims, jump);
           BlockEncoder enc;
           std::vector<uint8_t> bytes;
           BlockErrorStats stats;
-          ASSERT_TRUE(enc.encode(qs, rank, t.shape, t.values, t.forbidden, {BlockBound::kMaxAbsError, tol, 0.5}, &bytes, &stats).is_ok());
+          ASSERT_TRUE(
+              enc.encode(qs, rank, t.shape, t.values, t.forbidden, {BlockBound::kMaxAbsError, tol, 0.5}, &bytes, &stats)
+                  .is_ok());
           std::vector<float> out;
           QuantizedBlock parsed;
           decode_payload(qs, t, bytes, &out, &parsed);
@@ -225,7 +243,8 @@ TEST(BlockEncoder, MeanSquareBoundHolds) {
   std::vector<uint8_t> bytes;
   BlockErrorStats stats;
   const double mse = 1e-4;
-  ASSERT_TRUE(enc.encode({}, 4, t.shape, t.values, t.forbidden, {BlockBound::kMeanSquare, mse, 0.5}, &bytes, &stats).is_ok());
+  ASSERT_TRUE(
+      enc.encode({}, 4, t.shape, t.values, t.forbidden, {BlockBound::kMeanSquare, mse, 0.5}, &bytes, &stats).is_ok());
   std::vector<float> out;
   QuantizedBlock parsed;
   decode_payload({}, t, bytes, &out, &parsed);
@@ -249,7 +268,8 @@ TEST(BlockEncoder, AllForbiddenCostsNothingAndConstantIsMeanOnly) {
   ASSERT_TRUE(enc.encode({}, 3, t.shape, t.values, all, {BlockBound::kMaxAbsError, 1e-3, 0.5}, &bytes, &stats).is_ok());
   EXPECT_TRUE(bytes.empty());
   std::fill(t.values.begin(), t.values.end(), 2.5f);
-  ASSERT_TRUE(enc.encode({}, 3, t.shape, t.values, t.forbidden, {BlockBound::kMaxAbsError, 1e-6, 0.5}, &bytes, &stats).is_ok());
+  ASSERT_TRUE(
+      enc.encode({}, 3, t.shape, t.values, t.forbidden, {BlockBound::kMaxAbsError, 1e-6, 0.5}, &bytes, &stats).is_ok());
   EXPECT_EQ(bytes.size(), 5u);
   EXPECT_EQ(stats.max_abs_error, 0.0);
 }
@@ -263,7 +283,9 @@ TEST(SparseBlock, EqualsBlockDecodeToFloatRounding) {
     BlockEncoder enc;
     std::vector<uint8_t> bytes;
     BlockErrorStats stats;
-    ASSERT_TRUE(enc.encode(qs, rank, t.shape, t.values, t.forbidden, {BlockBound::kMaxAbsError, 1e-4, 0.5}, &bytes, &stats).is_ok());
+    ASSERT_TRUE(
+        enc.encode(qs, rank, t.shape, t.values, t.forbidden, {BlockBound::kMaxAbsError, 1e-4, 0.5}, &bytes, &stats)
+            .is_ok());
     std::vector<float> out;
     QuantizedBlock parsed;
     decode_payload(qs, t, bytes, &out, &parsed);

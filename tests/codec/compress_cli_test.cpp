@@ -16,7 +16,8 @@ int run(const std::string& args) {
 }
 
 std::string temp_path(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("cspz_compress_cli_" + std::to_string(::getpid()) + "_" + name)).string();
+  return (std::filesystem::temp_directory_path() / ("cspz_compress_cli_" + std::to_string(::getpid()) + "_" + name))
+      .string();
 }
 
 TEST(CompressCli, CompressesAndDecompressesASampledInchworm) {

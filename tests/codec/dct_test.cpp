@@ -34,10 +34,17 @@ Shape make_shape(std::vector<int64_t> dims) {
 
 // Shapes of ranks 1..8 with odd sizes and axes of one sample.
 std::vector<Shape> test_shapes() {
-  return {make_shape({19}),          make_shape({7}),           make_shape({1}),
-          make_shape({5, 3}),        make_shape({4, 9}),        make_shape({3, 1, 5}),
-          make_shape({2, 3, 5, 3}),  make_shape({3, 2, 1, 3, 2}), make_shape({2, 3, 2, 1, 3, 2}),
-          make_shape({2, 1, 3, 2, 2, 3, 2}), make_shape({2, 3, 1, 2, 3, 2, 1, 3})};
+  return {make_shape({19}),
+          make_shape({7}),
+          make_shape({1}),
+          make_shape({5, 3}),
+          make_shape({4, 9}),
+          make_shape({3, 1, 5}),
+          make_shape({2, 3, 5, 3}),
+          make_shape({3, 2, 1, 3, 2}),
+          make_shape({2, 3, 2, 1, 3, 2}),
+          make_shape({2, 1, 3, 2, 2, 3, 2}),
+          make_shape({2, 3, 1, 2, 3, 2, 1, 3})};
 }
 
 std::vector<double> random_values(int64_t n, unsigned seed) {
@@ -210,7 +217,8 @@ TEST(Dct, PrunedInverseEqualsFullInverseOfZeroPaddedBox) {
 // (including a last, narrower tile).
 TEST(Dct, TreeInverseEqualsDenseInverse) {
   std::vector<Shape> shapes = test_shapes();
-  for (auto dims : std::vector<std::vector<int64_t>>{{3, 100}, {9, 10, 11}, {6, 7, 8, 9}, {3, 4, 5, 6, 7}, {5, 4, 3, 19, 19}}) {
+  for (auto dims :
+       std::vector<std::vector<int64_t>>{{3, 100}, {9, 10, 11}, {6, 7, 8, 9}, {3, 4, 5, 6, 7}, {5, 4, 3, 19, 19}}) {
     shapes.push_back(make_shape(dims));
   }
   std::mt19937 rng(11);

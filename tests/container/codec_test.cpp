@@ -6,8 +6,8 @@
 
 #include <random>
 
-#include "cspz/box_decoder.h"
 #include "container/raw_codec.h"
+#include "cspz/box_decoder.h"
 #include "cspz/raw_pack.h"
 
 namespace cspz {

@@ -7,9 +7,9 @@
 #include <cstring>
 #include <nlohmann/json.hpp>
 
+#include "container_patch.h"
 #include "cspz/box_decoder.h"
 #include "cspz/raw_pack.h"
-#include "container_patch.h"
 
 namespace cspz {
 namespace {
@@ -29,13 +29,15 @@ SampledSpace small_space() {
   s.robot_json = R"({"links":3})";
   for (int64_t i = 0; i < s.grid.size(); ++i) {
     const Coord c = s.grid.voxel_of(i);
-    s.field.push_back(0.5f * static_cast<float>(c[0]) - 2.0f * static_cast<float>(c[1]) + 0.125f * static_cast<float>(c[2]));
+    s.field.push_back(0.5f * static_cast<float>(c[0]) - 2.0f * static_cast<float>(c[1]) +
+                      0.125f * static_cast<float>(c[2]));
     s.forbidden.push_back((c[0] + c[1] * c[2]) % 3 == 0 ? 1 : 0);
   }
   return s;
 }
 
-std::vector<uint8_t> pack_in_memory(const SampledSpace& s, std::vector<int64_t> field_edge, std::vector<int64_t> mask_edge) {
+std::vector<uint8_t> pack_in_memory(const SampledSpace& s, std::vector<int64_t> field_edge,
+                                    std::vector<int64_t> mask_edge) {
   std::vector<uint8_t> bytes;
   auto w = ContainerWriter::create(std::make_unique<MemoryAppendFile>(&bytes)).value();
   const RawPackInput in{s.grid, s.info, s.robot_json, std::move(field_edge), std::move(mask_edge), ""};
@@ -102,7 +104,8 @@ TEST(Container, LayoutMatchesTheSpec) {
   EXPECT_EQ(le64(b, i + 56), xxh(b, 32, 240));
   EXPECT_EQ(le64(b, i + 64), 272u);
   EXPECT_EQ(le64(b, i + 72), 8u);
-  const auto meta = nlohmann::json::parse(std::string(b.begin() + static_cast<long>(m), b.begin() + static_cast<long>(i)));
+  const auto meta =
+      nlohmann::json::parse(std::string(b.begin() + static_cast<long>(m), b.begin() + static_cast<long>(i)));
   EXPECT_EQ(meta["grid"]["axes"][1]["samples"], 4);
   EXPECT_EQ(meta["sections"]["mask"]["codec"], "raw");
   EXPECT_EQ(meta["format_version"], 1);
@@ -266,7 +269,7 @@ TEST(ContainerRejects, BadIndexEntries) {
 
 TEST(ContainerRejects, CheckedBlockReads) {
   auto b = pack_in_memory(small_space(), {3, 4, 3}, {3, 4, 3});
-  b[181 + 10] ^= 0x40;  // inside field block 1
+  b[181 + 10] ^= 0x40;                                                         // inside field block 1
   auto r = ContainerReader::open(MemoryFile::borrowing(b, "t.cspz")).value();  // blocks are checked lazily
   std::span<const uint8_t> got;
   EXPECT_TRUE(r->read_block(Section::kField, 0, nullptr, &got).is_ok());

@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "cspz/box_decoder.h"
-#include "cspz/raw_pack.h"
 #include "cspz/container.h"
+#include "cspz/raw_pack.h"
 
 namespace cspz {
 namespace {

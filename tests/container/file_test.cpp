@@ -13,8 +13,8 @@ namespace cspz {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::TempDir;
 using testing::read_file_bytes;
+using testing::TempDir;
 
 TEST(MemoryFile, ReadsInPlaceAndChecksBounds) {
   std::vector<uint8_t> bytes{1, 2, 3, 4, 5};

@@ -186,7 +186,7 @@ TEST_P(GridByRank, BoxFromDegreesSelectsSamplesInRange) {
   }
   const IndexBox box = *g.box_from_degrees(lo, hi);
   std::vector<double> below(g.rank(), g.axis(0).min_deg - 50), above(g.rank(), g.axis(0).min_deg - 40);
-  EXPECT_FALSE(g.box_from_degrees(below, above).is_ok());  // wholly below axis 1
+  EXPECT_FALSE(g.box_from_degrees(below, above).is_ok());        // wholly below axis 1
   EXPECT_FALSE(g.box_from_degrees(hi, lo).is_ok() && hi != lo);  // lo > hi somewhere
   for (int a = 0; a < g.rank(); ++a) {
     for (int64_t i = 0; i < g.shape()[a]; ++i) {

@@ -34,8 +34,8 @@ TEST(MotionFigure, StraightAndBentPosesByHand) {
 
 TEST(MotionFigure, RejectsPlansWithoutAUsablePath) {
   const std::string dir = ::testing::TempDir() + "/cspz_motion_bad";
-  for (const char* bad : {"not json", "[1,2]", R"({"path":[]})", R"({"path":[[0,0],[0,0,0]]})",
-                          R"({"path":[["a"]]})", R"({"path":[[0,0,0,0,0,0,0,0,0]]})"}) {
+  for (const char* bad : {"not json", "[1,2]", R"({"path":[]})", R"({"path":[[0,0],[0,0,0]]})", R"({"path":[["a"]]})",
+                          R"({"path":[[0,0,0,0,0,0,0,0,0]]})"}) {
     const Status s = write_motion_figure(bad, dir, /*plots=*/false);
     EXPECT_EQ(s.code(), StatusCode::kInvalidArgument) << bad;
   }

@@ -4,19 +4,19 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <zfp.h>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
-#include <zfp.h>
 
 #include "../robot/test_scale.h"
+#include "cspz/reader.h"
 #include "cspz/robot.h"
 #include "cspz/sampler.h"
 #include "csv_file.h"
-#include "cspz/reader.h"
 #include "experiments/compressed_map.h"
 #include "experiments/paper_experiment.h"
 
@@ -80,27 +80,32 @@ Status* PaperRunner::status_ = nullptr;
 TEST_F(PaperRunner, WritesEveryFileWithItsColumns) {
   ASSERT_TRUE(status_->is_ok()) << status_->message();
   const std::map<std::string, std::vector<std::string>> columns = {
-      {"compression.csv", {"joints", "voxels", "free_voxels", "rate_mode", "rate_value", "file_bytes", "field_bytes",
-                           "mask_bytes", "ratio_vs_float32", "ratio_vs_8bit", "normalised_mse", "normalised_max_error",
-                           "mask_codec", "seconds"}},
-      {"zfp.csv", {"joints", "voxels", "max_error", "zfp_bytes", "zfp_tolerance", "zfp_max_error", "zfp_tries",
-                   "zfp_compress_seconds", "zfp_decompress_seconds"}},
-      {"entropy.csv", {"step_deg", "samples", "voxels", "free_voxels", "value_entropy_bits", "difference_entropy_bits",
-                       "differences"}},
+      {"compression.csv",
+       {"joints", "voxels", "free_voxels", "rate_mode", "rate_value", "file_bytes", "field_bytes", "mask_bytes",
+        "ratio_vs_float32", "ratio_vs_8bit", "normalised_mse", "normalised_max_error", "mask_codec", "seconds"}},
+      {"zfp.csv",
+       {"joints", "voxels", "max_error", "zfp_bytes", "zfp_tolerance", "zfp_max_error", "zfp_tries",
+        "zfp_compress_seconds", "zfp_decompress_seconds"}},
+      {"entropy.csv",
+       {"step_deg", "samples", "voxels", "free_voxels", "value_entropy_bits", "difference_entropy_bits",
+        "differences"}},
       {"slice_levels.csv", {"level", "rate", "bytes", "normalised_mse", "normalised_max_error"}},
       {"slices.csv", {"level", "joint1_deg", "joint2_deg", "joint3_deg", "value", "free"}},
-      {"roadmap.csv", {"seed", "anchors", "found_raw", "found_restored", "same_vertices", "identical", "cost_raw",
-                       "cost_restored", "cost_relative_difference", "summed_abs_field_raw", "summed_abs_field_restored",
-                       "summed_abs_field_difference", "cost_restored_path_on_raw"}},
-      {"roadmap_path.csv", {"label", "index", "vertex", "q1", "q2", "q3", "q4", "x0", "y0", "x1", "y1", "x2", "y2",
-                            "x3", "y3", "x4", "y4"}},
+      {"roadmap.csv",
+       {"seed", "anchors", "found_raw", "found_restored", "same_vertices", "identical", "cost_raw", "cost_restored",
+        "cost_relative_difference", "summed_abs_field_raw", "summed_abs_field_restored", "summed_abs_field_difference",
+        "cost_restored_path_on_raw"}},
+      {"roadmap_path.csv",
+       {"label", "index", "vertex", "q1", "q2", "q3", "q4", "x0", "y0", "x1", "y1", "x2", "y2", "x3", "y3", "x4",
+        "y4"}},
   };
   for (const auto& [name, cols] : columns) {
     const CsvFile f = read_csv_file(file(name));
     EXPECT_EQ(f.columns, cols) << name;
     EXPECT_FALSE(f.rows.empty()) << name;
   }
-  for (const char* png : {"tables.png", "mse_vs_joints.png", "entropy.png", "slices.png", "roadmap.png"}) EXPECT_TRUE(testing::is_png(file(png))) << png;
+  for (const char* png : {"tables.png", "mse_vs_joints.png", "entropy.png", "slices.png", "roadmap.png"})
+    EXPECT_TRUE(testing::is_png(file(png))) << png;
   EXPECT_TRUE(std::filesystem::exists(file("report.md")));
   const auto sections = nlohmann::json::parse(std::ifstream(file("sections.json")))["sections"];
   for (const char* s : {"tables", "entropy", "slices", "roadmap", "zfp"}) EXPECT_TRUE(sections.contains(s)) << s;
@@ -122,10 +127,12 @@ TEST_F(PaperRunner, TablesMatchAFullDecompress) {
       const RateControl rate{threshold ? RateMode::kThreshold : RateMode::kMaxError, d(row, "rate_value")};
       const bool streamed = raw.grid.size() > options_->stream_above_voxels;
       EXPECT_EQ(row.at("mask_codec"), streamed ? "mask-analytic" : "mask-lossless");
-      const CompressedMap map = streamed ? stream_to_memory(*make_inchworm(inchworm_params(joints), Scene::default_scene()).value(),
-                                                            raw.grid, rate, 1).value()
-                                         : compress_to_memory(raw, encode_experiment_mask(raw).value(), rate,
-                                                              FieldLayout::kWholeAxes, 1).value();
+      const CompressedMap map =
+          streamed
+              ? stream_to_memory(*make_inchworm(inchworm_params(joints), Scene::default_scene()).value(), raw.grid,
+                                 rate, 1)
+                    .value()
+              : compress_to_memory(raw, encode_experiment_mask(raw).value(), rate, FieldLayout::kWholeAxes, 1).value();
       if (streamed) {
         EXPECT_EQ(std::stoll(row.at("mask_bytes")), 0);
       }
@@ -233,11 +240,12 @@ TEST_F(PaperRunner, SlicesHoldTheRawValues) {
   const SampledSpace raw = sample_inchworm(3, options_->samples_per_joint);
   const CsvFile f = read_csv_file(file("slices.csv"));
   const int64_t n = options_->samples_per_joint;
-  EXPECT_EQ(static_cast<int64_t>(f.rows.size()), static_cast<int64_t>(options_->slice_joint1_deg.size() *
-                                                                      (options_->slice_thresholds.size() + 1)) * n * n);
+  EXPECT_EQ(static_cast<int64_t>(f.rows.size()),
+            static_cast<int64_t>(options_->slice_joint1_deg.size() * (options_->slice_thresholds.size() + 1)) * n * n);
   for (const auto& row : f.rows) {
     if (row.at("level") != "raw") continue;
-    const Coord v{raw.grid.axis(0).nearest_index(d(row, "joint1_deg")), raw.grid.axis(1).nearest_index(d(row, "joint2_deg")),
+    const Coord v{raw.grid.axis(0).nearest_index(d(row, "joint1_deg")),
+                  raw.grid.axis(1).nearest_index(d(row, "joint2_deg")),
                   raw.grid.axis(2).nearest_index(d(row, "joint3_deg"))};
     const auto flat = static_cast<size_t>(raw.grid.flat_index(v));
     EXPECT_NEAR(d(row, "value"), raw.field[flat], 1e-6);

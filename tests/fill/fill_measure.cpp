@@ -160,17 +160,18 @@ void measure(const cspz::SampledSpace& space, int64_t block_edge) {
               100.0 * static_cast<double>(mixed_forbidden) / static_cast<double>(mixed_voxels));
   std::printf("%.1f%% of the grid forbidden; steps: coarse 2e-3, fine 2e-4 of max|field| = %.4g\n",
               100.0 * space.forbidden_fraction(), max_abs);
-  std::printf("| fill | high-freq energy | nonzero coarse | log2 bits coarse (vs neighbour) | nonzero fine | "
-              "log2 bits fine (vs neighbour) | CPU ns/voxel (vs neighbour) | CG iters mean/max |\n");
+  std::printf(
+      "| fill | high-freq energy | nonzero coarse | log2 bits coarse (vs neighbour) | nonzero fine | "
+      "log2 bits fine (vs neighbour) | CPU ns/voxel (vs neighbour) | CG iters mean/max |\n");
   std::printf("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n");
   const Totals& peer = totals[2];
   for (int m = 0; m < kMethods; ++m) {
     const Totals& t = totals[m];
     std::printf("| %s | %.4g | %lld | %.0f (%.3f) | %lld | %.0f (%.3f) | %.1f (%.2f) | %.1f / %lld |\n", kNames[m],
-                t.high_energy, static_cast<long long>(t.nonzero_coarse), t.bits_coarse, t.bits_coarse / peer.bits_coarse,
-                static_cast<long long>(t.nonzero_fine), t.bits_fine, t.bits_fine / peer.bits_fine,
-                1e9 * t.seconds / static_cast<double>(mixed_voxels), t.seconds / peer.seconds,
-                static_cast<double>(t.iterations) / static_cast<double>(mixed),
+                t.high_energy, static_cast<long long>(t.nonzero_coarse), t.bits_coarse,
+                t.bits_coarse / peer.bits_coarse, static_cast<long long>(t.nonzero_fine), t.bits_fine,
+                t.bits_fine / peer.bits_fine, 1e9 * t.seconds / static_cast<double>(mixed_voxels),
+                t.seconds / peer.seconds, static_cast<double>(t.iterations) / static_cast<double>(mixed),
                 static_cast<long long>(t.max_iterations));
   }
 }

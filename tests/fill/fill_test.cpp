@@ -269,16 +269,16 @@ TEST(FillScratch, NoAllocationAfterTheLargestBlock) {
   const Block largest = random_block(4, Coord{6, 6, 6, 6, 1, 1, 1, 1}, 0.5, 0.3, rng);
   for (FillMethod m : kAllMethods) filled(m, largest, &scratch);
   const detail::FillBuffers& b = scratch.buffers();
-  const std::vector<const void*> before{b.label.data(), b.queue.data(), b.direction.data(), b.residual.data(),
-                                        b.inverse_diagonal.data(), b.product.data(), b.laplacian.data(),
-                                        b.ring.data()};
+  const std::vector<const void*> before{
+      b.label.data(),   b.queue.data(),     b.direction.data(), b.residual.data(), b.inverse_diagonal.data(),
+      b.product.data(), b.laplacian.data(), b.ring.data()};
   for (int trial = 0; trial < 20; ++trial) {
     const Block small = random_block(4, random_shape(4, 6, rng), 0.5, 0.3, rng);
     for (FillMethod m : kAllMethods) filled(m, small, &scratch);
   }
-  const std::vector<const void*> after{b.label.data(), b.queue.data(), b.direction.data(), b.residual.data(),
-                                       b.inverse_diagonal.data(), b.product.data(), b.laplacian.data(),
-                                       b.ring.data()};
+  const std::vector<const void*> after{
+      b.label.data(),   b.queue.data(),     b.direction.data(), b.residual.data(), b.inverse_diagonal.data(),
+      b.product.data(), b.laplacian.data(), b.ring.data()};
   EXPECT_EQ(before, after);
 }
 

@@ -1,8 +1,8 @@
 #include "golden_spaces.h"
 
 #include "../container/container_patch.h"
-#include "cspz/raw_pack.h"
 #include "cspz/container.h"
+#include "cspz/raw_pack.h"
 
 namespace cspz::golden {
 
@@ -67,7 +67,8 @@ std::vector<BadFile> bad_files() {
   reseal(b);
   out.push_back({"metadata_size_overflow", "metadata", b});
   out.push_back({"block_2pow40", "field block 0 at byte 32", with_entry(good, 0, 32, uint64_t{1} << 40)});
-  out.push_back({"entries_overlap", "field block 1", with_entry(good, 1, 40, le64(good, index_offset(good) + 48 + 24))});
+  out.push_back(
+      {"entries_overlap", "field block 1", with_entry(good, 1, 40, le64(good, index_offset(good) + 48 + 24))});
   out.push_back({"truncated", "no footer", std::vector<uint8_t>(good.begin(), good.end() - 1)});
   b = good;
   b[40] ^= 1;  // inside field block 0, whose checksum the index holds

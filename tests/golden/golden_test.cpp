@@ -21,8 +21,9 @@ TEST(Golden, FilesDecodeToTheirSpacesAndAreStillWrittenTheSame) {
     const std::string path = golden_path("rank" + std::to_string(rank) + ".cspz");
     const auto committed = testing::read_file_bytes(path);
     ASSERT_FALSE(committed.empty()) << path;
-    EXPECT_EQ(committed, golden::golden_container(rank)) << "the writer's output changed for rank " << rank
-                                                          << ": a format change needs a new version and new golden files";
+    EXPECT_EQ(committed, golden::golden_container(rank))
+        << "the writer's output changed for rank " << rank
+        << ": a format change needs a new version and new golden files";
     auto r = ContainerReader::open(path);
     ASSERT_TRUE(r.is_ok()) << r.status().to_string();
     ASSERT_TRUE(r.value()->verify().is_ok());
@@ -60,7 +61,8 @@ TEST(Golden, InfoJsonMatchesTheCommittedOutputAndTheSpace) {
     EXPECT_EQ(got["mask_bytes"], mask_bytes);
     const auto size = static_cast<int64_t>(testing::read_file_bytes(golden_path(base + ".cspz")).size());
     EXPECT_EQ(got["total_bytes"], size);
-    EXPECT_DOUBLE_EQ(got["ratio_f32"].get<double>(), 4.0 * static_cast<double>(s.grid.size()) / static_cast<double>(size));
+    EXPECT_DOUBLE_EQ(got["ratio_f32"].get<double>(),
+                     4.0 * static_cast<double>(s.grid.size()) / static_cast<double>(size));
     EXPECT_DOUBLE_EQ(got["forbidden_fraction"].get<double>(), s.forbidden_fraction());
   }
 }

@@ -9,8 +9,8 @@
 #include "../robot/default_inchworm.h"
 #include "cspz/file.h"
 #include "cspz/map_file.h"
-#include "cspz/sampler.h"
 #include "cspz/reader.h"
+#include "cspz/sampler.h"
 
 namespace cspz {
 namespace {

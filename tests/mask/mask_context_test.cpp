@@ -113,7 +113,9 @@ TEST(MaskContext, PriorProbabilitiesAreTheCodesComplement) {
     // The rule of context_prior.h: q1 = 2^(c/8) as round(2^((c mod 8)/8) 2^16) 2^(c div 8) / 2^16,
     // rounded down, below the middle; mirrored above.
     const int c = codes[i];
-    auto low = [](int k) { return static_cast<double>((std::llround(std::pow(2.0, (k % 8) / 8.0) * 65536.0) << (k / 8)) >> 16); };
+    auto low = [](int k) {
+      return static_cast<double>((std::llround(std::pow(2.0, (k % 8) / 8.0) * 65536.0) << (k / 8)) >> 16);
+    };
     const double q1 = c <= 120 ? low(c) : 65536.0 - low(240 - c);
     EXPECT_EQ(p0[i], static_cast<uint16_t>(std::clamp(65536.0 - q1, 1.0, 65535.0))) << "code " << c;
   }

@@ -4,8 +4,8 @@
 #include <random>
 
 #include "cspz/mask.h"
-#include "mask/mask_section_decoder.h"
 #include "mask/convex_hull.h"
+#include "mask/mask_section_decoder.h"
 #include "test_masks.h"
 
 namespace cspz {

@@ -44,7 +44,8 @@ TEST(MaskLossless, RoundTripIsExactOnEveryTestMask) {
 
 TEST(MaskLossless, UniformBlocksAreOneByteAndAnswerWithoutDecoding) {
   SampledSpace sp = testing::blank_space({8, 8, 8});
-  for (int64_t f = 0; f < sp.grid.size(); ++f) sp.forbidden[static_cast<size_t>(f)] = sp.grid.voxel_of(f)[0] < 4 ? 1 : 0;
+  for (int64_t f = 0; f < sp.grid.size(); ++f)
+    sp.forbidden[static_cast<size_t>(f)] = sp.grid.voxel_of(f)[0] < 4 ? 1 : 0;
   sp.forbidden[static_cast<size_t>(sp.grid.flat_index(Coord{6, 6, 6}))] = 1;
   MaskOptions opt;
   opt.block_edge = {4};
@@ -58,9 +59,9 @@ TEST(MaskLossless, UniformBlocksAreOneByteAndAnswerWithoutDecoding) {
     // Only the first byte is handed over: the class must come from it alone.
     auto cls = (*dec)->block_class(b, std::span<const uint8_t>(bytes.data(), 1));
     ASSERT_TRUE(cls.is_ok());
-    const MaskBlockClass want = bc[0] == 0 ? MaskBlockClass::kAllForbidden
+    const MaskBlockClass want = bc[0] == 0                                 ? MaskBlockClass::kAllForbidden
                                 : (bc[0] == 1 && bc[1] == 1 && bc[2] == 1) ? MaskBlockClass::kMixed
-                                                                          : MaskBlockClass::kAllFree;
+                                                                           : MaskBlockClass::kAllFree;
     EXPECT_EQ(*cls, want) << "block " << b;
     if (want != MaskBlockClass::kMixed) {
       EXPECT_EQ(bytes.size(), 1u);
@@ -82,8 +83,9 @@ TEST(MaskLossless, DefaultBlocksCutTheLeadingAxesFirst) {
   // 47.0 M -> 24.8 M -> 13.0 M -> 6,859,000
   EXPECT_EQ(edges_for({19, 19, 19, 19, 19, 19}), (std::vector<int64_t>{10, 10, 10, 19, 19, 19}));
   EXPECT_EQ(edges_for(std::vector<int64_t>(7, 19)), std::vector<int64_t>(7, 10));  // ... -> 19.0 M -> 10^7
-  EXPECT_EQ(edges_for({1, 9000, 3000}), (std::vector<int64_t>{1, 4500, 1500}));     // axis 0 cannot be cut: 27 M -> 13.5 M -> 6.75 M
-  EXPECT_EQ(edges_for({3, 3000, 3000}), (std::vector<int64_t>{2, 1500, 3000}));     // 27 M -> 18 M -> 9 M
+  EXPECT_EQ(edges_for({1, 9000, 3000}),
+            (std::vector<int64_t>{1, 4500, 1500}));  // axis 0 cannot be cut: 27 M -> 13.5 M -> 6.75 M
+  EXPECT_EQ(edges_for({3, 3000, 3000}), (std::vector<int64_t>{2, 1500, 3000}));  // 27 M -> 18 M -> 9 M
 }
 
 TEST(MaskLossless, SmoothMasksCodeFarBelowOneBitPerVoxel) {
@@ -151,7 +153,8 @@ TEST(MaskLossless, MalformedMetadataIsRejected) {
   for (int primary : {-1, 13, static_cast<int>(stored["context"]["template"].size()) + 1}) {
     j = stored;
     j["context"]["primary"] = primary;
-    EXPECT_EQ(detail::MaskSectionDecoder::make(j, enc->tiling, sp.grid, "").status().code(), StatusCode::kCorruption) << primary;
+    EXPECT_EQ(detail::MaskSectionDecoder::make(j, enc->tiling, sp.grid, "").status().code(), StatusCode::kCorruption)
+        << primary;
   }
   j = stored;
   j["context"].erase("primary");

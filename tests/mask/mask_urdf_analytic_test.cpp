@@ -9,9 +9,9 @@
 #include "../robot/default_inchworm.h"
 #include "../robot/test_scale.h"
 #include "cspz/mask.h"
-#include "mask/mask_section_decoder.h"
 #include "cspz/robot.h"
 #include "cspz/sampler.h"
+#include "mask/mask_section_decoder.h"
 
 namespace cspz {
 namespace {
@@ -29,7 +29,8 @@ SampledSpace sample_urdf_inchworm(int links) {
 }
 
 std::unique_ptr<detail::MaskSectionDecoder> analytic_decoder(const SampledSpace& sp, const BlockTiling& tiling) {
-  auto dec = detail::MaskSectionDecoder::make({{"scheme", "analytic"}, {"codec_version", 1}}, tiling, sp.grid, sp.robot_json);
+  auto dec =
+      detail::MaskSectionDecoder::make({{"scheme", "analytic"}, {"codec_version", 1}}, tiling, sp.grid, sp.robot_json);
   EXPECT_TRUE(dec.is_ok()) << dec.status().to_string();
   return dec.is_ok() ? std::move(*dec) : nullptr;
 }
@@ -57,7 +58,8 @@ TEST(MaskUrdfAnalytic, EqualsTheSampledMaskEverywhere) {
 }
 
 TEST(MaskUrdfAnalytic, FiveJointsAtRandomVoxels) {
-  if (test::small_scale()) GTEST_SKIP() << "sampling the 5-joint URDF space (2.5 million voxels through FCL) is too slow under sanitizers";
+  if (test::small_scale())
+    GTEST_SKIP() << "sampling the 5-joint URDF space (2.5 million voxels through FCL) is too slow under sanitizers";
   const SampledSpace sp = sample_urdf_inchworm(5);
   // Blocks of one voxel: each query evaluates exactly its configuration.
   const BlockTiling tiling = BlockTiling::make(sp.grid, std::vector<int64_t>{1}).value();

@@ -33,7 +33,10 @@ inline SampledSpace smooth_space(std::vector<int64_t> samples, uint32_t seed) {
   const int n = sp.grid.rank();
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  struct Ball { std::vector<double> c; double r; };
+  struct Ball {
+    std::vector<double> c;
+    double r;
+  };
   std::vector<Ball> balls(3);
   for (Ball& b : balls) {
     for (int a = 0; a < n; ++a) b.c.push_back(u(rng) * static_cast<double>(samples[static_cast<size_t>(a)]));
@@ -44,7 +47,9 @@ inline SampledSpace smooth_space(std::vector<int64_t> samples, uint32_t seed) {
   for (int64_t f = 0; f < sp.grid.size(); ++f) {
     const Coord v = sp.grid.voxel_of(f);
     double side = 0;
-    for (int a = 0; a < n; ++a) side += normal[static_cast<size_t>(a)] * (static_cast<double>(v[a]) - 0.8 * static_cast<double>(samples[static_cast<size_t>(a)]));
+    for (int a = 0; a < n; ++a)
+      side += normal[static_cast<size_t>(a)] *
+              (static_cast<double>(v[a]) - 0.8 * static_cast<double>(samples[static_cast<size_t>(a)]));
     bool forbidden = side > 0;
     for (const Ball& b : balls) {
       double d2 = 0;
@@ -73,8 +78,10 @@ inline std::vector<int64_t> shape_for_rank(int rank) {
 inline std::vector<NamedMask> all_test_masks() {
   std::vector<NamedMask> out;
   for (int rank = 1; rank <= 8; ++rank) {
-    out.push_back({"smooth rank " + std::to_string(rank), smooth_space(shape_for_rank(rank), 7u + static_cast<uint32_t>(rank))});
-    out.push_back({"random rank " + std::to_string(rank), random_space(shape_for_rank(rank), 0.3, 11u + static_cast<uint32_t>(rank))});
+    out.push_back(
+        {"smooth rank " + std::to_string(rank), smooth_space(shape_for_rank(rank), 7u + static_cast<uint32_t>(rank))});
+    out.push_back({"random rank " + std::to_string(rank),
+                   random_space(shape_for_rank(rank), 0.3, 11u + static_cast<uint32_t>(rank))});
   }
   out.push_back({"smooth uneven 23x9x14", smooth_space({23, 9, 14}, 5)});
   out.push_back({"sparse random 5-D", random_space({7, 5, 6, 4, 5}, 0.02, 3)});

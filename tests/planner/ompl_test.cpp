@@ -31,7 +31,8 @@ SampledSpace walled_space() {
       const bool opening = j >= 14 && j <= 16 && k >= 2 && k <= 4;
       s.forbidden[static_cast<size_t>(s.grid.flat_index(Coord{9, j, k}))] = opening ? 0 : 1;
     }
-  for (const auto& q : {kStart, kGoal}) s.forbidden[static_cast<size_t>(s.grid.flat_index(s.grid.nearest_voxel(q).value()))] = 0;
+  for (const auto& q : {kStart, kGoal})
+    s.forbidden[static_cast<size_t>(s.grid.flat_index(s.grid.nearest_voxel(q).value()))] = 0;
   return s;
 }
 
@@ -127,7 +128,7 @@ TEST(OmplAdapter, BadInput) {
   const SampledSpace s = walled_space();
   const InMemorySpace view(s);
   const std::vector<double> free_q{-80, -80, 80};
-  const std::vector<double> wall{0, -80, 80};     // joint 1 = 0 is the wall
+  const std::vector<double> wall{0, -80, 80};  // joint 1 = 0 is the wall
   const std::vector<double> outside{-80, -100, 80};
   const std::vector<double> short_q{-80, -80};
   OmplOptions options;

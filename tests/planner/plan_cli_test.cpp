@@ -66,7 +66,8 @@ TEST(PlanCli, RoadmapCompareWithItselfIsIdentical) {
   // The library, run directly, gives the same cost.
   const InMemorySpace view(s);
   const SpaceView* views[] = {&view};
-  const RoadmapPlan plan = plan_roadmap(view, Coord{0, 0, 0}, Coord{6, 6, 6}, draw_anchors(views, 10, 3).value()).value();
+  const RoadmapPlan plan =
+      plan_roadmap(view, Coord{0, 0, 0}, Coord{6, 6, 6}, draw_anchors(views, 10, 3).value()).value();
   EXPECT_DOUBLE_EQ(j["cost"].get<double>(), plan.path.cost);
   EXPECT_EQ(j["path"].size(), plan.path.voxels.size());
 }
@@ -75,8 +76,8 @@ TEST(PlanCli, OmplPlannerRuns) {
   const testing::TempDir dir;
   const SampledSpace s = small_space(false);
   ASSERT_TRUE(write_raw(dir.file("s.h5"), s).is_ok());
-  const auto run = run_tool({"plan", dir.file("s.h5"), "--planner", "rrt-connect", "--from", "-90,-112.5,-135",
-                             "--to", "90,112.5,135", "--json", "--time", "0.5"});
+  const auto run = run_tool({"plan", dir.file("s.h5"), "--planner", "rrt-connect", "--from", "-90,-112.5,-135", "--to",
+                             "90,112.5,135", "--json", "--time", "0.5"});
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const auto j = nlohmann::json::parse(run.out);
   EXPECT_EQ(j["path"].front().get<std::vector<double>>(), (std::vector<double>{-90, -112.5, -135}));

@@ -90,8 +90,7 @@ TEST(DrawAnchors, FreeInEveryViewAndTooFewIsAnError) {
   std::vector<Coord> sorted = all;
   std::sort(sorted.begin(), sorted.end());
   EXPECT_EQ(std::unique(sorted.begin(), sorted.end()), sorted.end());
-  EXPECT_EQ(draw_anchors(views, static_cast<int>(free_in_both) + 1, 3).status().code(),
-            StatusCode::kInvalidArgument);
+  EXPECT_EQ(draw_anchors(views, static_cast<int>(free_in_both) + 1, 3).status().code(), StatusCode::kInvalidArgument);
 }
 
 TEST(Roadmap, DijkstraMatchesBruteForceAndPathsAreFree) {

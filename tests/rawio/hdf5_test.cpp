@@ -91,8 +91,8 @@ TEST(RawHdf5, WholeRoundTripIsExact) {
 
 TEST(RawHdf5, StreamedBoxesMatchTheWhole) {
   TempDir dir;
-  const SampledSpace s = closed_form_space({{-90, 90, 5}, {-90, 90, 4}, {-90, 90, 3}, {-90, 90, 3}, {-90, 90, 2},
-                                            {-90, 90, 3}, {-90, 90, 2}});
+  const SampledSpace s = closed_form_space(
+      {{-90, 90, 5}, {-90, 90, 4}, {-90, 90, 3}, {-90, 90, 3}, {-90, 90, 2}, {-90, 90, 3}, {-90, 90, 2}});
   const BlockTiling tiling = BlockTiling::make(s.grid, std::vector<int64_t>{2}).value();
   const std::string path = dir.file("seven.h5");
   {
@@ -166,8 +166,8 @@ TEST(RawHdf5, BadInputs) {
   expect_invalid(dir.file("nofield.h5"), "no dataset /field");
 
   const std::vector<uint8_t> m6(6, 0);
-  write_h5(dir.file("shape.h5"), {{"field", H5T_NATIVE_FLOAT, {2, 3}, f6.data()},
-                                  {"forbidden", H5T_NATIVE_UINT8, {3, 2}, m6.data()}});
+  write_h5(dir.file("shape.h5"),
+           {{"field", H5T_NATIVE_FLOAT, {2, 3}, f6.data()}, {"forbidden", H5T_NATIVE_UINT8, {3, 2}, m6.data()}});
   expect_invalid(dir.file("shape.h5"), "/forbidden has shape [3, 2], /field [2, 3]");
 
   const std::vector<int32_t> i6(6, 1);
@@ -194,19 +194,19 @@ TEST(RawHdf5, BadInputs) {
                                  {"forbidden", H5T_NATIVE_UINT8, {2, 3}, mask.data()}});
   expect_invalid(dir.file("inf2.h5"), "infinite at voxel [1, 2]");
   mask[5] = 2;
-  write_h5(dir.file("mask2.h5"), {{"field", H5T_NATIVE_FLOAT, {2, 3}, f6.data()},
-                                  {"forbidden", H5T_NATIVE_UINT8, {2, 3}, mask.data()}});
+  write_h5(dir.file("mask2.h5"),
+           {{"field", H5T_NATIVE_FLOAT, {2, 3}, f6.data()}, {"forbidden", H5T_NATIVE_UINT8, {2, 3}, mask.data()}});
   expect_invalid(dir.file("mask2.h5"), "mask value 2");
   // HDF5 would clip -1 to 0 (free) and 300 to 255 on the way to uint8: both are refused.
   for (const int16_t bad : {int16_t{-1}, int16_t{300}}) {
     const std::vector<int16_t> wide{0, 1, 0, bad, 1, 0};
-    write_h5(dir.file("wide.h5"), {{"field", H5T_NATIVE_FLOAT, {2, 3}, f6.data()},
-                                   {"forbidden", H5T_NATIVE_INT16, {2, 3}, wide.data()}});
+    write_h5(dir.file("wide.h5"),
+             {{"field", H5T_NATIVE_FLOAT, {2, 3}, f6.data()}, {"forbidden", H5T_NATIVE_INT16, {2, 3}, wide.data()}});
     expect_invalid(dir.file("wide.h5"), "/forbidden holds a value outside 0..255");
   }
   const std::vector<int16_t> wide_ok{0, 1, 0, 1, 1, 0};
-  write_h5(dir.file("wide_ok.h5"), {{"field", H5T_NATIVE_FLOAT, {2, 3}, f6.data()},
-                                    {"forbidden", H5T_NATIVE_INT16, {2, 3}, wide_ok.data()}});
+  write_h5(dir.file("wide_ok.h5"),
+           {{"field", H5T_NATIVE_FLOAT, {2, 3}, f6.data()}, {"forbidden", H5T_NATIVE_INT16, {2, 3}, wide_ok.data()}});
   const auto wide_space = read_raw(dir.file("wide_ok.h5"));
   ASSERT_TRUE(wide_space.is_ok()) << wide_space.status().to_string();
   EXPECT_EQ(wide_space->forbidden, (std::vector<uint8_t>{0, 1, 0, 1, 1, 0}));

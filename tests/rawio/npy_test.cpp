@@ -17,7 +17,8 @@ std::vector<uint8_t> npy_bytes(const std::string& dict, const std::vector<uint8_
   std::string h = dict;
   while ((10 + h.size() + 1) % 64 != 0) h += ' ';
   h += '\n';
-  const std::string prefix{'\x93', 'N', 'U', 'M', 'P', 'Y', 1, 0, static_cast<char>(h.size()), static_cast<char>(h.size() >> 8)};
+  const std::string prefix{
+      '\x93', 'N', 'U', 'M', 'P', 'Y', 1, 0, static_cast<char>(h.size()), static_cast<char>(h.size() >> 8)};
   const std::string head = prefix + h;
   std::vector<uint8_t> out(head.begin(), head.end());
   out.insert(out.end(), data.begin(), data.end());
@@ -65,16 +66,16 @@ TEST(Npy, RoundTripWithSidecars) {
 
 TEST(Npy, NumpyFilesWithoutSidecars) {
   TempDir dir;
-  testing::write_file_bytes(dir.file("f.npy"),
-                            npy_bytes("{'descr': '<f4', 'fortran_order': False, 'shape': (3,), }", f32_bytes({1, NAN, 3})));
+  testing::write_file_bytes(dir.file("f.npy"), npy_bytes("{'descr': '<f4', 'fortran_order': False, 'shape': (3,), }",
+                                                         f32_bytes({1, NAN, 3})));
   testing::write_file_bytes(dir.file("f.mask.npy"),
                             npy_bytes("{'descr': '|b1', 'fortran_order': False, 'shape': (3,), }", {0, 1, 0}));
   const SampledSpace s = read_npy(dir.file("f.npy")).value();
   EXPECT_EQ(s.forbidden, (std::vector<uint8_t>{0, 1, 0}));  // NaN at the forbidden voxel: fine
   EXPECT_EQ(s.field[2], 3.0f);
   EXPECT_EQ(s.grid.axis(0), (Axis{-90, 90, 3}));
-  testing::write_file_bytes(dir.file("g.npy"),
-                            npy_bytes("{'descr': '<f4', 'fortran_order': False, 'shape': (2, 1), }", f32_bytes({1, 2})));
+  testing::write_file_bytes(
+      dir.file("g.npy"), npy_bytes("{'descr': '<f4', 'fortran_order': False, 'shape': (2, 1), }", f32_bytes({1, 2})));
   EXPECT_EQ(read_npy(dir.file("g.npy")).value().forbidden, (std::vector<uint8_t>{0, 0}));  // no mask: all free
 }
 
@@ -88,7 +89,8 @@ TEST(Npy, BadInputs) {
   EXPECT_EQ(read_npy(dir.file("absent.npy")).status().code(), StatusCode::kNotFound);
   std::filesystem::create_directories(dir.file("d.npy"));
   expect_invalid(dir.file("d.npy"), "is a directory");
-  expect_invalid(f("f8.npy", "{'descr': '<f8', 'fortran_order': False, 'shape': (3,), }", std::vector<uint8_t>(24)), "float32");
+  expect_invalid(f("f8.npy", "{'descr': '<f8', 'fortran_order': False, 'shape': (3,), }", std::vector<uint8_t>(24)),
+                 "float32");
   expect_invalid(f("fo.npy", "{'descr': '<f4', 'fortran_order': True, 'shape': (3,), }", three), "Fortran");
   expect_invalid(f("short.npy", "{'descr': '<f4', 'fortran_order': False, 'shape': (4,), }", three), "data bytes");
   expect_invalid(f("r9.npy", "{'descr': '<f4', 'fortran_order': False, 'shape': (1, 1, 1, 1, 1, 1, 1, 1, 3), }", three),

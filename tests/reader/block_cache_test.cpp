@@ -68,7 +68,10 @@ TEST(BlockCache, OneSlotServesEveryBlockInTurn) {
   BlockCache::Pin pin;
   for (int round = 0; round < 3; ++round) {
     for (int64_t b = 0; b < 6; ++b) {
-      ASSERT_TRUE(cache.pin(b, [b](std::span<uint8_t> s) { return fill(b, s, 8); }, &pin).is_ok());
+      ASSERT_TRUE(cache
+                      .pin(
+                          b, [b](std::span<uint8_t> s) { return fill(b, s, 8); }, &pin)
+                      .is_ok());
       EXPECT_TRUE(holds_block(pin, b, 8));
     }
   }
@@ -114,7 +117,10 @@ TEST(BlockCache, EvictsAsTheClockPolicyDoes) {
     BlockCache cache(20, 64, slots);
     BlockCache::Pin pin;
     for (int64_t b : uses) {
-      ASSERT_TRUE(cache.pin(b, [b](std::span<uint8_t> s) { return fill(b, s, 8); }, &pin).is_ok());
+      ASSERT_TRUE(cache
+                      .pin(
+                          b, [b](std::span<uint8_t> s) { return fill(b, s, 8); }, &pin)
+                      .is_ok());
       ASSERT_TRUE(holds_block(pin, b, 8));
     }
     EXPECT_EQ(cache.stats().loads, static_cast<uint64_t>(clock_model_loads(uses, slots))) << slots << " slots";
@@ -124,13 +130,23 @@ TEST(BlockCache, EvictsAsTheClockPolicyDoes) {
 TEST(BlockCache, AFailedLoadGivesBackTheSlotAndIsRetried) {
   BlockCache cache(4, 64, 1);
   BlockCache::Pin pin;
-  Status st = cache.pin(2, [](std::span<uint8_t>) { return Status::corruption("field block 2: checksum"); }, &pin);
+  Status st = cache.pin(
+      2, [](std::span<uint8_t>) { return Status::corruption("field block 2: checksum"); }, &pin);
   EXPECT_EQ(st.code(), StatusCode::kCorruption);
   EXPECT_FALSE(pin.holds(&cache, 2));
-  ASSERT_TRUE(cache.pin(1, [](std::span<uint8_t> s) { return fill(1, s, 8); }, &pin).is_ok());
+  ASSERT_TRUE(cache
+                  .pin(
+                      1, [](std::span<uint8_t> s) { return fill(1, s, 8); }, &pin)
+                  .is_ok());
   EXPECT_TRUE(holds_block(pin, 1, 8));
   int tries = 0;
-  st = cache.pin(2, [&](std::span<uint8_t> s) { ++tries; return fill(2, s, 8); }, &pin);
+  st = cache.pin(
+      2,
+      [&](std::span<uint8_t> s) {
+        ++tries;
+        return fill(2, s, 8);
+      },
+      &pin);
   ASSERT_TRUE(st.is_ok());
   EXPECT_EQ(tries, 1);
   EXPECT_TRUE(holds_block(pin, 2, 8));
@@ -153,10 +169,13 @@ TEST(BlockCache, EightThreadsSeeOnlyTheirOwnBlocks) {
         BlockCache::Pin pin;
         for (int i = 0; i < 4000; ++i) {
           const int64_t b = pick(rng);
-          Status st = cache.pin(b, [&, b](std::span<uint8_t> s) {
-            loads.fetch_add(1, std::memory_order_relaxed);
-            return fill(b, s, kWords);
-          }, &pin);
+          Status st = cache.pin(
+              b,
+              [&, b](std::span<uint8_t> s) {
+                loads.fetch_add(1, std::memory_order_relaxed);
+                return fill(b, s, kWords);
+              },
+              &pin);
           if (!st.is_ok() || !holds_block(pin, b, kWords)) ++wrong[t];
         }
       });
@@ -203,7 +222,10 @@ TEST(BlockCache, ReloadRewritesABlockInPlaceOnlyWhenPinnedAlone) {
   EXPECT_EQ(pin.add_asked(1), 1u);
   EXPECT_EQ(cache.stats().loads, 2u);
   // A failed reload drops the block: the next pin loads it again.
-  ASSERT_FALSE(cache.reload(&pin, [](std::span<uint8_t>) { return Status::corruption("bad"); }, &reloaded).is_ok());
+  ASSERT_FALSE(cache
+                   .reload(
+                       &pin, [](std::span<uint8_t>) { return Status::corruption("bad"); }, &reloaded)
+                   .is_ok());
   EXPECT_FALSE(pin.holds(&cache, 1));
   ASSERT_TRUE(cache.pin(1, tagged(4, 0x44), &pin).is_ok());
   EXPECT_EQ(pin.tag(), 4);

@@ -155,7 +155,8 @@ TEST(ReaderOnDct, CostRuleDecodesABlockOnceItHasBeenAskedEnough) {
   const uint64_t terms = (voxels + asks - 1) / asks;  // the least T with T x asks >= voxels
   EXPECT_GE(terms * asks, voxels);
   EXPECT_LT(terms * (asks - 1), voxels) << "decoded no later than the rule says";
-  EXPECT_TRUE(same_bits(v, f.full.field[static_cast<size_t>(f.full.grid.flat_index(block.lo))])) << "decoded: bit for bit";
+  EXPECT_TRUE(same_bits(v, f.full.field[static_cast<size_t>(f.full.grid.flat_index(block.lo))]))
+      << "decoded: bit for bit";
   // A region over a whole block asks every voxel: decoded straight away (no sparse load; the
   // mask's blocks are decoded too), bit for bit.
   Region region;
@@ -224,7 +225,9 @@ TEST(ReaderOnDct, EightThreadsOnSparseAndDecodedBlocksAnswerAsTheFullDecode) {
         const Coord v = g.voxel_of(flat);
         float value = 0;
         bool free = false;
-        if (!r->value_at(v, &value).is_ok() || std::abs(value - f.full.field[static_cast<size_t>(flat)]) > tolerance_at(f, *r, v)) ++wrong[t];
+        if (!r->value_at(v, &value).is_ok() ||
+            std::abs(value - f.full.field[static_cast<size_t>(flat)]) > tolerance_at(f, *r, v))
+          ++wrong[t];
         if (!r->is_free_at(v, &free).is_ok() || free != (f.full.forbidden[static_cast<size_t>(flat)] == 0)) ++wrong[t];
         if (i % 50 == 0) {
           std::vector<double> q(static_cast<size_t>(g.rank()));

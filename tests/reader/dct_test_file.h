@@ -52,11 +52,14 @@ inline std::vector<uint8_t> pack_dct(const SampledSpace& s, std::vector<int64_t>
   m.grid = s.grid;
   m.info = s.info;
   m.forbidden_fraction = s.forbidden_fraction();
-  const auto edges_of = [](const BlockTiling& t) { return std::vector<int64_t>(t.edge().begin(), t.edge().begin() + t.rank()); };
-  m.section(Section::kField) = {kDctCodecName, codec_id_of(Section::kField, kDctCodecName).value(), edges_of(field.tiling),
-                                field.params.to_json()};
+  const auto edges_of = [](const BlockTiling& t) {
+    return std::vector<int64_t>(t.edge().begin(), t.edge().begin() + t.rank());
+  };
+  m.section(Section::kField) = {kDctCodecName, codec_id_of(Section::kField, kDctCodecName).value(),
+                                edges_of(field.tiling), field.params.to_json()};
   const std::string mask_codec(mask_codec_name(mask.scheme));
-  m.section(Section::kMask) = {mask_codec, codec_id_of(Section::kMask, mask_codec).value(), edges_of(mask.tiling), mask.metadata};
+  m.section(Section::kMask) = {mask_codec, codec_id_of(Section::kMask, mask_codec).value(), edges_of(mask.tiling),
+                               mask.metadata};
   if (!writer->commit(m).is_ok()) return {};
   return bytes;
 }
@@ -91,7 +94,8 @@ inline double sparse_tolerance(const std::vector<uint8_t>& bytes, int64_t block)
                             std::span<uint8_t>(reinterpret_cast<uint8_t*>(form.data()), form.size() * 8));
   int64_t passes = 2;
   for (int a = 0; a < t.rank(); ++a) passes += shape[a];
-  return static_cast<double>(passes) * std::ldexp(1.0, -24) * detail::sparse_form_header(reinterpret_cast<const uint8_t*>(form.data())).abs_sum;
+  return static_cast<double>(passes) * std::ldexp(1.0, -24) *
+         detail::sparse_form_header(reinterpret_cast<const uint8_t*>(form.data())).abs_sum;
 }
 
 }  // namespace cspz::test

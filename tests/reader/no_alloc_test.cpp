@@ -4,8 +4,8 @@
 #include <cstring>
 #include <random>
 
-#include "alloc_counter.h"
 #include "../robot/test_scale.h"
+#include "alloc_counter.h"
 #include "cspz/reader.h"
 #include "dct_test_file.h"
 #include "reader/block_cache.h"
@@ -25,10 +25,13 @@ TEST(NoAllocation, AMillionCachePinsWithMissesAndEvictions) {
   const uint64_t before = g_allocations.load();
   for (int i = 0; i < 1000000; ++i) {
     const int64_t b = pick(rng);
-    Status st = cache.pin(b, [b](std::span<uint8_t> s) {
-      std::memset(s.data(), static_cast<int>(b), s.size());
-      return Status::ok();
-    }, &pin);
+    Status st = cache.pin(
+        b,
+        [b](std::span<uint8_t> s) {
+          std::memset(s.data(), static_cast<int>(b), s.size());
+          return Status::ok();
+        },
+        &pin);
     if (!st.is_ok()) break;
     sum += pin.data()[17];
   }
@@ -67,10 +70,18 @@ uint64_t allocations_of_the_queries(const Reader& reader, const Grid& grid) {
     float v = 0;
     bool free = false;
     switch (i % 16 == 15 ? 3 : i % 3) {
-      case 0: failures += !r->value(q, Interpolation::kNearest, &v).is_ok(); break;
-      case 1: failures += !r->value(q, Interpolation::kLinear, &v).is_ok(); break;
-      case 2: failures += !r->is_free(q, &free).is_ok(); break;
-      default: failures += !r->neighbourhood(q, 1, &region).is_ok() || region.field.size() > 81; break;
+      case 0:
+        failures += !r->value(q, Interpolation::kNearest, &v).is_ok();
+        break;
+      case 1:
+        failures += !r->value(q, Interpolation::kLinear, &v).is_ok();
+        break;
+      case 2:
+        failures += !r->is_free(q, &free).is_ok();
+        break;
+      default:
+        failures += !r->neighbourhood(q, 1, &region).is_ok() || region.field.size() > 81;
+        break;
     }
     sum += v + free;
   }
@@ -103,8 +114,10 @@ TEST(NoAllocation, AMillionReaderQueriesOnADctFieldAndALosslessMask) {
   EXPECT_EQ(allocations_of_the_queries(*r, space.grid), 0u);
   const ReaderStats stats = r->stats();
   EXPECT_GT(stats.evictions, static_cast<uint64_t>(kQueries / 1000));
-  EXPECT_GT(stats.blocks_sparse, static_cast<uint64_t>(kQueries / 1000));   // field blocks loaded sparse, again and again
-  EXPECT_GT(stats.blocks_decoded, static_cast<uint64_t>(kQueries / 1000));  // field blocks decoded in place, mixed mask blocks
+  EXPECT_GT(stats.blocks_sparse,
+            static_cast<uint64_t>(kQueries / 1000));  // field blocks loaded sparse, again and again
+  EXPECT_GT(stats.blocks_decoded,
+            static_cast<uint64_t>(kQueries / 1000));  // field blocks decoded in place, mixed mask blocks
 }
 
 }  // namespace

@@ -26,8 +26,8 @@ class QueryCli : public ::testing::Test {
     bytes_ = test::pack(space_, {3, 2, 4}, {2, 5, 3});
     dir_ = std::make_unique<testing::TempDir>();
     path_ = dir_->file("query_cli.cspz");
-    std::ofstream(path_, std::ios::binary).write(reinterpret_cast<const char*>(bytes_.data()),
-                                                 static_cast<std::streamsize>(bytes_.size()));
+    std::ofstream(path_, std::ios::binary)
+        .write(reinterpret_cast<const char*>(bytes_.data()), static_cast<std::streamsize>(bytes_.size()));
   }
   std::unique_ptr<testing::TempDir> dir_;  // made in SetUp, once the test is known
   SampledSpace space_;
@@ -40,7 +40,8 @@ TEST_F(QueryCli, JsonListsEachConfigurationInOrder) {
   const std::string points = dir_->file("points.txt");
   std::ofstream(points) << "# one configuration a line\n90 60 45\n\n3,2,1  # trailing comment\n";
   for (const char* interp : {"nearest", "linear"}) {
-    const ToolRun r = run("query " + path_ + " --at -90,-60,0 --at=31.5,-7,12 --points " + points + " --json --interp " + interp);
+    const ToolRun r =
+        run("query " + path_ + " --at -90,-60,0 --at=31.5,-7,12 --points " + points + " --json --interp " + interp);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const nlohmann::json list = nlohmann::json::parse(r.out);
     ASSERT_EQ(list.size(), qs.size());
@@ -65,7 +66,8 @@ TEST_F(QueryCli, TextNamesValueFreenessAndVoxel) {
   const ToolRun r = run("query " + path_ + " --at -90,-60,0");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string want_free = space_.forbidden[0] ? "forbidden" : "free";
-  EXPECT_NE(r.out.find("tau1 = " + std::to_string(0) + " N m  " + want_free + "  voxel [0, 0, 0]"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("tau1 = " + std::to_string(0) + " N m  " + want_free + "  voxel [0, 0, 0]"), std::string::npos)
+      << r.out;
 }
 
 TEST_F(QueryCli, BadInputIsAOneLineErrorWithExitTwo) {

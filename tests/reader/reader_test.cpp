@@ -24,7 +24,9 @@ std::vector<Case> cases() {
       {{{-90, 90, 19}}, {4}, {7}},
       {{{-20, 20, 5}, {0, 30, 7}, {-10, 10, 3}}, {2, 3, 2}, {5, 2, 3}},
       {{{-90, 90, 7}, {-45, 45, 6}, {0, 40, 5}, {-30, 60, 9}}, {3, 4, 2, 4}, {2, 6, 5, 3}},
-      {{{-90, 90, 4}, {-90, 90, 3}, {-90, 90, 5}, {-90, 90, 3}, {-90, 90, 4}, {-90, 90, 3}}, {2, 2, 2, 2, 2, 2}, {3, 3, 3, 3, 3, 3}},
+      {{{-90, 90, 4}, {-90, 90, 3}, {-90, 90, 5}, {-90, 90, 3}, {-90, 90, 4}, {-90, 90, 3}},
+       {2, 2, 2, 2, 2, 2},
+       {3, 3, 3, 3, 3, 3}},
   };
 }
 
@@ -248,7 +250,8 @@ TEST(Reader, EightThreadsGiveTheAnswersOfOne) {
   for (size_t t = 0; t < 8; ++t) threads.emplace_back([&, t] { got[t] = answer_all(*shared, qs, t, 8); });
   for (auto& th : threads) th.join();
   for (size_t t = 0; t < 8; ++t) {
-    for (size_t k = 0; k < got[t].size(); ++k) ASSERT_TRUE(got[t][k] == want[t + 8 * k]) << "thread " << t << " query " << k;
+    for (size_t k = 0; k < got[t].size(); ++k)
+      ASSERT_TRUE(got[t][k] == want[t + 8 * k]) << "thread " << t << " query " << k;
   }
   EXPECT_GT(shared->stats().evictions, 0u);
 }
@@ -283,7 +286,8 @@ TEST(Reader, ADamagedBlockFailsTheQueriesThatTouchItOnly) {
       ASSERT_TRUE(other.is_ok()) << other.to_string();
       if (tiling.block_of_voxel(v) == bad) {
         ASSERT_EQ(touched.code(), StatusCode::kCorruption);
-        ASSERT_NE(touched.message().find(std::string(section_name(s)) + " block 5"), std::string::npos) << touched.message();
+        ASSERT_NE(touched.message().find(std::string(section_name(s)) + " block 5"), std::string::npos)
+            << touched.message();
         ASSERT_NE(touched.message().find("damaged.cspz"), std::string::npos) << touched.message();
         ++failures;
       } else {

@@ -5,10 +5,10 @@
 #include <cstdint>
 #include <vector>
 
-#include "cspz/raw_pack.h"
 #include "cspz/container.h"
 #include "cspz/field.h"
 #include "cspz/file.h"
+#include "cspz/raw_pack.h"
 
 namespace cspz::test {
 
@@ -20,7 +20,8 @@ inline SampledSpace irregular_space(std::vector<Axis> axes) {
   s.field.resize(static_cast<size_t>(s.grid.size()));
   s.forbidden.resize(static_cast<size_t>(s.grid.size()));
   for (int64_t i = 0; i < s.grid.size(); ++i) {
-    s.field[static_cast<size_t>(i)] = static_cast<float>(std::sin(0.37 * static_cast<double>(i)) * 3.0 + 0.001 * static_cast<double>(i));
+    s.field[static_cast<size_t>(i)] =
+        static_cast<float>(std::sin(0.37 * static_cast<double>(i)) * 3.0 + 0.001 * static_cast<double>(i));
     const uint64_t h = (static_cast<uint64_t>(i) + 1) * 0x9E3779B97F4A7C15ull;
     s.forbidden[static_cast<size_t>(i)] = (h >> 60) < 5 ? 1 : 0;
   }
@@ -28,7 +29,8 @@ inline SampledSpace irregular_space(std::vector<Axis> axes) {
 }
 
 // The space written with the raw codecs and the given block edges.
-inline std::vector<uint8_t> pack(const SampledSpace& s, std::vector<int64_t> field_edge, std::vector<int64_t> mask_edge) {
+inline std::vector<uint8_t> pack(const SampledSpace& s, std::vector<int64_t> field_edge,
+                                 std::vector<int64_t> mask_edge) {
   std::vector<uint8_t> bytes;
   auto w = ContainerWriter::create(std::make_unique<MemoryAppendFile>(&bytes)).value();
   RawPackInput in;

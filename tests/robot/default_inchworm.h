@@ -25,6 +25,8 @@ inline UrdfRobotSpec urdf_inchworm_spec(int links) {
   return spec;
 }
 
-inline std::unique_ptr<RobotModel> urdf_inchworm(int links) { return make_urdf_robot(urdf_inchworm_spec(links)).value(); }
+inline std::unique_ptr<RobotModel> urdf_inchworm(int links) {
+  return make_urdf_robot(urdf_inchworm_spec(links)).value();
+}
 
 }  // namespace cspz::testing

@@ -1,6 +1,6 @@
 // The inchworm's torques against closed forms written out by hand for 1, 2 and 3 links.
-#include <nlohmann/json.hpp>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>

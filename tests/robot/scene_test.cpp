@@ -42,8 +42,7 @@ TEST(Scene, BadDocumentsNameTheProblem) {
     const auto s = Scene::from_json(text);
     EXPECT_EQ(s.status().code(), StatusCode::kInvalidArgument) << text;
   }
-  EXPECT_NE(Scene::from_json(R"({"truss": 0})").status().message().find("truss"),
-            std::string::npos);
+  EXPECT_NE(Scene::from_json(R"({"truss": 0})").status().message().find("truss"), std::string::npos);
 }
 
 TEST(Scene, FilesUnreadableOrMalformed) {

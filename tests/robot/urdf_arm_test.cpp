@@ -1,8 +1,8 @@
 // A hand-written 3-joint URDF with offsets, tilted axes, a fixed joint and off-axis centres of
 // mass, against a direct sum of moments (Eigen forward kinematics, no KDL), and its sphere
 // collisions against centre distances. Then URDFs that must be rejected.
-#include <nlohmann/json.hpp>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <Eigen/Geometry>
 #include <cmath>
@@ -82,7 +82,8 @@ struct Expected {
 Expected by_hand(const std::vector<double>& q_deg) {
   const double g = 9.81;
   auto rad = [](double d) { return d * std::numbers::pi / 180; };
-  const Vector3d a1 = Vector3d(0, 0, 1), a2 = Vector3d(0.2, 1, 0.1).normalized(), a3 = Vector3d(1, 0.5, -0.3).normalized();
+  const Vector3d a1 = Vector3d(0, 0, 1), a2 = Vector3d(0.2, 1, 0.1).normalized(),
+                 a3 = Vector3d(1, 0.5, -0.3).normalized();
   const Affine3d j1 = origin({0.05, 0, 0.2}, {0, 0, 0});
   const Affine3d l1 = j1 * AngleAxisd(rad(q_deg[0]), a1);
   const Affine3d j2 = l1 * origin({0, 0.02, 0.25}, {0.3, -0.2, 0.5});

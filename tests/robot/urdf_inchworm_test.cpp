@@ -1,7 +1,7 @@
 // Two independent implementations checking each other: the built-in inchworm against its URDF
 // sampled through urdfdom, KDL and FCL.
-#include <nlohmann/json.hpp>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "cspz/robot.h"
-#include "default_inchworm.h"
 #include "cspz/sampler.h"
+#include "default_inchworm.h"
 #include "test_scale.h"
 
 namespace cspz {
@@ -62,7 +62,8 @@ double clearance(const InchwormParams& p, const std::vector<double>& q) {
     for (int e = 0; e < 4; ++e) box_d = std::min(box_d, segment_distance(a, b, corners[e], corners[(e + 1) % 4]));
     c = std::min(c, std::abs(box_d - p.radius));
     for (int j = 0; j + 1 < k; ++j) {
-      c = std::min(c, std::abs(segment_distance(a, b, {pts[j].x, pts[j].y}, {pts[j + 1].x, pts[j + 1].y}) - 2 * p.radius));
+      c = std::min(c,
+                   std::abs(segment_distance(a, b, {pts[j].x, pts[j].y}, {pts[j + 1].x, pts[j + 1].y}) - 2 * p.radius));
     }
   }
   return c;

@@ -25,7 +25,8 @@ bool exists(const std::string& path) { return std::ifstream(path).good(); }
 TEST(SampleCli, InchwormFileMatchesTheLibrary) {
   const testing::TempDir dir;
   const std::string out = dir.file("inchworm4.h5");
-  const ToolRun r = run_tool(split_words("sample --robot inchworm --dof 4 --samples 7 --field max-torque --threads 2 -o " + out));
+  const ToolRun r =
+      run_tool(split_words("sample --robot inchworm --dof 4 --samples 7 --field max-torque --threads 2 -o " + out));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto file = read_raw(out);
   ASSERT_TRUE(file.is_ok()) << file.status().to_string();
@@ -85,7 +86,8 @@ TEST(SampleCli, BadInputExitsTwoAndWritesNothing) {
     std::ofstream(path) << t;
     return path;
   };
-  const std::string prismatic = variant("prismatic.urdf", "name=\"joint_2\" type=\"revolute\"", "name=\"joint_2\" type=\"prismatic\"");
+  const std::string prismatic =
+      variant("prismatic.urdf", "name=\"joint_2\" type=\"revolute\"", "name=\"joint_2\" type=\"prismatic\"");
   const std::string mesh = variant("mesh.urdf", "<sphere radius=\"0.015\"/>", "<mesh filename=\"link.stl\"/>");
   const std::string bad_scene = dir.file("bad_scene.json");
   std::ofstream(bad_scene) << R"({"boxes": [{"x": [0, 1]}]})";

@@ -189,7 +189,8 @@ TEST(Sampler, ProgressAndMismatchedInputs) {
   EXPECT_EQ(done.back(), grid.size());
 
   const Grid wrong_rank = Grid::make(testing::default_inchworm(4)->default_axes(5)).value();
-  EXPECT_EQ(sample_space(*model, wrong_rank, sampling_tiling(wrong_rank), o, discard).code(), StatusCode::kInvalidArgument);
+  EXPECT_EQ(sample_space(*model, wrong_rank, sampling_tiling(wrong_rank), o, discard).code(),
+            StatusCode::kInvalidArgument);
   const Grid other = Grid::make(model->default_axes(6)).value();
   EXPECT_EQ(sample_space(*model, grid, sampling_tiling(other), o, discard).code(), StatusCode::kInvalidArgument);
 }

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <ctime>
 #include <cstring>
+#include <ctime>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -97,7 +97,8 @@ std::vector<double> angles_in(const Grid& grid, const Coord& voxel, std::mt19937
 
 Coord random_voxel_in(const IndexBox& box, int rank, std::mt19937_64& rng) {
   Coord v{};
-  for (int a = 0; a < rank; ++a) v[a] = box.lo[a] + static_cast<int64_t>(rng() % static_cast<uint64_t>(box.hi[a] - box.lo[a]));
+  for (int a = 0; a < rank; ++a)
+    v[a] = box.lo[a] + static_cast<int64_t>(rng() % static_cast<uint64_t>(box.hi[a] - box.lo[a]));
   return v;
 }
 
@@ -118,12 +119,14 @@ Status bench_query(const BenchQueryArgs& args, nlohmann::ordered_json* out) {
   std::shuffle(blocks.begin(), blocks.end(), rng);
   const size_t cold_n = std::min<size_t>(1000, blocks.size());
   std::vector<std::vector<double>> cold_q;
-  for (size_t i = 0; i < cold_n; ++i) cold_q.push_back(angles_in(grid, random_voxel_in(tiling.block_box(blocks[i]), rank, rng), rng));
+  for (size_t i = 0; i < cold_n; ++i)
+    cold_q.push_back(angles_in(grid, random_voxel_in(tiling.block_box(blocks[i]), rank, rng), rng));
   // Warm: a working set of 90% of the blocks the field's share of the cache holds (the budget is
   // split in proportion to the decoded block sizes of the field and the mask).
   const auto field_block_bytes = static_cast<double>(tiling.max_block_voxels() * 4);
   const auto mask_block_bytes = static_cast<double>(probe->tiling(Section::kMask).max_block_voxels());
-  const auto budget = static_cast<double>(std::max(args.cache_bytes, static_cast<size_t>(field_block_bytes + mask_block_bytes)));
+  const auto budget =
+      static_cast<double>(std::max(args.cache_bytes, static_cast<size_t>(field_block_bytes + mask_block_bytes)));
   const auto field_slots = static_cast<size_t>(0.9 * budget / (field_block_bytes + mask_block_bytes));
   const size_t working = std::clamp<size_t>(field_slots, 1, blocks.size());
   std::vector<std::vector<double>> warm_q;
@@ -134,7 +137,8 @@ Status bench_query(const BenchQueryArgs& args, nlohmann::ordered_json* out) {
   // Neighbourhoods at random centres anywhere in the grid.
   constexpr int kCentres = 200;
   std::vector<std::vector<double>> centres;
-  for (int i = 0; i < 2 * kCentres; ++i) centres.push_back(angles_in(grid, random_voxel_in(grid.whole(), rank, rng), rng));
+  for (int i = 0; i < 2 * kCentres; ++i)
+    centres.push_back(angles_in(grid, random_voxel_in(grid.whole(), rank, rng), rng));
   std::vector<float> reader_values(warm_q.size()), array_values(warm_q.size());
   Region region;
   float value = 0;
@@ -153,7 +157,8 @@ Status bench_query(const BenchQueryArgs& args, nlohmann::ordered_json* out) {
   for (const auto& q : warm_q) CSPZ_RETURN_IF_ERROR(reader->value(q, Interpolation::kNearest, &value));
   const ReaderStats before_warm = reader->stats();
   watch = Stopwatch();
-  for (size_t i = 0; i < warm_q.size(); ++i) CSPZ_RETURN_IF_ERROR(reader->value(warm_q[i], Interpolation::kNearest, &reader_values[i]));
+  for (size_t i = 0; i < warm_q.size(); ++i)
+    CSPZ_RETURN_IF_ERROR(reader->value(warm_q[i], Interpolation::kNearest, &reader_values[i]));
   const Timing warm = stop(watch);
   const uint64_t warm_loads = reader->stats().blocks_decoded - before_warm.blocks_decoded;
 
@@ -234,8 +239,11 @@ Status bench_query(const BenchQueryArgs& args, nlohmann::ordered_json* out) {
   o["reader_rss_anon_bytes"] = rss.anon - before_open.anon;
   o["reader_rss_file_bytes"] = rss.file - before_open.file;
   o["rss_file_bytes"] = rss.file;
-  o["stats"] = {{"blocks_decoded", stats.blocks_decoded}, {"blocks_sparse", stats.blocks_sparse}, {"cache_hits", stats.cache_hits},
-                {"evictions", stats.evictions}, {"bytes_read", stats.bytes_read}};
+  o["stats"] = {{"blocks_decoded", stats.blocks_decoded},
+                {"blocks_sparse", stats.blocks_sparse},
+                {"cache_hits", stats.cache_hits},
+                {"evictions", stats.evictions},
+                {"bytes_read", stats.bytes_read}};
   o["checksum"] = sink;  // keeps the timed loops from being optimised away
   // Float rounding is far below this; a difference beyond it is a wrong answer.
   if (max_difference > 1e-5 * max_abs_value) {
@@ -244,28 +252,29 @@ Status bench_query(const BenchQueryArgs& args, nlohmann::ordered_json* out) {
   return Status::ok();
 }
 
-CommandRegistration registration{"bench", 90, [](CLI::App& root, int& exit_code) {
-  auto* bench = root.add_subcommand("bench", "Benchmarks against a peer in the same run, printed as JSON");
-  bench->require_subcommand(1);
-  auto args = std::make_shared<BenchQueryArgs>();
-  auto* query = bench->add_subcommand("query", "The region-of-interest reader against a plain array in memory");
-  query->footer(kBenchQueryFooter);
-  query->add_option("MAP", args->input, "the .cspz file")->required();
-  query->add_option("--queries", args->queries, "warm queries to time")->capture_default_str();
-  query->add_option("--cache-bytes", args->cache_bytes, "the reader's cache budget")->capture_default_str();
-  query->add_option("--seed", args->seed, "seed of the random queries")->capture_default_str();
-  query->callback([args, &exit_code] {
-    nlohmann::ordered_json out;
-    const Status st = bench_query(*args, &out);
-    if (!st.is_ok()) {
-      print_error("bench query", st.to_string());
-      exit_code = exit_code_for(st);
-      return;
-    }
-    std::cout << out.dump(2) << "\n";
-    exit_code = 0;
-  });
-}};
+CommandRegistration registration{
+    "bench", 90, [](CLI::App& root, int& exit_code) {
+      auto* bench = root.add_subcommand("bench", "Benchmarks against a peer in the same run, printed as JSON");
+      bench->require_subcommand(1);
+      auto args = std::make_shared<BenchQueryArgs>();
+      auto* query = bench->add_subcommand("query", "The region-of-interest reader against a plain array in memory");
+      query->footer(kBenchQueryFooter);
+      query->add_option("MAP", args->input, "the .cspz file")->required();
+      query->add_option("--queries", args->queries, "warm queries to time")->capture_default_str();
+      query->add_option("--cache-bytes", args->cache_bytes, "the reader's cache budget")->capture_default_str();
+      query->add_option("--seed", args->seed, "seed of the random queries")->capture_default_str();
+      query->callback([args, &exit_code] {
+        nlohmann::ordered_json out;
+        const Status st = bench_query(*args, &out);
+        if (!st.is_ok()) {
+          print_error("bench query", st.to_string());
+          exit_code = exit_code_for(st);
+          return;
+        }
+        std::cout << out.dump(2) << "\n";
+        exit_code = 0;
+      });
+    }};
 
 }  // namespace
 }  // namespace cspz::tool

@@ -70,12 +70,16 @@ Result<CompressOptions> options_from(const CompressArgs& a) {
 
 Result<MaskOptions> mask_options_from(const CompressArgs& a) {
   MaskOptions o;
-  CSPZ_ASSIGN_OR_RETURN(o.scheme, mask_scheme_from_name(!a.mask.empty() ? a.mask : (a.robot.empty() ? "lossless" : "analytic")));
+  CSPZ_ASSIGN_OR_RETURN(o.scheme,
+                        mask_scheme_from_name(!a.mask.empty() ? a.mask : (a.robot.empty() ? "lossless" : "analytic")));
   if (!a.robot.empty() && o.scheme != MaskScheme::kAnalytic) {
-    return Status::invalid_argument("--mask " + a.mask + " needs the whole mask: sample to a file first (cspz sample), or use --mask analytic with --robot");
+    return Status::invalid_argument(
+        "--mask " + a.mask +
+        " needs the whole mask: sample to a file first (cspz sample), or use --mask analytic with --robot");
   }
   if (a.mask_budget < 0) return Status::invalid_argument("--mask-budget must be positive");
-  if (a.mask_tolerance < 0 || a.mask_tolerance >= 1) return Status::invalid_argument("--mask-tolerance must lie in [0, 1)");
+  if (a.mask_tolerance < 0 || a.mask_tolerance >= 1)
+    return Status::invalid_argument("--mask-tolerance must lie in [0, 1)");
   if ((a.mask_budget > 0 || a.mask_tolerance > 0) && o.scheme != MaskScheme::kConservative) {
     return Status::invalid_argument("--mask-budget and --mask-tolerance go with --mask conservative");
   }
@@ -89,7 +93,8 @@ Status run_compress(const CompressArgs& a, const CompressOptions& options) {
   CSPZ_ASSIGN_OR_RETURN(const MaskOptions mask_options, mask_options_from(a));
   MapSummary map;
   if (!a.robot.empty()) {
-    if (a.robot != "inchworm") return Status::invalid_argument("--robot: only 'inchworm' is built in, got '" + a.robot + "'");
+    if (a.robot != "inchworm")
+      return Status::invalid_argument("--robot: only 'inchworm' is built in, got '" + a.robot + "'");
     InchwormParams params;
     params.links = a.dof;
     CSPZ_ASSIGN_OR_RETURN(auto model, make_inchworm(params, Scene::default_scene()));
@@ -133,63 +138,74 @@ Status run_compress(const CompressArgs& a, const CompressOptions& options) {
     std::cout << j.dump() << "\n";
   } else {
     std::cout << a.output << ": field " << s.payload_bytes << " bytes in " << s.blocks << " blocks, max error "
-              << s.max_abs_error / norm << " (normalised), rmse " << s.rmse / norm
-              << "; mask " << map.mask_codec << ", free space lost " << mask_errors.false_forbidden_fraction()
-              << ", forbidden called free " << mask_errors.false_free_fraction() << "\n";
+              << s.max_abs_error / norm << " (normalised), rmse " << s.rmse / norm << "; mask " << map.mask_codec
+              << ", free space lost " << mask_errors.false_forbidden_fraction() << ", forbidden called free "
+              << mask_errors.false_free_fraction() << "\n";
   }
   return Status::ok();
 }
 
-CommandRegistration reg{"compress", 20, [](CLI::App& root, int& exit_code) {
-  auto a = std::make_shared<CompressArgs>();
-  auto* cmd = root.add_subcommand("compress", "Compress a configuration space into a .cspz file (block DCT field codec)");
-  cmd->footer(kCompressFooter);
-  cmd->add_option("input", a->input, "RAW.h5 (doc/design.md's layout) or X.npy; or use --robot");
-  cmd->add_option("-o,--output", a->output, "The .cspz file to write")->required();
-  cmd->add_option("--robot", a->robot, "Sample a built-in robot instead of reading a file: inchworm");
-  cmd->add_option("--dof", a->dof, "Joints of the built-in robot (default 6)");
-  cmd->add_option("--samples", a->samples, "Samples per joint when sampling (default 19)");
-  cmd->add_option("--field", a->field, "Field to sample: tau1, max-torque, effort (default tau1)");
-  auto* t = cmd->add_option("--threshold", a->threshold, "The paper's threshold T (see below)");
-  auto* e = cmd->add_option("--max-error", a->max_error, "Guaranteed normalised max error E");
-  auto* ae = cmd->add_option("--max-abs-error", a->max_abs_error, "Guaranteed absolute max error A");
-  auto* r = cmd->add_option("--rmse", a->rmse, "Guaranteed normalised RMS error R");
-  auto* n = cmd->add_option("--target-bytes", a->target_bytes, "Field section size target N");
-  for (auto* x : {t, e, ae, r, n}) {
-    for (auto* y : {t, e, ae, r, n}) {
-      if (x != y) x->excludes(y);
-    }
-  }
-  cmd->add_option("--block", a->block, "Block edge in [1, samples], one for all axes or one per axis (default: whole axes)")
-      ->delimiter(',');
-  cmd->add_option("--slope", a->slope, "Quantiser slope: Q(k) = step (1 + slope ||k||_p) (default 0)");
-  cmd->add_option("--norm", a->norm, "Frequency norm p of the quantiser: 1, 2, inf (default 2)");
-  cmd->add_option("--dead-zone", a->dead_zone, "|c|/Q(k) below this rounds to 0 (default 0.5: plain rounding)");
-  cmd->add_option("--fill", a->fill, std::string("Fill of forbidden voxels: ") + fill_method_names() + ", or keep: code the values given at forbidden voxels (default: keep with --robot, whose field is defined everywhere; biharmonic for files)");
-  cmd->add_option("--mask", a->mask, "Mask scheme: lossless, conservative, hull, analytic (default: lossless for files, analytic with --robot)");
-  cmd->add_option("--mask-block", a->mask_block, "Mask block edge, one for all axes or one per axis (default: doc/mask.md)")->delimiter(',');
-  cmd->add_option("--mask-budget", a->mask_budget, "conservative: the most bytes the mask blocks may take");
-  cmd->add_option("--mask-tolerance", a->mask_tolerance, "conservative: the largest fraction of free space that may be called forbidden");
-  cmd->add_option("--threads", a->threads, "Worker threads (default 0: every core)");
-  cmd->add_flag("--json", a->json, "Print the result as JSON");
-  cmd->callback([a, t, e, ae, r, n, &exit_code] {
-    Status st;
-    auto o = options_from(*a);
-    if (!o.is_ok()) {
-      st = o.status();
-    } else {
-      CompressOptions opts = *o;
-      if (t->count()) opts.rate = {RateMode::kThreshold, a->threshold};
-      if (e->count()) opts.rate = {RateMode::kMaxError, a->max_error};
-      if (ae->count()) opts.rate = {RateMode::kMaxAbsError, a->max_abs_error};
-      if (r->count()) opts.rate = {RateMode::kRmse, a->rmse};
-      if (n->count()) opts.rate = {RateMode::kTargetBytes, a->target_bytes};
-      st = run_compress(*a, opts);
-    }
-    if (!st.is_ok()) print_error("compress", st.to_string());
-    exit_code = exit_code_for(st);
-  });
-}};
+CommandRegistration reg{
+    "compress", 20, [](CLI::App& root, int& exit_code) {
+      auto a = std::make_shared<CompressArgs>();
+      auto* cmd =
+          root.add_subcommand("compress", "Compress a configuration space into a .cspz file (block DCT field codec)");
+      cmd->footer(kCompressFooter);
+      cmd->add_option("input", a->input, "RAW.h5 (doc/design.md's layout) or X.npy; or use --robot");
+      cmd->add_option("-o,--output", a->output, "The .cspz file to write")->required();
+      cmd->add_option("--robot", a->robot, "Sample a built-in robot instead of reading a file: inchworm");
+      cmd->add_option("--dof", a->dof, "Joints of the built-in robot (default 6)");
+      cmd->add_option("--samples", a->samples, "Samples per joint when sampling (default 19)");
+      cmd->add_option("--field", a->field, "Field to sample: tau1, max-torque, effort (default tau1)");
+      auto* t = cmd->add_option("--threshold", a->threshold, "The paper's threshold T (see below)");
+      auto* e = cmd->add_option("--max-error", a->max_error, "Guaranteed normalised max error E");
+      auto* ae = cmd->add_option("--max-abs-error", a->max_abs_error, "Guaranteed absolute max error A");
+      auto* r = cmd->add_option("--rmse", a->rmse, "Guaranteed normalised RMS error R");
+      auto* n = cmd->add_option("--target-bytes", a->target_bytes, "Field section size target N");
+      for (auto* x : {t, e, ae, r, n}) {
+        for (auto* y : {t, e, ae, r, n}) {
+          if (x != y) x->excludes(y);
+        }
+      }
+      cmd->add_option("--block", a->block,
+                      "Block edge in [1, samples], one for all axes or one per axis (default: whole axes)")
+          ->delimiter(',');
+      cmd->add_option("--slope", a->slope, "Quantiser slope: Q(k) = step (1 + slope ||k||_p) (default 0)");
+      cmd->add_option("--norm", a->norm, "Frequency norm p of the quantiser: 1, 2, inf (default 2)");
+      cmd->add_option("--dead-zone", a->dead_zone, "|c|/Q(k) below this rounds to 0 (default 0.5: plain rounding)");
+      cmd->add_option("--fill", a->fill,
+                      std::string("Fill of forbidden voxels: ") + fill_method_names() +
+                          ", or keep: code the values given at forbidden voxels (default: keep with --robot, whose "
+                          "field is defined everywhere; biharmonic for files)");
+      cmd->add_option(
+          "--mask", a->mask,
+          "Mask scheme: lossless, conservative, hull, analytic (default: lossless for files, analytic with --robot)");
+      cmd->add_option("--mask-block", a->mask_block,
+                      "Mask block edge, one for all axes or one per axis (default: doc/mask.md)")
+          ->delimiter(',');
+      cmd->add_option("--mask-budget", a->mask_budget, "conservative: the most bytes the mask blocks may take");
+      cmd->add_option("--mask-tolerance", a->mask_tolerance,
+                      "conservative: the largest fraction of free space that may be called forbidden");
+      cmd->add_option("--threads", a->threads, "Worker threads (default 0: every core)");
+      cmd->add_flag("--json", a->json, "Print the result as JSON");
+      cmd->callback([a, t, e, ae, r, n, &exit_code] {
+        Status st;
+        auto o = options_from(*a);
+        if (!o.is_ok()) {
+          st = o.status();
+        } else {
+          CompressOptions opts = *o;
+          if (t->count()) opts.rate = {RateMode::kThreshold, a->threshold};
+          if (e->count()) opts.rate = {RateMode::kMaxError, a->max_error};
+          if (ae->count()) opts.rate = {RateMode::kMaxAbsError, a->max_abs_error};
+          if (r->count()) opts.rate = {RateMode::kRmse, a->rmse};
+          if (n->count()) opts.rate = {RateMode::kTargetBytes, a->target_bytes};
+          st = run_compress(*a, opts);
+        }
+        if (!st.is_ok()) print_error("compress", st.to_string());
+        exit_code = exit_code_for(st);
+      });
+    }};
 
 }  // namespace
 }  // namespace cspz::tool

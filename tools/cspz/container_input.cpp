@@ -45,10 +45,12 @@ Status explain_not_a_container(const std::string& path, const Status& open_error
   const std::string make_one = "make one with `cspz compress " + path + " -o OUT.cspz` (or `cspz pack " + path +
                                " -o OUT.cspz` to store it uncompressed)";
   if (is_hdf5(in, size)) {
-    return Status::invalid_argument(path + " is an HDF5 file, not a cspz container; if it holds a raw space (doc/design.md's " +
-                                    "layout: /field, /forbidden), " + make_one);
+    return Status::invalid_argument(
+        path + " is an HDF5 file, not a cspz container; if it holds a raw space (doc/design.md's " +
+        "layout: /field, /forbidden), " + make_one);
   }
-  if (has_bytes_at(in, 0, kNpyMagic)) return Status::invalid_argument(path + " is a .npy array, not a cspz container; " + make_one);
+  if (has_bytes_at(in, 0, kNpyMagic))
+    return Status::invalid_argument(path + " is a .npy array, not a cspz container; " + make_one);
   return open_error;
 }
 

@@ -46,17 +46,19 @@ Status decompress(const DecompressOptions& o) {
 }
 
 CommandRegistration reg{"decompress", 30, [](CLI::App& root, int& exit_code) {
-  auto opts = std::make_shared<DecompressOptions>();
-  auto* cmd = root.add_subcommand("decompress", "Decode a .cspz file into the raw HDF5 layout or .npy");
-  cmd->add_option("input", opts->input, "The .cspz file")->required();
-  cmd->add_option("-o,--output", opts->output, "OUT.h5 (doc/design.md's layout) or OUT.npy (+ OUT.mask.npy, OUT.meta.json)")
-      ->required();
-  cmd->callback([opts, &exit_code] {
-    const Status st = decompress(*opts);
-    if (!st.is_ok()) print_error("decompress", st.to_string());
-    exit_code = exit_code_for(st);
-  });
-}};
+                          auto opts = std::make_shared<DecompressOptions>();
+                          auto* cmd =
+                              root.add_subcommand("decompress", "Decode a .cspz file into the raw HDF5 layout or .npy");
+                          cmd->add_option("input", opts->input, "The .cspz file")->required();
+                          cmd->add_option("-o,--output", opts->output,
+                                          "OUT.h5 (doc/design.md's layout) or OUT.npy (+ OUT.mask.npy, OUT.meta.json)")
+                              ->required();
+                          cmd->callback([opts, &exit_code] {
+                            const Status st = decompress(*opts);
+                            if (!st.is_ok()) print_error("decompress", st.to_string());
+                            exit_code = exit_code_for(st);
+                          });
+                        }};
 
 }  // namespace
 }  // namespace cspz::tool

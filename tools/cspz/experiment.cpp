@@ -13,7 +13,8 @@
 namespace cspz::tool {
 namespace {
 
-constexpr const char* kPaperFooter = R"(Writes CSV files, PNG plots and report.md into --out: Tables 1 and 2 (compressed bytes and
+constexpr const char* kPaperFooter =
+    R"(Writes CSV files, PNG plots and report.md into --out: Tables 1 and 2 (compressed bytes and
 normalised MSE for 3..7 joints, thresholds 0.01..20 and --max-error 1e-2..1e-4), error against
 joints (Figure 6), entropy against resolution (Figure 4), slices of the 3-joint map (Figure 3),
 the roadmap on raw and restored data (Figure 7), and the comparison with zfp.
@@ -78,33 +79,35 @@ int run_motion(const MotionArgs& args) {
   return 0;
 }
 
-CommandRegistration registration{"experiment", 90, [](CLI::App& root, int& exit_code) {
-  CLI::App* cmd = root.add_subcommand("experiment", "Rerun the paper's experiments; draw planned motions");
-  cmd->require_subcommand(1);
+CommandRegistration registration{
+    "experiment", 90, [](CLI::App& root, int& exit_code) {
+      CLI::App* cmd = root.add_subcommand("experiment", "Rerun the paper's experiments; draw planned motions");
+      cmd->require_subcommand(1);
 
-  auto paper = std::make_shared<PaperArgs>();
-  CLI::App* p = cmd->add_subcommand("paper", "The paper's tables and figures as CSV, PNG and report.md");
-  p->footer(kPaperFooter);
-  p->add_option("--out", paper->out, "output folder (created when missing)")->required();
-  p->add_flag("--quick", paper->quick, "stop at 6 joints, one roadmap seed (a few minutes)");
-  p->add_option("--threads", paper->threads, "sampling and compression threads (0: one per core)")
-      ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
-  p->add_option("--seeds", paper->seeds, "plan the roadmap for seeds 1..N (default: 1 with --quick, else 20)")
-      ->check(CLI::Range(1, 10000));
-  p->add_option("--only", paper->only, "run only these sections: tables, entropy, slices, roadmap, zfp")
-      ->delimiter(',');
-  p->add_flag("--no-plots", paper->no_plots, "write the CSV files only (no python3 run)");
-  p->callback([paper, &exit_code] { exit_code = run_paper(*paper); });
+      auto paper = std::make_shared<PaperArgs>();
+      CLI::App* p = cmd->add_subcommand("paper", "The paper's tables and figures as CSV, PNG and report.md");
+      p->footer(kPaperFooter);
+      p->add_option("--out", paper->out, "output folder (created when missing)")->required();
+      p->add_flag("--quick", paper->quick, "stop at 6 joints, one roadmap seed (a few minutes)");
+      p->add_option("--threads", paper->threads, "sampling and compression threads (0: one per core)")
+          ->capture_default_str()
+          ->check(CLI::NonNegativeNumber);
+      p->add_option("--seeds", paper->seeds, "plan the roadmap for seeds 1..N (default: 1 with --quick, else 20)")
+          ->check(CLI::Range(1, 10000));
+      p->add_option("--only", paper->only, "run only these sections: tables, entropy, slices, roadmap, zfp")
+          ->delimiter(',');
+      p->add_flag("--no-plots", paper->no_plots, "write the CSV files only (no python3 run)");
+      p->callback([paper, &exit_code] { exit_code = run_paper(*paper); });
 
-  auto motion = std::make_shared<MotionArgs>();
-  CLI::App* m = cmd->add_subcommand("motion", "Draw a `cspz plan --json` path as inchworm poses (motion.png)");
-  m->footer("Draws the default inchworm (doc/design.md) with as many links as the path has joints, in the\n"
-            "default scene, and writes motion_poses.csv, motion.png and report.md into --out.");
-  m->add_option("plan", motion->plan, "PLAN.json from `cspz plan --json` (- for stdin)")->required();
-  m->add_option("--out", motion->out, "output folder (created when missing)")->required();
-  m->callback([motion, &exit_code] { exit_code = run_motion(*motion); });
-}};
+      auto motion = std::make_shared<MotionArgs>();
+      CLI::App* m = cmd->add_subcommand("motion", "Draw a `cspz plan --json` path as inchworm poses (motion.png)");
+      m->footer(
+          "Draws the default inchworm (doc/design.md) with as many links as the path has joints, in the\n"
+          "default scene, and writes motion_poses.csv, motion.png and report.md into --out.");
+      m->add_option("plan", motion->plan, "PLAN.json from `cspz plan --json` (- for stdin)")->required();
+      m->add_option("--out", motion->out, "output folder (created when missing)")->required();
+      m->callback([motion, &exit_code] { exit_code = run_motion(*motion); });
+    }};
 
 }  // namespace
 }  // namespace cspz::tool

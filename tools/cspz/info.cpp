@@ -84,13 +84,15 @@ int run_info(const InfoOptions& o) {
 }
 
 CommandRegistration reg{"info", 40, [](CLI::App& root, int& exit_code) {
-  auto opts = std::make_shared<InfoOptions>();
-  auto* cmd = root.add_subcommand("info", "Describe a .cspz file: grid, codecs, sizes, ratio, forbidden fraction");
-  cmd->add_option("file", opts->path, "The .cspz file")->required();
-  cmd->add_flag("--json", opts->json, "Print one JSON object (rank, axes, field_codec, mask_codec, field_bytes, "
-                                      "mask_bytes, total_bytes, ratio_f32, forbidden_fraction, ...)");
-  cmd->callback([opts, &exit_code] { exit_code = run_info(*opts); });
-}};
+                          auto opts = std::make_shared<InfoOptions>();
+                          auto* cmd = root.add_subcommand(
+                              "info", "Describe a .cspz file: grid, codecs, sizes, ratio, forbidden fraction");
+                          cmd->add_option("file", opts->path, "The .cspz file")->required();
+                          cmd->add_flag("--json", opts->json,
+                                        "Print one JSON object (rank, axes, field_codec, mask_codec, field_bytes, "
+                                        "mask_bytes, total_bytes, ratio_f32, forbidden_fraction, ...)");
+                          cmd->callback([opts, &exit_code] { exit_code = run_info(*opts); });
+                        }};
 
 }  // namespace
 }  // namespace cspz::tool

@@ -1,8 +1,8 @@
 // cspz: compress hyper-redundant robots' configuration spaces and read them back by region.
+#include <unistd.h>
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
-#include <unistd.h>
 
 #include "command.h"
 #include "cspz/robot.h"
@@ -22,9 +22,8 @@ CommandRegistration::CommandRegistration(std::string name, int order, CommandSet
 
 std::vector<RegisteredCommand> registered_commands() {
   auto commands = registry();
-  std::sort(commands.begin(), commands.end(), [](const auto& a, const auto& b) {
-    return a.order != b.order ? a.order < b.order : a.name < b.name;
-  });
+  std::sort(commands.begin(), commands.end(),
+            [](const auto& a, const auto& b) { return a.order != b.order ? a.order < b.order : a.name < b.name; });
   return commands;
 }
 
@@ -37,7 +36,8 @@ bool stderr_is_terminal() { return isatty(STDERR_FILENO) == 1; }
 }  // namespace cspz::tool
 
 int main(int argc, char** argv) {
-  CLI::App app{"cspz: compress the configuration spaces of hyper-redundant robots and read them back a region at a time"};
+  CLI::App app{
+      "cspz: compress the configuration spaces of hyper-redundant robots and read them back a region at a time"};
   app.set_version_flag("--version", std::string("cspz ") + CSPZ_VERSION);
   app.require_subcommand(1);
   int exit_code = 0;

@@ -3,9 +3,9 @@
 #include <iostream>
 
 #include "command.h"
-#include "cspz/raw_pack.h"
 #include "cspz/container.h"
 #include "cspz/raw_io.h"
+#include "cspz/raw_pack.h"
 
 namespace cspz::tool {
 namespace {
@@ -51,10 +51,13 @@ Status pack(const PackOptions& o) {
     input.grid = reader->grid();
     input.info = reader->info();
     input.robot_json = reader->robot_json();
-    source = [&reader](const IndexBox& box, std::span<float> f, std::span<uint8_t> m) { return reader->read_box(box, f, m); };
+    source = [&reader](const IndexBox& box, std::span<float> f, std::span<uint8_t> m) {
+      return reader->read_box(box, f, m);
+    };
   }
   CSPZ_ASSIGN_OR_RETURN(input.field_edge, edges_for(input.grid, o.block, "--block"));
-  CSPZ_ASSIGN_OR_RETURN(input.mask_edge, edges_for(input.grid, o.mask_block.empty() ? o.block : o.mask_block, "--mask-block"));
+  CSPZ_ASSIGN_OR_RETURN(input.mask_edge,
+                        edges_for(input.grid, o.mask_block.empty() ? o.block : o.mask_block, "--mask-block"));
   if (stderr_is_terminal()) {  // progress: the voxels read so far (twice over when the tilings differ)
     const int64_t total = input.grid.size() * (input.field_edge == input.mask_edge ? 1 : 2);
     source = [inner = std::move(source), total, done = int64_t{0}, shown = int64_t{-1}, rank = input.grid.rank()](
@@ -71,20 +74,24 @@ Status pack(const PackOptions& o) {
   return pack_raw(input, source, *writer);
 }
 
-CommandRegistration reg{"pack", 25, [](CLI::App& root, int& exit_code) {
-  auto opts = std::make_shared<PackOptions>();
-  auto* cmd = root.add_subcommand("pack", "Store a raw space (HDF5 or .npy) in a .cspz file, uncompressed (raw codecs)");
-  cmd->add_option("input", opts->input, "RAW.h5 (doc/design.md's layout) or X.npy (+ X.mask.npy, X.meta.json)")->required();
-  cmd->add_option("-o,--output", opts->output, "The .cspz file to write")->required();
-  cmd->add_option("--block", opts->block, "Block edge, one for all axes or one per axis (default 8, at most the axis)")
-      ->delimiter(',');
-  cmd->add_option("--mask-block", opts->mask_block, "The mask's block edge (default: as --block)")->delimiter(',');
-  cmd->callback([opts, &exit_code] {
-    const Status st = pack(*opts);
-    if (!st.is_ok()) print_error("pack", st.to_string());
-    exit_code = exit_code_for(st);
-  });
-}};
+CommandRegistration reg{
+    "pack", 25, [](CLI::App& root, int& exit_code) {
+      auto opts = std::make_shared<PackOptions>();
+      auto* cmd =
+          root.add_subcommand("pack", "Store a raw space (HDF5 or .npy) in a .cspz file, uncompressed (raw codecs)");
+      cmd->add_option("input", opts->input, "RAW.h5 (doc/design.md's layout) or X.npy (+ X.mask.npy, X.meta.json)")
+          ->required();
+      cmd->add_option("-o,--output", opts->output, "The .cspz file to write")->required();
+      cmd->add_option("--block", opts->block,
+                      "Block edge, one for all axes or one per axis (default 8, at most the axis)")
+          ->delimiter(',');
+      cmd->add_option("--mask-block", opts->mask_block, "The mask's block edge (default: as --block)")->delimiter(',');
+      cmd->callback([opts, &exit_code] {
+        const Status st = pack(*opts);
+        if (!st.is_ok()) print_error("pack", st.to_string());
+        exit_code = exit_code_for(st);
+      });
+    }};
 
 }  // namespace
 }  // namespace cspz::tool

@@ -110,7 +110,8 @@ nlohmann::json degrees_of(const Grid& grid, const std::vector<Coord>& voxels) {
 }
 
 // The start and goal in degrees: from the flags, or the default climbing task.
-Result<std::pair<std::vector<double>, std::vector<double>>> endpoints_deg(const PlanArgs& args, const OpenedSpace& space) {
+Result<std::pair<std::vector<double>, std::vector<double>>> endpoints_deg(const PlanArgs& args,
+                                                                          const OpenedSpace& space) {
   const Grid& grid = space.view->grid();
   if (args.from.empty() != args.to.empty()) return Status::invalid_argument("give both --from and --to, or neither");
   if (args.from.empty()) {
@@ -125,7 +126,8 @@ Result<std::pair<std::vector<double>, std::vector<double>>> endpoints_deg(const 
       if (!grid.axis(k).contains((*deg)[k])) {
         return Status::invalid_argument(std::string(flag) + ": joint " + std::to_string(k + 1) + " angle " +
                                         std::to_string((*deg)[k]) + " is outside the grid's " +
-                                        std::to_string(grid.axis(k).min_deg) + ".." + std::to_string(grid.axis(k).max_deg));
+                                        std::to_string(grid.axis(k).min_deg) + ".." +
+                                        std::to_string(grid.axis(k).max_deg));
       }
     }
   }
@@ -153,7 +155,9 @@ PlanReport report_of(const Grid& grid, const RoadmapPlan& plan) {
 
 Result<PlanReport> run_grid(const SpaceView& view, const Coord& start, const Coord& goal, const PlanArgs& args) {
   GridSearchStats stats;
-  CSPZ_ASSIGN_OR_RETURN(const GridPlan plan, plan_grid(view, start, goal, GridPlannerOptions{args.max_expansions, args.length_cost}, &stats));
+  CSPZ_ASSIGN_OR_RETURN(
+      const GridPlan plan,
+      plan_grid(view, start, goal, GridPlannerOptions{args.max_expansions, args.length_cost}, &stats));
   if (plan.stopped_early) {
     return Status::internal("the grid search stopped after " + std::to_string(args.max_expansions) +
                             " expansions (--max-expansions) without reaching the goal; a --length-cost above 0 "
@@ -312,27 +316,30 @@ int run_plan(const PlanArgs& args) {
   return all_found ? 0 : kExitNoPath;
 }
 
-CommandRegistration registration{"plan", 70, [](CLI::App& root, int& exit_code) {
-  auto args = std::make_shared<PlanArgs>();
-  CLI::App* cmd = root.add_subcommand("plan", "Plan a motion on a configuration space (raw .h5 or compressed .cspz)");
-  cmd->footer(kPlanFooter);
-  cmd->add_option("input", args->input, "MAP.cspz, RAW.h5 or X.npy")->required();
-  cmd->add_option("--from", args->from, "start configuration, degrees (default: the climbing step's start)");
-  cmd->add_option("--to", args->to, "goal configuration, degrees (default: the climbing step's goal)");
-  cmd->add_option("--planner", args->planner, "roadmap | grid | prm-star | lazy-prm-star | rrt-connect")
-      ->capture_default_str();
-  cmd->add_option("--anchors", args->anchors, "roadmap: random anchors besides start and goal")->capture_default_str();
-  cmd->add_option("--seed", args->seed, "roadmap: anchor seed; OMPL: its global seed")->capture_default_str();
-  cmd->add_option("--compare", args->compare, "RAW.h5: plan on it too (same anchors) and compare the paths");
-  cmd->add_option("--time", args->time_seconds, "OMPL planners: time budget in seconds")->capture_default_str();
-  cmd->add_option("--max-expansions", args->max_expansions, "grid: give up after this many expansions (0: never)")
-      ->capture_default_str();
-  cmd->add_option("--length-cost", args->length_cost,
-                  "grid: also minimise this many field units per radian of path (A*; 0: Dijkstra)")
-      ->capture_default_str();
-  cmd->add_flag("--json", args->json, "print one JSON object");
-  cmd->callback([args, &exit_code] { exit_code = run_plan(*args); });
-}};
+CommandRegistration registration{
+    "plan", 70, [](CLI::App& root, int& exit_code) {
+      auto args = std::make_shared<PlanArgs>();
+      CLI::App* cmd =
+          root.add_subcommand("plan", "Plan a motion on a configuration space (raw .h5 or compressed .cspz)");
+      cmd->footer(kPlanFooter);
+      cmd->add_option("input", args->input, "MAP.cspz, RAW.h5 or X.npy")->required();
+      cmd->add_option("--from", args->from, "start configuration, degrees (default: the climbing step's start)");
+      cmd->add_option("--to", args->to, "goal configuration, degrees (default: the climbing step's goal)");
+      cmd->add_option("--planner", args->planner, "roadmap | grid | prm-star | lazy-prm-star | rrt-connect")
+          ->capture_default_str();
+      cmd->add_option("--anchors", args->anchors, "roadmap: random anchors besides start and goal")
+          ->capture_default_str();
+      cmd->add_option("--seed", args->seed, "roadmap: anchor seed; OMPL: its global seed")->capture_default_str();
+      cmd->add_option("--compare", args->compare, "RAW.h5: plan on it too (same anchors) and compare the paths");
+      cmd->add_option("--time", args->time_seconds, "OMPL planners: time budget in seconds")->capture_default_str();
+      cmd->add_option("--max-expansions", args->max_expansions, "grid: give up after this many expansions (0: never)")
+          ->capture_default_str();
+      cmd->add_option("--length-cost", args->length_cost,
+                      "grid: also minimise this many field units per radian of path (A*; 0: Dijkstra)")
+          ->capture_default_str();
+      cmd->add_flag("--json", args->json, "print one JSON object");
+      cmd->callback([args, &exit_code] { exit_code = run_plan(*args); });
+    }};
 
 }  // namespace
 }  // namespace cspz::tool

@@ -54,7 +54,8 @@ Result<std::vector<double>> parse_configuration(std::string text, const std::str
     } catch (const std::exception&) {
       used = 0;
     }
-    if (used == 0 || used != item.size()) return Status::invalid_argument(where + ": '" + item + "' is not an angle in degrees");
+    if (used == 0 || used != item.size())
+      return Status::invalid_argument(where + ": '" + item + "' is not an angle in degrees");
     deg.push_back(v);
   }
   if (deg.empty()) return Status::invalid_argument(where + ": no angles");
@@ -143,22 +144,23 @@ int run_query(const QueryArgs& args) {
   return 0;
 }
 
-CommandRegistration registration{"query", 60, [](CLI::App& root, int& exit_code) {
-  auto args = std::make_shared<QueryArgs>();
-  auto* cmd = root.add_subcommand("query", "Value, free-ness and voxel of configurations, read from a .cspz file");
-  cmd->footer(kQueryFooter);
-  cmd->add_option("MAP", args->input, "the .cspz file")->required();
-  cmd->add_option("--at", args->at, "a configuration: one angle per joint in degrees, comma-separated (repeatable)")
-      ->allow_extra_args(false);
-  cmd->add_option("--points", args->points, "a file of configurations, one a line ('-' for standard input)");
-  cmd->add_option("--interp", args->interp, "nearest or linear")
-      ->check(CLI::IsMember({"nearest", "linear"}))
-      ->capture_default_str();
-  cmd->add_flag("--json", args->json, "print a JSON list of {at, value, free, voxel}");
-  cmd->add_flag("--clamp", args->clamp, "move angles outside the grid to its nearest end instead of failing");
-  cmd->add_option("--cache-bytes", args->cache_bytes, "bytes of decoded blocks to keep")->capture_default_str();
-  cmd->callback([args, &exit_code] { exit_code = run_query(*args); });
-}};
+CommandRegistration registration{
+    "query", 60, [](CLI::App& root, int& exit_code) {
+      auto args = std::make_shared<QueryArgs>();
+      auto* cmd = root.add_subcommand("query", "Value, free-ness and voxel of configurations, read from a .cspz file");
+      cmd->footer(kQueryFooter);
+      cmd->add_option("MAP", args->input, "the .cspz file")->required();
+      cmd->add_option("--at", args->at, "a configuration: one angle per joint in degrees, comma-separated (repeatable)")
+          ->allow_extra_args(false);
+      cmd->add_option("--points", args->points, "a file of configurations, one a line ('-' for standard input)");
+      cmd->add_option("--interp", args->interp, "nearest or linear")
+          ->check(CLI::IsMember({"nearest", "linear"}))
+          ->capture_default_str();
+      cmd->add_flag("--json", args->json, "print a JSON list of {at, value, free, voxel}");
+      cmd->add_flag("--clamp", args->clamp, "move angles outside the grid to its nearest end instead of failing");
+      cmd->add_option("--cache-bytes", args->cache_bytes, "bytes of decoded blocks to keep")->capture_default_str();
+      cmd->callback([args, &exit_code] { exit_code = run_query(*args); });
+    }};
 
 }  // namespace
 }  // namespace cspz::tool

@@ -1,8 +1,8 @@
 // cspz robot: describe the built-in robot, or write it as URDF for the URDF/KDL/FCL path.
-#include <nlohmann/json.hpp>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "command.h"
@@ -11,7 +11,8 @@
 namespace cspz::tool {
 namespace {
 
-constexpr const char* kRobotFooter = R"(Writes the inchworm of doc/design.md as URDF: base link "foot", links link_1..link_N
+constexpr const char* kRobotFooter =
+    R"(Writes the inchworm of doc/design.md as URDF: base link "foot", links link_1..link_N
 (each capsule a cylinder plus two end spheres), tip link "free_foot"; the robot lies in the
 base's x-z plane with z up. Sample it with
   cspz sample --urdf OUT --base foot --tip free_foot -o RAW.h5
@@ -62,22 +63,24 @@ int run_robot_inchworm(const RobotArgs& args) {
     std::cout << nlohmann::json::parse((*model)->to_json()).dump(2) << "\n";
   } else if (args.urdf_out.empty()) {
     std::cout << "inchworm: " << args.dof << " joints, " << params.link_length << " m links, joints "
-              << params.joint_min_deg << ".." << params.joint_max_deg << " degrees (--json for the model, --urdf to export)\n";
+              << params.joint_min_deg << ".." << params.joint_max_deg
+              << " degrees (--json for the model, --urdf to export)\n";
   }
   return 0;
 }
 
-CommandRegistration reg{"robot", 15, [](CLI::App& root, int& exit_code) {
-  auto* cmd = root.add_subcommand("robot", "Describe the built-in robot or write it as URDF");
-  cmd->require_subcommand(1);
-  auto args = std::make_shared<RobotArgs>();
-  auto* inch = cmd->add_subcommand("inchworm", "The inchworm climber of doc/design.md");
-  inch->footer(kRobotFooter);
-  inch->add_option("--dof", args->dof, "Joints (links), 1..8; the paper's range is 3..7")->capture_default_str();
-  inch->add_option("--urdf", args->urdf_out, "Write the robot as URDF to this file");
-  inch->add_flag("--json", args->json, "Print the model and its default scene as JSON on stdout");
-  inch->callback([&exit_code, args] { exit_code = run_robot_inchworm(*args); });
-}};
+CommandRegistration reg{
+    "robot", 15, [](CLI::App& root, int& exit_code) {
+      auto* cmd = root.add_subcommand("robot", "Describe the built-in robot or write it as URDF");
+      cmd->require_subcommand(1);
+      auto args = std::make_shared<RobotArgs>();
+      auto* inch = cmd->add_subcommand("inchworm", "The inchworm climber of doc/design.md");
+      inch->footer(kRobotFooter);
+      inch->add_option("--dof", args->dof, "Joints (links), 1..8; the paper's range is 3..7")->capture_default_str();
+      inch->add_option("--urdf", args->urdf_out, "Write the robot as URDF to this file");
+      inch->add_flag("--json", args->json, "Print the model and its default scene as JSON on stdout");
+      inch->callback([&exit_code, args] { exit_code = run_robot_inchworm(*args); });
+    }};
 
 }  // namespace
 }  // namespace cspz::tool

@@ -60,7 +60,8 @@ Result<std::string> read_text_file(const std::string& path, const std::string& w
 Result<std::unique_ptr<RobotModel>> build_model(const SampleArgs& a, const Scene& scene) {
   if (a.robot.empty() == a.urdf.empty()) return Status::invalid_argument("give exactly one of --robot and --urdf");
   if (!a.robot.empty()) {
-    if (a.robot != "inchworm") return Status::invalid_argument("--robot " + a.robot + ": the built-in robot is 'inchworm'");
+    if (a.robot != "inchworm")
+      return Status::invalid_argument("--robot " + a.robot + ": the built-in robot is 'inchworm'");
     if (!a.base.empty() || !a.tip.empty() || !a.torque_joint.empty() || !a.allow_pairs.empty()) {
       return Status::invalid_argument("--base, --tip, --torque-joint and --allow-pair need --urdf");
     }
@@ -79,7 +80,8 @@ Result<std::unique_ptr<RobotModel>> build_model(const SampleArgs& a, const Scene
   spec.scene = scene;
   for (const std::string& pair : a.allow_pairs) {
     const size_t comma = pair.find(',');
-    if (comma == std::string::npos || comma == 0 || comma + 1 == pair.size() || pair.find(',', comma + 1) != std::string::npos) {
+    if (comma == std::string::npos || comma == 0 || comma + 1 == pair.size() ||
+        pair.find(',', comma + 1) != std::string::npos) {
       return Status::invalid_argument("--allow-pair " + pair + ": expected LINK,LINK");
     }
     spec.allowed_pairs.emplace_back(pair.substr(0, comma), pair.substr(comma + 1));
@@ -99,7 +101,8 @@ Result<Grid> build_grid(const SampleArgs& a, const RobotModel& model) {
     }
     return Grid::make(model.default_axes(a.samples));
   }
-  if (!(a.step > 0) || !std::isfinite(a.step)) return Status::invalid_argument("--step must be a positive number of degrees");
+  if (!(a.step > 0) || !std::isfinite(a.step))
+    return Status::invalid_argument("--step must be a positive number of degrees");
   std::vector<Axis> axes = model.default_axes(2);
   for (Axis& ax : axes) {
     // The fewest samples whose spacing is at most the step; the tolerance keeps 180 / 10 at 19.
@@ -114,7 +117,8 @@ Result<Grid> build_grid(const SampleArgs& a, const RobotModel& model) {
 class RawFileConsumer final : public BlockConsumer {
  public:
   explicit RawFileConsumer(RawWriter& writer) : writer_(writer) {}
-  Status consume(int64_t, const IndexBox& box, std::span<const float> field, std::span<const uint8_t> forbidden) override {
+  Status consume(int64_t, const IndexBox& box, std::span<const float> field,
+                 std::span<const uint8_t> forbidden) override {
     for (uint8_t f : forbidden) forbidden_ += f;
     return writer_.write_box(box, field, forbidden);
   }
@@ -144,7 +148,8 @@ Status run_sample(const SampleArgs& a, nlohmann::json* summary) {
   options.threads = a.threads;
   if (stderr_is_terminal()) {
     options.progress = [](int64_t done, int64_t total) {
-      std::fprintf(stderr, "\rcspz sample: %5.1f%% of %lld configurations", 100.0 * done / total, static_cast<long long>(total));
+      std::fprintf(stderr, "\rcspz sample: %5.1f%% of %lld configurations", 100.0 * done / total,
+                   static_cast<long long>(total));
       if (done == total) std::fprintf(stderr, "\n");
     };
   }
@@ -166,43 +171,44 @@ Status run_sample(const SampleArgs& a, nlohmann::json* summary) {
   return Status::ok();
 }
 
-CommandRegistration reg{"sample", 10, [](CLI::App& root, int& exit_code) {
-  auto* cmd = root.add_subcommand("sample", "Sample a robot's configuration space into a raw HDF5 file");
-  cmd->footer(kSampleFooter);
-  auto a = std::make_shared<SampleArgs>();
-  cmd->add_option("--robot", a->robot, "Built-in robot: inchworm");
-  cmd->add_option("--dof", a->dof, "Inchworm joints, 1..8 (the paper: 3..7)")->capture_default_str();
-  cmd->add_option("--urdf", a->urdf, "URDF file of a serial robot");
-  cmd->add_option("--base", a->base, "URDF: the chain's base link (fixed)");
-  cmd->add_option("--tip", a->tip, "URDF: the chain's tip link");
-  cmd->add_option("--torque-joint", a->torque_joint, "URDF: the joint whose torque is tau1");
-  cmd->add_option("--allow-pair", a->allow_pairs, "URDF: LINK,LINK never checked for collision (repeatable)");
-  cmd->add_option("--samples", a->samples, "Samples per joint, >= 2 (default 19)");
-  cmd->add_option("--step", a->step, "Largest spacing between samples, degrees (instead of --samples)");
-  cmd->add_option("--field", a->field, "tau1, max-torque or effort")->capture_default_str();
-  cmd->add_option("--scene", a->scene, "Scene JSON file (doc/scene.md)");
-  cmd->add_option("--threads", a->threads, "Worker threads (0: one per core)")->capture_default_str();
-  cmd->add_option("-o,--output", a->output, "Output raw HDF5 file");
-  cmd->add_flag("--json", a->json, "Print a JSON summary on stdout");
-  cmd->callback([&exit_code, a] {
-    nlohmann::json summary;
-    const Status st = run_sample(*a, &summary);
-    if (!st.is_ok()) {
-      print_error("sample", st.message());
-      exit_code = exit_code_for(st);
-      return;
-    }
-    if (a->json) {
-      std::cout << summary.dump(2) << "\n";
-    } else {
-      std::printf("wrote %s: %lld configurations, %.4f%% forbidden, field %s (%s), %.2f s\n", a->output.c_str(),
-                  static_cast<long long>(summary["configurations"].get<int64_t>()),
-                  100.0 * summary["forbidden_fraction"].get<double>(), summary["field"].get<std::string>().c_str(),
-                  summary["unit"].get<std::string>().c_str(), summary["seconds"].get<double>());
-    }
-    exit_code = 0;
-  });
-}};
+CommandRegistration reg{
+    "sample", 10, [](CLI::App& root, int& exit_code) {
+      auto* cmd = root.add_subcommand("sample", "Sample a robot's configuration space into a raw HDF5 file");
+      cmd->footer(kSampleFooter);
+      auto a = std::make_shared<SampleArgs>();
+      cmd->add_option("--robot", a->robot, "Built-in robot: inchworm");
+      cmd->add_option("--dof", a->dof, "Inchworm joints, 1..8 (the paper: 3..7)")->capture_default_str();
+      cmd->add_option("--urdf", a->urdf, "URDF file of a serial robot");
+      cmd->add_option("--base", a->base, "URDF: the chain's base link (fixed)");
+      cmd->add_option("--tip", a->tip, "URDF: the chain's tip link");
+      cmd->add_option("--torque-joint", a->torque_joint, "URDF: the joint whose torque is tau1");
+      cmd->add_option("--allow-pair", a->allow_pairs, "URDF: LINK,LINK never checked for collision (repeatable)");
+      cmd->add_option("--samples", a->samples, "Samples per joint, >= 2 (default 19)");
+      cmd->add_option("--step", a->step, "Largest spacing between samples, degrees (instead of --samples)");
+      cmd->add_option("--field", a->field, "tau1, max-torque or effort")->capture_default_str();
+      cmd->add_option("--scene", a->scene, "Scene JSON file (doc/scene.md)");
+      cmd->add_option("--threads", a->threads, "Worker threads (0: one per core)")->capture_default_str();
+      cmd->add_option("-o,--output", a->output, "Output raw HDF5 file");
+      cmd->add_flag("--json", a->json, "Print a JSON summary on stdout");
+      cmd->callback([&exit_code, a] {
+        nlohmann::json summary;
+        const Status st = run_sample(*a, &summary);
+        if (!st.is_ok()) {
+          print_error("sample", st.message());
+          exit_code = exit_code_for(st);
+          return;
+        }
+        if (a->json) {
+          std::cout << summary.dump(2) << "\n";
+        } else {
+          std::printf("wrote %s: %lld configurations, %.4f%% forbidden, field %s (%s), %.2f s\n", a->output.c_str(),
+                      static_cast<long long>(summary["configurations"].get<int64_t>()),
+                      100.0 * summary["forbidden_fraction"].get<double>(), summary["field"].get<std::string>().c_str(),
+                      summary["unit"].get<std::string>().c_str(), summary["seconds"].get<double>());
+        }
+        exit_code = 0;
+      });
+    }};
 
 }  // namespace
 }  // namespace cspz::tool

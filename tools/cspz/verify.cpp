@@ -17,7 +17,8 @@ Status decode_all_blocks(const ContainerReader& r) {
   CSPZ_ASSIGN_OR_RETURN(auto mask, make_mask_decoder(r));
   std::vector<float> f(static_cast<size_t>(r.tiling(Section::kField).max_block_voxels()));
   std::vector<uint8_t> m(static_cast<size_t>(r.tiling(Section::kMask).max_block_voxels()));
-  std::vector<uint8_t> scratch(static_cast<size_t>(std::max(r.max_block_bytes(Section::kField), r.max_block_bytes(Section::kMask))));
+  std::vector<uint8_t> scratch(
+      static_cast<size_t>(std::max(r.max_block_bytes(Section::kField), r.max_block_bytes(Section::kMask))));
   std::span<const uint8_t> bytes;
   for (int64_t b = 0; b < r.tiling(Section::kField).block_count(); ++b) {
     CSPZ_RETURN_IF_ERROR(r.read_block(Section::kField, b, scratch.data(), &bytes));
@@ -56,12 +57,13 @@ int run_verify(const std::string& path) {
 }
 
 CommandRegistration reg{"verify", 50, [](CLI::App& root, int& exit_code) {
-  auto path = std::make_shared<std::string>();
-  auto* cmd = root.add_subcommand("verify", "Check every checksum and decode every block of a .cspz file "
-                                            "(exit 0 when sound, 1 when not)");
-  cmd->add_option("file", *path, "The .cspz file")->required();
-  cmd->callback([path, &exit_code] { exit_code = run_verify(*path); });
-}};
+                          auto path = std::make_shared<std::string>();
+                          auto* cmd = root.add_subcommand("verify",
+                                                          "Check every checksum and decode every block of a .cspz file "
+                                                          "(exit 0 when sound, 1 when not)");
+                          cmd->add_option("file", *path, "The .cspz file")->required();
+                          cmd->callback([path, &exit_code] { exit_code = run_verify(*path); });
+                        }};
 
 }  // namespace
 }  // namespace cspz::tool

@@ -25,8 +25,9 @@ SampledSpace smooth_space() {
     const Coord c = s.grid.voxel_of(i);
     const bool corner = c[0] < 6 && c[1] < 6;
     s.forbidden[static_cast<size_t>(i)] = corner ? 1 : 0;
-    s.field[static_cast<size_t>(i)] = corner ? 5.0f + 0.5f * static_cast<float>(i % 7)
-                                             : static_cast<float>(std::sin(0.2 * c[0]) * std::cos(0.15 * c[1]) + 0.01 * c[2]);
+    s.field[static_cast<size_t>(i)] =
+        corner ? 5.0f + 0.5f * static_cast<float>(i % 7)
+               : static_cast<float>(std::sin(0.2 * c[0]) * std::cos(0.15 * c[1]) + 0.01 * c[2]);
   }
   return s;
 }
