@@ -12,6 +12,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "cspz/container.h"
@@ -59,6 +60,18 @@ struct FieldCodecParams {
   static Result<FieldCodecParams> from_json(const std::string& json);
 };
 
+// Which codec writes the field.
+enum class FieldCodec {
+  kDct,   // the block DCT (doc/codec.md)
+  kTt,    // the tensor train, the whole grid as one block (doc/tt.md); every rate mode but kThreshold
+  kAuto,  // both, keeping the smaller field section (tt on a tie); the DCT alone where tt cannot
+          // serve the options (kThreshold, block edges other than the whole axes)
+};
+
+// "dct", "tt", "auto".
+Result<FieldCodec> parse_field_codec(std::string_view name);
+const char* field_codec_name(FieldCodec codec);
+
 // Block edges used when none is given (chosen from bench/codec_vs_zfp's block-edge table).
 // 0 means "the whole axis".
 inline constexpr int64_t kDefaultBlockEdge = 0;
@@ -73,12 +86,14 @@ struct CompressOptions {
   double dead_zone = 0.5;
   RateControl rate;
   // How forbidden voxels of mixed blocks are filled before the transform (cspz/fill.h).
-  // Biharmonic: 2.3x fewer bytes than harmonic on the 4-joint inchworm at 1e-3 (BENCHMARKS.md).
+  // Biharmonic: fewer bytes than harmonic on the sampled maps (BENCHMARKS.md, "Fill choice").
   // Empty ("--fill keep"): the values the source gave at forbidden voxels are coded as they
   // are (a sampled robot's field is defined there, and is smoother than any fill); a block
   // with a non-finite forbidden value is filled biharmonically instead.
   std::optional<FillMethod> fill = FillMethod::kBiharmonic;
   int threads = 0;  // 0: every core
+  // compress_field only: the streaming compressor is the DCT's.
+  FieldCodec codec = FieldCodec::kDct;
 };
 
 // Checks the options against a grid: rate value > 0 (an integer >= 1 for target bytes), block
@@ -122,11 +137,15 @@ struct CompressStats {
 
 struct CompressResult {
   BlockTiling tiling;
-  FieldCodecParams params;
+  FieldCodecParams params;  // the DCT's; for tt only the normalisation is set
   CompressStats stats;
+  std::string codec = kDctCodecName;  // the field section's codec name
+  std::string codec_params;           // the field section's parameters, JSON text (doc/format.md)
+  std::vector<int> ranks;             // tt: the bond ranks r_1 .. r_{n-1}; empty for the DCT
 };
 
-// Compresses the field of `space` (validated); the forbidden voxels' values are don't-care.
+// Compresses the field of `space` (validated) with options.codec; the forbidden voxels' values
+// are don't-care (NaN allowed for tt).
 Result<CompressResult> compress_field(const SampledSpace& space, const CompressOptions& options, BlockSink& sink);
 
 // Compresses blocks handed over one by one in ascending order, on `threads` workers.

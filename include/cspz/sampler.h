@@ -50,9 +50,16 @@ Result<SampledSpace> sample_in_memory(const RobotModel& model, const Grid& grid,
 // joints for the models to reuse work along).
 BlockTiling sampling_tiling(const Grid& grid, int64_t target_voxels = int64_t{1} << 18);
 
-// Samples `model` on `grid` (sampling.field, sampling.threads, sampling.progress) into the
-// streaming field compressor (field.threads workers), stores an analytic mask, and commits.
-// REQUIRES: validate_options(grid, field) is ok; field.rate is not kTargetBytes (one pass).
+// The largest grid write_sampled_map samples into memory for the tt and auto codecs (2^28
+// voxels: 1.25 GiB of field and mask).
+inline constexpr int64_t kInMemorySamplingVoxels = int64_t{1} << 28;
+
+// Samples `model` on `grid` (sampling.field, sampling.threads, sampling.progress), stores an
+// analytic mask, and commits. With field.codec kDct the blocks stream into the DCT compressor
+// (field.threads workers) and the space never sits in memory; with kTt or kAuto a grid of at
+// most kInMemorySamplingVoxels is sampled into memory and compressed whole, and a larger one is
+// kAuto's DCT stream or, for kTt, invalid_argument.
+// REQUIRES: validate_options(grid, field) is ok; for the stream, field.rate is not kTargetBytes.
 Result<MapSummary> write_sampled_map(const RobotModel& model, const Grid& grid, const SampleOptions& sampling,
                                      const CompressOptions& field, ContainerWriter& writer);
 

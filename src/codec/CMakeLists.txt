@@ -1,6 +1,10 @@
-# cspz_codec: the n-dimensional block DCT field codec (transform, quantiser, entropy coder,
-# rate control, sparse evaluation) and the compress API of include/cspz/compressor.h.
+# cspz_codec: the field codecs: the n-dimensional block DCT (transform, quantiser, entropy coder,
+# rate control, sparse evaluation; doc/codec.md), the tensor train (doc/tt.md), and the compress
+# API of include/cspz/compressor.h.
 file(GLOB codec_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 cspz_module(cspz_codec SOURCES ${codec_sources} PUBLIC cspz_container cspz_entropy cspz_fill ${CSPZ_JSON})
+# The tt codec's SVDs and QRs (tt_decompose.cpp, tt_round.cpp).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+target_link_libraries(cspz_codec PRIVATE $<BUILD_INTERFACE:Eigen3::Eigen>)
 # The transform and the entropy coder are the decoder's hot loops.
 target_compile_options(cspz_codec PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O3>)

@@ -9,6 +9,7 @@
 
 #include "codec/block_pipeline.h"
 #include "codec/rate_control.h"
+#include "codec/tt_compress.h"
 
 namespace cspz {
 
@@ -124,6 +125,7 @@ class FieldBlockStream {
     s.rmse = s.free_voxels > 0 ? std::sqrt(sum_sq_ / static_cast<double>(s.free_voxels)) : 0.0;
     s.max_abs_free = running_max_;
     result_.params.normalisation = fixed_normalisation_.value_or(running_max_);
+    result_.codec_params = result_.params.to_json();
     return result_;
   }
 
@@ -201,6 +203,20 @@ Result<CompressResult> compress_pass(const SampledSpace& space, const BlockTilin
   return impl.finish();
 }
 
+// Keeps every block's bytes, for compress_field_auto to replay the codec it keeps.
+class KeptBlocks final : public BlockSink {
+ public:
+  Status put_block(int64_t block, std::span<const uint8_t> bytes) override {
+    blocks.emplace_back(block, std::vector<uint8_t>(bytes.begin(), bytes.end()));
+    return Status::ok();
+  }
+  Status replay(BlockSink& sink) const {
+    for (const auto& [block, bytes] : blocks) CSPZ_RETURN_IF_ERROR(sink.put_block(block, bytes));
+    return Status::ok();
+  }
+  std::vector<std::pair<int64_t, std::vector<uint8_t>>> blocks;
+};
+
 class CountingSink final : public BlockSink {
  public:
   Status put_block(int64_t, std::span<const uint8_t> bytes) override {
@@ -244,11 +260,7 @@ Result<double> step_for_target(const SampledSpace& space, const BlockTiling& til
   return hi;
 }
 
-}  // namespace
-
-Result<CompressResult> compress_field(const SampledSpace& space, const CompressOptions& options, BlockSink& sink) {
-  CSPZ_RETURN_IF_ERROR(space.validate());
-  CSPZ_RETURN_IF_ERROR(validate_options(space.grid, options));
+Result<CompressResult> compress_field_dct(const SampledSpace& space, const CompressOptions& options, BlockSink& sink) {
   CSPZ_ASSIGN_OR_RETURN(BlockTiling tiling, tiling_for(space.grid, options));
   const double normalisation = space.max_abs_free();
   double step = 0.0;
@@ -256,6 +268,38 @@ Result<CompressResult> compress_field(const SampledSpace& space, const CompressO
     CSPZ_ASSIGN_OR_RETURN(step, step_for_target(space, tiling, options, normalisation));
   }
   return compress_pass(space, tiling, options, normalisation, step, sink);
+}
+
+// Both codecs into memory; the smaller field section goes to `sink` (tt on a tie).
+Result<CompressResult> compress_field_auto(const SampledSpace& space, const CompressOptions& options, BlockSink& sink) {
+  if (!tt_serves(space.grid, options).is_ok()) return compress_field_dct(space, options, sink);
+  KeptBlocks tt_blocks, dct_blocks;
+  CSPZ_ASSIGN_OR_RETURN(const TtCompressResult tt, compress_field_tt(space, options, tt_blocks));
+  CSPZ_ASSIGN_OR_RETURN(CompressResult dct, compress_field_dct(space, options, dct_blocks));
+  if (dct.stats.payload_bytes < tt.stats.payload_bytes) {
+    CSPZ_RETURN_IF_ERROR(dct_blocks.replay(sink));
+    return dct;
+  }
+  CSPZ_RETURN_IF_ERROR(tt_blocks.replay(sink));
+  return compress_result_of(tt);
+}
+
+}  // namespace
+
+Result<CompressResult> compress_field(const SampledSpace& space, const CompressOptions& options, BlockSink& sink) {
+  CSPZ_RETURN_IF_ERROR(space.validate());
+  CSPZ_RETURN_IF_ERROR(validate_options(space.grid, options));
+  switch (options.codec) {
+    case FieldCodec::kDct:
+      return compress_field_dct(space, options, sink);
+    case FieldCodec::kTt: {
+      CSPZ_ASSIGN_OR_RETURN(const TtCompressResult tt, compress_field_tt(space, options, sink));
+      return compress_result_of(tt);
+    }
+    case FieldCodec::kAuto:
+      return compress_field_auto(space, options, sink);
+  }
+  return Status::internal("field codec not dispatched");
 }
 
 }  // namespace cspz

@@ -12,6 +12,25 @@ Result<QuantizerNorm> parse_quantizer_norm(const std::string& name) {
   return Status::invalid_argument("unknown quantiser norm '" + name + "' (choose 1, 2 or inf)");
 }
 
+Result<FieldCodec> parse_field_codec(std::string_view name) {
+  if (name == "dct") return FieldCodec::kDct;
+  if (name == "tt") return FieldCodec::kTt;
+  if (name == "auto") return FieldCodec::kAuto;
+  return Status::invalid_argument("unknown field codec '" + std::string(name) + "' (choose dct, tt or auto)");
+}
+
+const char* field_codec_name(FieldCodec codec) {
+  switch (codec) {
+    case FieldCodec::kDct:
+      return "dct";
+    case FieldCodec::kTt:
+      return "tt";
+    case FieldCodec::kAuto:
+      return "auto";
+  }
+  return "?";
+}
+
 const char* quantizer_norm_name(QuantizerNorm norm) {
   switch (norm) {
     case QuantizerNorm::kL1:

@@ -1,4 +1,4 @@
-// From the user's rate control to one block's target (doc/codec.md, "Rate control").
+// From the user's rate control to one block's target (doc/codec.md, "Encoding, step by step", step 7).
 #pragma once
 
 #include <cstdint>

@@ -28,10 +28,10 @@ Status commit_map(const Grid& grid, const FieldInfo& info, const std::string& ro
   m.forbidden_fraction =
       grid.size() > 0 ? static_cast<double>(forbidden_voxels) / static_cast<double>(grid.size()) : 0.0;
   SectionLayout& f = m.section(Section::kField);
-  f.codec = kDctCodecName;
-  CSPZ_ASSIGN_OR_RETURN(f.codec_id, codec_id_of(Section::kField, kDctCodecName));
+  f.codec = r.codec;
+  CSPZ_ASSIGN_OR_RETURN(f.codec_id, codec_id_of(Section::kField, r.codec));
   f.block_edge.assign(r.tiling.edge().begin(), r.tiling.edge().begin() + grid.rank());
-  f.params = r.params.to_json();
+  f.params = r.codec_params;
   CSPZ_ASSIGN_OR_RETURN(m.section(Section::kMask), mask_layout(enc, grid.rank()));
   return writer.commit(m);
 }

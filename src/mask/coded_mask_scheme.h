@@ -1,4 +1,4 @@
-// The block-coded schemes, lossless and conservative (doc/mask.md, "Block bytes").
+// The block-coded schemes, lossless and conservative (doc/mask.md, "Lossless" and "Conservative").
 //
 // Lossless block:      [class]                    class 0 all free, 1 all forbidden
 //                      [2][range code]            mixed

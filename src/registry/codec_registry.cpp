@@ -2,6 +2,7 @@
 #include <string>
 
 #include "codec/dct_field_decoder.h"
+#include "codec/tt_field_decoder.h"
 #include "container/raw_codec.h"
 #include "cspz/codec.h"
 #include "mask/mask_codec_entries.h"
@@ -20,6 +21,7 @@ struct CodecEntry {
 constexpr CodecEntry<FieldDecoder> kFieldCodecs[] = {
     {detail::kRawCodecName, detail::kRawFieldCodecId, &detail::make_raw_field_decoder},
     {kDctCodecName, detail::kDctFieldCodecId, &detail::make_dct_field_decoder},
+    {detail::kTtCodecName, detail::kTtFieldCodecId, &detail::make_tt_field_decoder},
 };
 
 constexpr CodecEntry<MaskDecoder> kMaskCodecs[] = {

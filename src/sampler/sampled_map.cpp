@@ -1,5 +1,6 @@
-// A robot's space sampled block by block straight into the streaming field compressor, with an
-// analytic mask: the whole space never sits in memory.
+// A robot's space with an analytic mask: sampled block by block straight into the streaming DCT
+// compressor, so that the whole space never sits in memory; or, for the tt and auto codecs and
+// grids that fit, sampled in memory and compressed whole.
 #include <string>
 
 #include "cspz/mask.h"
@@ -30,6 +31,17 @@ Result<MapSummary> write_sampled_map(const RobotModel& model, const Grid& grid, 
                                      const CompressOptions& field, ContainerWriter& writer) {
   install_robot_models();
   const std::string robot_json = model.to_json();
+  if (field.codec != FieldCodec::kDct && grid.size() <= kInMemorySamplingVoxels) {
+    // tt and auto need the whole field: sampled in memory, then written as a file's space is.
+    CSPZ_ASSIGN_OR_RETURN(SampledSpace space, sample_in_memory(model, grid, sampling));
+    CSPZ_ASSIGN_OR_RETURN(const EncodedMask enc, encode_analytic_mask(grid, space.robot_json));
+    return write_map(space, field, enc, writer);
+  }
+  if (field.codec == FieldCodec::kTt) {
+    return Status::invalid_argument("CompressOptions::codec: tt needs the whole field in memory, and " +
+                                    std::to_string(grid.size()) + " voxels are more than " +
+                                    std::to_string(kInMemorySamplingVoxels) + "; use the dct codec");
+  }
   FieldSectionSink sink(writer);
   CSPZ_ASSIGN_OR_RETURN(auto compressor, StreamingFieldCompressor::make(grid, field, sink));
   StreamToCompressor consumer(*compressor);

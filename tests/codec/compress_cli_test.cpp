@@ -5,7 +5,10 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
+
+#include "../cli/run_tool.h"
 
 namespace {
 
@@ -39,6 +42,43 @@ TEST(CompressCli, BadParametersExitWithStatus2) {
   EXPECT_EQ(run(base + "--max-error 1e-3 --rmse 1e-3"), 2);
   EXPECT_EQ(run(base + "--target-bytes 10"), 2);  // target bytes need a raw file in memory
   EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+// --field-codec: tt reports its ranks in compress --json and in info --json; auto (the default)
+// picks one of the two and says which; tt with --threshold or --block names the flags.
+TEST(CompressCli, FieldCodecFlag) {
+  const std::string base = "compress --robot inchworm --dof 3 --samples 9 --max-error 1e-3 --json -o ";
+  const std::string tt = temp_path("tt.cspz"), automatic = temp_path("auto.cspz"), dct = temp_path("dct.cspz");
+  const auto t = cspz::testing::run_tool(cspz::testing::split_words(base + tt + " --field-codec tt"));
+  ASSERT_EQ(t.exit_code, 0) << t.err;
+  const auto tj = nlohmann::json::parse(t.out);
+  EXPECT_EQ(tj["field_codec"], "tt");
+  ASSERT_EQ(tj["field_ranks"].size(), 2u);
+  const auto info = cspz::testing::run_tool({"info", tt, "--json"});
+  ASSERT_EQ(info.exit_code, 0) << info.err;
+  EXPECT_EQ(nlohmann::json::parse(info.out)["field_ranks"], tj["field_ranks"]);
+  EXPECT_EQ(run("verify " + tt), 0);
+
+  const auto d = cspz::testing::run_tool(cspz::testing::split_words(base + dct + " --field-codec dct"));
+  ASSERT_EQ(d.exit_code, 0) << d.err;
+  EXPECT_FALSE(nlohmann::json::parse(d.out).contains("field_ranks"));
+  const auto a = cspz::testing::run_tool(cspz::testing::split_words(base + automatic));
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  const auto aj = nlohmann::json::parse(a.out);
+  const int64_t smaller =
+      std::min(tj["field_bytes"].get<int64_t>(), nlohmann::json::parse(d.out)["field_bytes"].get<int64_t>());
+  EXPECT_EQ(aj["field_bytes"].get<int64_t>(), smaller);
+
+  const auto th = cspz::testing::run_tool(cspz::testing::split_words(
+      "compress --robot inchworm --dof 3 --samples 9 --threshold 1 --field-codec tt -o " + tt));
+  EXPECT_EQ(th.exit_code, 2);
+  EXPECT_NE(th.err.find("--threshold"), std::string::npos) << th.err;
+  EXPECT_NE(th.err.find("--field-codec"), std::string::npos) << th.err;
+  const auto bl = cspz::testing::run_tool(cspz::testing::split_words(base + tt + " --field-codec tt --block 4"));
+  EXPECT_EQ(bl.exit_code, 2);
+  EXPECT_NE(bl.err.find("--block"), std::string::npos) << bl.err;
+  EXPECT_EQ(run(base + tt + " --field-codec zfp"), 2);
+  for (const auto& f : {tt, automatic, dct}) std::filesystem::remove(f);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
-// cspz compress RAW.h5|X.npy|--robot inchworm --dof N -o MAP.cspz: the field with the block DCT
-// codec (doc/codec.md), the mask with a mask scheme (doc/mask.md): from a file, any scheme
-// (lossless by default); sampled straight from the robot, analytic (the robot is in the file).
+// cspz compress RAW.h5|X.npy|--robot inchworm --dof N -o MAP.cspz: the field with the tensor-train
+// or the block DCT codec (doc/tt.md, doc/codec.md; by default the smaller), the mask with a mask
+// scheme (doc/mask.md): from a file, any scheme (lossless by default); sampled from the robot,
+// analytic (the robot is in the file).
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -28,8 +29,10 @@ constexpr const char* kCompressFooter = R"(Rate control (give at most one; defau
                      is below T/255 of max|field|, round the rest to multiples of that; 0.01 is
                      near lossless, 20 leaves little more than block means (no guarantee)
   --target-bytes N   the finest uniform step whose field blocks fit in N bytes (files only)
-Without --block each axis is one block (the default, BENCHMARKS.md "Field codec"). With --robot the space is sampled and
-compressed as a stream (normalisation: the running max, doc/codec.md).)";
+Field codec (--field-codec): tt, the tensor train of the whole grid (doc/tt.md); dct, the block DCT (doc/codec.md);
+auto (the default) writes both and keeps the smaller field (tt on a tie), dct alone with --threshold or --block.
+Without --block each DCT axis is one block. With --robot and --field-codec dct the space is sampled and compressed as a
+stream (normalisation: the running max, doc/codec.md); tt and auto sample grids of up to 2^28 voxels in memory.)";
 
 struct CompressArgs {
   std::string input;
@@ -39,6 +42,7 @@ struct CompressArgs {
   int64_t samples = 19;
   std::string field = "tau1";
   std::vector<int64_t> block;
+  std::string field_codec = "auto";
   double threshold = 0, max_error = 0, max_abs_error = 0, rmse = 0, target_bytes = 0;
   double slope = 0.0;
   std::string norm = "2";
@@ -65,6 +69,7 @@ Result<CompressOptions> options_from(const CompressArgs& a) {
     CSPZ_ASSIGN_OR_RETURN(o.fill, parse_fill_method(fill));
   }
   o.threads = a.threads;
+  CSPZ_ASSIGN_OR_RETURN(o.codec, parse_field_codec(a.field_codec));
   return o;
 }
 
@@ -124,6 +129,7 @@ Status run_compress(const CompressArgs& a, const CompressOptions& options) {
   const double norm = result.params.normalisation > 0 ? result.params.normalisation : 1.0;
   if (a.json) {
     nlohmann::json j{{"output", a.output},
+                     {"field_codec", result.codec},
                      {"field_bytes", s.payload_bytes},
                      {"blocks", s.blocks},
                      {"empty_blocks", s.empty_blocks},
@@ -135,12 +141,13 @@ Status run_compress(const CompressArgs& a, const CompressOptions& options) {
                      {"mask", map.mask_codec},
                      {"mask_false_free", mask_errors.false_free_fraction()},
                      {"mask_false_forbidden", mask_errors.false_forbidden_fraction()}};
+    if (!result.ranks.empty()) j["field_ranks"] = result.ranks;
     std::cout << j.dump() << "\n";
   } else {
-    std::cout << a.output << ": field " << s.payload_bytes << " bytes in " << s.blocks << " blocks, max error "
-              << s.max_abs_error / norm << " (normalised), rmse " << s.rmse / norm << "; mask " << map.mask_codec
-              << ", free space lost " << mask_errors.false_forbidden_fraction() << ", forbidden called free "
-              << mask_errors.false_free_fraction() << "\n";
+    std::cout << a.output << ": field " << result.codec << ", " << s.payload_bytes << " bytes in " << s.blocks
+              << " blocks, max error " << s.max_abs_error / norm << " (normalised), rmse " << s.rmse / norm << "; mask "
+              << map.mask_codec << ", free space lost " << mask_errors.false_forbidden_fraction()
+              << ", forbidden called free " << mask_errors.false_free_fraction() << "\n";
   }
   return Status::ok();
 }
@@ -148,8 +155,8 @@ Status run_compress(const CompressArgs& a, const CompressOptions& options) {
 CommandRegistration reg{
     "compress", 20, [](CLI::App& root, int& exit_code) {
       auto a = std::make_shared<CompressArgs>();
-      auto* cmd =
-          root.add_subcommand("compress", "Compress a configuration space into a .cspz file (block DCT field codec)");
+      auto* cmd = root.add_subcommand("compress",
+                                      "Compress a configuration space into a .cspz file (tt or block DCT field codec)");
       cmd->footer(kCompressFooter);
       cmd->add_option("input", a->input, "RAW.h5 (doc/design.md's layout) or X.npy; or use --robot");
       cmd->add_option("-o,--output", a->output, "The .cspz file to write")->required();
@@ -167,6 +174,7 @@ CommandRegistration reg{
           if (x != y) x->excludes(y);
         }
       }
+      cmd->add_option("--field-codec", a->field_codec, "Field codec: auto, tt, dct (default auto: the smaller)");
       cmd->add_option("--block", a->block,
                       "Block edge in [1, samples], one for all axes or one per axis (default: whole axes)")
           ->delimiter(',');

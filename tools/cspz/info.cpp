@@ -1,5 +1,6 @@
 // cspz info FILE [--json]: the grid, the codecs, the sizes, the ratio and the forbidden fraction.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -10,6 +11,21 @@
 
 namespace cspz::tool {
 namespace {
+
+// The tt field's bond ranks (the section's parameters, checked against the payload when it is
+// decoded); empty for other codecs.
+std::vector<int> field_ranks(const ContainerMetadata& m) {
+  const SectionLayout& f = m.section(Section::kField);
+  if (f.codec != "tt") return {};
+  const auto params = nlohmann::json::parse(f.params, nullptr, /*allow_exceptions=*/false);
+  std::vector<int> ranks;
+  if (params.is_object() && params.contains("ranks") && params["ranks"].is_array()) {
+    for (const auto& r : params["ranks"]) {
+      if (r.is_number_integer()) ranks.push_back(r.get<int>());
+    }
+  }
+  return ranks;
+}
 
 // ratio_f32 compares the file with the field alone as float32 (4 bytes a voxel), the baseline
 // the paper's ratios use.
@@ -34,6 +50,7 @@ nlohmann::json describe(const ContainerReader& r) {
     j[p + "_blocks"] = r.stores_blocks(s) ? r.tiling(s).block_count() : 0;
     j[p + "_bytes"] = r.section_bytes(s);
   }
+  if (const std::vector<int> ranks = field_ranks(m); !ranks.empty()) j["field_ranks"] = ranks;
   return j;
 }
 
@@ -57,6 +74,9 @@ void print_text(const std::string& path, const ContainerReader& r) {
     std::cout << fmt::format("{:<10} codec {} (id {}), blocks {}, {} blocks stored, {} bytes\n",
                              std::string(section_name(s)) + " data", l.codec, l.codec_id, edge_text(l.block_edge),
                              r.stores_blocks(s) ? r.tiling(s).block_count() : 0, r.section_bytes(s));
+  }
+  if (const std::vector<int> ranks = field_ranks(m); !ranks.empty()) {
+    std::cout << fmt::format("field tt   bond ranks {}\n", fmt::join(ranks, ","));
   }
   std::cout << fmt::format("forbidden  {:.4f} of the voxels\n", m.forbidden_fraction);
   std::cout << fmt::format("total      {} bytes, ratio {:.4g} against the field as float32\n", r.file().size(),
@@ -83,16 +103,16 @@ int run_info(const InfoOptions& o) {
   return 0;
 }
 
-CommandRegistration reg{"info", 40, [](CLI::App& root, int& exit_code) {
-                          auto opts = std::make_shared<InfoOptions>();
-                          auto* cmd = root.add_subcommand(
-                              "info", "Describe a .cspz file: grid, codecs, sizes, ratio, forbidden fraction");
-                          cmd->add_option("file", opts->path, "The .cspz file")->required();
-                          cmd->add_flag("--json", opts->json,
-                                        "Print one JSON object (rank, axes, field_codec, mask_codec, field_bytes, "
-                                        "mask_bytes, total_bytes, ratio_f32, forbidden_fraction, ...)");
-                          cmd->callback([opts, &exit_code] { exit_code = run_info(*opts); });
-                        }};
+CommandRegistration reg{
+    "info", 40, [](CLI::App& root, int& exit_code) {
+      auto opts = std::make_shared<InfoOptions>();
+      auto* cmd = root.add_subcommand("info", "Describe a .cspz file: grid, codecs, sizes, ratio, forbidden fraction");
+      cmd->add_option("file", opts->path, "The .cspz file")->required();
+      cmd->add_flag("--json", opts->json,
+                    "Print one JSON object (rank, axes, field_codec, field_ranks for tt, mask_codec, field_bytes, "
+                    "mask_bytes, total_bytes, ratio_f32, forbidden_fraction, ...)");
+      cmd->callback([opts, &exit_code] { exit_code = run_info(*opts); });
+    }};
 
 }  // namespace
 }  // namespace cspz::tool

@@ -10,9 +10,11 @@ namespace {
 
 // Longer names first, so that no name is replaced inside a longer one.
 constexpr std::pair<const char*, const char*> kOptionFlags[] = {
+    {"CompressOptions::rate: the threshold mode", "--threshold"},
     {"CompressOptions::rate: target bytes", "--target-bytes"},
     {"CompressOptions::rate: the value", "the rate value (--max-error, --max-abs-error, --rmse, --threshold)"},
     {"CompressOptions::block_edge", "--block"},
+    {"CompressOptions::codec", "--field-codec"},
     {"CompressOptions::dead_zone", "--dead-zone"},
     {"CompressOptions::slope", "--slope"},
     {"CompressOptions::threads", "--threads"},
