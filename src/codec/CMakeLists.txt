@@ -6,5 +6,10 @@ cspz_module(cspz_codec SOURCES ${codec_sources} PUBLIC cspz_container cspz_entro
 # The tt codec's SVDs and QRs (tt_decompose.cpp, tt_round.cpp).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 target_link_libraries(cspz_codec PRIVATE $<BUILD_INTERFACE:Eigen3::Eigen>)
+# Their Eigen instantiations stay inside the program: exported, they would take the place of
+# the ones OMPL's shared library was built with (another build of the same inline functions, so
+# memory allocated by one and freed by the other; AddressSanitizer caught it in cspz plan).
+set_source_files_properties(tt_decompose.cpp tt_round.cpp PROPERTIES COMPILE_OPTIONS
+                            "-fvisibility=hidden;-fvisibility-inlines-hidden")
 # The transform and the entropy coder are the decoder's hot loops.
 target_compile_options(cspz_codec PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O3>)
