@@ -102,7 +102,18 @@ Status TtFieldDecoder::check_block(int64_t block) const {
 }
 
 size_t TtFieldDecoder::scratch_bytes() const {
-  return round_up(static_cast<size_t>(max_core_entries(tiling_.rank(), tiling_.grid_shape())) * sizeof(double));
+  const int rank = tiling_.rank();
+  if (params_.ranks.size() != static_cast<size_t>(rank - 1)) {
+    return round_up(static_cast<size_t>(max_core_entries(rank, tiling_.grid_shape())) * sizeof(double));
+  }
+  // The section's ranks are the payload's (read_header holds them to it): the cores exactly.
+  int64_t entries = 0;
+  for (int k = 0; k < rank; ++k) {
+    const int64_t left = k == 0 ? 1 : params_.ranks[static_cast<size_t>(k - 1)];
+    const int64_t right = k == rank - 1 ? 1 : params_.ranks[static_cast<size_t>(k)];
+    entries += tiling_.grid_shape()[k] * left * right;
+  }
+  return round_up(static_cast<size_t>(entries) * sizeof(double));
 }
 
 Status TtFieldDecoder::decode_block(int64_t block, std::span<const uint8_t> bytes, std::span<float> out) const {

@@ -35,8 +35,9 @@ class TtFieldDecoder final : public FieldDecoder, public SparseFieldForm {
   TtFieldDecoder(const TtCodecParams& params, const BlockTiling& tiling);
 
   Status decode_block(int64_t block, std::span<const uint8_t> bytes, std::span<float> out) const override;
-  // The scratch holds the largest cores a payload of this grid may have (bond ranks capped as
-  // read_tt_header caps them); corrections are read as the walk reaches them.
+  // The scratch holds the cores of the section's bond ranks (without them, the largest cores a
+  // payload of this grid may have, bond ranks capped as read_tt_header caps them); corrections
+  // are read as the walk reaches them.
   size_t scratch_bytes() const override;
   Status decode_block_with(int64_t block, std::span<const uint8_t> bytes, std::span<float> out,
                            std::span<uint8_t> scratch) const override;
