@@ -11,7 +11,11 @@ namespace {
 
 CompressOptions experiment_options(const RateControl& rate, FieldLayout layout, int threads) {
   CompressOptions options;
-  if (layout == FieldLayout::kBlocks8) options.block_edge = {8};
+  if (layout == FieldLayout::kBlocks8) {
+    options.block_edge = {8};
+  } else {
+    options.codec = FieldCodec::kAuto;  // tt or the whole-axis DCT block, the smaller
+  }
   options.fill.reset();
   options.rate = rate;
   options.threads = threads;
@@ -23,6 +27,7 @@ CompressedMap summarised(std::vector<uint8_t> file, const MapSummary& summary) {
   map.file = std::move(file);
   map.stats = summary.field.stats;
   map.field_bytes = summary.field.stats.payload_bytes;
+  map.field_codec = summary.field.codec;
   map.mask_bytes = summary.mask_bytes;
   map.mask_codec = summary.mask_codec;
   return map;

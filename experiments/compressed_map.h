@@ -21,13 +21,15 @@ namespace cspz::experiments {
 // the inchworm's torque is defined at forbidden configurations too, and smoother there than any
 // fill (BENCHMARKS.md, "Fill choice").
 enum class FieldLayout {
-  kWholeAxes,  // one block (the codec's default, the smallest files): the tables and slices
+  kWholeAxes,  // the whole grid as one block, tt or DCT (FieldCodec::kAuto, the smaller): the
+               // tables and slices
   kBlocks8,    // blocks of edge 8: planning through the reader, and spaces streamed in bounded memory
 };
 
 struct CompressedMap {
   std::vector<uint8_t> file;  // the whole .cspz file
   int64_t field_bytes = 0;    // the field section's blocks
+  std::string field_codec;    // the field section's codec ("tt", "dct")
   int64_t mask_bytes = 0;     // the mask section's blocks
   std::string mask_codec;     // the mask section's codec ("mask-lossless", "mask-analytic")
   CompressStats stats;        // the codec's own account (errors measured by decoding)

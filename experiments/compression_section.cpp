@@ -16,7 +16,7 @@ namespace cspz::experiments {
 std::vector<std::string> compression_columns() {
   return {"joints",      "voxels",     "free_voxels",      "rate_mode",     "rate_value",     "file_bytes",
           "field_bytes", "mask_bytes", "ratio_vs_float32", "ratio_vs_8bit", "normalised_mse", "normalised_max_error",
-          "mask_codec",  "seconds"};
+          "field_codec", "mask_codec", "seconds"};
 }
 
 namespace {
@@ -36,7 +36,7 @@ void add_row(const Grid& grid, const RateControl& rate, const CompressedMap& map
                   rate.mode == RateMode::kThreshold ? "threshold" : "max-error", cell(rate.value),
                   cell(static_cast<int64_t>(map.file.size())), cell(map.field_bytes), cell(map.mask_bytes),
                   cell(4 * voxels / file_bytes), cell(voxels / file_bytes), cell(err.normalised_mse),
-                  cell(err.normalised_max_error), map.mask_codec, cell(seconds)});
+                  cell(err.normalised_max_error), map.field_codec, map.mask_codec, cell(seconds)});
 }
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {

@@ -61,15 +61,17 @@ def tables(lines, sections, options):
     cell = {(rate_label(r), int(r["joints"])): r for r in rows}
     head = "| rate | " + " | ".join("%d joints" % j for j in joints) + " |"
     sep = "|---" * (len(joints) + 1) + "|"
-    lines += ["Table 1: compressed file bytes (field + mask + index), and in brackets the ratio against "
-              "8-bit raw samples (one byte a voxel: the paper's 47 MB for 6 joints) / against float32.", "",
+    lines += ["Table 1: compressed file bytes (field + mask + index), the field codec (tt or dct, whichever "
+              "gave the smaller field at that rate; the threshold rows are the DCT's), and in brackets the ratio "
+              "against 8-bit raw samples (one byte a voxel: the paper's 47 MB for 6 joints) / against float32.", "",
               head, sep]
     for rate in rates:
         cells = []
         for j in joints:
             r = cell.get((rate, j))
-            cells.append("%s (%.3g / %.3g)" % (fmt_bytes(r["file_bytes"]), float(r["ratio_vs_8bit"]),
-                                                float(r["ratio_vs_float32"])) if r else "")
+            cells.append("%s %s (%.3g / %.3g)" % (fmt_bytes(r["file_bytes"]), r.get("field_codec", ""),
+                                                   float(r["ratio_vs_8bit"]), float(r["ratio_vs_float32"]))
+                         if r else "")
         lines.append("| %s | %s |" % (rate, " | ".join(cells)))
     streamed = sorted({int(r["joints"]) for r in rows if r.get("mask_codec") == "mask-analytic"})
     if streamed:

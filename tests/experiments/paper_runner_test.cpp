@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "../robot/test_scale.h"
+#include "cspz/compressor.h"
 #include "cspz/reader.h"
 #include "cspz/robot.h"
 #include "cspz/sampler.h"
@@ -22,6 +23,16 @@
 
 namespace cspz::experiments {
 namespace {
+
+// Counts a field's bytes without keeping them.
+class CountingSink final : public BlockSink {
+ public:
+  Status put_block(int64_t, std::span<const uint8_t> bytes) override {
+    total += static_cast<int64_t>(bytes.size());
+    return Status::ok();
+  }
+  int64_t total = 0;
+};
 
 using testing::CsvFile;
 using testing::read_csv_file;
@@ -82,7 +93,8 @@ TEST_F(PaperRunner, WritesEveryFileWithItsColumns) {
   const std::map<std::string, std::vector<std::string>> columns = {
       {"compression.csv",
        {"joints", "voxels", "free_voxels", "rate_mode", "rate_value", "file_bytes", "field_bytes", "mask_bytes",
-        "ratio_vs_float32", "ratio_vs_8bit", "normalised_mse", "normalised_max_error", "mask_codec", "seconds"}},
+        "ratio_vs_float32", "ratio_vs_8bit", "normalised_mse", "normalised_max_error", "field_codec", "mask_codec",
+        "seconds"}},
       {"zfp.csv",
        {"joints", "voxels", "max_error", "zfp_bytes", "zfp_tolerance", "zfp_max_error", "zfp_tries",
         "zfp_compress_seconds", "zfp_decompress_seconds"}},
@@ -127,6 +139,22 @@ TEST_F(PaperRunner, TablesMatchAFullDecompress) {
       const RateControl rate{threshold ? RateMode::kThreshold : RateMode::kMaxError, d(row, "rate_value")};
       const bool streamed = raw.grid.size() > options_->stream_above_voxels;
       EXPECT_EQ(row.at("mask_codec"), streamed ? "mask-analytic" : "mask-lossless");
+      // Streamed spaces and the threshold rows are the DCT's; the others, whichever codec alone
+      // gives the smaller field (tt on a tie).
+      if (streamed || threshold) {
+        EXPECT_EQ(row.at("field_codec"), "dct");
+      } else {
+        CompressOptions alone;
+        alone.fill.reset();
+        alone.rate = rate;
+        alone.codec = FieldCodec::kTt;
+        CountingSink tt, dct;
+        const int64_t tt_bytes = compress_field(raw, alone, tt).value().stats.payload_bytes;
+        alone.codec = FieldCodec::kDct;
+        const int64_t dct_bytes = compress_field(raw, alone, dct).value().stats.payload_bytes;
+        EXPECT_EQ(row.at("field_codec"), tt_bytes <= dct_bytes ? "tt" : "dct");
+        EXPECT_EQ(std::stoll(row.at("field_bytes")), std::min(tt_bytes, dct_bytes));
+      }
       const CompressedMap map =
           streamed
               ? stream_to_memory(*make_inchworm(inchworm_params(joints), Scene::default_scene()).value(), raw.grid,
