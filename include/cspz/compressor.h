@@ -124,6 +124,16 @@ class FieldSectionSink final : public BlockSink {
   ContainerWriter& writer_;
 };
 
+// A BlockSink that counts the bytes it is handed and keeps none: for sizing runs.
+class CountingBlockSink final : public BlockSink {
+ public:
+  Status put_block(int64_t, std::span<const uint8_t> bytes) override {
+    total += static_cast<int64_t>(bytes.size());
+    return Status::ok();
+  }
+  int64_t total = 0;
+};
+
 struct CompressStats {
   int64_t blocks = 0;
   int64_t empty_blocks = 0;   // no free voxel

@@ -217,21 +217,12 @@ class KeptBlocks final : public BlockSink {
   std::vector<std::pair<int64_t, std::vector<uint8_t>>> blocks;
 };
 
-class CountingSink final : public BlockSink {
- public:
-  Status put_block(int64_t, std::span<const uint8_t> bytes) override {
-    total += static_cast<int64_t>(bytes.size());
-    return Status::ok();
-  }
-  int64_t total = 0;
-};
-
 // The largest uniform step (as a float) whose blocks fit in `target` bytes.
 Result<double> step_for_target(const SampledSpace& space, const BlockTiling& tiling, const CompressOptions& options,
                                double normalisation) {
   const double target = options.rate.value;
   auto bytes_at = [&](double step) -> Result<int64_t> {
-    CountingSink count;
+    CountingBlockSink count;
     CSPZ_RETURN_IF_ERROR(compress_pass(space, tiling, options, normalisation, step, count).status());
     return count.total;
   };

@@ -24,16 +24,6 @@
 namespace cspz::experiments {
 namespace {
 
-// Counts a field's bytes without keeping them.
-class CountingSink final : public BlockSink {
- public:
-  Status put_block(int64_t, std::span<const uint8_t> bytes) override {
-    total += static_cast<int64_t>(bytes.size());
-    return Status::ok();
-  }
-  int64_t total = 0;
-};
-
 using testing::CsvFile;
 using testing::read_csv_file;
 
@@ -148,7 +138,7 @@ TEST_F(PaperRunner, TablesMatchAFullDecompress) {
         alone.fill.reset();
         alone.rate = rate;
         alone.codec = FieldCodec::kTt;
-        CountingSink tt, dct;
+        CountingBlockSink tt, dct;
         const int64_t tt_bytes = compress_field(raw, alone, tt).value().stats.payload_bytes;
         alone.codec = FieldCodec::kDct;
         const int64_t dct_bytes = compress_field(raw, alone, dct).value().stats.payload_bytes;
