@@ -14,6 +14,7 @@
 #include <random>
 #include <vector>
 
+#include "../robot/test_scale.h"
 #include "codec/tt_compress.h"
 #include "codec/tt_decompose.h"
 #include "codec/tt_encoder.h"
@@ -195,8 +196,8 @@ TEST(TtCodec, TrigFieldMeetsBoundAgainstClosedFormWithNanForbidden) {
 }
 
 // A rank-4 field with a kink (|q0 - q1|) and uniform noise of 2% of its range.
-SampledSpace rough_space() {
-  SampledSpace s = trig_space(4, 11, false);
+SampledSpace rough_space(int64_t samples = 11) {
+  SampledSpace s = trig_space(4, samples, false);
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> noise(-0.02, 0.02);
   for (int64_t i = 0; i < s.grid.size(); ++i) {
@@ -208,7 +209,8 @@ SampledSpace rough_space() {
 }
 
 TEST(TtCodec, RoughFieldMeetsEveryRateMode) {
-  const SampledSpace s = rough_space();
+  // 7^4 voxels under the sanitizers (their encodes run about 50 times slower), 11^4 otherwise.
+  const SampledSpace s = rough_space(test::scaled(11, 7));
   const double norm = s.max_abs_free();
   const struct {
     RateMode mode;
