@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "codec/block_pipeline.h"
+#include "codec/log_bisection.h"
 #include "codec/rate_control.h"
 #include "codec/tt_compress.h"
 
@@ -228,27 +229,21 @@ Result<double> step_for_target(const SampledSpace& space, const BlockTiling& til
   };
   const double scale = normalisation > 0.0 ? normalisation : 1.0;
   // Every coefficient rounds to 0 at a step far above the field's largest coefficient.
-  double hi = scale * 1e12;
+  const double hi = scale * 1e12;
   CSPZ_ASSIGN_OR_RETURN(int64_t smallest, bytes_at(hi));
   if (static_cast<double>(smallest) > target) {
     return Status::invalid_argument(
         "CompressOptions::rate: target bytes " + std::to_string(static_cast<int64_t>(target)) +
         " is below the smallest encoding of this field (" + std::to_string(smallest) + " bytes of blocks)");
   }
-  double lo = scale * 1e-7;
+  const double lo = scale * 1e-7;
   CSPZ_ASSIGN_OR_RETURN(int64_t finest, bytes_at(lo));
   if (static_cast<double>(finest) <= target) return lo;
-  // Invariant: bytes_at(lo) > target >= bytes_at(hi).
-  for (int i = 0; i < kTargetBisections && hi / lo > kTargetStepRatio; ++i) {
-    const double mid = std::sqrt(lo * hi);
-    CSPZ_ASSIGN_OR_RETURN(int64_t b, bytes_at(mid));
-    if (static_cast<double>(b) <= target) {
-      hi = mid;
-    } else {
-      lo = mid;
-    }
-  }
-  return hi;
+  // bytes_at(lo) > target >= bytes_at(hi).
+  return detail::bisect_log(lo, hi, kTargetBisections, kTargetStepRatio, [&](double step) -> Result<bool> {
+    CSPZ_ASSIGN_OR_RETURN(const int64_t b, bytes_at(step));
+    return static_cast<double>(b) <= target;
+  });
 }
 
 Result<CompressResult> compress_field_dct(const SampledSpace& space, const CompressOptions& options, BlockSink& sink) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "codec/log_bisection.h"
 #include "codec/tt_encoder.h"
 
 namespace cspz {
@@ -20,28 +21,25 @@ Result<detail::TtEncoding> encode(const SampledSpace& s, const detail::TtBound& 
 
 Result<detail::TtEncoding> encode_for_target(const SampledSpace& s, double target, double scale) {
   auto at = [&](double bound) { return encode(s, {detail::TtBoundKind::kMaxAbs, bound}); };
-  double hi = scale;
+  const double hi = scale;
   CSPZ_ASSIGN_OR_RETURN(detail::TtEncoding coarsest, at(hi));
   if (static_cast<double>(coarsest.payload.size()) > target) {
     return Status::invalid_argument(
         "CompressOptions::rate: target bytes " + std::to_string(static_cast<int64_t>(target)) +
         " is below the smallest tt encoding of this field (" + std::to_string(coarsest.payload.size()) + " bytes)");
   }
-  double lo = scale * 1e-7;
+  const double lo = scale * 1e-7;
   CSPZ_ASSIGN_OR_RETURN(detail::TtEncoding finest, at(lo));
   if (static_cast<double>(finest.payload.size()) <= target) return finest;
-  // Invariant: the encoding at lo exceeds the target, `best` (at hi) fits.
+  // The encoding at lo exceeds the target; `best` is the one at the search's hi, which fits.
   detail::TtEncoding best = std::move(coarsest);
-  for (int i = 0; i < kTargetBisections && hi / lo > kTargetBoundRatio; ++i) {
-    const double mid = std::sqrt(lo * hi);
-    CSPZ_ASSIGN_OR_RETURN(detail::TtEncoding e, at(mid));
-    if (static_cast<double>(e.payload.size()) <= target) {
-      hi = mid;
-      best = std::move(e);
-    } else {
-      lo = mid;
-    }
-  }
+  const auto fits = [&](double bound) -> Result<bool> {
+    CSPZ_ASSIGN_OR_RETURN(detail::TtEncoding e, at(bound));
+    if (static_cast<double>(e.payload.size()) > target) return false;
+    best = std::move(e);
+    return true;
+  };
+  CSPZ_RETURN_IF_ERROR(detail::bisect_log(lo, hi, kTargetBisections, kTargetBoundRatio, fits).status());
   return best;
 }
 
