@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <memory_resource>
 #include <span>
 #include <string_view>
 
@@ -73,11 +74,31 @@ class MaskBlockClassifier {
   virtual Result<MaskBlockClass> block_class(int64_t block, std::span<const uint8_t> bytes) const = 0;
 };
 
+// What a mask codec whose blocks hold many small tiles, each decodable alone, offers a reader:
+// it caches and decodes tiles instead of blocks, and knows every tile's class without decoding.
+class MaskTileAccess {
+ public:
+  virtual ~MaskTileAccess() = default;
+  // The tiles: their own tiling of the grid, each inside one block.
+  virtual const BlockTiling& tiles() const = 0;
+  // What bind() takes from its memory resource.
+  virtual size_t bind_bytes() const = 0;
+  // Reads the tile directories of the section's blocks (blocks[b]: block b's stored bytes, which
+  // must stay valid as long as this decoder). Corruption when a directory is bad.
+  virtual Status bind(std::span<const std::span<const uint8_t>> blocks, std::pmr::memory_resource* memory) = 0;
+  // REQUIRES (of both below): bind() succeeded; 0 <= tile < tiles().block_count().
+  virtual MaskBlockClass tile_class(int64_t tile) const = 0;
+  // As MaskDecoder::decode_block_with, for one tile: out holds tiles().block_voxels(tile) bytes.
+  virtual Status decode_tile_with(int64_t tile, std::span<uint8_t> out, std::span<uint8_t> scratch) const = 0;
+};
+
 class MaskDecoder {
  public:
   virtual ~MaskDecoder() = default;
   // The codec's block classifier, or nullptr when it has none.
   virtual const MaskBlockClassifier* classifier() const { return nullptr; }
+  // The codec's tile access, or nullptr when its blocks are decoded whole.
+  virtual MaskTileAccess* tile_access() { return nullptr; }
   // As FieldDecoder::decode_block; writes 1 for a forbidden voxel, 0 for a free one.
   virtual Status decode_block(int64_t block, std::span<const uint8_t> bytes, std::span<uint8_t> out) const = 0;
 

@@ -46,8 +46,13 @@ struct MaskHullOptions {
 
 struct MaskOptions {
   MaskScheme scheme = MaskScheme::kLossless;
-  // One edge per axis, or one for all; empty: default_mask_block_edge(grid).
+  // One edge per axis, or one for all; empty: default_mask_block_edge(grid). Lossless: rounded
+  // up to whole tiles.
   std::vector<int64_t> block_edge;
+  // lossless: the edge of the tiles a block holds, each decoded alone by a reader (one edge per
+  // axis, or one for all, at least 2 on axes of 2 samples or more); empty: the largest edge
+  // whose cube holds at most 4096 voxels (4 at rank 6, 3 at rank 7).
+  std::vector<int64_t> tile_edge;
   // conservative: the largest total of block bytes (0: no budget, use max_free_loss).
   int64_t budget_bytes = 0;
   // conservative: the largest fraction of free voxels that may be called forbidden.

@@ -53,11 +53,7 @@ class CodedMaskDecoder final : public MaskSectionDecoder {
   MaskScheme scheme() const override { return scheme_; }
 
   Result<MaskBlockClass> block_class(int64_t block, std::span<const uint8_t> bytes) const override {
-    if (block < 0 || block >= tiling_.block_count())
-      return Status::invalid_argument("mask block " + std::to_string(block) + " does not exist");
-    if (bytes.empty() || bytes[0] > 2)
-      return Status::corruption("mask block " + std::to_string(block) + " has no valid class byte");
-    return static_cast<MaskBlockClass>(bytes[0]);
+    return read_mask_block_class(block, tiling_.block_count(), bytes);
   }
 
   Status decode_block(int64_t block, std::span<const uint8_t> bytes, std::span<uint8_t> out) const override {
@@ -65,13 +61,13 @@ class CodedMaskDecoder final : public MaskSectionDecoder {
     return decode(block, bytes, out, nullptr, coarse);
   }
 
-  // The scratch: a predictor, then (conservative) room for a coarsened block.
+  // The scratch: a predictor and its tables, then (conservative) room for a coarsened block.
   size_t scratch_bytes() const override {
     return predictor_bytes() + (scheme_ == MaskScheme::kLossless ? 0 : static_cast<size_t>(tiling_.max_block_voxels()));
   }
   void prepare_scratch(std::span<uint8_t> scratch) const override {
     static_assert(std::is_trivially_destructible_v<MixedBlockPredictor>);
-    new (scratch.data()) MixedBlockPredictor();
+    new (scratch.data()) MixedBlockPredictor(scratch.subspan(predictor_head_bytes(), tables_bytes()));
   }
   Status decode_block_with(int64_t block, std::span<const uint8_t> bytes, std::span<uint8_t> out,
                            std::span<uint8_t> scratch) const override {
@@ -80,7 +76,11 @@ class CodedMaskDecoder final : public MaskSectionDecoder {
   }
 
  private:
-  static size_t predictor_bytes() { return (sizeof(MixedBlockPredictor) + 63) / 64 * 64; }
+  static size_t predictor_head_bytes() { return (sizeof(MixedBlockPredictor) + 63) / 64 * 64; }
+  size_t tables_bytes() const {
+    return (MixedBlockPredictor::table_bytes(static_cast<int>(model_.tmpl.offsets.size())) + 63) / 64 * 64;
+  }
+  size_t predictor_bytes() const { return predictor_head_bytes() + tables_bytes(); }
 
   // `predictor`: the caller's, or nullptr for the thread's; `coarse`: room for a coarsened block.
   Status decode(int64_t block, std::span<const uint8_t> bytes, std::span<uint8_t> out, MixedBlockPredictor* predictor,
@@ -229,8 +229,10 @@ Result<std::unique_ptr<MaskSectionDecoder>> make_coded_mask_decoder(MaskScheme s
   }
   if (metadata["codec_version"].get<int64_t>() != kCodecVersion) {
     const bool older = metadata["codec_version"].get<int64_t>() < kCodecVersion;
+    // The lossless scheme's version 4 is the tiled layout (tiled_mask_scheme.h).
+    const std::string read = std::to_string(kCodecVersion) + (scheme == MaskScheme::kLossless ? " and 4" : "");
     return Status::unsupported("mask codec version " + metadata["codec_version"].dump() +
-                               " is not supported (this build reads " + std::to_string(kCodecVersion) +
+                               " is not supported (this build reads " + read +
                                (older ? "; compress the space again" : "") + ")");
   }
   if (!metadata.contains("rank") || metadata["rank"] != tiling.rank())

@@ -19,6 +19,7 @@
 
 #include "cspz/grid.h"
 #include "mask/mixed_block_context.h"
+#include "mask/neighbour_tiles.h"
 
 namespace cspz::detail {
 
@@ -26,6 +27,9 @@ namespace cspz::detail {
 struct MaskBlockSample {
   Coord shape{};
   std::span<const uint8_t> voxels;  // C order over shape, 0 or 1
+  // A tile's place in its chunk (its coding sees the uniform tiles around it), or nullptr. The
+  // template search itself sees every block alone.
+  const TilePlace* place = nullptr;
 };
 
 // The candidate offsets for `rank`, in a fixed order.

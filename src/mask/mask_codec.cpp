@@ -7,6 +7,7 @@
 #include "mask/coded_mask_scheme.h"
 #include "mask/hull_mask_scheme.h"
 #include "mask/mask_section_decoder.h"
+#include "mask/tiled_mask_scheme.h"
 
 namespace cspz {
 
@@ -143,10 +144,23 @@ Result<EncodedMask> encode_mask(const SampledSpace& space, const MaskOptions& op
   if (!(options.max_free_loss >= 0.0 && options.max_free_loss <= 1.0)) {
     return Status::invalid_argument("MaskOptions::max_free_loss (fraction of free space lost) must lie in [0, 1]");
   }
-  CSPZ_ASSIGN_OR_RETURN(const BlockTiling tiling, mask_tiling(space.grid, options));
+  CSPZ_ASSIGN_OR_RETURN(BlockTiling tiling, mask_tiling(space.grid, options));
+  if (!options.tile_edge.empty() && options.scheme != MaskScheme::kLossless)
+    return Status::invalid_argument("MaskOptions::tile_edge applies to the lossless scheme only");
+  if (options.tile_edge.size() > 1 && options.tile_edge.size() != static_cast<size_t>(space.grid.rank())) {
+    return Status::invalid_argument("MaskOptions::tile_edge needs 1 or " + std::to_string(space.grid.rank()) +
+                                    " values, got " + std::to_string(options.tile_edge.size()));
+  }
+  const std::vector<int64_t> tile_edge =
+      options.tile_edge.empty() ? detail::default_mask_tile_edge(space.grid) : options.tile_edge;
   Result<EncodedMask> enc = Status::internal("mask scheme not dispatched");
   switch (options.scheme) {
-    case MaskScheme::kLossless:
+    case MaskScheme::kLossless: {
+      std::vector<int64_t> edge(tiling.edge().begin(), tiling.edge().begin() + space.grid.rank());
+      CSPZ_ASSIGN_OR_RETURN(tiling, detail::tiled_chunk_tiling(space.grid, edge, tile_edge));
+      enc = detail::encode_tiled_mask(space, tiling, tile_edge);
+      break;
+    }
     case MaskScheme::kConservative:
       enc = detail::encode_coded_mask(space, tiling, options);
       break;
@@ -181,6 +195,10 @@ Result<std::unique_ptr<MaskSectionDecoder>> MaskSectionDecoder::make(const nlohm
   if (!scheme) return Status::unsupported("mask section: " + scheme.status().message());
   switch (*scheme) {
     case MaskScheme::kLossless:
+      // Version 4 is tiled; the decoder of version 3's whole blocks reads older files.
+      if (metadata.contains("codec_version") && metadata["codec_version"] == 4)
+        return make_tiled_mask_decoder(metadata, tiling, grid);
+      return make_coded_mask_decoder(*scheme, metadata, tiling);
     case MaskScheme::kConservative:
       return make_coded_mask_decoder(*scheme, metadata, tiling);
     case MaskScheme::kAnalytic:
@@ -189,6 +207,14 @@ Result<std::unique_ptr<MaskSectionDecoder>> MaskSectionDecoder::make(const nlohm
       return make_hull_mask_decoder(metadata, tiling);
   }
   return Status::internal("mask scheme not dispatched");
+}
+
+Result<MaskBlockClass> read_mask_block_class(int64_t block, int64_t blocks, std::span<const uint8_t> bytes) {
+  if (block < 0 || block >= blocks)
+    return Status::invalid_argument("mask block " + std::to_string(block) + " does not exist");
+  if (bytes.empty() || bytes[0] > 2)
+    return Status::corruption("mask block " + std::to_string(block) + " has no valid class byte");
+  return static_cast<MaskBlockClass>(bytes[0]);
 }
 
 Result<std::unique_ptr<MaskSectionDecoder>> MaskSectionDecoder::from_text(std::string_view metadata,

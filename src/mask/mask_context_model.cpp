@@ -16,7 +16,7 @@ MaskContextModel with_priors(const MaskContextTemplate& tmpl, std::span<const Ma
   MaskContextModel m;
   m.tmpl = tmpl;
   std::vector<uint64_t> counts(2 * static_cast<size_t>(m.tmpl.primary_contexts()), 0);
-  for (const MaskBlockSample& b : blocks) count_mixed_block_contexts(m.tmpl, b.shape, b.voxels, counts);
+  for (const MaskBlockSample& b : blocks) count_mixed_block_contexts(m.tmpl, b.shape, b.voxels, counts, b.place);
   m.prior_codes.resize(static_cast<size_t>(m.tmpl.primary_contexts()));
   for (size_t c = 0; c < m.prior_codes.size(); ++c)
     m.prior_codes[c] = prior_code_from_counts(counts[2 * c], counts[2 * c + 1]);
@@ -30,7 +30,7 @@ int64_t coded_bytes(const MaskContextModel& m, std::span<const MaskBlockSample> 
   std::vector<uint8_t> code;
   for (const MaskBlockSample& b : blocks) {
     code.clear();
-    encode_mixed_block(m.tmpl, b.shape, b.voxels, m.primary_p0, &code);
+    encode_mixed_block(m.tmpl, b.shape, b.voxels, m.primary_p0, &code, b.place);
     total += static_cast<int64_t>(code.size());
   }
   return total;

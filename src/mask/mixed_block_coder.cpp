@@ -14,38 +14,61 @@ int64_t voxel_count(int rank, const Coord& shape) {
   return n;
 }
 
-// The calling thread's predictor: its tables (about 18 MB) are allocated once per thread.
+// The calling thread's predictor, for templates of any length: its tables (about 18 MB) are
+// allocated once per thread.
+struct ThreadPredictor {
+  std::vector<uint8_t> tables = std::vector<uint8_t>(MixedBlockPredictor::table_bytes(kMaskTemplateMax));
+  MixedBlockPredictor predictor{tables};
+};
+
 MixedBlockPredictor& thread_predictor() {
-  thread_local std::unique_ptr<MixedBlockPredictor> predictor = std::make_unique<MixedBlockPredictor>();
-  return *predictor;
+  thread_local std::unique_ptr<ThreadPredictor> p = std::make_unique<ThreadPredictor>();
+  return p->predictor;
+}
+
+// Walks the block with what its place tells of its surroundings, or alone.
+template <typename NextBit>
+void walk(const MaskContextTemplate& tmpl, const Coord& shape, uint8_t* voxels, NextBit&& next_bit,
+          const TilePlace* place) {
+  if (place != nullptr) {
+    walk_mixed_block(tmpl, shape, voxels, next_bit, NeighbourTiles(*place));
+  } else {
+    walk_mixed_block(tmpl, shape, voxels, next_bit);
+  }
 }
 
 }  // namespace
 
 void count_mixed_block_contexts(const MaskContextTemplate& tmpl, const Coord& shape, std::span<const uint8_t> voxels,
-                                std::span<uint64_t> counts) {
+                                std::span<uint64_t> counts, const TilePlace* place) {
   std::vector<uint8_t> scratch(voxels.begin(), voxels.end());
   const uint32_t primary_mask = static_cast<uint32_t>(tmpl.primary_contexts() - 1);
-  walk_mixed_block(tmpl, shape, scratch.data(), [&](uint32_t ctx, int64_t i) {
-    const int bit = voxels[static_cast<size_t>(i)];
-    ++counts[2 * (ctx & primary_mask) + static_cast<uint32_t>(bit)];
-    return bit;
-  });
+  walk(
+      tmpl, shape, scratch.data(),
+      [&](uint32_t ctx, int64_t i) {
+        const int bit = voxels[static_cast<size_t>(i)];
+        ++counts[2 * (ctx & primary_mask) + static_cast<uint32_t>(bit)];
+        return bit;
+      },
+      place);
 }
 
 void encode_mixed_block(const MaskContextTemplate& tmpl, const Coord& shape, std::span<const uint8_t> voxels,
-                        std::span<const uint16_t> primary_p0, std::vector<uint8_t>* out) {
+                        std::span<const uint16_t> primary_p0, std::vector<uint8_t>* out, const TilePlace* place) {
   MixedBlockPredictor& predictor = thread_predictor();
   predictor.start_block(tmpl, primary_p0);
   std::vector<uint8_t> scratch(voxels.begin(), voxels.end());
   const size_t start = out->size();
   BinaryRangeEncoder enc(out);
-  walk_mixed_block(tmpl, shape, scratch.data(), [&](uint32_t ctx, int64_t i) {
-    const int bit = voxels[static_cast<size_t>(i)];
-    enc.encode_with_p0(predictor.p0(ctx), bit);
-    predictor.update(bit);
-    return bit;
-  });
+  walk(
+      tmpl, shape, scratch.data(),
+      [&](uint32_t ctx, int64_t i) {
+        const int bit = voxels[static_cast<size_t>(i)];
+        enc.encode_with_p0(predictor.p0(ctx), bit);
+        predictor.update(bit);
+        return bit;
+      },
+      place);
   enc.finish();
   // The decoder reads missing trailing bytes as zeros, so up to 4 trailing zero bytes of the
   // flush need not be stored.
@@ -53,24 +76,27 @@ void encode_mixed_block(const MaskContextTemplate& tmpl, const Coord& shape, std
 }
 
 Status decode_mixed_block(const MaskContextTemplate& tmpl, const Coord& shape, std::span<const uint8_t> bytes,
-                          std::span<const uint16_t> primary_p0, std::span<uint8_t> out) {
-  return decode_mixed_block(tmpl, shape, bytes, primary_p0, out, &thread_predictor());
+                          std::span<const uint16_t> primary_p0, std::span<uint8_t> out, const TilePlace* place) {
+  return decode_mixed_block(tmpl, shape, bytes, primary_p0, out, &thread_predictor(), place);
 }
 
 Status decode_mixed_block(const MaskContextTemplate& tmpl, const Coord& shape, std::span<const uint8_t> bytes,
-                          std::span<const uint16_t> primary_p0, std::span<uint8_t> out, MixedBlockPredictor* model) {
+                          std::span<const uint16_t> primary_p0, std::span<uint8_t> out, MixedBlockPredictor* model,
+                          const TilePlace* place) {
   if (static_cast<int64_t>(out.size()) < voxel_count(tmpl.rank, shape)) {
     return Status::invalid_argument("mask block output holds fewer voxels than the block");
   }
   MixedBlockPredictor& predictor = *model;
   predictor.start_block(tmpl, primary_p0);
   BinaryRangeDecoder dec(bytes);
-  walk_mixed_block(
-      tmpl, shape, out.data(), [&](uint32_t ctx, int64_t) __attribute__((always_inline)) {
+  walk(
+      tmpl, shape, out.data(),
+      [&](uint32_t ctx, int64_t) __attribute__((always_inline)) {
         const int bit = dec.decode_with_p0(predictor.p0(ctx));
         predictor.update(bit);
         return bit;
-      });
+      },
+      place);
   if (dec.overrun()) return Status::corruption("mask block code ends before the block");
   return Status::ok();
 }

@@ -12,25 +12,32 @@
 #include "cspz/status.h"
 #include "mask/mixed_block_context.h"
 #include "mask/mixed_block_predictor.h"
+#include "mask/neighbour_tiles.h"
 
 namespace cspz::detail {
+
+// Every function takes `place`: where a tile of a tiled chunk sits, so that its walk knows the
+// uniform tiles around it (neighbour_tiles.h); nullptr for a block coded alone.
 
 // Adds the block's (primary context, bit) occurrences to counts[2 * context + bit].
 // REQUIRES: counts has 2 * tmpl.primary_contexts() entries; voxels holds the block (0 or 1).
 void count_mixed_block_contexts(const MaskContextTemplate& tmpl, const Coord& shape, std::span<const uint8_t> voxels,
-                                std::span<uint64_t> counts);
+                                std::span<uint64_t> counts, const TilePlace* place = nullptr);
 
 // Appends the block's code to *out. `primary_p0`: as for MixedBlockPredictor::start_block.
 void encode_mixed_block(const MaskContextTemplate& tmpl, const Coord& shape, std::span<const uint8_t> voxels,
-                        std::span<const uint16_t> primary_p0, std::vector<uint8_t>* out);
+                        std::span<const uint16_t> primary_p0, std::vector<uint8_t>* out,
+                        const TilePlace* place = nullptr);
 
 // Decodes a block coded by encode_mixed_block into `out` (one byte per voxel, 1 = forbidden),
 // with `predictor` (the caller's: a reader keeps one in each decode scratch). Allocates nothing.
 // Corruption when the bytes run out before the block does.
 Status decode_mixed_block(const MaskContextTemplate& tmpl, const Coord& shape, std::span<const uint8_t> bytes,
-                          std::span<const uint16_t> primary_p0, std::span<uint8_t> out, MixedBlockPredictor* predictor);
+                          std::span<const uint16_t> primary_p0, std::span<uint8_t> out, MixedBlockPredictor* predictor,
+                          const TilePlace* place = nullptr);
 // The same with the calling thread's predictor (allocated at a thread's first call).
 Status decode_mixed_block(const MaskContextTemplate& tmpl, const Coord& shape, std::span<const uint8_t> bytes,
-                          std::span<const uint16_t> primary_p0, std::span<uint8_t> out);
+                          std::span<const uint16_t> primary_p0, std::span<uint8_t> out,
+                          const TilePlace* place = nullptr);
 
 }  // namespace cspz::detail

@@ -1,6 +1,7 @@
 #include "mask/mixed_block_predictor.h"
 
 #include <algorithm>
+#include <cstdlib>
 
 namespace cspz::detail {
 
@@ -15,7 +16,17 @@ AdaptiveBit prior_model(int max_shift, uint16_t p0) {
 
 }  // namespace
 
-MixedBlockPredictor::MixedBlockPredictor() : mixer_(kInitialWeights, kMixerRateShift) {}
+size_t MixedBlockPredictor::table_bytes(int offsets) {
+  return (size_t{2} << offsets) * (sizeof(SecondarySlot) + sizeof(uint8_t));
+}
+
+MixedBlockPredictor::MixedBlockPredictor(std::span<uint8_t> tables)
+    : secondary_(reinterpret_cast<SecondarySlot*>(tables.data())),
+      secondary_capacity_(tables.size() / (sizeof(SecondarySlot) + sizeof(uint8_t))),
+      mixer_(kInitialWeights, kMixerRateShift) {
+  static_assert(alignof(SecondarySlot) <= 8);
+  secondary_used_ = tables.data() + secondary_capacity_ * sizeof(SecondarySlot);
+}
 
 void MixedBlockPredictor::start_block(const MaskContextTemplate& tmpl, std::span<const uint16_t> primary_p0) {
   for (size_t c = 0; c < primary_p0.size(); ++c) {
@@ -23,7 +34,9 @@ void MixedBlockPredictor::start_block(const MaskContextTemplate& tmpl, std::span
     slow_[c] = prior_model(kMaskSlowShift, primary_p0[c]);
   }
   // The secondary context: the neighbours and the face bit.
-  std::fill(secondary_used_.begin(), secondary_used_.begin() + (ptrdiff_t{2} << tmpl.offsets.size()), uint8_t{0});
+  const size_t contexts = size_t{2} << tmpl.offsets.size();
+  if (contexts > secondary_capacity_) std::abort();  // the caller sized the tables for a smaller template
+  std::fill(secondary_used_, secondary_used_ + contexts, uint8_t{0});
   mixer_ = LogisticMixer<4, 4>(kInitialWeights, kMixerRateShift);
   refiner_.reset();
   primary_mask_ = static_cast<uint32_t>(tmpl.primary_contexts() - 1);

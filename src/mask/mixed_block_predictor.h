@@ -40,11 +40,17 @@ inline constexpr int kRefinerContextBits = 6;
 
 class MixedBlockPredictor {
  public:
-  MixedBlockPredictor();
+  // Bytes of the secondary tables for templates of up to `offsets` offsets: 2^(offsets + 1)
+  // models and their first-use flags (2^21 of each, 18 MiB, at 20 offsets; 320 KiB at 15).
+  static size_t table_bytes(int offsets);
+  // `tables`: table_bytes(n) bytes, 8-byte aligned, that outlive the predictor, for templates of
+  // at most n offsets. Nothing in them is touched until a block uses its contexts.
+  explicit MixedBlockPredictor(std::span<uint8_t> tables);
 
   // Resets every model to the start of a block. `primary_p0[c]`: the prior P(0) of primary
   // context c in units of 2^-16, or 0 for a context the section never saw.
-  // REQUIRES: tmpl.validate() is ok; primary_p0 has tmpl.primary_contexts() entries.
+  // REQUIRES: tmpl.validate() is ok; primary_p0 has tmpl.primary_contexts() entries; the
+  // template has no more offsets than the tables were sized for.
   void start_block(const MaskContextTemplate& tmpl, std::span<const uint16_t> primary_p0);
 
   // P(voxel = 0) in units of 2^-16, in [1, 65535], for a voxel with context `ctx` (as the walk
@@ -88,17 +94,19 @@ class MixedBlockPredictor {
     return 65536u - ((mixed + refined) >> 1);
   }
 
-  std::array<AdaptiveBit, kMaskPrimaryContextsMax> fast_, slow_;
   // A secondary model is written at its context's first use in a block (secondary_used_), so
   // the slots are left unconstructed: a predictor placed in a reader's scratch memory neither
-  // allocates nor touches the pages of the 2^21 models until a block uses them.
+  // allocates nor touches the pages of the models until a block uses them.
   union SecondarySlot {
     SecondarySlot() {}
     AdaptiveBit bit;
   };
-  std::array<SecondarySlot, size_t{2} << kMaskTemplateMax> secondary_;  // the neighbours and the face bit
-  // Not initialised: start_block clears the 2^(offsets + 1) flags the section's template uses.
-  std::array<uint8_t, size_t{2} << kMaskTemplateMax> secondary_used_;
+
+  std::array<AdaptiveBit, kMaskPrimaryContextsMax> fast_, slow_;
+  SecondarySlot* secondary_;  // one per secondary context: the neighbours and the face bit
+  // start_block clears the 2^(offsets + 1) flags the block's template uses.
+  uint8_t* secondary_used_;
+  size_t secondary_capacity_;  // contexts the tables hold
   LogisticMixer<4, 4> mixer_;
   ProbabilityRefiner<1u << kRefinerContextBits> refiner_;
   uint32_t primary_mask_ = 0;

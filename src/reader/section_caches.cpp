@@ -11,8 +11,10 @@ namespace {
 size_t decoded_field_bytes(const ContainerReader& c) {
   return static_cast<size_t>(c.tiling(Section::kField).max_block_voxels()) * sizeof(float);
 }
-size_t decoded_mask_bytes(const ContainerReader& c) {
-  return static_cast<size_t>(c.tiling(Section::kMask).max_block_voxels());
+// What the mask cache holds: the codec's tiles when it has them, else the section's blocks.
+const BlockTiling& mask_units(const ContainerReader& c, MaskDecoder& mask) {
+  MaskTileAccess* tiles = mask.tile_access();
+  return tiles != nullptr ? tiles->tiles() : c.tiling(Section::kMask);
 }
 
 // A sparse-only field cache keeps up to this many slots, each at least kMinSparseSlotBytes.
@@ -30,10 +32,10 @@ struct CacheLayout {
 // decoded field block exceeds a (nonzero) budget and the codec has a sparse form, the field gets
 // half the budget in up to kSparseSlots slots and holds every block in sparse form. A budget of 0
 // keeps one decoded block of each section, which serves every file.
-CacheLayout layout_of(const ContainerReader& c, bool has_sparse, size_t budget) {
-  const size_t f = decoded_field_bytes(c), m = decoded_mask_bytes(c);
+CacheLayout layout_of(const ContainerReader& c, const BlockTiling& mask_units, bool has_sparse, size_t budget) {
+  const size_t f = decoded_field_bytes(c), m = static_cast<size_t>(mask_units.max_block_voxels());
   const int64_t field_blocks = c.tiling(Section::kField).block_count();
-  const int64_t mask_blocks = c.tiling(Section::kMask).block_count();
+  const int64_t mask_blocks = mask_units.block_count();
   CacheLayout l{};
   l.field_slot_bytes = f;
   l.mask_slot_bytes = m;
@@ -53,7 +55,9 @@ CacheLayout layout_of(const ContainerReader& c, bool has_sparse, size_t budget) 
   return l;
 }
 
-size_t mask_class_bytes(const ContainerReader& c) {
+// The per-block classes the caches keep, or the tile directories a tiled codec binds.
+size_t mask_class_bytes(const ContainerReader& c, MaskDecoder& mask) {
+  if (MaskTileAccess* tiles = mask.tile_access()) return tiles->bind_bytes();
   return static_cast<size_t>(c.tiling(Section::kMask).block_count()) * sizeof(std::atomic<uint8_t>) +
          BlockCache::kSlotAlignment;
 }
@@ -64,12 +68,12 @@ size_t SectionCaches::memory_bytes(const ContainerReader& c, size_t budget, bool
   auto field = make_field_decoder(c);
   auto mask = make_mask_decoder(c);
   if (!field.is_ok() || !mask.is_ok()) return 0;  // make() fails the same way
-  const CacheLayout l = layout_of(c, sparse && (*field)->sparse_form() != nullptr, budget);
+  const BlockTiling& units = mask_units(c, **mask);
+  const CacheLayout l = layout_of(c, units, sparse && (*field)->sparse_form() != nullptr, budget);
   return BlockCache::memory_bytes(c.tiling(Section::kField).block_count(), l.field_slot_bytes, l.field_slots) +
-         BlockCache::memory_bytes(c.tiling(Section::kMask).block_count(), l.mask_slot_bytes, l.mask_slots) +
-         mask_class_bytes(c) +
+         BlockCache::memory_bytes(units.block_count(), l.mask_slot_bytes, l.mask_slots) + mask_class_bytes(c, **mask) +
          DecodeScratchPool::memory_bytes(DecodeScratchPool::count_for(scratches), **field, **mask,
-                                         c.tiling(Section::kMask).max_block_voxels());
+                                         units.max_block_voxels());
 }
 
 SectionCaches::SectionCaches(const ContainerReader& container, std::unique_ptr<FieldDecoder> field,
@@ -80,8 +84,10 @@ SectionCaches::SectionCaches(const ContainerReader& container, std::unique_ptr<F
       mask_decoder_(std::move(mask)),
       sparse_(sparse ? field_decoder_->sparse_form() : nullptr),
       mask_classifier_(mask_decoder_->classifier()),
-      mask_class_(static_cast<size_t>(mask_tiling().block_count()), memory) {
-  const CacheLayout l = layout_of(container, sparse_ != nullptr, budget_bytes);
+      mask_tiles_(mask_decoder_->tile_access()),
+      mask_units_(mask_units(container, *mask_decoder_)),
+      mask_class_(mask_tiles_ != nullptr ? 0 : static_cast<size_t>(mask_tiling().block_count()), memory) {
+  const CacheLayout l = layout_of(container, mask_units_, sparse_ != nullptr, budget_bytes);
   sparse_only_ = l.sparse_only;
   // A sparse-only slot is filled only as far as its form reaches, so it is not pre-faulted.
   field_cache_ = std::make_unique<BlockCache>(field_tiling().block_count(), l.field_slot_bytes, l.field_slots, memory,
@@ -97,6 +103,14 @@ Result<std::unique_ptr<SectionCaches>> SectionCaches::make(const ContainerReader
                                                            std::pmr::memory_resource* memory) {
   CSPZ_ASSIGN_OR_RETURN(auto field, make_field_decoder(container));
   CSPZ_ASSIGN_OR_RETURN(auto mask, make_mask_decoder(container));
+  if (MaskTileAccess* tiles = mask->tile_access()) {
+    // Every block is read (and its checksum checked) once, here; tiles are then read in place.
+    const int64_t n = container.tiling(Section::kMask).block_count();
+    std::vector<std::span<const uint8_t>> blocks(static_cast<size_t>(n));
+    for (int64_t b = 0; b < n; ++b)
+      CSPZ_RETURN_IF_ERROR(container.read_block(Section::kMask, b, nullptr, &blocks[static_cast<size_t>(b)]));
+    CSPZ_RETURN_IF_ERROR(tiles->bind(blocks, memory).with_context(container.file().name()));
+  }
   return std::make_unique<SectionCaches>(container, std::move(field), std::move(mask), budget_bytes, sparse, scratches,
                                          memory);
 }
@@ -192,6 +206,12 @@ Status SectionCaches::pin_mask(int64_t block, BlockCache::Pin* pin) const {
   return mask_cache_->pin(
       block,
       [&](std::span<uint8_t> slot) {
+        if (mask_tiles_ != nullptr) {
+          const DecodeScratchPool::Lease scratch = scratch_pool_->borrow();
+          const auto n = static_cast<size_t>(mask_units_.block_voxels(block));
+          return mask_tiles_->decode_tile_with(block, slot.first(n), scratch.mask())
+              .with_context(container_.file().name());
+        }
         std::span<const uint8_t> bytes;
         CSPZ_RETURN_IF_ERROR(read(Section::kMask, block, &bytes));
         const auto n = static_cast<size_t>(mask_tiling().block_voxels(block));
@@ -204,6 +224,11 @@ Status SectionCaches::pin_mask(int64_t block, BlockCache::Pin* pin) const {
 
 Status SectionCaches::mask_uniform(int64_t block, int* uniform) const {
   *uniform = -1;
+  if (mask_tiles_ != nullptr) {
+    const MaskBlockClass cls = mask_tiles_->tile_class(block);
+    if (cls != MaskBlockClass::kMixed) *uniform = cls == MaskBlockClass::kAllForbidden ? 1 : 0;
+    return Status::ok();
+  }
   if (mask_classifier_ == nullptr) return Status::ok();
   auto& entry = mask_class_[static_cast<size_t>(block)];
   uint8_t known = entry.load(std::memory_order_relaxed);

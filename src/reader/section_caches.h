@@ -72,7 +72,9 @@ class SectionCaches {
   static size_t memory_bytes(const ContainerReader& container, size_t budget_bytes, bool sparse, size_t scratches);
 
   const BlockTiling& field_tiling() const { return container_.tiling(Section::kField); }
-  const BlockTiling& mask_tiling() const { return container_.tiling(Section::kMask); }
+  // The mask cache's units: the mask codec's tiles when it has them (MaskTileAccess), else the
+  // section's blocks. pin_mask and mask_uniform take a unit's index.
+  const BlockTiling& mask_tiling() const { return mask_units_; }
 
   // Makes *pin hold field block `block`, loading it on a miss, for a query that will read
   // `asked` of its voxels (the cost rule above).
@@ -109,11 +111,13 @@ class SectionCaches {
   std::unique_ptr<MaskDecoder> mask_decoder_;
   const SparseFieldForm* sparse_;               // the field codec's, or nullptr
   const MaskBlockClassifier* mask_classifier_;  // the mask codec, when it tells uniform blocks
-  bool sparse_only_ = false;                    // field slots smaller than a decoded block: every block stays sparse
+  MaskTileAccess* mask_tiles_;                  // the mask codec, when it decodes tiles (bound in make())
+  const BlockTiling& mask_units_;
+  bool sparse_only_ = false;  // field slots smaller than a decoded block: every block stays sparse
   std::unique_ptr<BlockCache> field_cache_;
   std::unique_ptr<BlockCache> mask_cache_;
   std::unique_ptr<DecodeScratchPool> scratch_pool_;
-  // Per mask block: 0 not yet read, else 1 + MaskBlockClass.
+  // Per mask block (none with tiles): 0 not yet read, else 1 + MaskBlockClass.
   mutable std::pmr::vector<std::atomic<uint8_t>> mask_class_;
   mutable std::atomic<uint64_t> bytes_read_{0};
   mutable std::atomic<uint64_t> sparse_loads_{0};

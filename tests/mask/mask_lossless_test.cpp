@@ -49,6 +49,7 @@ TEST(MaskLossless, UniformBlocksAreOneByteAndAnswerWithoutDecoding) {
   sp.forbidden[static_cast<size_t>(sp.grid.flat_index(Coord{6, 6, 6}))] = 1;
   MaskOptions opt;
   opt.block_edge = {4};
+  opt.tile_edge = {4};  // one tile a block
   auto enc = encode_mask(sp, opt);
   ASSERT_TRUE(enc.is_ok());
   auto dec = detail::MaskSectionDecoder::from_text(enc->metadata, enc->tiling, sp.grid, "");
@@ -133,12 +134,12 @@ TEST(MaskLossless, MalformedMetadataIsRejected) {
   ASSERT_TRUE(enc.is_ok());
   const nlohmann::json stored = nlohmann::json::parse(enc->metadata);
   nlohmann::json j = stored;
-  // 1 and 2: the coders this build no longer reads (they ask for a new compression); 4: newer.
-  for (int version : {1, 2, 4}) {
+  // 1 and 2: the coders this build no longer reads (they ask for a new compression); 5: newer.
+  for (int version : {1, 2, 5}) {
     j["codec_version"] = version;
     const Status s = detail::MaskSectionDecoder::make(j, enc->tiling, sp.grid, "").status();
     EXPECT_EQ(s.code(), StatusCode::kUnsupported);
-    EXPECT_NE(s.message().find("this build reads 3"), std::string::npos) << s.message();
+    EXPECT_NE(s.message().find("this build reads 3 and 4"), std::string::npos) << s.message();
     EXPECT_EQ(s.message().find("compress the space again") != std::string::npos, version < 3) << s.message();
   }
   j = stored;

@@ -204,6 +204,35 @@ TEST(ReaderOnDct, UniformMaskBlocksAnswerWithoutADecode) {
   EXPECT_EQ(r->stats().blocks_decoded, before + 1) << "a mixed block is decoded";
 }
 
+// A mask block of many tiles: the reader decodes the one tile a query falls in, never a uniform
+// tile, and answers every voxel and every region as the true mask.
+TEST(ReaderOnDct, TiledMaskBlocksAreReadOneTileAtATime) {
+  SampledSpace s = test::irregular_space({{-90, 90, 12}, {-90, 90, 9}, {-90, 90, 7}});
+  test::make_smooth(&s);
+  int64_t mixed_tiles = 0;
+  const BlockTiling tiles = BlockTiling::make(s.grid, std::vector<int64_t>{3}).value();
+  for (int64_t i = 0; i < s.grid.size(); ++i) {
+    const Coord c = s.grid.voxel_of(i);
+    s.forbidden[static_cast<size_t>(i)] =
+        c[0] < 3 ? 1 : (c[0] < 6 ? 0 : static_cast<uint8_t>((c[0] + c[1] + c[2]) % 3 == 0));
+  }
+  for (int64_t t = 0; t < tiles.block_count(); ++t) mixed_tiles += tiles.block_coord(t)[0] >= 2;
+  const auto bytes = test::pack_dct(s, {}, {12}, {3});  // one mask block of 4 x 3 x 3 tiles
+  auto r = Reader::open_memory(bytes, {.cache_bytes = 64 << 20}).value();
+  for (int64_t i = 0; i < s.grid.size(); ++i) {
+    bool free = false;
+    ASSERT_TRUE(r->is_free_at(s.grid.voxel_of(i), &free).is_ok());
+    ASSERT_EQ(free, s.forbidden[static_cast<size_t>(i)] == 0) << i;
+    if (i == 0) EXPECT_EQ(r->stats().blocks_decoded, 0u) << "an all-forbidden tile needs no decode";
+  }
+  EXPECT_EQ(r->stats().blocks_decoded, static_cast<uint64_t>(mixed_tiles)) << "each mixed tile decoded once";
+  Region region;
+  ASSERT_TRUE(r->region(IndexBox{{2, 1, 1}, {11, 8, 6}}, &region).is_ok());
+  std::vector<uint8_t> want(region.forbidden.size());
+  copy_box_out(s.grid, region.box, s.forbidden.data(), want.data());
+  EXPECT_EQ(region.forbidden, want);
+}
+
 // Eight threads on one reader over a blocked DCT file, with a cache of a few blocks: blocks are
 // loaded sparse, decoded in place by the cost rule and evicted while other threads read them.
 // Every answer equals the full decode to the sparse bound. Run under ThreadSanitizer too

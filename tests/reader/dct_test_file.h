@@ -31,8 +31,10 @@ inline void make_smooth(SampledSpace* s) {
 }
 
 // `s` with the DCT codec at max error 1e-3 and field edge `edge` (empty: whole axes), and the
-// lossless mask codec with `mask_edge`.
-inline std::vector<uint8_t> pack_dct(const SampledSpace& s, std::vector<int64_t> edge, std::vector<int64_t> mask_edge) {
+// lossless mask codec with blocks of `mask_edge` holding tiles of `mask_tile` (empty: one tile a
+// block, so that the tests can count mask blocks decoded).
+inline std::vector<uint8_t> pack_dct(const SampledSpace& s, std::vector<int64_t> edge, std::vector<int64_t> mask_edge,
+                                     std::vector<int64_t> mask_tile = {}) {
   std::vector<uint8_t> bytes;
   auto writer = ContainerWriter::create(std::make_unique<MemoryAppendFile>(&bytes)).value();
   CompressOptions options;
@@ -43,6 +45,7 @@ inline std::vector<uint8_t> pack_dct(const SampledSpace& s, std::vector<int64_t>
   FieldSectionSink sink(*writer);
   const CompressResult field = compress_field(s, options, sink).value();
   MaskOptions mo;
+  mo.tile_edge = mask_tile.empty() ? mask_edge : std::move(mask_tile);
   mo.block_edge = std::move(mask_edge);
   const EncodedMask mask = encode_mask(s, mo).value();
   for (size_t b = 0; b < mask.blocks.size(); ++b) {

@@ -50,6 +50,7 @@ struct CompressArgs {
   std::string fill;  // empty: keep with --robot, biharmonic for files
   std::string mask;  // empty: analytic with --robot, lossless for files
   std::vector<int64_t> mask_block;
+  std::vector<int64_t> mask_tile;
   int64_t mask_budget = 0;
   double mask_tolerance = 0.0;
   int threads = 0;
@@ -89,6 +90,7 @@ Result<MaskOptions> mask_options_from(const CompressArgs& a) {
     return Status::invalid_argument("--mask-budget and --mask-tolerance go with --mask conservative");
   }
   o.block_edge = a.mask_block;
+  o.tile_edge = a.mask_tile;
   o.budget_bytes = a.mask_budget;
   o.max_free_loss = a.mask_tolerance;
   return o;
@@ -190,6 +192,11 @@ CommandRegistration reg{
           "Mask scheme: lossless, conservative, hull, analytic (default: lossless for files, analytic with --robot)");
       cmd->add_option("--mask-block", a->mask_block,
                       "Mask block edge, one for all axes or one per axis (default: doc/mask.md)")
+          ->delimiter(',');
+      cmd->add_option("--mask-tile", a->mask_tile,
+                      "lossless: the edge of the tiles a reader decodes alone, one for all axes or one per axis "
+                      "(default: the largest cube of at most 4096 voxels; larger tiles code smaller, smaller ones "
+                      "answer a first query sooner)")
           ->delimiter(',');
       cmd->add_option("--mask-budget", a->mask_budget, "conservative: the most bytes the mask blocks may take");
       cmd->add_option("--mask-tolerance", a->mask_tolerance,

@@ -20,6 +20,7 @@ constexpr std::pair<const char*, const char*> kOptionFlags[] = {
     {"CompressOptions::threads", "--threads"},
     {"MaskOptions::block_edge", "--mask-block"},
     {"MaskOptions::budget_bytes", "--mask-budget"},
+    {"MaskOptions::tile_edge", "--mask-tile"},
     {"MaskOptions::max_free_loss", "--mask-tolerance"},
 };
 

@@ -1,0 +1,29 @@
+// The directory at the head of a tiled mask chunk (doc/mask.md, "Tiles"): for every tile of the
+// chunk, in C order over its tiles, the tile's class and, for a mixed tile, the byte length of
+// its code. One range code:
+//   class  two adaptive bits (mixed?, then forbidden? for a uniform tile), each in the context
+//          of the classes of the tiles before it along the last two axes (or "none" at the
+//          chunk's face): 16 contexts;
+//   length (mixed tiles) the byte count as an AdaptiveUIntModel (Elias gamma on adaptive bits).
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "cspz/codec.h"
+#include "cspz/grid.h"
+#include "cspz/status.h"
+
+namespace cspz::detail {
+
+// `tiles`: the chunk's tiles per axis. REQUIRES: classes and sizes hold one entry per tile.
+std::vector<uint8_t> encode_tile_directory(int rank, const Coord& tiles, std::span<const MaskBlockClass> classes,
+                                           std::span<const uint32_t> sizes);
+
+// Fills classes and sizes (one entry per tile; 0 for a uniform tile) from the directory's
+// bytes. Allocates nothing. Corruption when the bytes end early.
+Status decode_tile_directory(std::span<const uint8_t> bytes, int rank, const Coord& tiles,
+                             std::span<MaskBlockClass> classes, std::span<uint32_t> sizes);
+
+}  // namespace cspz::detail

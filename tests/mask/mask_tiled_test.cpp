@@ -1,0 +1,190 @@
+// The lossless scheme's tiled layout (codec version 4): every tile decodes alone, from its
+// chunk's directory, to exactly the true mask; bad chunks and metadata are rejected.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <nlohmann/json.hpp>
+#include <random>
+
+#include "cspz/mask.h"
+#include "mask/mask_section_decoder.h"
+#include "test_masks.h"
+
+namespace cspz {
+namespace {
+
+MaskBlockClass class_of(const std::vector<uint8_t>& v) {
+  const auto n = std::count(v.begin(), v.end(), uint8_t{1});
+  return n == 0 ? MaskBlockClass::kAllFree
+                : (n == static_cast<long>(v.size()) ? MaskBlockClass::kAllForbidden : MaskBlockClass::kMixed);
+}
+
+// Binds a decoder to copies of the blocks (each its own buffer) and checks every tile, decoded
+// alone in its own scratch, against the true mask over the tile's box.
+void expect_every_tile_exact(const EncodedMask& enc, const SampledSpace& sp) {
+  auto made = detail::MaskSectionDecoder::from_text(enc.metadata, enc.tiling, sp.grid, "");
+  ASSERT_TRUE(made.is_ok()) << made.status().to_string();
+  MaskTileAccess* tiles = (*made)->tile_access();
+  ASSERT_NE(tiles, nullptr);
+  const std::vector<std::vector<uint8_t>> copies = enc.blocks;
+  std::vector<std::span<const uint8_t>> spans(copies.begin(), copies.end());
+  ASSERT_TRUE(tiles->bind(spans, std::pmr::get_default_resource()).is_ok());
+  const BlockTiling& t = tiles->tiles();
+  // The tiles cover the grid and lie inside the blocks.
+  int64_t covered = 0;
+  for (int64_t i = 0; i < t.block_count(); ++i) {
+    const IndexBox box = t.block_box(i);
+    covered += box.voxels(sp.grid.rank());
+    const IndexBox chunk = enc.tiling.block_box(enc.tiling.block_of_voxel(box.lo));
+    for (int a = 0; a < sp.grid.rank(); ++a) ASSERT_TRUE(box.lo[a] >= chunk.lo[a] && box.hi[a] <= chunk.hi[a]);
+  }
+  EXPECT_EQ(covered, sp.grid.size());
+  std::vector<uint8_t> scratch((*made)->scratch_bytes() + 64);
+  const std::span<uint8_t> aligned(
+      scratch.data() + (64 - reinterpret_cast<uintptr_t>(scratch.data()) % 64) % 64, (*made)->scratch_bytes());
+  (*made)->prepare_scratch(aligned);
+  for (int64_t i = 0; i < t.block_count(); ++i) {
+    std::vector<uint8_t> want(static_cast<size_t>(t.block_voxels(i)));
+    copy_box_out(sp.grid, t.block_box(i), sp.forbidden.data(), want.data());
+    EXPECT_EQ(tiles->tile_class(i), class_of(want)) << "tile " << i;
+    std::vector<uint8_t> got(want.size(), 7);
+    const Status s = tiles->decode_tile_with(i, got, aligned);
+    ASSERT_TRUE(s.is_ok()) << s.to_string();
+    ASSERT_EQ(got, want) << "tile " << i;
+  }
+}
+
+// Each block decoded whole from its own bytes.
+void expect_blocks_exact(const EncodedMask& enc, const SampledSpace& sp) {
+  auto dec = detail::MaskSectionDecoder::from_text(enc.metadata, enc.tiling, sp.grid, "").value();
+  for (int64_t b = 0; b < enc.tiling.block_count(); ++b) {
+    std::vector<uint8_t> want(static_cast<size_t>(enc.tiling.block_voxels(b)));
+    copy_box_out(sp.grid, enc.tiling.block_box(b), sp.forbidden.data(), want.data());
+    std::vector<uint8_t> got(want.size(), 7);
+    ASSERT_TRUE(dec->decode_block(b, enc.blocks[static_cast<size_t>(b)], got).is_ok());
+    ASSERT_EQ(got, want) << "block " << b;
+  }
+}
+
+TEST(MaskTiled, EveryTileDecodesAloneExactlyOnEveryTestMask) {
+  for (const auto& m : testing::all_test_masks()) {
+    for (const std::vector<int64_t>& tile : {std::vector<int64_t>{}, std::vector<int64_t>{2}, std::vector<int64_t>{3}}) {
+      SCOPED_TRACE(m.name + ", tile " + (tile.empty() ? std::string("default") : std::to_string(tile[0])));
+      MaskOptions opt;
+      opt.tile_edge = tile;
+      if (!tile.empty()) opt.block_edge = {tile[0] * 2};  // several blocks of several tiles
+      auto enc = encode_mask(m.space, opt);
+      ASSERT_TRUE(enc.is_ok()) << enc.status().to_string();
+      EXPECT_EQ(nlohmann::json::parse(enc->metadata)["codec_version"], 4);
+      expect_every_tile_exact(*enc, m.space);
+      expect_blocks_exact(*enc, m.space);
+    }
+  }
+}
+
+TEST(MaskTiled, DefaultTilesAreTheLargestCubeOf4096Voxels) {
+  auto tile_of = [](int rank) {
+    SampledSpace sp = testing::random_space(std::vector<int64_t>(static_cast<size_t>(rank), rank <= 2 ? 100 : 19),
+                                            0.5, 3);
+    if (rank > 6) sp = testing::random_space(std::vector<int64_t>(static_cast<size_t>(rank), 4), 0.5, 3);
+    const auto enc = encode_mask(sp, MaskOptions{}).value();
+    return nlohmann::json::parse(enc.metadata)["tile"][0].get<int64_t>();
+  };
+  EXPECT_EQ(tile_of(6), 4);   // 4^6 = 4096
+  EXPECT_EQ(tile_of(5), 5);   // 5^5 = 3125, 6^5 = 7776
+  EXPECT_EQ(tile_of(4), 8);   // 8^4 = 4096
+  EXPECT_EQ(tile_of(3), 16);  // 16^3 = 4096
+  EXPECT_EQ(tile_of(2), 64);  // 64^2 = 4096
+  EXPECT_EQ(tile_of(7), 3);   // 3^7 = 2187 (at most the 4 samples)
+}
+
+TEST(MaskTiled, UniformTilesCostNoCodeAndAreKnownWithoutDecoding) {
+  SampledSpace sp = testing::blank_space({12, 12, 12});
+  for (int64_t f = 0; f < sp.grid.size(); ++f) sp.forbidden[static_cast<size_t>(f)] = sp.grid.voxel_of(f)[0] < 4;
+  sp.forbidden[static_cast<size_t>(sp.grid.flat_index(Coord{9, 9, 9}))] = 1;  // one mixed tile
+  MaskOptions opt;
+  opt.tile_edge = {4};
+  const EncodedMask enc = encode_mask(sp, opt).value();
+  ASSERT_EQ(enc.blocks.size(), 1u);
+  auto dec = detail::MaskSectionDecoder::from_text(enc.metadata, enc.tiling, sp.grid, "").value();
+  const std::span<const uint8_t> block = enc.blocks[0];
+  ASSERT_TRUE(dec->tile_access()->bind({&block, 1}, std::pmr::get_default_resource()).is_ok());
+  int mixed = 0;
+  for (int64_t i = 0; i < dec->tile_access()->tiles().block_count(); ++i)
+    mixed += dec->tile_access()->tile_class(i) == MaskBlockClass::kMixed;
+  EXPECT_EQ(mixed, 1);
+  // Uniform blocks are one class byte.
+  SampledSpace free_space = testing::blank_space({12, 12, 12});
+  EXPECT_EQ(encode_mask(free_space, opt).value().blocks[0], std::vector<uint8_t>{0});
+}
+
+TEST(MaskTiled, DamagedChunksAreCorruption) {
+  const SampledSpace sp = testing::smooth_space({17, 17, 17}, 9);
+  MaskOptions opt;
+  opt.tile_edge = {4};
+  const EncodedMask enc = encode_mask(sp, opt).value();
+  ASSERT_EQ(enc.blocks.size(), 1u);
+  const std::vector<uint8_t>& good = enc.blocks[0];
+  ASSERT_GT(good.size(), 20u);
+  auto dec = detail::MaskSectionDecoder::from_text(enc.metadata, enc.tiling, sp.grid, "").value();
+  std::vector<uint8_t> out(static_cast<size_t>(sp.grid.size()));
+  auto both_reject = [&](const std::vector<uint8_t>& bad, const char* what) {
+    SCOPED_TRACE(what);
+    EXPECT_EQ(dec->decode_block(0, bad, out).code(), StatusCode::kCorruption);
+    auto fresh = detail::MaskSectionDecoder::from_text(enc.metadata, enc.tiling, sp.grid, "").value();
+    const std::span<const uint8_t> span = bad;
+    EXPECT_EQ(fresh->tile_access()->bind({&span, 1}, std::pmr::get_default_resource()).code(),
+              StatusCode::kCorruption);
+  };
+  both_reject(std::vector<uint8_t>(good.begin(), good.begin() + 3), "head cut short");
+  both_reject(std::vector<uint8_t>(good.begin(), good.end() - 1), "codes one byte short");
+  std::vector<uint8_t> longer = good;
+  longer.push_back(0);
+  both_reject(longer, "a byte past the codes");
+  std::vector<uint8_t> huge_directory = good;
+  huge_directory[4] = 0xff;
+  both_reject(huge_directory, "directory longer than the chunk");
+  // Flipped bits in the codes: any outcome but a crash or an out-of-range voxel.
+  std::mt19937 rng(2);
+  for (int k = 0; k < 20; ++k) {
+    std::vector<uint8_t> flipped = good;
+    flipped[good.size() / 2 + rng() % (good.size() / 2)] ^= static_cast<uint8_t>(1 + rng() % 255);
+    (void)dec->decode_block(0, flipped, out);
+    for (uint8_t v : out) ASSERT_LE(v, 1);
+  }
+}
+
+TEST(MaskTiled, MalformedTileMetadataIsCorruption) {
+  const SampledSpace sp = testing::smooth_space({9, 9, 9}, 1);
+  MaskOptions opt;
+  opt.tile_edge = {3};
+  opt.block_edge = {6};
+  const EncodedMask enc = encode_mask(sp, opt).value();
+  const nlohmann::json stored = nlohmann::json::parse(enc.metadata);
+  for (const nlohmann::json& tile : {nlohmann::json::array({3, 3}), nlohmann::json::array({1, 3, 3}),
+                                     nlohmann::json::array({3, 3, 10}), nlohmann::json::array({4, 3, 3}),
+                                     nlohmann::json("3"), nlohmann::json::array({3, "3", 3})}) {
+    nlohmann::json j = stored;
+    j["tile"] = tile;
+    EXPECT_EQ(detail::MaskSectionDecoder::make(j, enc.tiling, sp.grid, "").status().code(), StatusCode::kCorruption)
+        << tile.dump();
+  }
+  nlohmann::json j = stored;
+  j.erase("tile");
+  EXPECT_EQ(detail::MaskSectionDecoder::make(j, enc.tiling, sp.grid, "").status().code(), StatusCode::kCorruption);
+}
+
+TEST(MaskTiled, BadTileOptionsAreInvalidArguments) {
+  const SampledSpace sp = testing::smooth_space({9, 9}, 1);
+  MaskOptions opt;
+  opt.tile_edge = {1};
+  EXPECT_EQ(encode_mask(sp, opt).status().code(), StatusCode::kInvalidArgument);
+  opt.tile_edge = {2, 2, 2};
+  EXPECT_EQ(encode_mask(sp, opt).status().code(), StatusCode::kInvalidArgument);
+  opt.tile_edge = {3};
+  opt.scheme = MaskScheme::kConservative;
+  EXPECT_EQ(encode_mask(sp, opt).status().code(), StatusCode::kInvalidArgument);
+}
+
+}  // namespace
+}  // namespace cspz
