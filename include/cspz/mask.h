@@ -69,7 +69,8 @@ struct MaskErrors {
   int64_t false_free = 0;        // forbidden but decoded free: must be 0 except for "hull"
   int64_t false_forbidden = 0;   // free but decoded forbidden: the free space lost
   // Voxels compared: the whole grid, except for "hull" on grids over 2^21 voxels, whose
-  // errors are measured on 200,000 random voxels (the counts above are then over that sample).
+  // errors are measured on 200,000 random voxels (the counts above are then over that sample);
+  // 0 when the errors were not measured (encode_analytic_mask).
   int64_t measured_voxels = 0;
   double false_free_fraction() const;       // of forbidden voxels
   double false_forbidden_fraction() const;  // of free voxels ("fraction of free space lost")
@@ -91,13 +92,16 @@ struct EncodedMask {
 // invalid-argument error.
 Result<EncodedMask> encode_mask(const SampledSpace& space, const MaskOptions& options);
 
+// The analytic scheme for a space known only as a stream of blocks: it needs the grid, the
+// robot (whose collision checks readers rerun) and the block edges (as MaskOptions::block_edge;
+// empty: the default), never the mask. Its errors are zero by construction and not measured
+// (errors.measured_voxels is 0).
+Result<EncodedMask> encode_analytic_mask(const Grid& grid, std::string_view robot_json,
+                                         const std::vector<int64_t>& block_edge = {});
+
 // The container codec name of a scheme's mask section: "mask-lossless", "mask-conservative",
 // "mask-hull", "mask-analytic". A writer stores EncodedMask::metadata as the section's params
 // and the blocks in order (none for analytic); the registry maps the name back to a decoder.
-// The analytic scheme for a space known only as a stream of blocks: it needs the grid and the
-// robot (whose collision checks readers rerun), never the mask. Errors are zero by construction.
-Result<EncodedMask> encode_analytic_mask(const Grid& grid, std::string_view robot_json);
-
 std::string_view mask_codec_name(MaskScheme scheme);
 
 }  // namespace cspz

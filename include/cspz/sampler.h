@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <functional>
 #include <span>
+#include <vector>
 
 #include "cspz/compressor.h"
 #include "cspz/container.h"
@@ -55,12 +56,14 @@ BlockTiling sampling_tiling(const Grid& grid, int64_t target_voxels = int64_t{1}
 inline constexpr int64_t kInMemorySamplingVoxels = int64_t{1} << 28;
 
 // Samples `model` on `grid` (sampling.field, sampling.threads, sampling.progress), stores an
-// analytic mask, and commits. With field.codec kDct the blocks stream into the DCT compressor
+// analytic mask of block edges `mask_block_edge` (as MaskOptions::block_edge; empty: the
+// default), and commits. With field.codec kDct the blocks stream into the DCT compressor
 // (field.threads workers) and the space never sits in memory; with kTt or kAuto a grid of at
 // most kInMemorySamplingVoxels is sampled into memory and compressed whole, and a larger one is
 // kAuto's DCT stream or, for kTt, invalid_argument.
 // REQUIRES: validate_options(grid, field) is ok; for the stream, field.rate is not kTargetBytes.
 Result<MapSummary> write_sampled_map(const RobotModel& model, const Grid& grid, const SampleOptions& sampling,
-                                     const CompressOptions& field, ContainerWriter& writer);
+                                     const CompressOptions& field, ContainerWriter& writer,
+                                     const std::vector<int64_t>& mask_block_edge = {});
 
 }  // namespace cspz

@@ -132,8 +132,11 @@ int64_t EncodedMask::block_bytes() const {
 
 int64_t EncodedMask::total_bytes() const { return block_bytes() + static_cast<int64_t>(metadata.size()); }
 
-Result<EncodedMask> encode_analytic_mask(const Grid& grid, std::string_view robot_json) {
-  CSPZ_ASSIGN_OR_RETURN(const BlockTiling tiling, mask_tiling(grid, MaskOptions{}));
+Result<EncodedMask> encode_analytic_mask(const Grid& grid, std::string_view robot_json,
+                                         const std::vector<int64_t>& block_edge) {
+  MaskOptions options;
+  options.block_edge = block_edge;
+  CSPZ_ASSIGN_OR_RETURN(const BlockTiling tiling, mask_tiling(grid, options));
   return detail::encode_analytic_mask(grid, robot_json, tiling);
 }
 

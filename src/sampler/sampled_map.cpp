@@ -28,13 +28,15 @@ class StreamToCompressor final : public BlockConsumer {
 }  // namespace
 
 Result<MapSummary> write_sampled_map(const RobotModel& model, const Grid& grid, const SampleOptions& sampling,
-                                     const CompressOptions& field, ContainerWriter& writer) {
+                                     const CompressOptions& field, ContainerWriter& writer,
+                                     const std::vector<int64_t>& mask_block_edge) {
   install_robot_models();
   const std::string robot_json = model.to_json();
+  // Made first, so that bad mask block edges fail before the sampling.
+  CSPZ_ASSIGN_OR_RETURN(const EncodedMask enc, encode_analytic_mask(grid, robot_json, mask_block_edge));
   if (field.codec != FieldCodec::kDct && grid.size() <= kInMemorySamplingVoxels) {
     // tt and auto need the whole field: sampled in memory, then written as a file's space is.
     CSPZ_ASSIGN_OR_RETURN(SampledSpace space, sample_in_memory(model, grid, sampling));
-    CSPZ_ASSIGN_OR_RETURN(const EncodedMask enc, encode_analytic_mask(grid, space.robot_json));
     return write_map(space, field, enc, writer);
   }
   if (field.codec == FieldCodec::kTt) {
@@ -47,7 +49,6 @@ Result<MapSummary> write_sampled_map(const RobotModel& model, const Grid& grid, 
   StreamToCompressor consumer(*compressor);
   CSPZ_RETURN_IF_ERROR(sample_space(model, grid, compressor->tiling(), sampling, consumer));
   CSPZ_ASSIGN_OR_RETURN(CompressResult r, compressor->finish());
-  CSPZ_ASSIGN_OR_RETURN(const EncodedMask enc, encode_analytic_mask(grid, robot_json));
   return commit_streamed_map(grid, field_info_for(sampling.field), robot_json, std::move(r), enc,
                              consumer.forbidden_voxels, writer);
 }

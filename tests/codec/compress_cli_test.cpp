@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "../cli/run_tool.h"
 
@@ -79,6 +81,57 @@ TEST(CompressCli, FieldCodecFlag) {
   EXPECT_NE(bl.err.find("--block"), std::string::npos) << bl.err;
   EXPECT_EQ(run(base + tt + " --field-codec zfp"), 2);
   for (const auto& f : {tt, automatic, dct}) std::filesystem::remove(f);
+}
+
+// --mask-block applies with --robot (the analytic mask's tiling): info --json reads it back.
+TEST(CompressCli, MaskBlockAppliesWithRobot) {
+  const std::string out = temp_path("mask_block.cspz");
+  const std::string base = "compress --robot inchworm --dof 3 --samples 9 --max-error 1e-3 -o " + out;
+  for (const auto& [flag, edge] : {std::pair<std::string, std::vector<int64_t>>{" --mask-block 3", {3, 3, 3}},
+                                   {" --mask-block 2,4,9", {2, 4, 9}},
+                                   {"", {9, 9, 9}}}) {  // the default: 9^3 voxels are one block
+    const auto c = cspz::testing::run_tool(cspz::testing::split_words(base + flag));
+    ASSERT_EQ(c.exit_code, 0) << c.err;
+    const auto info = cspz::testing::run_tool({"info", out, "--json"});
+    ASSERT_EQ(info.exit_code, 0) << info.err;
+    const auto j = nlohmann::json::parse(info.out);
+    EXPECT_EQ(j["mask_codec"], "mask-analytic") << flag;
+    EXPECT_EQ(j["mask_block_edge"].get<std::vector<int64_t>>(), edge) << flag;
+  }
+  const auto bad = cspz::testing::run_tool(cspz::testing::split_words(base + " --mask-block 0"));
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--mask-block"), std::string::npos) << bad.err;
+  std::filesystem::remove(out);
+}
+
+// The analytic mask of --robot is never compared with a sampled mask: its errors print as
+// "not measured" and null; a lossless mask's are measured (0).
+TEST(CompressCli, MaskErrorsNotMeasuredSaySo) {
+  const std::string map = temp_path("errors.cspz"), raw = temp_path("errors.h5");
+  const std::string robot = "compress --robot inchworm --dof 3 --samples 9 --max-error 1e-3 -o " + map;
+  const auto text = cspz::testing::run_tool(cspz::testing::split_words(robot));
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("mask errors not measured"), std::string::npos) << text.out;
+  EXPECT_EQ(text.out.find("free space lost"), std::string::npos) << text.out;
+  const auto json = cspz::testing::run_tool(cspz::testing::split_words(robot + " --json"));
+  ASSERT_EQ(json.exit_code, 0) << json.err;
+  const auto j = nlohmann::json::parse(json.out);
+  EXPECT_TRUE(j.at("mask_false_free").is_null()) << json.out;
+  EXPECT_TRUE(j.at("mask_false_forbidden").is_null()) << json.out;
+
+  ASSERT_EQ(run("sample --robot inchworm --dof 3 --samples 9 -o " + raw), 0);
+  const std::string file = "compress " + raw + " --max-error 1e-3 -o " + map;
+  const auto lossless_text = cspz::testing::run_tool(cspz::testing::split_words(file));
+  ASSERT_EQ(lossless_text.exit_code, 0) << lossless_text.err;
+  EXPECT_NE(lossless_text.out.find("free space lost 0, forbidden called free 0"), std::string::npos)
+      << lossless_text.out;
+  const auto lossless = cspz::testing::run_tool(cspz::testing::split_words(file + " --json"));
+  ASSERT_EQ(lossless.exit_code, 0) << lossless.err;
+  const auto l = nlohmann::json::parse(lossless.out);
+  EXPECT_EQ(l.at("mask"), "mask-lossless");
+  EXPECT_EQ(l.at("mask_false_free"), 0.0);
+  EXPECT_EQ(l.at("mask_false_forbidden"), 0.0);
+  for (const auto& f : {map, raw}) std::filesystem::remove(f);
 }
 
 }  // namespace

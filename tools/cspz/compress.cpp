@@ -32,7 +32,11 @@ constexpr const char* kCompressFooter = R"(Rate control (give at most one; defau
 Field codec (--field-codec): tt, the tensor train of the whole grid (doc/tt.md); dct, the block DCT (doc/codec.md);
 auto (the default) writes both and keeps the smaller field (tt on a tie), dct alone with --threshold or --block.
 Without --block each DCT axis is one block. With --robot and --field-codec dct the space is sampled and compressed as a
-stream (normalisation: the running max, doc/codec.md); tt and auto sample grids of up to 2^28 voxels in memory.)";
+stream (normalisation: the running max, doc/codec.md); tt and auto sample grids of up to 2^28 voxels in memory.
+Output: the mask's errors (free space lost: free voxels decoded forbidden / free voxels; forbidden called free:
+forbidden voxels decoded free / forbidden voxels) say "not measured" when the mask was never compared with a sampled
+one (the analytic mask with --robot, exact by construction); --json gives mask_false_forbidden and mask_false_free,
+null when not measured.)";
 
 struct CompressArgs {
   std::string input;
@@ -110,7 +114,7 @@ Status run_compress(const CompressArgs& a, const CompressOptions& options) {
     so.threads = a.threads;
     CSPZ_RETURN_IF_ERROR(validate_options(grid, options));
     CSPZ_ASSIGN_OR_RETURN(auto writer, ContainerWriter::create(a.output));
-    CSPZ_ASSIGN_OR_RETURN(map, write_sampled_map(*model, grid, so, options, *writer));
+    CSPZ_ASSIGN_OR_RETURN(map, write_sampled_map(*model, grid, so, options, *writer, mask_options.block_edge));
   } else {
     if (a.input.empty()) return Status::invalid_argument("give a raw file (RAW.h5 or X.npy) or --robot inchworm");
     SampledSpace space;
@@ -125,6 +129,8 @@ Status run_compress(const CompressArgs& a, const CompressOptions& options) {
   }
   const CompressResult& result = map.field;
   const MaskErrors& mask_errors = map.mask_errors;
+  // The analytic mask of a robot's stream is never compared with a sampled mask.
+  const bool measured = mask_errors.measured_voxels > 0;
   const CompressStats& s = result.stats;
   const double norm = result.params.normalisation > 0 ? result.params.normalisation : 1.0;
   if (a.json) {
@@ -139,15 +145,24 @@ Status run_compress(const CompressArgs& a, const CompressOptions& options) {
                      {"max_error", s.max_abs_error / norm},
                      {"rmse", s.rmse / norm},
                      {"mask", map.mask_codec},
-                     {"mask_false_free", mask_errors.false_free_fraction()},
-                     {"mask_false_forbidden", mask_errors.false_forbidden_fraction()}};
+                     {"mask_false_free", nullptr},
+                     {"mask_false_forbidden", nullptr}};
+    if (measured) {
+      j["mask_false_free"] = mask_errors.false_free_fraction();
+      j["mask_false_forbidden"] = mask_errors.false_forbidden_fraction();
+    }
     if (!result.ranks.empty()) j["field_ranks"] = result.ranks;
     std::cout << j.dump() << "\n";
   } else {
     std::cout << a.output << ": field " << result.codec << ", " << s.payload_bytes << " bytes in " << s.blocks
               << " blocks, max error " << s.max_abs_error / norm << " (normalised), rmse " << s.rmse / norm << "; mask "
-              << map.mask_codec << ", free space lost " << mask_errors.false_forbidden_fraction()
-              << ", forbidden called free " << mask_errors.false_free_fraction() << "\n";
+              << map.mask_codec;
+    if (measured) {
+      std::cout << ", free space lost " << mask_errors.false_forbidden_fraction() << ", forbidden called free "
+                << mask_errors.false_free_fraction() << "\n";
+    } else {
+      std::cout << ", mask errors not measured\n";
+    }
   }
   return Status::ok();
 }
@@ -189,7 +204,8 @@ CommandRegistration reg{
           "--mask", a->mask,
           "Mask scheme: lossless, conservative, hull, analytic (default: lossless for files, analytic with --robot)");
       cmd->add_option("--mask-block", a->mask_block,
-                      "Mask block edge, one for all axes or one per axis (default: doc/mask.md)")
+                      "Mask block edge, one for all axes or one per axis (default: doc/mask.md); with --robot the "
+                      "analytic mask's blocks, which a reader evaluates whole")
           ->delimiter(',');
       cmd->add_option("--mask-budget", a->mask_budget, "conservative: the most bytes the mask blocks may take");
       cmd->add_option("--mask-tolerance", a->mask_tolerance,
