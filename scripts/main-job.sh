@@ -36,13 +36,13 @@ step() {
 # 1. Sample the default 6-joint inchworm (19 samples per joint, tau1) into raw HDF5.
 step sample "$tool" sample --robot inchworm --dof 6 -o "$raw"
 # 2. Compress at a guaranteed normalised maximum error of 1e-3. The sampled torque is defined at
-#    forbidden configurations too, so those values are coded as they are (--fill keep), and the
-#    mask is coded losslessly. The field codec is the default (auto: the tensor train, about
+#    forbidden configurations too (the raw file says so), so compress codes those values as they
+#    are by default, and the mask is coded losslessly. The field codec is the default (auto: the tensor train, about
 #    1.2 kB, answers a point query from its cores without decoding). Mask blocks of edge 4 (4^6
 #    voxels) keep a planner's is-free reads local: a cold query decodes one small block. The
 #    default mask blocks (up to 12 Mi voxels) give a file 9x smaller that every mask read must
 #    decode in large pieces (BENCHMARKS.md "Reader").
-step compress "$tool" compress "$raw" --max-error 1e-3 --fill keep --mask-block 4 -o "$map"
+step compress "$tool" compress "$raw" --max-error 1e-3 --mask-block 4 -o "$map"
 # 3. Describe the compressed file.
 step info "$tool" info "$map"
 cp "$out/info.out" "$out/info.txt"

@@ -14,6 +14,10 @@ namespace cspz {
 struct FieldInfo {
   std::string name = "tau1";  // what the field is ("tau1", "max-torque", "effort", ...)
   std::string unit = "N m";
+  // The field's values at forbidden voxels are its true values there (a robot's torque is
+  // computed at every configuration, colliding or not), so a compressor may code them as they
+  // are instead of filling them in; false when they mean nothing.
+  bool defined_at_forbidden = false;
 };
 
 struct SampledSpace {

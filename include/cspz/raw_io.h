@@ -4,13 +4,16 @@
 // HDF5: dataset /field (float class, read as float32) of the grid's shape; dataset /forbidden
 // (integer class, read as uint8, 1 = forbidden) of the same shape, optional on input (absent:
 // every voxel free); root attributes axis_min_deg, axis_max_deg (float64[n]) and axis_samples
-// (int64[n]), optional on input as a set (absent: every axis spans -90..90 degrees), and the
-// strings field_name, field_unit and robot (JSON), each optional on input.
+// (int64[n]), optional on input as a set (absent: every axis spans -90..90 degrees), the
+// strings field_name, field_unit and robot (JSON), each optional on input, and the integer
+// field_defined_at_forbidden (FieldInfo::defined_at_forbidden: 1 or 0; optional on input,
+// absent: 0).
 //
 // .npy: X.npy holds the field (float32, '<f4'), X.mask.npy the mask (uint8 '|u1' or bool
 // '|b1'; optional on input, absent: every voxel free), X.meta.json the grid's axes, the field's
 // name and unit and the robot ({"axes": [{"min_deg", "max_deg", "samples"}], "field_name",
-// "field_unit", "robot"}; optional on input, absent: as for HDF5). C order only.
+// "field_unit", "field_defined_at_forbidden" (true or false), "robot"}; optional on input,
+// absent: as for HDF5). C order only.
 //
 // Every reader checks what it reads: rank 1..8, the mask's shape equal to the field's, mask
 // values 0 or 1, a finite field at every free voxel (a forbidden voxel's value does not

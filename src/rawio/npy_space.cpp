@@ -60,6 +60,11 @@ Status read_meta(const std::string& path, const std::vector<int64_t>& shape, Sam
     if (j.contains("field_unit")) {
       CSPZ_ASSIGN_OR_RETURN(s->info.unit, fields.string("field_unit"));
     }
+    if (j.contains("field_defined_at_forbidden")) {
+      const json& defined = j["field_defined_at_forbidden"];
+      if (!defined.is_boolean()) return Status::corruption("field_defined_at_forbidden is not true or false");
+      s->info.defined_at_forbidden = defined.get<bool>();
+    }
     if (j.contains("robot") && !j["robot"].is_null()) s->robot_json = j["robot"].dump();
     CSPZ_ASSIGN_OR_RETURN(s->grid, Grid::make(std::move(axes)));
     return Status::ok();
@@ -113,6 +118,7 @@ Status write_npy(const std::string& path, const SampledSpace& space) {
   const std::string meta = json{{"axes", detail::axes_to_json(space.grid)},
                                 {"field_name", space.info.name},
                                 {"field_unit", space.info.unit},
+                                {"field_defined_at_forbidden", space.info.defined_at_forbidden},
                                 {"robot", robot}}
                                .dump(1) +
                            "\n";

@@ -74,6 +74,15 @@ Result<std::string> optional_string(hid_t root, const char* name, std::string fa
   return detail::read_string_attribute(root, name);
 }
 
+// An integer attribute of one value, 0 or 1; absent: false.
+Result<bool> optional_flag(hid_t root, const char* name) {
+  if (!detail::has_attribute(root, name)) return false;
+  CSPZ_ASSIGN_OR_RETURN(const auto v, detail::read_int_array_attribute(root, name));
+  if (v.size() != 1 || (v[0] != 0 && v[0] != 1))
+    return Status::invalid_argument(std::string("attribute ") + name + " must be one integer, 0 or 1");
+  return v[0] == 1;
+}
+
 // HDF5's conversion callback: a value outside the memory type's range stops the read and
 // sets *flag (the default would clip it); other exceptions keep HDF5's default handling.
 H5T_conv_ret_t abort_on_range_exception(H5T_conv_except_t kind, hid_t, hid_t, void*, void*, void* flag) {
@@ -109,6 +118,7 @@ Result<std::unique_ptr<RawReader::Impl>> RawReader::open_impl(const std::string&
   CSPZ_ASSIGN_OR_RETURN(impl->info.name, optional_string(root.get(), "field_name", impl->info.name));
   CSPZ_ASSIGN_OR_RETURN(impl->info.unit, optional_string(root.get(), "field_unit", impl->info.unit));
   CSPZ_ASSIGN_OR_RETURN(impl->robot_json, optional_string(root.get(), "robot", ""));
+  CSPZ_ASSIGN_OR_RETURN(impl->info.defined_at_forbidden, optional_flag(root.get(), "field_defined_at_forbidden"));
   return impl;
 }
 

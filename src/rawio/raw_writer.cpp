@@ -102,6 +102,8 @@ Result<std::unique_ptr<RawWriter>> RawWriter::create(const std::string& path, co
   CSPZ_RETURN_IF_ERROR(detail::write_int_array_attribute(f, "axis_samples", samples));
   CSPZ_RETURN_IF_ERROR(detail::write_string_attribute(f, "field_name", info.name));
   CSPZ_RETURN_IF_ERROR(detail::write_string_attribute(f, "field_unit", info.unit));
+  CSPZ_RETURN_IF_ERROR(
+      detail::write_int_array_attribute(f, "field_defined_at_forbidden", {info.defined_at_forbidden ? 1 : 0}));
   if (!robot_json.empty()) CSPZ_RETURN_IF_ERROR(detail::write_string_attribute(f, "robot", robot_json));
   return std::unique_ptr<RawWriter>(new RawWriter(std::move(impl)));
 }

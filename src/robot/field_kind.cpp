@@ -24,7 +24,8 @@ Result<FieldKind> parse_field_kind(std::string_view name) {
 }
 
 FieldInfo field_info_for(FieldKind kind) {
-  return {field_kind_name(kind), kind == FieldKind::kEffort ? "N^2 m^2" : "N m"};
+  // Every field is computed at every configuration, forbidden or not.
+  return {field_kind_name(kind), kind == FieldKind::kEffort ? "N^2 m^2" : "N m", /*defined_at_forbidden=*/true};
 }
 
 }  // namespace cspz

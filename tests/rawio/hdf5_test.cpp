@@ -9,6 +9,7 @@
 
 #include "../container/temp_dir.h"
 #include "cspz/raw_io.h"
+#include "h5_attribute.h"
 
 namespace cspz {
 namespace {
@@ -87,6 +88,32 @@ TEST(RawHdf5, WholeRoundTripIsExact) {
   H5Dclose(ds);
   H5Fclose(f);
   EXPECT_EQ(mask, s.forbidden);
+}
+
+// field_defined_at_forbidden: written as the info says, read back, absent reads as false, and
+// a value other than 0 or 1 is refused.
+TEST(RawHdf5, FieldDefinedAtForbiddenAttribute) {
+  TempDir dir;
+  SampledSpace s = closed_form_space({{-90, 90, 3}, {-90, 90, 4}});
+  for (const bool defined : {false, true}) {
+    s.info.defined_at_forbidden = defined;
+    const std::string path = dir.file(defined ? "defined.h5" : "undefined.h5");
+    ASSERT_TRUE(write_raw(path, s).is_ok());
+    EXPECT_EQ(read_raw(path).value().info.defined_at_forbidden, defined);
+    EXPECT_EQ(testing::read_h5_int_attribute(path, "field_defined_at_forbidden"), defined ? 1 : 0);
+  }
+  write_h5(dir.file("absent.h5"), {{"field", H5T_NATIVE_FLOAT, {2, 3}, s.field.data()}});
+  EXPECT_FALSE(read_raw(dir.file("absent.h5")).value().info.defined_at_forbidden);
+  // A scalar attribute, as h5py writes f.attrs["field_defined_at_forbidden"] = 2.
+  const hid_t f = H5Fopen(dir.file("absent.h5").c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  const hid_t sp = H5Screate(H5S_SCALAR);
+  const hid_t a = H5Acreate2(f, "field_defined_at_forbidden", H5T_STD_I64LE, sp, H5P_DEFAULT, H5P_DEFAULT);
+  const int64_t two = 2;
+  H5Awrite(a, H5T_NATIVE_INT64, &two);
+  H5Aclose(a);
+  H5Sclose(sp);
+  H5Fclose(f);
+  expect_invalid(dir.file("absent.h5"), "field_defined_at_forbidden must be one integer, 0 or 1");
 }
 
 TEST(RawHdf5, StreamedBoxesMatchTheWhole) {

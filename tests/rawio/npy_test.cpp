@@ -43,6 +43,7 @@ TEST(Npy, RoundTripWithSidecars) {
   SampledSpace s;
   s.grid = Grid::make({{-90, 90, 3}, {-10, 10, 2}, {0, 45, 4}}).value();
   s.robot_json = R"({"links":6})";
+  s.info.defined_at_forbidden = true;
   for (int64_t i = 0; i < s.grid.size(); ++i) {
     s.field.push_back(static_cast<float>(i) / 8.0f);
     s.forbidden.push_back(static_cast<uint8_t>(i % 5 == 0));
@@ -62,6 +63,7 @@ TEST(Npy, RoundTripWithSidecars) {
   EXPECT_EQ(back.field, s.field);
   EXPECT_EQ(back.forbidden, s.forbidden);
   EXPECT_EQ(back.robot_json, s.robot_json);
+  EXPECT_TRUE(back.info.defined_at_forbidden);
 }
 
 TEST(Npy, NumpyFilesWithoutSidecars) {

@@ -1,3 +1,5 @@
 cspz_add_test(sampler_test SOURCES sampler_test.cpp)
-cspz_add_test(sample_cli_test SOURCES sample_cli_test.cpp)
+find_package(HDF5 REQUIRED COMPONENTS C)
+cspz_add_test(sample_cli_test SOURCES sample_cli_test.cpp LIBS ${HDF5_LIBRARIES})
+target_include_directories(sample_cli_test PRIVATE ${HDF5_INCLUDE_DIRS})
 add_dependencies(sample_cli_test cspz_tool)

@@ -1,5 +1,8 @@
 // cspz sample and cspz robot from the outside: good runs read back through the raw HDF5 reader
-// and compared with the library; bad input exits 2 with a clear message and writes nothing.
+// and compared with the library, with what compress makes of the file; bad input exits 2 with a
+// clear message and writes nothing.
+#include <hdf5.h>
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -9,6 +12,7 @@
 
 #include "../cli/run_tool.h"
 #include "../container/temp_dir.h"
+#include "../rawio/h5_attribute.h"
 #include "cspz/raw_io.h"
 #include "cspz/robot.h"
 #include "cspz/sampler.h"
@@ -41,6 +45,38 @@ TEST(SampleCli, InchwormFileMatchesTheLibrary) {
   EXPECT_EQ(file->forbidden, expected.forbidden);
   EXPECT_EQ(file->info.name, "max-torque");
   EXPECT_EQ(robot_from_json(file->robot_json).value()->to_json(), model->to_json());
+}
+
+// The sampled torque is defined at forbidden voxels, and the raw file says so: compress then
+// codes those values as they are (--fill keep) by default. A file without the attribute keeps
+// the biharmonic default, and an explicit --fill wins.
+TEST(SampleCli, RawFileSaysTheFieldIsDefinedAtForbiddenVoxels) {
+  const testing::TempDir dir;
+  const std::string raw = dir.file("raw.h5"), bare = dir.file("bare.h5");
+  ASSERT_EQ(run_tool(split_words("sample --robot inchworm --dof 3 --samples 9 -o " + raw)).exit_code, 0);
+  EXPECT_EQ(testing::read_h5_int_attribute(raw, "field_defined_at_forbidden"), 1);
+
+  // The same file without the attribute.
+  testing::write_file_bytes(bare, testing::read_file_bytes(raw));
+  const hid_t g = H5Fopen(bare.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  ASSERT_GE(H5Adelete(g, "field_defined_at_forbidden"), 0);
+  H5Fclose(g);
+  ASSERT_FALSE(read_raw(bare).value().info.defined_at_forbidden);
+
+  // DCT blocks of edge 4: mixed blocks, where the fill changes the bytes.
+  auto compress = [&](const std::string& in, const std::string& name, const std::string& fill) {
+    const std::string out = dir.file(name);
+    const ToolRun r = run_tool(
+        split_words("compress " + in + " --max-error 1e-3 --field-codec dct --block 4 -o " + out + " " + fill));
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return testing::read_file_bytes(out);
+  };
+  const std::vector<uint8_t> by_default = compress(raw, "default.cspz", "");
+  EXPECT_EQ(by_default, compress(raw, "keep.cspz", "--fill keep"));
+  const std::vector<uint8_t> biharmonic = compress(raw, "biharmonic.cspz", "--fill biharmonic");
+  EXPECT_NE(by_default, biharmonic);
+  EXPECT_EQ(compress(bare, "bare.cspz", ""), biharmonic);
+  EXPECT_EQ(compress(bare, "bare_keep.cspz", "--fill keep"), by_default);
 }
 
 TEST(SampleCli, StepKeepsBothEnds) {

@@ -33,6 +33,8 @@ Field codec (--field-codec): tt, the tensor train of the whole grid (doc/tt.md);
 auto (the default) writes both and keeps the smaller field (tt on a tie), dct alone with --threshold or --block.
 Without --block each DCT axis is one block. With --robot and --field-codec dct the space is sampled and compressed as a
 stream (normalisation: the running max, doc/codec.md); tt and auto sample grids of up to 2^28 voxels in memory.
+Fill (--fill): a raw file whose field_defined_at_forbidden attribute is 1 (doc/design.md; cspz sample sets it) keeps
+its values at forbidden voxels, as --robot does; other files are filled biharmonically. An explicit --fill wins.
 Output: the mask's errors (free space lost: free voxels decoded forbidden / free voxels; forbidden called free:
 forbidden voxels decoded free / forbidden voxels) say "not measured" when the mask was never compared with a sampled
 one (the analytic mask with --robot, exact by construction); --json gives mask_false_forbidden and mask_false_free,
@@ -51,7 +53,7 @@ struct CompressArgs {
   double slope = 0.0;
   std::string norm = "2";
   double dead_zone = 0.5;
-  std::string fill;  // empty: keep with --robot, biharmonic for files
+  std::string fill;  // empty: keep where the field is defined at forbidden voxels, else biharmonic
   std::string mask;  // empty: analytic with --robot, lossless for files
   std::vector<int64_t> mask_block;
   int64_t mask_budget = 0;
@@ -66,6 +68,7 @@ Result<CompressOptions> options_from(const CompressArgs& a) {
   o.slope = a.slope;
   CSPZ_ASSIGN_OR_RETURN(o.norm, parse_quantizer_norm(a.norm));
   o.dead_zone = a.dead_zone;
+  // A file's default is settled once the file is read (run_compress).
   const std::string fill = !a.fill.empty() ? a.fill : (a.robot.empty() ? "biharmonic" : "keep");
   if (fill == "keep") {
     o.fill.reset();
@@ -123,9 +126,11 @@ Status run_compress(const CompressArgs& a, const CompressOptions& options) {
     } else {
       CSPZ_ASSIGN_OR_RETURN(space, read_raw(a.input));
     }
-    CSPZ_RETURN_IF_ERROR(validate_options(space.grid, options));
+    CompressOptions file_options = options;
+    if (a.fill.empty() && space.info.defined_at_forbidden) file_options.fill.reset();  // --fill keep
+    CSPZ_RETURN_IF_ERROR(validate_options(space.grid, file_options));
     CSPZ_ASSIGN_OR_RETURN(auto writer, ContainerWriter::create(a.output));
-    CSPZ_ASSIGN_OR_RETURN(map, write_map(space, options, mask_options, *writer));
+    CSPZ_ASSIGN_OR_RETURN(map, write_map(space, file_options, mask_options, *writer));
   }
   const CompressResult& result = map.field;
   const MaskErrors& mask_errors = map.mask_errors;
@@ -199,7 +204,8 @@ CommandRegistration reg{
       cmd->add_option("--fill", a->fill,
                       std::string("Fill of forbidden voxels: ") + fill_method_names() +
                           ", or keep: code the values given at forbidden voxels (default: keep with --robot, whose "
-                          "field is defined everywhere; biharmonic for files)");
+                          "field is defined everywhere, and for files that say their field is defined there, as "
+                          "cspz sample writes them; biharmonic for other files)");
       cmd->add_option(
           "--mask", a->mask,
           "Mask scheme: lossless, conservative, hull, analytic (default: lossless for files, analytic with --robot)");
