@@ -53,7 +53,8 @@ int64_t uniform_blocks(const SampledSpace& s, int64_t edge) {
             for (int64_t i1 = b1; i1 < std::min(b1 + edge, kShape[1]); ++i1)
               for (int64_t i2 = b2; i2 < std::min(b2 + edge, kShape[2]); ++i2)
                 for (int64_t i3 = b3; i3 < std::min(b3 + edge, kShape[3]); ++i3) {
-                  forbidden += s.forbidden[static_cast<size_t>(((i0 * kShape[1] + i1) * kShape[2] + i2) * kShape[3] + i3)];
+                  forbidden +=
+                      s.forbidden[static_cast<size_t>(((i0 * kShape[1] + i1) * kShape[2] + i2) * kShape[3] + i3)];
                   ++voxels;
                 }
           uniform += forbidden == 0 || forbidden == voxels;

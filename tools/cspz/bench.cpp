@@ -11,6 +11,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <memory_resource>
 #include <nlohmann/json.hpp>
 #include <numeric>
 #include <random>
@@ -36,12 +37,15 @@ constexpr const char* kBenchQueryFooter =
                         file's pages may be resident: this is the reader's own cost), mean over
                         cold_queries queries, each into a distinct block of the finer of the two
                         tilings (at most --cold-blocks); when a query's block of the other tiling
-                        is already cached, the next queries go to a freshly opened reader (the
-                        open is not timed); cold_readers counts the readers
+                        is already cached, the next queries go to a fresh reader (cold_readers
+                        counts them), opened untimed as a controller's would be: on the file
+                        mapped once, its caches in memory written once that each reader takes
+                        over in turn
   cold_value_us, cold_is_free_us  the same queries asking value alone and is_free alone, each on
                         fresh readers of its own
   cold_query_us_c_api   the same queries through the C API (cspz_open on the file in memory with
-                        work memory of cspz_work_size bytes, a fresh open where the reader's was)
+                        work memory of cspz_work_size bytes, written once; a fresh open where the
+                        reader's was)
   cold_loads            for each of query, value and is_free: queries, readers, blocks_decoded,
                         blocks_sparse and cache_hits from the reader's counters over the cold
                         queries; the bench fails unless no lookup hit the cache and the loads are
@@ -273,12 +277,31 @@ struct ColdRun {
   }
 };
 
+// Memory aligned to 64 bytes and written once, as a controller's static pool is, so that a
+// fresh reader taking it over pays no page fault.
+struct Pool {
+  size_t bytes = 0;
+  std::unique_ptr<void, decltype(&std::free)> memory{nullptr, &std::free};
+};
+
+Result<Pool> make_pool(size_t bytes) {
+  Pool p;
+  p.bytes = bytes;
+  const size_t rounded = (bytes + 63) / 64 * 64;
+  p.memory.reset(std::aligned_alloc(64, rounded));
+  if (p.memory == nullptr) return Status::internal("cannot allocate " + std::to_string(bytes) + " bytes for a reader");
+  std::memset(p.memory.get(), 0, rounded);
+  return p;
+}
+
 // The plan's queries, each reader's run on a reader opened for it, until `budget` seconds of
-// timed queries.
-Status run_cold(const std::string& path, const ReaderOptions& options, const ColdPlan& plan, Ask ask, double budget,
-                double* sink, ColdRun* run) {
+// timed queries. The readers share the file, mapped once, and take their caches from `pool` in
+// turn, as a controller's readers would.
+Status run_cold(const std::shared_ptr<RandomAccessFile>& file, const ReaderOptions& options, Pool& pool,
+                const ColdPlan& plan, Ask ask, double budget, double* sink, ColdRun* run) {
   for (size_t r = 0; r + 1 < plan.starts.size() && run->time.wall < budget; ++r) {
-    CSPZ_ASSIGN_OR_RETURN(const auto reader, Reader::open(path, options));
+    std::pmr::monotonic_buffer_resource memory(pool.memory.get(), pool.bytes, std::pmr::null_memory_resource());
+    CSPZ_ASSIGN_OR_RETURN(const auto reader, Reader::open(file, options, &memory));
     const ReaderStats before = reader->stats();
     Stopwatch w;
     size_t i = plan.starts[r];
@@ -335,8 +358,7 @@ Status check_cold(const char* what, const ColdRun& run, Ask ask, const std::vect
 // The file's bytes and work memory of cspz_work_size for the C API.
 struct CApiMemory {
   std::vector<uint8_t> file;
-  size_t work_bytes = 0;
-  std::unique_ptr<void, decltype(&std::free)> work{nullptr, &std::free};
+  Pool work;
 };
 
 Result<CApiMemory> c_api_memory(const std::string& path, size_t cache_bytes) {
@@ -346,11 +368,11 @@ Result<CApiMemory> c_api_memory(const std::string& path, size_t cache_bytes) {
   if (!in.seekg(0) || !in.read(reinterpret_cast<char*>(m.file.data()), static_cast<std::streamsize>(m.file.size())))
     return Status::io_error(path + ": cannot read the file for the C API");
   cspz_error error{};
-  if (cspz_work_size(m.file.data(), m.file.size(), cache_bytes, &m.work_bytes, &error) != CSPZ_OK) {
+  size_t work_bytes = 0;
+  if (cspz_work_size(m.file.data(), m.file.size(), cache_bytes, &work_bytes, &error) != CSPZ_OK) {
     return Status::internal(std::string("cspz_work_size: ") + error.message);
   }
-  m.work.reset(std::aligned_alloc(64, (m.work_bytes + 63) / 64 * 64));
-  if (m.work == nullptr) return Status::internal("cannot allocate the C API's work memory");
+  CSPZ_ASSIGN_OR_RETURN(m.work, make_pool(work_bytes));
   return m;
 }
 
@@ -360,7 +382,8 @@ Status run_cold_c_api(CApiMemory& m, size_t cache_bytes, const ColdPlan& plan, d
   cspz_error error{};
   for (size_t r = 0; r + 1 < plan.starts.size() && run->time.wall < budget; ++r) {
     cspz_reader* reader = nullptr;
-    if (cspz_open(m.file.data(), m.file.size(), cache_bytes, m.work.get(), m.work_bytes, &reader, &error) != CSPZ_OK)
+    if (cspz_open(m.file.data(), m.file.size(), cache_bytes, m.work.memory.get(), m.work.bytes, &reader, &error) !=
+        CSPZ_OK)
       return Status::internal(std::string("cspz_open: ") + error.message);
     std::unique_ptr<cspz_reader, decltype(&cspz_close)> owned(reader, &cspz_close);
     Stopwatch w;
@@ -483,9 +506,11 @@ Status bench_query(const BenchQueryArgs& args, nlohmann::ordered_json* out) {
 
   // Cold: each kind of query on fresh readers of its own, then through the C API.
   ColdRun cold, cold_value, cold_is_free, cold_c_api;
-  CSPZ_RETURN_IF_ERROR(run_cold(args.input, options, cold_plan, Ask::kQuery, budget, &sink, &cold));
-  CSPZ_RETURN_IF_ERROR(run_cold(args.input, options, cold_plan, Ask::kValue, budget, &sink, &cold_value));
-  CSPZ_RETURN_IF_ERROR(run_cold(args.input, options, cold_plan, Ask::kIsFree, budget, &sink, &cold_is_free));
+  CSPZ_ASSIGN_OR_RETURN(const std::shared_ptr<RandomAccessFile> file, PosixFile::open(args.input));
+  CSPZ_ASSIGN_OR_RETURN(Pool pool, make_pool(Reader::cache_memory_bytes(*probe, options)));
+  CSPZ_RETURN_IF_ERROR(run_cold(file, options, pool, cold_plan, Ask::kQuery, budget, &sink, &cold));
+  CSPZ_RETURN_IF_ERROR(run_cold(file, options, pool, cold_plan, Ask::kValue, budget, &sink, &cold_value));
+  CSPZ_RETURN_IF_ERROR(run_cold(file, options, pool, cold_plan, Ask::kIsFree, budget, &sink, &cold_is_free));
   CSPZ_RETURN_IF_ERROR(check_cold("value and is_free", cold, Ask::kQuery, mask_load));
   CSPZ_RETURN_IF_ERROR(check_cold("value", cold_value, Ask::kValue, mask_load));
   CSPZ_RETURN_IF_ERROR(check_cold("is_free", cold_is_free, Ask::kIsFree, mask_load));
@@ -542,7 +567,7 @@ Status bench_query(const BenchQueryArgs& args, nlohmann::ordered_json* out) {
   auto& o = *out;
   o["file"] = args.input;
   o["file_bytes"] = reader->container().file().size();
-  o["work_bytes"] = c_api.work_bytes;
+  o["work_bytes"] = c_api.work.bytes;
   o["voxels"] = grid.size();
   o["field_block_voxels"] = field_tiling.max_block_voxels();
   o["mask_block_voxels"] = mask_tiling.max_block_voxels();
