@@ -36,12 +36,12 @@ step() {
 # 1. Sample the default 6-joint inchworm (19 samples per joint, tau1) into raw HDF5.
 step sample "$tool" sample --robot inchworm --dof 6 -o "$raw"
 # 2. Compress at a guaranteed normalised maximum error of 1e-3. The sampled torque is defined at
-#    forbidden configurations too, so those values are coded as they are (--fill keep), and the
-#    mask is coded losslessly. The field codec is the default (auto: the tensor train, about
-#    1.2 kB, answers a point query from its cores without decoding). The mask's default layout
-#    (doc/mask.md, "Tiles") cuts it into tiles of 4^6 voxels, each decoded alone: a planner's
-#    is-free read decodes one tile.
-step compress "$tool" compress "$raw" --max-error 1e-3 --fill keep -o "$map"
+#    forbidden configurations too (the raw file says so), so compress codes those values as they
+#    are by default, and the mask is coded losslessly. The field codec is the default (auto: the
+#    tensor train, about 1.2 kB, answers a point query from its cores without decoding). The
+#    mask's default layout (doc/mask.md, "Tiles") cuts it into tiles of 4^6 voxels, each decoded
+#    alone: a planner's is-free read decodes one tile.
+step compress "$tool" compress "$raw" --max-error 1e-3 -o "$map"
 # 3. Describe the compressed file.
 step info "$tool" info "$map"
 cp "$out/info.out" "$out/info.txt"

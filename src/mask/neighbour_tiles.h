@@ -17,8 +17,8 @@ namespace cspz::detail {
 // Where a tile sits in its chunk.
 struct TilePlace {
   int rank = 0;
-  Coord tiles{};                             // the chunk's tiles per axis
-  Coord tile{};                              // the tile's coordinates among them
+  Coord tiles{};                            // the chunk's tiles per axis
+  Coord tile{};                             // the tile's coordinates among them
   std::span<const MaskBlockClass> classes;  // every tile of the chunk, C order over `tiles`
 };
 

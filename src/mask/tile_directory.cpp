@@ -29,8 +29,8 @@ void for_each_tile(int rank, const Coord& tiles, std::span<const MaskBlockClass>
   int64_t count = 1;
   for (int a = 0; a < rank; ++a) count *= tiles[a];
   for (int64_t i = 0; i < count; ++i) {
-    const int ctx = class_before(rank, tiles, at, i, rank - 1, classes) +
-                    4 * class_before(rank, tiles, at, i, rank - 2, classes);
+    const int ctx =
+        class_before(rank, tiles, at, i, rank - 1, classes) + 4 * class_before(rank, tiles, at, i, rank - 2, classes);
     if (!fn(i, ctx)) return;
     for (int a = rank - 1; a >= 0; --a) {
       if (++at[a] < tiles[a]) break;

@@ -253,7 +253,7 @@ class TiledMaskDecoder final : public MaskSectionDecoder, public MaskTileAccess 
   std::vector<int64_t> chunk_first_;  // per chunk, the slot of its first tile
   // Set by bind(), per slot (chunk by chunk, each chunk's tiles in C order).
   std::pmr::vector<MaskBlockClass> class_;
-  std::pmr::vector<uint32_t> size_, offset_;  // a mixed tile's code: its bytes and where in its chunk's codes
+  std::pmr::vector<uint32_t> size_, offset_;          // a mixed tile's code: its bytes and where in its chunk's codes
   std::pmr::vector<std::span<const uint8_t>> codes_;  // per chunk
 };
 
@@ -359,8 +359,9 @@ Result<EncodedMask> encode_tiled_mask(const SampledSpace& space, const BlockTili
     const ChunkTiles layout(chunks, te, c);
     const Chunk& ch = all[static_cast<size_t>(c)];
     std::vector<uint8_t>& out = enc.blocks[static_cast<size_t>(c)];
-    const bool uniform = std::all_of(ch.classes.begin(), ch.classes.end(),
-                                     [&](MaskBlockClass k) { return k != MaskBlockClass::kMixed && k == ch.classes[0]; });
+    const bool uniform = std::all_of(ch.classes.begin(), ch.classes.end(), [&](MaskBlockClass k) {
+      return k != MaskBlockClass::kMixed && k == ch.classes[0];
+    });
     if (uniform) {
       out = {static_cast<uint8_t>(ch.classes[0])};
       continue;
@@ -397,7 +398,8 @@ Result<std::unique_ptr<MaskSectionDecoder>> make_tiled_mask_decoder(const nlohma
   const int rank = chunks.rank();
   if (!metadata.contains("rank") || metadata["rank"] != rank)
     return Status::corruption("mask metadata rank differs from the tiling's");
-  if (!metadata.contains("tile") || !metadata["tile"].is_array() || metadata["tile"].size() != static_cast<size_t>(rank))
+  if (!metadata.contains("tile") || !metadata["tile"].is_array() ||
+      metadata["tile"].size() != static_cast<size_t>(rank))
     return Status::corruption("tiled mask metadata lacks one tile edge per axis");
   std::vector<int64_t> te(static_cast<size_t>(rank));
   for (int a = 0; a < rank; ++a) {

@@ -40,8 +40,8 @@ void expect_every_tile_exact(const EncodedMask& enc, const SampledSpace& sp) {
   }
   EXPECT_EQ(covered, sp.grid.size());
   std::vector<uint8_t> scratch((*made)->scratch_bytes() + 64);
-  const std::span<uint8_t> aligned(
-      scratch.data() + (64 - reinterpret_cast<uintptr_t>(scratch.data()) % 64) % 64, (*made)->scratch_bytes());
+  const std::span<uint8_t> aligned(scratch.data() + (64 - reinterpret_cast<uintptr_t>(scratch.data()) % 64) % 64,
+                                   (*made)->scratch_bytes());
   (*made)->prepare_scratch(aligned);
   for (int64_t i = 0; i < t.block_count(); ++i) {
     std::vector<uint8_t> want(static_cast<size_t>(t.block_voxels(i)));
@@ -68,7 +68,8 @@ void expect_blocks_exact(const EncodedMask& enc, const SampledSpace& sp) {
 
 TEST(MaskTiled, EveryTileDecodesAloneExactlyOnEveryTestMask) {
   for (const auto& m : testing::all_test_masks()) {
-    for (const std::vector<int64_t>& tile : {std::vector<int64_t>{}, std::vector<int64_t>{2}, std::vector<int64_t>{3}}) {
+    for (const std::vector<int64_t>& tile :
+         {std::vector<int64_t>{}, std::vector<int64_t>{2}, std::vector<int64_t>{3}}) {
       SCOPED_TRACE(m.name + ", tile " + (tile.empty() ? std::string("default") : std::to_string(tile[0])));
       MaskOptions opt;
       opt.tile_edge = tile;
@@ -84,8 +85,8 @@ TEST(MaskTiled, EveryTileDecodesAloneExactlyOnEveryTestMask) {
 
 TEST(MaskTiled, DefaultTilesAreTheLargestCubeOf4096Voxels) {
   auto tile_of = [](int rank) {
-    SampledSpace sp = testing::random_space(std::vector<int64_t>(static_cast<size_t>(rank), rank <= 2 ? 100 : 19),
-                                            0.5, 3);
+    SampledSpace sp =
+        testing::random_space(std::vector<int64_t>(static_cast<size_t>(rank), rank <= 2 ? 100 : 19), 0.5, 3);
     if (rank > 6) sp = testing::random_space(std::vector<int64_t>(static_cast<size_t>(rank), 4), 0.5, 3);
     const auto enc = encode_mask(sp, MaskOptions{}).value();
     return nlohmann::json::parse(enc.metadata)["tile"][0].get<int64_t>();
@@ -133,8 +134,7 @@ TEST(MaskTiled, DamagedChunksAreCorruption) {
     EXPECT_EQ(dec->decode_block(0, bad, out).code(), StatusCode::kCorruption);
     auto fresh = detail::MaskSectionDecoder::from_text(enc.metadata, enc.tiling, sp.grid, "").value();
     const std::span<const uint8_t> span = bad;
-    EXPECT_EQ(fresh->tile_access()->bind({&span, 1}, std::pmr::get_default_resource()).code(),
-              StatusCode::kCorruption);
+    EXPECT_EQ(fresh->tile_access()->bind({&span, 1}, std::pmr::get_default_resource()).code(), StatusCode::kCorruption);
   };
   both_reject(std::vector<uint8_t>(good.begin(), good.begin() + 3), "head cut short");
   both_reject(std::vector<uint8_t>(good.begin(), good.end() - 1), "codes one byte short");
@@ -161,9 +161,9 @@ TEST(MaskTiled, MalformedTileMetadataIsCorruption) {
   opt.block_edge = {6};
   const EncodedMask enc = encode_mask(sp, opt).value();
   const nlohmann::json stored = nlohmann::json::parse(enc.metadata);
-  for (const nlohmann::json& tile : {nlohmann::json::array({3, 3}), nlohmann::json::array({1, 3, 3}),
-                                     nlohmann::json::array({3, 3, 10}), nlohmann::json::array({4, 3, 3}),
-                                     nlohmann::json("3"), nlohmann::json::array({3, "3", 3})}) {
+  for (const nlohmann::json& tile :
+       {nlohmann::json::array({3, 3}), nlohmann::json::array({1, 3, 3}), nlohmann::json::array({3, 3, 10}),
+        nlohmann::json::array({4, 3, 3}), nlohmann::json("3"), nlohmann::json::array({3, "3", 3})}) {
     nlohmann::json j = stored;
     j["tile"] = tile;
     EXPECT_EQ(detail::MaskSectionDecoder::make(j, enc.tiling, sp.grid, "").status().code(), StatusCode::kCorruption)

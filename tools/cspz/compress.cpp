@@ -32,7 +32,13 @@ constexpr const char* kCompressFooter = R"(Rate control (give at most one; defau
 Field codec (--field-codec): tt, the tensor train of the whole grid (doc/tt.md); dct, the block DCT (doc/codec.md);
 auto (the default) writes both and keeps the smaller field (tt on a tie), dct alone with --threshold or --block.
 Without --block each DCT axis is one block. With --robot and --field-codec dct the space is sampled and compressed as a
-stream (normalisation: the running max, doc/codec.md); tt and auto sample grids of up to 2^28 voxels in memory.)";
+stream (normalisation: the running max, doc/codec.md); tt and auto sample grids of up to 2^28 voxels in memory.
+Fill (--fill): a raw file whose field_defined_at_forbidden attribute is 1 (doc/design.md; cspz sample sets it) keeps
+its values at forbidden voxels, as --robot does; other files are filled biharmonically. An explicit --fill wins.
+Output: the mask's errors (free space lost: free voxels decoded forbidden / free voxels; forbidden called free:
+forbidden voxels decoded free / forbidden voxels) say "not measured" when the mask was never compared with a sampled
+one (the analytic mask with --robot, exact by construction); --json gives mask_false_forbidden and mask_false_free,
+null when not measured.)";
 
 struct CompressArgs {
   std::string input;
@@ -47,7 +53,7 @@ struct CompressArgs {
   double slope = 0.0;
   std::string norm = "2";
   double dead_zone = 0.5;
-  std::string fill;  // empty: keep with --robot, biharmonic for files
+  std::string fill;  // empty: keep where the field is defined at forbidden voxels, else biharmonic
   std::string mask;  // empty: analytic with --robot, lossless for files
   std::vector<int64_t> mask_block;
   std::vector<int64_t> mask_tile;
@@ -63,6 +69,7 @@ Result<CompressOptions> options_from(const CompressArgs& a) {
   o.slope = a.slope;
   CSPZ_ASSIGN_OR_RETURN(o.norm, parse_quantizer_norm(a.norm));
   o.dead_zone = a.dead_zone;
+  // A file's default is settled once the file is read (run_compress).
   const std::string fill = !a.fill.empty() ? a.fill : (a.robot.empty() ? "biharmonic" : "keep");
   if (fill == "keep") {
     o.fill.reset();
@@ -112,7 +119,7 @@ Status run_compress(const CompressArgs& a, const CompressOptions& options) {
     so.threads = a.threads;
     CSPZ_RETURN_IF_ERROR(validate_options(grid, options));
     CSPZ_ASSIGN_OR_RETURN(auto writer, ContainerWriter::create(a.output));
-    CSPZ_ASSIGN_OR_RETURN(map, write_sampled_map(*model, grid, so, options, *writer));
+    CSPZ_ASSIGN_OR_RETURN(map, write_sampled_map(*model, grid, so, options, *writer, mask_options.block_edge));
   } else {
     if (a.input.empty()) return Status::invalid_argument("give a raw file (RAW.h5 or X.npy) or --robot inchworm");
     SampledSpace space;
@@ -121,12 +128,16 @@ Status run_compress(const CompressArgs& a, const CompressOptions& options) {
     } else {
       CSPZ_ASSIGN_OR_RETURN(space, read_raw(a.input));
     }
-    CSPZ_RETURN_IF_ERROR(validate_options(space.grid, options));
+    CompressOptions file_options = options;
+    if (a.fill.empty() && space.info.defined_at_forbidden) file_options.fill.reset();  // --fill keep
+    CSPZ_RETURN_IF_ERROR(validate_options(space.grid, file_options));
     CSPZ_ASSIGN_OR_RETURN(auto writer, ContainerWriter::create(a.output));
-    CSPZ_ASSIGN_OR_RETURN(map, write_map(space, options, mask_options, *writer));
+    CSPZ_ASSIGN_OR_RETURN(map, write_map(space, file_options, mask_options, *writer));
   }
   const CompressResult& result = map.field;
   const MaskErrors& mask_errors = map.mask_errors;
+  // The analytic mask of a robot's stream is never compared with a sampled mask.
+  const bool measured = mask_errors.measured_voxels > 0;
   const CompressStats& s = result.stats;
   const double norm = result.params.normalisation > 0 ? result.params.normalisation : 1.0;
   if (a.json) {
@@ -141,15 +152,24 @@ Status run_compress(const CompressArgs& a, const CompressOptions& options) {
                      {"max_error", s.max_abs_error / norm},
                      {"rmse", s.rmse / norm},
                      {"mask", map.mask_codec},
-                     {"mask_false_free", mask_errors.false_free_fraction()},
-                     {"mask_false_forbidden", mask_errors.false_forbidden_fraction()}};
+                     {"mask_false_free", nullptr},
+                     {"mask_false_forbidden", nullptr}};
+    if (measured) {
+      j["mask_false_free"] = mask_errors.false_free_fraction();
+      j["mask_false_forbidden"] = mask_errors.false_forbidden_fraction();
+    }
     if (!result.ranks.empty()) j["field_ranks"] = result.ranks;
     std::cout << j.dump() << "\n";
   } else {
     std::cout << a.output << ": field " << result.codec << ", " << s.payload_bytes << " bytes in " << s.blocks
               << " blocks, max error " << s.max_abs_error / norm << " (normalised), rmse " << s.rmse / norm << "; mask "
-              << map.mask_codec << ", free space lost " << mask_errors.false_forbidden_fraction()
-              << ", forbidden called free " << mask_errors.false_free_fraction() << "\n";
+              << map.mask_codec;
+    if (measured) {
+      std::cout << ", free space lost " << mask_errors.false_forbidden_fraction() << ", forbidden called free "
+                << mask_errors.false_free_fraction() << "\n";
+    } else {
+      std::cout << ", mask errors not measured\n";
+    }
   }
   return Status::ok();
 }
@@ -186,12 +206,14 @@ CommandRegistration reg{
       cmd->add_option("--fill", a->fill,
                       std::string("Fill of forbidden voxels: ") + fill_method_names() +
                           ", or keep: code the values given at forbidden voxels (default: keep with --robot, whose "
-                          "field is defined everywhere; biharmonic for files)");
+                          "field is defined everywhere, and for files that say their field is defined there, as "
+                          "cspz sample writes them; biharmonic for other files)");
       cmd->add_option(
           "--mask", a->mask,
           "Mask scheme: lossless, conservative, hull, analytic (default: lossless for files, analytic with --robot)");
       cmd->add_option("--mask-block", a->mask_block,
-                      "Mask block edge, one for all axes or one per axis (default: doc/mask.md)")
+                      "Mask block edge, one for all axes or one per axis (default: doc/mask.md); with --robot the "
+                      "analytic mask's blocks, which a reader evaluates whole")
           ->delimiter(',');
       cmd->add_option("--mask-tile", a->mask_tile,
                       "lossless: the edge of the tiles a reader decodes alone, one for all axes or one per axis "
