@@ -84,19 +84,19 @@ TEST(MaskTiled, EveryTileDecodesAloneExactlyOnEveryTestMask) {
 }
 
 TEST(MaskTiled, DefaultTilesAreTheLargestCubeOf4096Voxels) {
-  auto tile_of = [](int rank) {
-    SampledSpace sp =
-        testing::random_space(std::vector<int64_t>(static_cast<size_t>(rank), rank <= 2 ? 100 : 19), 0.5, 3);
-    if (rank > 6) sp = testing::random_space(std::vector<int64_t>(static_cast<size_t>(rank), 4), 0.5, 3);
+  // A grid of `samples` per axis, one more than the tile edge expected, so that no axis caps it.
+  auto tile_of = [](int rank, int64_t samples) {
+    const SampledSpace sp = testing::random_space(std::vector<int64_t>(static_cast<size_t>(rank), samples), 0.5, 3);
     const auto enc = encode_mask(sp, MaskOptions{}).value();
     return nlohmann::json::parse(enc.metadata)["tile"][0].get<int64_t>();
   };
-  EXPECT_EQ(tile_of(6), 4);   // 4^6 = 4096
-  EXPECT_EQ(tile_of(5), 5);   // 5^5 = 3125, 6^5 = 7776
-  EXPECT_EQ(tile_of(4), 8);   // 8^4 = 4096
-  EXPECT_EQ(tile_of(3), 16);  // 16^3 = 4096
-  EXPECT_EQ(tile_of(2), 64);  // 64^2 = 4096
-  EXPECT_EQ(tile_of(7), 3);   // 3^7 = 2187 (at most the 4 samples)
+  EXPECT_EQ(tile_of(6, 5), 4);    // 4^6 = 4096
+  EXPECT_EQ(tile_of(5, 6), 5);    // 5^5 = 3125, 6^5 = 7776
+  EXPECT_EQ(tile_of(4, 9), 8);    // 8^4 = 4096
+  EXPECT_EQ(tile_of(3, 17), 16);  // 16^3 = 4096
+  EXPECT_EQ(tile_of(2, 65), 64);  // 64^2 = 4096
+  EXPECT_EQ(tile_of(7, 4), 3);    // 3^7 = 2187, 4^7 = 16384
+  EXPECT_EQ(tile_of(6, 3), 3);    // at most the axis
 }
 
 TEST(MaskTiled, UniformTilesCostNoCodeAndAreKnownWithoutDecoding) {
