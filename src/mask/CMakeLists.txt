@@ -8,7 +8,7 @@ else()
   set(hull_builder convex_hull_unavailable.cpp)
 endif()
 cspz_module(cspz_mask SOURCES
-  base64.cpp coarse_block.cpp coded_mask_scheme.cpp context_prior.cpp context_search.cpp mask_codec.cpp
+  base64.cpp coarse_block.cpp mask_block_class.cpp coded_mask_scheme.cpp context_prior.cpp context_search.cpp mask_codec.cpp
   mask_codec_entries.cpp mask_context_model.cpp mixed_block_coder.cpp mixed_block_context.cpp mixed_block_predictor.cpp
   prior_table_coder.cpp tile_directory.cpp tiled_mask_scheme.cpp analytic_mask_scheme.cpp forbidden_oracle.cpp hull_mask_scheme.cpp convex_hull.cpp
   ${hull_builder}

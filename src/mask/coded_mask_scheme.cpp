@@ -1,11 +1,10 @@
 #include "mask/coded_mask_scheme.h"
 
 #include <algorithm>
-#include <new>
 #include <string>
-#include <type_traits>
 
 #include "mask/coarse_block.h"
+#include "mask/mask_block_class.h"
 #include "mask/mask_context_model.h"
 #include "mask/mixed_block_coder.h"
 
@@ -18,20 +17,13 @@ namespace {
 // per context) and 2 (the mix without those) are no longer read.
 constexpr int kCodecVersion = 3;
 
-MaskBlockClass classify(std::span<const uint8_t> voxels) {
-  const auto forbidden = std::count(voxels.begin(), voxels.end(), uint8_t{1});
-  if (forbidden == 0) return MaskBlockClass::kAllFree;
-  if (forbidden == static_cast<long>(voxels.size())) return MaskBlockClass::kAllForbidden;
-  return MaskBlockClass::kMixed;
-}
-
 // The bytes of one block at a coarsening level (level 0: exact), in the scheme's format.
 std::vector<uint8_t> block_bytes_at(MaskScheme scheme, const MaskContextModel& model, const Coord& shape,
                                     std::span<const uint8_t> voxels, int level) {
   const int rank = model.tmpl.rank;
   const std::vector<uint8_t> coarse =
       level == 0 ? std::vector<uint8_t>(voxels.begin(), voxels.end()) : coarsen_block(rank, shape, voxels, level);
-  const MaskBlockClass cls = classify(coarse);
+  const MaskBlockClass cls = mask_voxels_class(coarse);
   std::vector<uint8_t> out{static_cast<uint8_t>(cls)};
   if (cls != MaskBlockClass::kMixed) return out;
   if (scheme == MaskScheme::kConservative) out.push_back(static_cast<uint8_t>(level));
@@ -65,22 +57,15 @@ class CodedMaskDecoder final : public MaskSectionDecoder {
   size_t scratch_bytes() const override {
     return predictor_bytes() + (scheme_ == MaskScheme::kLossless ? 0 : static_cast<size_t>(tiling_.max_block_voxels()));
   }
-  void prepare_scratch(std::span<uint8_t> scratch) const override {
-    static_assert(std::is_trivially_destructible_v<MixedBlockPredictor>);
-    new (scratch.data()) MixedBlockPredictor(scratch.subspan(predictor_head_bytes(), tables_bytes()));
-  }
+  void prepare_scratch(std::span<uint8_t> scratch) const override { MixedBlockPredictor::place(scratch, offsets()); }
   Status decode_block_with(int64_t block, std::span<const uint8_t> bytes, std::span<uint8_t> out,
                            std::span<uint8_t> scratch) const override {
-    return decode(block, bytes, out, std::launder(reinterpret_cast<MixedBlockPredictor*>(scratch.data())),
-                  scratch.subspan(predictor_bytes()));
+    return decode(block, bytes, out, MixedBlockPredictor::placed(scratch), scratch.subspan(predictor_bytes()));
   }
 
  private:
-  static size_t predictor_head_bytes() { return (sizeof(MixedBlockPredictor) + 63) / 64 * 64; }
-  size_t tables_bytes() const {
-    return (MixedBlockPredictor::table_bytes(static_cast<int>(model_.tmpl.offsets.size())) + 63) / 64 * 64;
-  }
-  size_t predictor_bytes() const { return predictor_head_bytes() + tables_bytes(); }
+  int offsets() const { return static_cast<int>(model_.tmpl.offsets.size()); }
+  size_t predictor_bytes() const { return MixedBlockPredictor::placed_bytes(offsets()); }
 
   // `predictor`: the caller's, or nullptr for the thread's; `coarse`: room for a coarsened block.
   Status decode(int64_t block, std::span<const uint8_t> bytes, std::span<uint8_t> out, MixedBlockPredictor* predictor,
@@ -178,7 +163,7 @@ Result<EncodedMask> encode_coded_mask(const SampledSpace& space, const BlockTili
     auto& v = voxels[static_cast<size_t>(b)];
     v.resize(static_cast<size_t>(tiling.block_voxels(b)));
     copy_box_out(grid, tiling.block_box(b), space.forbidden.data(), v.data());
-    if (classify(v) == MaskBlockClass::kMixed) mixed.push_back({tiling.block_shape(b), v});
+    if (mask_voxels_class(v) == MaskBlockClass::kMixed) mixed.push_back({tiling.block_shape(b), v});
   }
   const MaskContextModel model = MaskContextModel::train(rank, mixed);
 
@@ -190,7 +175,7 @@ Result<EncodedMask> encode_coded_mask(const SampledSpace& space, const BlockTili
     const auto& v = voxels[static_cast<size_t>(b)];
     const Coord shape = tiling.block_shape(b);
     enc.blocks[static_cast<size_t>(b)] = block_bytes_at(options.scheme, model, shape, v, 0);
-    if (options.scheme != MaskScheme::kConservative || classify(v) != MaskBlockClass::kMixed) {
+    if (options.scheme != MaskScheme::kConservative || mask_voxels_class(v) != MaskBlockClass::kMixed) {
       fixed_bytes += static_cast<int64_t>(enc.blocks[static_cast<size_t>(b)].size());
       continue;
     }

@@ -212,14 +212,6 @@ Result<std::unique_ptr<MaskSectionDecoder>> MaskSectionDecoder::make(const nlohm
   return Status::internal("mask scheme not dispatched");
 }
 
-Result<MaskBlockClass> read_mask_block_class(int64_t block, int64_t blocks, std::span<const uint8_t> bytes) {
-  if (block < 0 || block >= blocks)
-    return Status::invalid_argument("mask block " + std::to_string(block) + " does not exist");
-  if (bytes.empty() || bytes[0] > 2)
-    return Status::corruption("mask block " + std::to_string(block) + " has no valid class byte");
-  return static_cast<MaskBlockClass>(bytes[0]);
-}
-
 Result<std::unique_ptr<MaskSectionDecoder>> MaskSectionDecoder::from_text(std::string_view metadata,
                                                                           const BlockTiling& tiling, const Grid& grid,
                                                                           std::string_view robot_json) {

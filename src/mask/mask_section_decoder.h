@@ -37,7 +37,4 @@ class MaskSectionDecoder : public MaskDecoder, public MaskBlockClassifier {
   Status decode_block(int64_t block, std::span<const uint8_t> bytes, std::span<uint8_t> out) const override = 0;
 };
 
-// The class byte (byte 0) of block `block` of `blocks`, as the coded schemes store it.
-Result<MaskBlockClass> read_mask_block_class(int64_t block, int64_t blocks, std::span<const uint8_t> bytes);
-
 }  // namespace cspz::detail

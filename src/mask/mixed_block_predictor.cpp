@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <new>
+#include <type_traits>
 
 namespace cspz::detail {
 
@@ -26,6 +28,24 @@ MixedBlockPredictor::MixedBlockPredictor(std::span<uint8_t> tables)
       mixer_(kInitialWeights, kMixerRateShift) {
   static_assert(alignof(SecondarySlot) <= 8);
   secondary_used_ = tables.data() + secondary_capacity_ * sizeof(SecondarySlot);
+}
+
+namespace {
+size_t round_up_64(size_t n) { return (n + 63) / 64 * 64; }
+}  // namespace
+
+size_t MixedBlockPredictor::placed_bytes(int offsets) {
+  return round_up_64(sizeof(MixedBlockPredictor)) + round_up_64(table_bytes(offsets));
+}
+
+void MixedBlockPredictor::place(std::span<uint8_t> scratch, int offsets) {
+  static_assert(std::is_trivially_destructible_v<MixedBlockPredictor>);
+  const size_t head = round_up_64(sizeof(MixedBlockPredictor));
+  new (scratch.data()) MixedBlockPredictor(scratch.subspan(head, round_up_64(table_bytes(offsets))));
+}
+
+MixedBlockPredictor* MixedBlockPredictor::placed(std::span<uint8_t> scratch) {
+  return std::launder(reinterpret_cast<MixedBlockPredictor*>(scratch.data()));
 }
 
 void MixedBlockPredictor::start_block(const MaskContextTemplate& tmpl, std::span<const uint16_t> primary_p0) {

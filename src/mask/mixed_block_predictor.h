@@ -47,6 +47,13 @@ class MixedBlockPredictor {
   // at most n offsets. Nothing in them is touched until a block uses its contexts.
   explicit MixedBlockPredictor(std::span<uint8_t> tables);
 
+  // A predictor placed in a decoder's scratch, its tables after it, for templates of up to
+  // `offsets` offsets: the bytes it takes (a multiple of 64), placing it (once, before its first
+  // use), and the placed predictor.
+  static size_t placed_bytes(int offsets);
+  static void place(std::span<uint8_t> scratch, int offsets);
+  static MixedBlockPredictor* placed(std::span<uint8_t> scratch);
+
   // Resets every model to the start of a block. `primary_p0[c]`: the prior P(0) of primary
   // context c in units of 2^-16, or 0 for a context the section never saw.
   // REQUIRES: tmpl.validate() is ok; primary_p0 has tmpl.primary_contexts() entries; the

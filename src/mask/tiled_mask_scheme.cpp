@@ -1,11 +1,10 @@
 #include "mask/tiled_mask_scheme.h"
 
 #include <algorithm>
-#include <new>
 #include <string>
-#include <type_traits>
 
 #include "io/little_endian.h"
+#include "mask/mask_block_class.h"
 #include "mask/mask_context_model.h"
 #include "mask/mixed_block_coder.h"
 #include "mask/neighbour_tiles.h"
@@ -67,13 +66,6 @@ struct ChunkTiles {
     return b;
   }
 };
-
-MaskBlockClass classify(std::span<const uint8_t> voxels) {
-  const auto forbidden = std::count(voxels.begin(), voxels.end(), uint8_t{1});
-  if (forbidden == 0) return MaskBlockClass::kAllFree;
-  if (forbidden == static_cast<long>(voxels.size())) return MaskBlockClass::kAllForbidden;
-  return MaskBlockClass::kMixed;
-}
 
 // Splits a tiled chunk's bytes: fills classes and sizes (one per tile) from its directory and
 // sets *codes to the tile codes, which the sizes must cover exactly. Allocates nothing.
@@ -150,11 +142,8 @@ class TiledMaskDecoder final : public MaskSectionDecoder, public MaskTileAccess 
   }
 
   // The scratch of a tile decode: a predictor and its tables.
-  size_t scratch_bytes() const override { return predictor_head_bytes() + tables_bytes(); }
-  void prepare_scratch(std::span<uint8_t> scratch) const override {
-    static_assert(std::is_trivially_destructible_v<MixedBlockPredictor>);
-    new (scratch.data()) MixedBlockPredictor(scratch.subspan(predictor_head_bytes(), tables_bytes()));
-  }
+  size_t scratch_bytes() const override { return MixedBlockPredictor::placed_bytes(offsets()); }
+  void prepare_scratch(std::span<uint8_t> scratch) const override { MixedBlockPredictor::place(scratch, offsets()); }
 
   const BlockTiling& tiles() const override { return tiles_; }
 
@@ -210,25 +199,23 @@ class TiledMaskDecoder final : public MaskSectionDecoder, public MaskTileAccess 
       return Status::ok();
     }
     const auto first = static_cast<size_t>(chunk_first_[static_cast<size_t>(at.chunk)]);
-    const ChunkTiles layout(chunks_, tiles_.edge(), at.chunk);
-    const TilePlace place{rank, layout.tiles, at.local,
-                          std::span<const MaskBlockClass>(class_.data() + first, static_cast<size_t>(layout.count))};
+    const TilePlace place{rank, at.layout.tiles, at.local,
+                          std::span<const MaskBlockClass>(class_.data() + first, static_cast<size_t>(at.layout.count))};
     const std::span<const uint8_t> code = codes_[static_cast<size_t>(at.chunk)].subspan(offset_[slot], size_[slot]);
-    auto* predictor = std::launder(reinterpret_cast<MixedBlockPredictor*>(scratch.data()));
+    MixedBlockPredictor* predictor = MixedBlockPredictor::placed(scratch);
     const Status st =
         decode_mixed_block(model_.tmpl, tiles_.block_shape(tile), code, model_.primary_p0, out, predictor, &place);
     return st.is_ok() ? st : st.with_context("mask tile " + std::to_string(tile));
   }
 
  private:
-  static size_t predictor_head_bytes() { return (sizeof(MixedBlockPredictor) + 63) / 64 * 64; }
-  size_t tables_bytes() const {
-    return (MixedBlockPredictor::table_bytes(static_cast<int>(model_.tmpl.offsets.size())) + 63) / 64 * 64;
-  }
+  int offsets() const { return static_cast<int>(model_.tmpl.offsets.size()); }
 
+  // Where a tile lies: its chunk, the chunk's tiles, its coordinates among them and its slot.
   struct Located {
-    int64_t chunk = 0;
-    Coord local{};  // among the chunk's tiles
+    int64_t chunk;
+    ChunkTiles layout;
+    Coord local{};
     int64_t slot = 0;
   };
   Located locate(int64_t tile) const {
@@ -236,15 +223,14 @@ class TiledMaskDecoder final : public MaskSectionDecoder, public MaskTileAccess 
     const Coord t = tiles_.block_coord(tile);
     Coord chunk_coord{};
     for (int a = 0; a < rank; ++a) chunk_coord[a] = t[a] * tiles_.edge()[a] / chunks_.edge()[a];
-    Located at;
-    at.chunk = chunks_.block_id(chunk_coord);
-    const ChunkTiles layout(chunks_, tiles_.edge(), at.chunk);
+    const int64_t chunk = chunks_.block_id(chunk_coord);
+    Located at{chunk, ChunkTiles(chunks_, tiles_.edge(), chunk)};
     int64_t local = 0;
     for (int a = 0; a < rank; ++a) {
       at.local[a] = t[a] - chunk_coord[a] * chunks_.edge()[a] / tiles_.edge()[a];
-      local = local * layout.tiles[a] + at.local[a];
+      local = local * at.layout.tiles[a] + at.local[a];
     }
-    at.slot = chunk_first_[static_cast<size_t>(at.chunk)] + local;
+    at.slot = chunk_first_[static_cast<size_t>(chunk)] + local;
     return at;
   }
 
@@ -324,7 +310,7 @@ Result<EncodedMask> encode_tiled_mask(const SampledSpace& space, const BlockTili
       }
       std::vector<uint8_t> v(static_cast<size_t>(box.voxels(rank)));
       copy_box_out(grid, box, space.forbidden.data(), v.data());
-      const MaskBlockClass cls = classify(v);
+      const MaskBlockClass cls = mask_voxels_class(v);
       ch.classes[static_cast<size_t>(i)] = cls;
       if (cls == MaskBlockClass::kMixed) {
         mixed_voxels += static_cast<int64_t>(v.size());

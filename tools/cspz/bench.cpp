@@ -340,8 +340,8 @@ Result<MaskUnits> mask_units(const ContainerReader& container) {
   if (u.tiles == nullptr) return u;
   const int64_t n = u.tiling->block_count();
   std::vector<std::span<const uint8_t>> spans;
+  std::vector<uint8_t> scratch(container.max_block_bytes(Section::kMask));
   for (int64_t b = 0; b < n; ++b) {
-    std::vector<uint8_t> scratch(container.max_block_bytes(Section::kMask));
     std::span<const uint8_t> bytes;
     CSPZ_RETURN_IF_ERROR(container.read_block(Section::kMask, b, scratch.data(), &bytes));
     u.blocks.emplace_back(bytes.begin(), bytes.end());
