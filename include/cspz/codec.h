@@ -12,6 +12,7 @@
 #include <string_view>
 
 #include "cspz/container.h"
+#include "cspz/forbidden_oracle.h"
 #include "cspz/grid.h"
 #include "cspz/status.h"
 
@@ -99,6 +100,9 @@ class MaskDecoder {
   virtual const MaskBlockClassifier* classifier() const { return nullptr; }
   // The codec's tile access, or nullptr when its blocks are decoded whole.
   virtual MaskTileAccess* tile_access() { return nullptr; }
+  // What answers one voxel without decoding its block (the analytic scheme's model), or nullptr
+  // when voxels are read from decoded blocks.
+  virtual const ForbiddenOracle* voxel_oracle() const { return nullptr; }
   // As FieldDecoder::decode_block; writes 1 for a forbidden voxel, 0 for a free one.
   virtual Status decode_block(int64_t block, std::span<const uint8_t> bytes, std::span<uint8_t> out) const = 0;
 

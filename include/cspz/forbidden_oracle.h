@@ -24,6 +24,10 @@ class ForbiddenOracle {
   // REQUIRES: `box` lies in the oracle's grid; out.size() >= box.voxels(rank). Safe to call
   // from many threads at once.
   virtual Status forbidden_box(const IndexBox& box, std::span<uint8_t> out) const = 0;
+  // Whether one voxel is forbidden, as forbidden_box answers it. Allocates nothing once as many
+  // threads as call it at once have each called it before. REQUIRES: `voxel` lies in the grid.
+  // Safe to call from many threads at once.
+  virtual bool forbidden_voxel(const Coord& voxel) const = 0;
 };
 
 // Builds the oracle of the model described by `robot_json` on `grid`. kInvalidArgument when the

@@ -48,8 +48,18 @@ class ConfigEvaluator {
   // its decoder must reproduce the sampler's mask bit for bit).
   // REQUIRES: grid.rank() == dof(); box non-empty and inside the grid;
   //           field.size() == forbidden.size() == box.voxels(grid.rank()).
+  // Binds the evaluator to the grid too (as bind_grid).
   virtual Status evaluate_box(const Grid& grid, const IndexBox& box, std::span<float> field,
                               std::span<uint8_t> forbidden) = 0;
+
+  // Per-voxel collision checks on `grid`'s samples: builds the evaluator's per-sample tables
+  // once, so that forbidden_voxel computes no trigonometry and allocates nothing.
+  // REQUIRES: grid.rank() == dof().
+  virtual void bind_grid(const Grid& grid) = 0;
+  // Whether `voxel` of the bound grid is forbidden, bit for bit as evaluate_box answers it, with
+  // no weight computed: the check stops at the first link found in collision. Allocates nothing.
+  // REQUIRES: the grid bound last (by bind_grid or evaluate_box) holds `voxel`.
+  virtual bool forbidden_voxel(const Coord& voxel) = 0;
 };
 
 struct InchwormParams;

@@ -28,6 +28,7 @@ class AnalyticMaskDecoder final : public MaskSectionDecoder {
       : oracle_(std::move(oracle)), rank_(rank), tiling_(std::move(tiling)) {}
 
   MaskScheme scheme() const override { return MaskScheme::kAnalytic; }
+  const ForbiddenOracle* voxel_oracle() const override { return oracle_.get(); }
 
   Result<MaskBlockClass> block_class(int64_t block, std::span<const uint8_t>) const override {
     if (block < 0 || block >= tiling_.block_count())

@@ -59,30 +59,10 @@ Status Reader::value_at(const Coord& voxel, float* value) const {
   return Status::ok();
 }
 
-namespace {
-
-// Whether the voxel at `spot` is forbidden: from the mask block's class when it is uniform (no
-// decode, no slot), else from the decoded block *pin holds.
-Status forbidden_at(const detail::SectionCaches& caches, const detail::BlockSpot& spot, BlockCache::Pin* pin,
-                    bool* forbidden) {
-  int uniform = -1;
-  CSPZ_RETURN_IF_ERROR(caches.mask_uniform(spot.block, &uniform));
-  if (uniform >= 0) {
-    *forbidden = uniform == 1;
-    return Status::ok();
-  }
-  CSPZ_RETURN_IF_ERROR(caches.pin_mask(spot.block, pin));
-  *forbidden = pin->data()[spot.offset] != 0;
-  return Status::ok();
-}
-
-}  // namespace
-
 Status Reader::is_free_at(const Coord& voxel, bool* free) const {
   BlockCache::Pin pin;
   bool forbidden = false;
-  CSPZ_RETURN_IF_ERROR(
-      forbidden_at(*caches_->sections, locate_voxel(caches_->sections->mask_tiling(), voxel), &pin, &forbidden));
+  CSPZ_RETURN_IF_ERROR(caches_->sections->forbidden_voxel(voxel, &pin, &forbidden));
   *free = !forbidden;
   return Status::ok();
 }
@@ -160,8 +140,7 @@ Status Reader::value(std::span<const double> deg, Interpolation interpolation, f
     BlockCache::Pin pin;
     for (unsigned c = 0; c < corners; ++c) {
       bool forbidden = false;
-      CSPZ_RETURN_IF_ERROR(forbidden_at(
-          *caches_->sections, locate_voxel(caches_->sections->mask_tiling(), cell.corner(c)), &pin, &forbidden));
+      CSPZ_RETURN_IF_ERROR(caches_->sections->forbidden_voxel(cell.corner(c), &pin, &forbidden));
       if (!forbidden) free_corner[c / 64] |= uint64_t{1} << (c % 64);
     }
   }

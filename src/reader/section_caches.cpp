@@ -85,6 +85,7 @@ SectionCaches::SectionCaches(const ContainerReader& container, std::unique_ptr<F
       sparse_(sparse ? field_decoder_->sparse_form() : nullptr),
       mask_classifier_(mask_decoder_->classifier()),
       mask_tiles_(mask_decoder_->tile_access()),
+      mask_oracle_(mask_decoder_->voxel_oracle()),
       mask_units_(mask_units(container, *mask_decoder_)),
       mask_class_(mask_tiles_ != nullptr ? 0 : static_cast<size_t>(mask_tiling().block_count()), memory) {
   const CacheLayout l = layout_of(container, mask_units_, sparse_ != nullptr, budget_bytes);
@@ -220,6 +221,23 @@ Status SectionCaches::pin_mask(int64_t block, BlockCache::Pin* pin) const {
             .with_context(container_.file().name());
       },
       pin);
+}
+
+Status SectionCaches::forbidden_voxel(const Coord& voxel, BlockCache::Pin* pin, bool* forbidden) const {
+  if (mask_oracle_ != nullptr) {
+    *forbidden = mask_oracle_->forbidden_voxel(voxel);
+    return Status::ok();
+  }
+  const BlockSpot spot = locate_voxel(mask_units_, voxel);
+  int uniform = -1;
+  CSPZ_RETURN_IF_ERROR(mask_uniform(spot.block, &uniform));
+  if (uniform >= 0) {
+    *forbidden = uniform == 1;
+    return Status::ok();
+  }
+  CSPZ_RETURN_IF_ERROR(pin_mask(spot.block, pin));
+  *forbidden = pin->data()[spot.offset] != 0;
+  return Status::ok();
 }
 
 Status SectionCaches::mask_uniform(int64_t block, int* uniform) const {

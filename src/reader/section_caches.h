@@ -21,6 +21,8 @@
 //
 // Mask blocks that are all free or all forbidden (the mask codec says so from their first byte)
 // are answered from a per-block class, read and checked once, without a decode or a cache slot.
+// A mask codec that answers a voxel alone (the analytic scheme) is asked one voxel at a time,
+// and decodes a block only for a region.
 //
 // REQUIRES (of callers): a thread holds at most one pin over both caches at a time (see
 // BlockCache), so that two threads never wait on each other's pins.
@@ -88,6 +90,10 @@ class SectionCaches {
                          float* out, FieldPin* pin) const;
   // Makes *pin hold the decoded mask block (one byte per voxel), loading it on a miss.
   Status pin_mask(int64_t block, BlockCache::Pin* pin) const;
+  // Whether `voxel` is forbidden: from the mask codec's per-voxel answer when it has one
+  // (MaskDecoder::voxel_oracle), else from its mask unit's class when that is uniform (no decode,
+  // no slot), else from the decoded unit, which *pin then holds.
+  Status forbidden_voxel(const Coord& voxel, BlockCache::Pin* pin, bool* forbidden) const;
   // Whether mask block `block` is all free (0) or all forbidden (1), in *uniform; -1 when it
   // is mixed (or its codec cannot tell without decoding). Reads and checks the block once.
   Status mask_uniform(int64_t block, int* uniform) const;
@@ -112,6 +118,7 @@ class SectionCaches {
   const SparseFieldForm* sparse_;               // the field codec's, or nullptr
   const MaskBlockClassifier* mask_classifier_;  // the mask codec, when it tells uniform blocks
   MaskTileAccess* mask_tiles_;                  // the mask codec, when it decodes tiles (bound in make())
+  const ForbiddenOracle* mask_oracle_;          // the mask codec, when it answers voxels alone
   const BlockTiling& mask_units_;
   bool sparse_only_ = false;  // field slots smaller than a decoded block: every block stays sparse
   std::unique_ptr<BlockCache> field_cache_;

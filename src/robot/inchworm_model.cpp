@@ -54,10 +54,21 @@ class InchwormEvaluator final : public ConfigEvaluator {
 
   Status evaluate_box(const Grid& grid, const IndexBox& box, std::span<float> field,
                       std::span<uint8_t> forbidden) override {
-    // cos/sin of every sample of every axis, computed as evaluate() computes them.
-    turns_.build(grid, [](double q) { return Vec2{std::cos(q), std::sin(q)}; });
+    bind_grid(grid);
     walk_box(grid.rank(), box, *this, field.data(), forbidden.data());
     return Status::ok();
+  }
+
+  void bind_grid(const Grid& grid) override {
+    // cos/sin of every sample of every axis, computed as evaluate() computes them.
+    turns_.build(grid, [](double q) { return Vec2{std::cos(q), std::sin(q)}; });
+  }
+
+  bool forbidden_voxel(const Coord& voxel) override {
+    for (int k = 0; k < chain_.links(); ++k) {
+      if (place(k, voxel[k], false)) return true;
+    }
+    return false;
   }
 
   // The BoxWalk walker.

@@ -133,9 +133,20 @@ Status UrdfEvaluator::evaluate(std::span<const double> q_deg, double* value_out,
 
 Status UrdfEvaluator::evaluate_box(const Grid& grid, const IndexBox& box, std::span<float> field,
                                    std::span<uint8_t> forbidden) {
-  radians_.build(grid, [](double q) { return q; });
+  bind_grid(grid);
   walk_box(grid.rank(), box, *this, field.data(), forbidden.data());
   return status_;
+}
+
+void UrdfEvaluator::bind_grid(const Grid& grid) {
+  radians_.build(grid, [](double q) { return q; });
+}
+
+bool UrdfEvaluator::forbidden_voxel(const Coord& voxel) {
+  for (size_t j = 0; j < chain_.joints.size(); ++j) {
+    if (place(static_cast<int>(j), voxel[j], false)) return true;
+  }
+  return false;
 }
 
 }  // namespace cspz::detail

@@ -29,6 +29,8 @@ class UrdfEvaluator final : public ConfigEvaluator {
   Status evaluate(std::span<const double> q_deg, double* value, bool* forbidden) override;
   Status evaluate_box(const Grid& grid, const IndexBox& box, std::span<float> field,
                       std::span<uint8_t> forbidden) override;
+  void bind_grid(const Grid& grid) override;
+  bool forbidden_voxel(const Coord& voxel) override;
 
   // The BoxWalk walker.
   bool place(int joint, int64_t sample, bool prefix_forbidden) {

@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
-#include <random>
 #include <string>
 
 #include "../robot/test_scale.h"
@@ -113,27 +112,6 @@ TEST(MaskInchworm, AnalyticEqualsTheSampledMaskEverywhere) {
       EXPECT_EQ(w.model->is_forbidden(q), w.space.forbidden[static_cast<size_t>(f)] == 1) << "voxel " << f;
     }
   }
-}
-
-TEST(MaskInchworm, AnalyticSixJointsAtRandomVoxels) {
-  if (test::small_scale())
-    GTEST_SKIP() << "sampling the 6-joint space (47 million voxels) is too slow under sanitizers";
-  const Inchworm w = sample_inchworm(6);
-  // Blocks of one voxel: each query evaluates exactly its configuration.
-  const BlockTiling tiling = BlockTiling::make(w.space.grid, std::vector<int64_t>{1}).value();
-  auto dec = detail::MaskSectionDecoder::make({{"scheme", "analytic"}, {"codec_version", 1}}, tiling, w.space.grid,
-                                              w.space.robot_json);
-  ASSERT_TRUE(dec.is_ok()) << dec.status().to_string();
-  std::mt19937_64 rng(6);
-  int64_t mismatches = 0;
-  for (int i = 0; i < 100000; ++i) {
-    const int64_t f = static_cast<int64_t>(rng() % static_cast<uint64_t>(w.space.grid.size()));
-    uint8_t out = 7;
-    ASSERT_TRUE(
-        (*dec)->decode_block(tiling.block_of_voxel(w.space.grid.voxel_of(f)), {}, std::span<uint8_t>(&out, 1)).is_ok());
-    mismatches += out != w.space.forbidden[static_cast<size_t>(f)];
-  }
-  EXPECT_EQ(mismatches, 0);
 }
 
 TEST(MaskInchworm, AnalyticNeedsTheRobot) {

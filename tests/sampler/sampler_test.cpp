@@ -125,6 +125,8 @@ TEST(Sampler, BlocksInFlightStayBounded) {
           ++*count;
           return s;
         }
+        void bind_grid(const Grid& g) override { in->bind_grid(g); }
+        bool forbidden_voxel(const Coord& v) override { return in->forbidden_voxel(v); }
       };
       auto e = std::make_unique<E>();
       e->in = inner.make_evaluator(k);

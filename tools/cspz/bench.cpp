@@ -51,7 +51,9 @@ constexpr const char* kBenchQueryFooter =
                         queries; the bench fails unless no lookup hit the cache and the loads are
                         one field block per value and one mask block per is_free whose block is
                         mixed (cold_mask_blocks_uniform counts the queries whose mask block is
-                        all free or all forbidden, answered without a load)
+                        all free or all forbidden, answered without a load; an analytic mask
+                        loads none: the robot model answers each voxel, and
+                        mask_answered_per_voxel is true)
   cold_block_decode_us  the peer of cold_value_us: the distinct field blocks of the cold queries
                         read and decoded whole by the field's decoder (a cold value answered from
                         a block's sparse form skips the decode); cold_blocks_decoded_whole: how many
@@ -353,10 +355,11 @@ Result<MaskUnits> mask_units(const ContainerReader& container) {
 }
 
 // Whether each cold query's is_free loads its mask unit: not when the mask codec tells that it
-// is all free or all forbidden (from a block's bytes, or a tile's class): the reader then
-// answers from that.
+// is all free or all forbidden (from a block's bytes, or a tile's class), nor when it answers
+// voxels alone (the analytic scheme): the reader then answers from that.
 Result<std::vector<uint8_t>> mask_loads(const ContainerReader& container, const MaskUnits& units,
                                         const ColdPlan& plan) {
+  if (units.decoder->voxel_oracle() != nullptr) return std::vector<uint8_t>(plan.queries.size(), 0);
   std::vector<uint8_t> loads(plan.queries.size(), 1);
   if (units.tiles != nullptr) {
     for (size_t i = 0; i < loads.size(); ++i)
@@ -615,9 +618,12 @@ Status bench_query(const BenchQueryArgs& args, nlohmann::ordered_json* out) {
   o["cpu"] = figures(true);
   o["cold_queries"] = cold.queries;
   o["cold_readers"] = cold.readers;
+  const bool per_voxel = units.decoder->voxel_oracle() != nullptr;
+  o["mask_answered_per_voxel"] = per_voxel;
   o["cold_mask_blocks_uniform"] =
-      cold.queries -
-      std::accumulate(mask_load.begin(), mask_load.begin() + static_cast<ptrdiff_t>(cold.queries), size_t{0});
+      per_voxel ? 0
+                : cold.queries - std::accumulate(mask_load.begin(),
+                                                 mask_load.begin() + static_cast<ptrdiff_t>(cold.queries), size_t{0});
   o["cold_loads"] = {{"query", cold.counts()},
                      {"value", cold_value.counts()},
                      {"is_free", cold_is_free.counts()},
