@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
-#include <unordered_map>
+#include <cstdint>
 
 namespace cspz::detail {
 
@@ -28,7 +28,7 @@ double conditional_bits(const std::vector<uint64_t>& counts, const std::vector<d
   return bits;
 }
 
-constexpr int64_t kSearchWork = int64_t{200} << 20;
+constexpr int64_t kSearchWork = int64_t{50} << 20;
 
 int used_contexts(const std::vector<uint64_t>& counts) {
   int used = 0;
@@ -36,15 +36,43 @@ int used_contexts(const std::vector<uint64_t>& counts) {
   return used;
 }
 
-// A sampled voxel: its bit and the bits of every candidate neighbour.
-struct SampledVoxel {
-  std::vector<uint64_t> neighbours;  // bit j = candidate j (0 where missing)
-  std::vector<uint64_t> missing;     // bit j: candidate j's neighbour is missing
-  int bit = 0;
-  // The value a missing neighbour reads: that of the first offset taken so far whose neighbour
-  // is not missing (0 until there is one), as the walk does with the template's order.
-  uint32_t fallback = 0;
-  bool has_fallback = false;
+// The sampled voxels, one bit column per candidate offset (bit i of a column's words: sample
+// voxel i), so that scoring a candidate reads its column and the labels in order.
+class SampleColumns {
+ public:
+  SampleColumns(size_t candidates, size_t samples)
+      : words_((samples + 63) / 64),
+        value_(candidates * words_, 0),
+        missing_(candidates * words_, 0),
+        fallback_(words_, 0),
+        has_fallback_(words_, 0) {}
+
+  size_t words() const { return words_; }
+  void set(size_t j, size_t i, bool neighbour_missing, bool neighbour) {
+    if (neighbour_missing) missing_[j * words_ + i / 64] |= uint64_t{1} << (i % 64);
+    if (neighbour) value_[j * words_ + i / 64] |= uint64_t{1} << (i % 64);
+  }
+  // Word w of what candidate j's neighbours read: a missing one reads the fallback, the value of
+  // the first offset taken so far whose neighbour is not missing (0 until there is one), as the
+  // walk does with the template's order.
+  uint64_t read(size_t j, size_t w) const {
+    const uint64_t m = missing_[j * words_ + w];
+    return (value_[j * words_ + w] & ~m) | (fallback_[w] & m);
+  }
+  // Candidate j was taken: where a sample has no fallback yet and j's neighbour is there, it
+  // becomes the fallback.
+  void take(size_t j) {
+    for (size_t w = 0; w < words_; ++w) {
+      const uint64_t present = ~missing_[j * words_ + w] & ~has_fallback_[w];
+      fallback_[w] |= value_[j * words_ + w] & present;
+      has_fallback_[w] |= present;
+    }
+  }
+
+ private:
+  size_t words_;
+  std::vector<uint64_t> value_, missing_;  // candidate-major
+  std::vector<uint64_t> fallback_, has_fallback_;
 };
 
 }  // namespace
@@ -81,7 +109,6 @@ int mask_template_limit(int64_t block_voxels) {
 MaskContextTemplate choose_mask_context_template(int rank, std::span<const MaskBlockSample> blocks,
                                                  int64_t max_sampled_voxels) {
   const std::vector<MaskOffset> pool = mask_offset_candidates(rank);
-  const size_t words = (pool.size() + 63) / 64;
   int64_t total = 0;
   int64_t largest = 1;
   for (const MaskBlockSample& b : blocks) {
@@ -94,8 +121,17 @@ MaskContextTemplate choose_mask_context_template(int rank, std::span<const MaskB
       std::max<int64_t>(20000, std::min<int64_t>(max_sampled_voxels, kSearchWork / static_cast<int64_t>(pool.size())));
   const int64_t step = std::max<int64_t>(1, (total + budget - 1) / budget);
 
-  std::vector<SampledVoxel> sample;
+  std::vector<uint8_t> bits;  // of the sampled voxels
   int64_t seen = 0;
+  for (const MaskBlockSample& b : blocks) {
+    for (int64_t v = 0; v < static_cast<int64_t>(b.voxels.size()); ++v, ++seen) {
+      if (seen % step == 0) bits.push_back(b.voxels[static_cast<size_t>(v)]);
+    }
+  }
+  const size_t n = bits.size();
+  SampleColumns columns(pool.size(), n);
+  seen = 0;
+  size_t i = 0;
   for (const MaskBlockSample& b : blocks) {
     for (int64_t v = 0; v < static_cast<int64_t>(b.voxels.size()); ++v, ++seen) {
       if (seen % step != 0) continue;
@@ -105,36 +141,42 @@ MaskContextTemplate choose_mask_context_template(int rank, std::span<const MaskB
         c[a] = rest % b.shape[a];
         rest /= b.shape[a];
       }
-      SampledVoxel sv;
-      sv.bit = b.voxels[static_cast<size_t>(v)];
-      sv.neighbours.assign(words, 0);
-      sv.missing.assign(words, 0);
       for (size_t j = 0; j < pool.size(); ++j) {
         const int64_t delta = mask_neighbour_delta(pool[j], c, b.shape, rank);
-        if (delta == 0) sv.missing[j / 64] |= uint64_t{1} << (j % 64);
-        if (delta != 0 && b.voxels[static_cast<size_t>(v + delta)]) sv.neighbours[j / 64] |= uint64_t{1} << (j % 64);
+        columns.set(j, i, delta == 0, delta != 0 && b.voxels[static_cast<size_t>(v + delta)] != 0);
       }
-      sample.push_back(std::move(sv));
+      ++i;
     }
   }
 
   MaskContextTemplate tmpl;
   tmpl.rank = rank;
   // Invariant: context_id[i] is a dense label of sample i's context under tmpl.offsets, and
-  // there are `ids` labels.
-  std::vector<uint32_t> context_id(sample.size(), 0);
+  // there are `ids` labels; counts[2 c + bit] counts the samples of label c.
+  std::vector<uint32_t> context_id(n, 0);
   uint32_t ids = 1;
   std::vector<bool> taken(pool.size(), false);
-  const std::vector<double> nlogn = n_log2_n_table(sample.size() + 1);
+  const std::vector<double> nlogn = n_log2_n_table(n + 1);
   std::vector<uint64_t> counts(2, 0);
-  for (const SampledVoxel& sv : sample) ++counts[static_cast<size_t>(sv.bit)];
+  for (uint8_t bit : bits) ++counts[bit];
   double bits_now = conditional_bits(counts, nlogn);
   int used_now = used_contexts(counts);
   const double scale = static_cast<double>(step) / 8.0;  // sample bits -> section bytes
-  auto is_missing = [&](size_t i, size_t j) { return ((sample[i].missing[j / 64] >> (j % 64)) & 1u) != 0; };
-  auto neighbour_bit = [&](size_t i, size_t j) {
-    return is_missing(i, j) ? sample[i].fallback
-                            : static_cast<uint32_t>((sample[i].neighbours[j / 64] >> (j % 64)) & 1u);
+  // A candidate's counts: c[4 label + 2 neighbour + bit]. The samples whose neighbour is 1 are
+  // counted; the others are the label's counts less those.
+  std::vector<uint64_t> c;
+  const auto count_candidate = [&](size_t j) {
+    c.assign(size_t{4} * ids, 0);
+    for (size_t w = 0; w < columns.words(); ++w) {
+      for (uint64_t ones = columns.read(j, w); ones != 0; ones &= ones - 1) {
+        const size_t s = 64 * w + static_cast<size_t>(std::countr_zero(ones));
+        ++c[4 * size_t{context_id[s]} + 2 + bits[s]];
+      }
+    }
+    for (size_t l = 0; l < ids; ++l) {
+      c[4 * l] = counts[2 * l] - c[4 * l + 2];
+      c[4 * l + 1] = counts[2 * l + 1] - c[4 * l + 3];
+    }
   };
   bool primary_done = false;
   while (static_cast<int>(tmpl.offsets.size()) < max_offsets) {
@@ -143,12 +185,10 @@ MaskContextTemplate choose_mask_context_template(int rank, std::span<const MaskB
     int best = -1;
     for (size_t j = 0; j < pool.size(); ++j) {
       if (taken[j]) continue;
-      std::vector<uint64_t> c(size_t{4} * ids, 0);
-      for (size_t i = 0; i < sample.size(); ++i)
-        ++c[4 * size_t{context_id[i]} + 2 * neighbour_bit(i, j) + static_cast<size_t>(sample[i].bit)];
-      const double bits = conditional_bits(c, nlogn);
-      if (bits < best_bits) {
-        best_bits = bits;
+      count_candidate(j);
+      const double cand_bits = conditional_bits(c, nlogn);
+      if (cand_bits < best_bits) {
+        best_bits = cand_bits;
         best_used = used_contexts(c);
         best = static_cast<int>(j);
       }
@@ -164,16 +204,25 @@ MaskContextTemplate choose_mask_context_template(int rank, std::span<const MaskB
     taken[j] = true;
     tmpl.offsets.push_back(pool[j]);
     if (!primary_done) tmpl.primary = static_cast<int>(tmpl.offsets.size());
-    std::unordered_map<uint32_t, uint32_t> relabel;
-    for (size_t i = 0; i < sample.size(); ++i) {
-      const uint32_t key = 2 * context_id[i] + neighbour_bit(i, j);
-      context_id[i] = relabel.try_emplace(key, static_cast<uint32_t>(relabel.size())).first->second;
-      if (!sample[i].has_fallback && !is_missing(i, j)) {
-        sample[i].fallback = neighbour_bit(i, j);
-        sample[i].has_fallback = true;
+    // Relabel: label l with neighbour bit b becomes the dense label of 2 l + b.
+    std::vector<uint32_t> relabel(size_t{2} * ids, UINT32_MAX);
+    uint32_t next = 0;
+    std::vector<uint64_t> new_counts;
+    for (size_t w = 0; w < columns.words(); ++w) {
+      const uint64_t word = columns.read(j, w);
+      for (size_t s = 64 * w; s < std::min(n, 64 * w + 64); ++s) {
+        uint32_t& label = relabel[2 * size_t{context_id[s]} + ((word >> (s % 64)) & 1)];
+        if (label == UINT32_MAX) {
+          label = next++;
+          new_counts.resize(2 * size_t{next}, 0);
+        }
+        context_id[s] = label;
+        ++new_counts[2 * size_t{label} + bits[s]];
       }
     }
-    ids = static_cast<uint32_t>(relabel.size());
+    columns.take(j);
+    ids = next;
+    counts = std::move(new_counts);
     bits_now = best_bits;
     used_now = best_used;
   }

@@ -1,6 +1,7 @@
 #include "mask/mixed_block_coder.h"
 
-#include <memory>
+#include <optional>
+#include <vector>
 
 #include "entropy/binary_range_coder.h"
 
@@ -14,17 +15,25 @@ int64_t voxel_count(int rank, const Coord& shape) {
   return n;
 }
 
-// The calling thread's predictor, for templates of any length: its tables (about 18 MB) are
-// allocated once per thread.
-struct ThreadPredictor {
-  std::vector<uint8_t> tables = std::vector<uint8_t>(MixedBlockPredictor::table_bytes(kMaskTemplateMax));
-  MixedBlockPredictor predictor{tables};
-};
-
-MixedBlockPredictor& thread_predictor() {
-  thread_local std::unique_ptr<ThreadPredictor> p = std::make_unique<ThreadPredictor>();
-  return p->predictor;
+// The calling thread's predictor, with tables for templates of at least `offsets` offsets: made
+// at the thread's first block, and again larger at its first block of a longer template.
+MixedBlockPredictor& thread_predictor(int offsets) {
+  struct Held {
+    int offsets = -1;
+    std::vector<uint8_t> tables;
+    std::optional<MixedBlockPredictor> predictor;
+  };
+  thread_local Held held;
+  if (held.offsets < offsets) {
+    held.predictor.reset();
+    held.tables.assign(MixedBlockPredictor::table_bytes(offsets), 0);
+    held.predictor.emplace(held.tables);
+    held.offsets = offsets;
+  }
+  return *held.predictor;
 }
+
+int offsets_of(const MaskContextTemplate& tmpl) { return static_cast<int>(tmpl.offsets.size()); }
 
 // Walks the block with what its place tells of its surroundings, or alone.
 template <typename NextBit>
@@ -55,7 +64,7 @@ void count_mixed_block_contexts(const MaskContextTemplate& tmpl, const Coord& sh
 
 void encode_mixed_block(const MaskContextTemplate& tmpl, const Coord& shape, std::span<const uint8_t> voxels,
                         std::span<const uint16_t> primary_p0, std::vector<uint8_t>* out, const TilePlace* place) {
-  MixedBlockPredictor& predictor = thread_predictor();
+  MixedBlockPredictor& predictor = thread_predictor(offsets_of(tmpl));
   predictor.start_block(tmpl, primary_p0);
   std::vector<uint8_t> scratch(voxels.begin(), voxels.end());
   const size_t start = out->size();
@@ -77,7 +86,7 @@ void encode_mixed_block(const MaskContextTemplate& tmpl, const Coord& shape, std
 
 Status decode_mixed_block(const MaskContextTemplate& tmpl, const Coord& shape, std::span<const uint8_t> bytes,
                           std::span<const uint16_t> primary_p0, std::span<uint8_t> out, const TilePlace* place) {
-  return decode_mixed_block(tmpl, shape, bytes, primary_p0, out, &thread_predictor(), place);
+  return decode_mixed_block(tmpl, shape, bytes, primary_p0, out, &thread_predictor(offsets_of(tmpl)), place);
 }
 
 Status decode_mixed_block(const MaskContextTemplate& tmpl, const Coord& shape, std::span<const uint8_t> bytes,

@@ -18,16 +18,14 @@ AdaptiveBit prior_model(int max_shift, uint16_t p0) {
 
 }  // namespace
 
-size_t MixedBlockPredictor::table_bytes(int offsets) {
-  return (size_t{2} << offsets) * (sizeof(SecondarySlot) + sizeof(uint8_t));
-}
+size_t MixedBlockPredictor::table_bytes(int offsets) { return (size_t{2} << offsets) * sizeof(SecondarySlot); }
 
 MixedBlockPredictor::MixedBlockPredictor(std::span<uint8_t> tables)
     : secondary_(reinterpret_cast<SecondarySlot*>(tables.data())),
-      secondary_capacity_(tables.size() / (sizeof(SecondarySlot) + sizeof(uint8_t))),
+      secondary_capacity_(tables.size() / sizeof(SecondarySlot)),
       mixer_(kInitialWeights, kMixerRateShift) {
-  static_assert(alignof(SecondarySlot) <= 8);
-  secondary_used_ = tables.data() + secondary_capacity_ * sizeof(SecondarySlot);
+  static_assert(alignof(SecondarySlot) <= 8 && std::is_trivially_copyable_v<SecondarySlot>);
+  for (size_t c = 0; c < secondary_capacity_; ++c) new (&secondary_[c]) SecondarySlot{AdaptiveBit(), 0};
 }
 
 namespace {
@@ -48,15 +46,24 @@ MixedBlockPredictor* MixedBlockPredictor::placed(std::span<uint8_t> scratch) {
   return std::launder(reinterpret_cast<MixedBlockPredictor*>(scratch.data()));
 }
 
+void MixedBlockPredictor::start_primary(PrimarySlot& slot) {
+  const uint16_t p0 = primary_p0_[static_cast<size_t>(&slot - primary_slots_.data())];
+  slot.fast = prior_model(kMaskFastShift, p0);
+  slot.slow = prior_model(kMaskSlowShift, p0);
+  slot.block = block_;
+}
+
 void MixedBlockPredictor::start_block(const MaskContextTemplate& tmpl, std::span<const uint16_t> primary_p0) {
-  for (size_t c = 0; c < primary_p0.size(); ++c) {
-    fast_[c] = prior_model(kMaskFastShift, primary_p0[c]);
-    slow_[c] = prior_model(kMaskSlowShift, primary_p0[c]);
-  }
+  primary_p0_ = primary_p0;
   // The secondary context: the neighbours and the face bit.
   const size_t contexts = size_t{2} << tmpl.offsets.size();
   if (contexts > secondary_capacity_) std::abort();  // the caller sized the tables for a smaller template
-  std::fill(secondary_used_, secondary_used_ + contexts, uint8_t{0});
+  if (++block_ == 0) {
+    // The block numbers wrapped (after 2^32 blocks): no model may look current.
+    for (PrimarySlot& p : primary_slots_) p.block = 0;
+    for (size_t c = 0; c < secondary_capacity_; ++c) secondary_[c].block = 0;
+    block_ = 1;
+  }
   mixer_ = LogisticMixer<4, 4>(kInitialWeights, kMixerRateShift);
   refiner_.reset();
   primary_mask_ = static_cast<uint32_t>(tmpl.primary_contexts() - 1);

@@ -41,10 +41,12 @@ inline constexpr int kRefinerContextBits = 6;
 class MixedBlockPredictor {
  public:
   // Bytes of the secondary tables for templates of up to `offsets` offsets: 2^(offsets + 1)
-  // models and their first-use flags (2^21 of each, 18 MiB, at 20 offsets; 320 KiB at 15).
+  // models, each with the number of the block that last wrote it (24 MiB at 20 offsets, 768 KiB
+  // at 15).
   static size_t table_bytes(int offsets);
   // `tables`: table_bytes(n) bytes, 8-byte aligned, that outlive the predictor, for templates of
-  // at most n offsets. Nothing in them is touched until a block uses its contexts.
+  // at most n offsets. The constructor clears their block numbers; a block then touches only
+  // the models it uses.
   explicit MixedBlockPredictor(std::span<uint8_t> tables);
 
   // A predictor placed in a decoder's scratch, its tables after it, for templates of up to
@@ -64,8 +66,10 @@ class MixedBlockPredictor {
   // gives it: the neighbours and the face bit).
   uint32_t p0(uint32_t ctx) {
     primary_ = ctx & primary_mask_;
-    const uint32_t fast = fast_[primary_].p0();
-    const uint32_t slow = slow_[primary_].p0();
+    PrimarySlot& primary = primary_slots_[primary_];
+    if (primary.block != block_) start_primary(primary);
+    const uint32_t fast = primary.fast.p0();
+    const uint32_t slow = primary.slow.p0();
     interior_ = primary_ == 0 || primary_ == primary_mask_ || (fast < kConfident && slow < kConfident) ||
                 (fast > 65536u - kConfident && slow > 65536u - kConfident);
     if (interior_) return fast;
@@ -73,8 +77,8 @@ class MixedBlockPredictor {
   }
   // REQUIRES: p0() was called for this voxel.
   void update(int bit) {
-    fast_[primary_].update(bit);
-    slow_[primary_].update(bit);
+    primary_slots_[primary_].fast.update(bit);
+    primary_slots_[primary_].slow.update(bit);
     if (interior_) return;
     secondary_[secondary_ctx_].bit.update(bit);
     mixer_.update(bit);
@@ -87,33 +91,42 @@ class MixedBlockPredictor {
 
   __attribute__((always_inline)) uint32_t mixed_p0(uint32_t ctx) {
     secondary_ctx_ = ctx;
-    const AdaptiveBit& fast = fast_[primary_];
-    AdaptiveBit& secondary = secondary_[ctx].bit;
-    if (!secondary_used_[ctx]) {
-      secondary_used_[ctx] = 1;
-      secondary = AdaptiveBit(kMaskFastShift, fast.p0(), 0);
+    const PrimarySlot& primary = primary_slots_[primary_];
+    SecondarySlot& slot = secondary_[ctx];
+    if (slot.block != block_) {
+      slot.block = block_;
+      slot.bit = AdaptiveBit(kMaskFastShift, primary.fast.p0(), 0);
     }
+    const AdaptiveBit& secondary = slot.bit;
     const int set = std::min(3, static_cast<int>(std::bit_width(static_cast<unsigned>(secondary.seen()))));
-    const std::array<int32_t, 4> inputs = {stretch16(65536u - fast.p0()), stretch16(65536u - slow_[primary_].p0()),
+    const std::array<int32_t, 4> inputs = {stretch16(65536u - primary.fast.p0()), stretch16(65536u - primary.slow.p0()),
                                            stretch16(65536u - secondary.p0()), kBiasInput};
     const auto mixed = static_cast<uint32_t>(mixer_.mix(inputs, set));
     const uint32_t refined = refiner_.refine(mixed, ctx & ((1u << kRefinerContextBits) - 1));
     return 65536u - ((mixed + refined) >> 1);
   }
 
-  // A secondary model is written at its context's first use in a block (secondary_used_), so
-  // the slots are left unconstructed: a predictor placed in a reader's scratch memory neither
-  // allocates nor touches the pages of the models until a block uses them.
-  union SecondarySlot {
-    SecondarySlot() {}
+  // Models are written at their context's first use in a block, when their block number is not
+  // the block's (block_), so that starting a block costs nothing per context: a tile of a few
+  // thousand voxels would otherwise pay for clearing tens of thousands of models.
+  struct PrimarySlot {
+    AdaptiveBit fast, slow;
+    uint32_t block = 0;
+  };
+  struct SecondarySlot {
     AdaptiveBit bit;
+    uint32_t block;
   };
 
-  std::array<AdaptiveBit, kMaskPrimaryContextsMax> fast_, slow_;
-  SecondarySlot* secondary_;  // one per secondary context: the neighbours and the face bit
-  // start_block clears the 2^(offsets + 1) flags the block's template uses.
-  uint8_t* secondary_used_;
-  size_t secondary_capacity_;  // contexts the tables hold
+  // The block's primary models from the section's prior (settled), or at 1/2 with a fresh rate
+  // for a context the section never saw.
+  void start_primary(PrimarySlot& slot);
+
+  std::array<PrimarySlot, kMaskPrimaryContextsMax> primary_slots_;
+  std::span<const uint16_t> primary_p0_;  // the block's priors
+  SecondarySlot* secondary_;              // one per secondary context: the neighbours and the face bit
+  size_t secondary_capacity_;             // contexts the tables hold
+  uint32_t block_ = 0;                    // the number of the current block, from 1
   LogisticMixer<4, 4> mixer_;
   ProbabilityRefiner<1u << kRefinerContextBits> refiner_;
   uint32_t primary_mask_ = 0;

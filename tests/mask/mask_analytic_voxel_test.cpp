@@ -1,6 +1,6 @@
-// The analytic mask asked one voxel at a time, through the reader and its decoder's oracle: the robot model answers each
-// query on a pooled evaluator, with no block evaluated, no weight computed and nothing
-// allocated. The reference is the sampler's mask (evaluate_box over the whole grid).
+// The analytic mask asked one voxel at a time, through the reader and its decoder's oracle: the robot model answers
+// each query on a pooled evaluator, with no block evaluated, no weight computed and nothing allocated. The reference is
+// the sampler's mask (evaluate_box over the whole grid).
 #include <gtest/gtest.h>
 
 #include <random>
