@@ -150,8 +150,8 @@ class TiledMaskDecoder final : public MaskSectionDecoder, public MaskTileAccess 
   size_t bind_bytes() const override {
     const auto n = static_cast<size_t>(tiles_.block_count());
     const auto chunks = static_cast<size_t>(chunks_.block_count());
-    return n * (sizeof(MaskBlockClass) + 2 * sizeof(uint32_t)) + chunks * sizeof(std::span<const uint8_t>) +
-           4 * alignof(std::max_align_t);
+    return n * (2 * sizeof(MaskBlockClass) + 2 * sizeof(uint32_t)) + chunks * sizeof(std::span<const uint8_t>) +
+           5 * alignof(std::max_align_t);
   }
 
   Status bind(std::span<const std::span<const uint8_t>> blocks, std::pmr::memory_resource* memory) override {
@@ -160,6 +160,7 @@ class TiledMaskDecoder final : public MaskSectionDecoder, public MaskTileAccess 
     const int rank = chunks_.rank();
     const auto n = static_cast<size_t>(tiles_.block_count());
     class_ = std::pmr::vector<MaskBlockClass>(n, memory);
+    tile_class_ = std::pmr::vector<MaskBlockClass>(n, memory);
     size_ = std::pmr::vector<uint32_t>(n, memory);
     offset_ = std::pmr::vector<uint32_t>(n, memory);
     codes_ = std::pmr::vector<std::span<const uint8_t>>(blocks.size(), memory);
@@ -183,10 +184,12 @@ class TiledMaskDecoder final : public MaskSectionDecoder, public MaskTileAccess 
         offset += sizes[i];
       }
     }
+    for (int64_t t = 0; t < tiles_.block_count(); ++t)
+      tile_class_[static_cast<size_t>(t)] = class_[static_cast<size_t>(locate(t).slot)];
     return Status::ok();
   }
 
-  MaskBlockClass tile_class(int64_t tile) const override { return class_[static_cast<size_t>(locate(tile).slot)]; }
+  MaskBlockClass tile_class(int64_t tile) const override { return tile_class_[static_cast<size_t>(tile)]; }
 
   Status decode_tile_with(int64_t tile, std::span<uint8_t> out, std::span<uint8_t> scratch) const override {
     const int rank = tiles_.rank();
@@ -239,6 +242,7 @@ class TiledMaskDecoder final : public MaskSectionDecoder, public MaskTileAccess 
   std::vector<int64_t> chunk_first_;  // per chunk, the slot of its first tile
   // Set by bind(), per slot (chunk by chunk, each chunk's tiles in C order).
   std::pmr::vector<MaskBlockClass> class_;
+  std::pmr::vector<MaskBlockClass> tile_class_;       // the same by tile index, for tile_class()
   std::pmr::vector<uint32_t> size_, offset_;          // a mixed tile's code: its bytes and where in its chunk's codes
   std::pmr::vector<std::span<const uint8_t>> codes_;  // per chunk
 };

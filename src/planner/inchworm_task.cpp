@@ -1,6 +1,7 @@
 // The default climbing task of the built-in inchworm: the model's kinematics and scene, read
 // from the robot JSON that travels with a sampled space.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <numbers>
@@ -35,12 +36,21 @@ Result<ClimbingTask> default_climbing_task(const SpaceView& space, const std::st
   for (const SceneBox& b : scene.boxes) climbing.obstacle_top_y = std::max(climbing.obstacle_top_y, b.y_max);
 
   // The chain is placed link by link without allocating (inchworm_joint_positions allocates).
+  // The task's scan asks configurations in C order, so that most differ from the previous one
+  // in the last angle alone: the links of the unchanged leading angles stay placed (a link's
+  // placement depends on its own angle and the links before it only).
   detail::InchwormChain chain(params, Scene{});
-  const FootPosition foot = [&chain](std::span<const double> q_deg) {
-    for (int k = 0; k < chain.links(); ++k) {
+  std::array<double, kMaxRank> placed_deg{};
+  int placed = 0;  // links 0..placed-1 are placed at placed_deg
+  const FootPosition foot = [&](std::span<const double> q_deg) {
+    int k = 0;
+    while (k < placed && q_deg[static_cast<size_t>(k)] == placed_deg[static_cast<size_t>(k)]) ++k;
+    for (; k < chain.links(); ++k) {
       const double q = q_deg[static_cast<size_t>(k)] * std::numbers::pi / 180.0;
       chain.place(k, std::cos(q), std::sin(q));
+      placed_deg[static_cast<size_t>(k)] = q_deg[static_cast<size_t>(k)];
     }
+    placed = chain.links();
     const auto tip = chain.joint(chain.links());
     return std::array<double, 2>{tip.x, tip.y};
   };
