@@ -15,6 +15,7 @@ Result<std::string> ContainerMetadata::to_json() const {
   if (!robot_json.empty()) {
     robot = json::parse(robot_json, nullptr, /*allow_exceptions=*/false);
     if (robot.is_discarded()) return Status::invalid_argument("the robot description is not valid JSON");
+    if (!robot.is_object()) return Status::invalid_argument("the robot description is not a JSON object");
   }
   json sections_json = json::object();
   for (Section s : kSections) {
@@ -86,6 +87,7 @@ Result<ContainerMetadata> ContainerMetadata::from_json(std::string_view text) {
   }
 
   CSPZ_ASSIGN_OR_RETURN(const json* robot, top.member("robot"));
+  if (!robot->is_null() && !robot->is_object()) return Status::corruption("metadata robot is not an object or null");
   if (!robot->is_null()) m.robot_json = robot->dump();
   return m;
 }

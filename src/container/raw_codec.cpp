@@ -12,12 +12,6 @@ std::string block_name(Section s, int64_t block) {
   return std::string(section_name(s)) + " block " + std::to_string(block);
 }
 
-Status check_stores_blocks(const DecoderContext& ctx) {
-  if (ctx.stores_blocks) return Status::ok();
-  return Status::corruption(std::string(section_name(ctx.section)) +
-                            " section: the raw codec needs its blocks, none are stored");
-}
-
 Status check_size(Section s, int64_t block, size_t got, size_t want) {
   if (got == want) return Status::ok();
   return Status::corruption(block_name(s, block) + ": " + std::to_string(got) + " bytes, raw needs " +
@@ -57,13 +51,11 @@ void encode_raw_mask_block(std::span<const uint8_t> voxels, std::vector<uint8_t>
   for (size_t i = 0; i < voxels.size(); ++i) (*out)[i / 8] |= static_cast<uint8_t>(voxels[i] << (i % 8));
 }
 
-Result<std::unique_ptr<FieldDecoder>> make_raw_field_decoder(const DecoderContext& ctx) {
-  CSPZ_RETURN_IF_ERROR(check_stores_blocks(ctx));
+Result<std::unique_ptr<FieldDecoder>> make_raw_field_decoder(const DecoderContext& /*ctx*/) {
   return std::unique_ptr<FieldDecoder>(std::make_unique<RawFieldDecoder>());
 }
 
-Result<std::unique_ptr<MaskDecoder>> make_raw_mask_decoder(const DecoderContext& ctx) {
-  CSPZ_RETURN_IF_ERROR(check_stores_blocks(ctx));
+Result<std::unique_ptr<MaskDecoder>> make_raw_mask_decoder(const DecoderContext& /*ctx*/) {
   return std::unique_ptr<MaskDecoder>(std::make_unique<RawMaskDecoder>());
 }
 

@@ -17,10 +17,6 @@ Result<std::unique_ptr<MaskDecoder>> make_for(MaskScheme scheme, const DecoderCo
     return Status::corruption(std::string(mask_codec_name(scheme)) + " section params do not name scheme '" +
                               std::string(mask_scheme_name(scheme)) + "'");
   }
-  if (scheme == MaskScheme::kAnalytic ? ctx.stores_blocks : !ctx.stores_blocks) {
-    return Status::corruption(std::string(mask_codec_name(scheme)) +
-                              (ctx.stores_blocks ? " section must hold no blocks" : " section holds no blocks"));
-  }
   CSPZ_ASSIGN_OR_RETURN(auto decoder,
                         MaskSectionDecoder::make(params, ctx.tiling, ctx.metadata.grid, ctx.metadata.robot_json));
   return std::unique_ptr<MaskDecoder>(std::move(decoder));

@@ -11,25 +11,29 @@ namespace cspz {
 
 namespace {
 
+// Whether a codec's section stores every block of its tiling or none (doc/format.md).
+enum class Blocks : bool { kNone = false, kEvery = true };
+
 template <typename Decoder>
 struct CodecEntry {
   const char* name;
   uint32_t id;
+  Blocks blocks;
   Result<std::unique_ptr<Decoder>> (*make)(const DecoderContext&);
 };
 
 constexpr CodecEntry<FieldDecoder> kFieldCodecs[] = {
-    {detail::kRawCodecName, detail::kRawFieldCodecId, &detail::make_raw_field_decoder},
-    {kDctCodecName, detail::kDctFieldCodecId, &detail::make_dct_field_decoder},
-    {detail::kTtCodecName, detail::kTtFieldCodecId, &detail::make_tt_field_decoder},
+    {detail::kRawCodecName, detail::kRawFieldCodecId, Blocks::kEvery, &detail::make_raw_field_decoder},
+    {kDctCodecName, detail::kDctFieldCodecId, Blocks::kEvery, &detail::make_dct_field_decoder},
+    {detail::kTtCodecName, detail::kTtFieldCodecId, Blocks::kEvery, &detail::make_tt_field_decoder},
 };
 
 constexpr CodecEntry<MaskDecoder> kMaskCodecs[] = {
-    {detail::kRawCodecName, detail::kRawMaskCodecId, &detail::make_raw_mask_decoder},
-    {"mask-lossless", detail::kLosslessMaskCodecId, &detail::make_lossless_mask_decoder},
-    {"mask-conservative", detail::kConservativeMaskCodecId, &detail::make_conservative_mask_decoder},
-    {"mask-hull", detail::kHullMaskCodecId, &detail::make_hull_mask_decoder},
-    {"mask-analytic", detail::kAnalyticMaskCodecId, &detail::make_analytic_mask_decoder},
+    {detail::kRawCodecName, detail::kRawMaskCodecId, Blocks::kEvery, &detail::make_raw_mask_decoder},
+    {"mask-lossless", detail::kLosslessMaskCodecId, Blocks::kEvery, &detail::make_lossless_mask_decoder},
+    {"mask-conservative", detail::kConservativeMaskCodecId, Blocks::kEvery, &detail::make_conservative_mask_decoder},
+    {"mask-hull", detail::kHullMaskCodecId, Blocks::kEvery, &detail::make_hull_mask_decoder},
+    {"mask-analytic", detail::kAnalyticMaskCodecId, Blocks::kNone, &detail::make_analytic_mask_decoder},
 };
 
 template <typename Decoder, size_t N>
@@ -41,6 +45,11 @@ Result<std::unique_ptr<Decoder>> make_decoder(const CodecEntry<Decoder> (&codecs
     if (c.id != layout.codec_id) continue;
     if (layout.codec != c.name)
       return Status::corruption(what + ": id " + std::to_string(c.id) + " is '" + c.name + "'");
+    if (ctx.stores_blocks != (c.blocks == Blocks::kEvery)) {
+      return Status::corruption(what + (ctx.stores_blocks
+                                            ? ": the section holds blocks, the codec stores none"
+                                            : ": the section holds no blocks, the codec needs every one"));
+    }
     return c.make(ctx);
   }
   return Status::unsupported(what + " is not known to this cspz");

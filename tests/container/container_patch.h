@@ -5,7 +5,10 @@
 
 #include <xxhash.h>
 
+#include <algorithm>
+#include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace cspz::testing {
@@ -41,6 +44,72 @@ inline std::vector<uint8_t> with_entry(std::vector<uint8_t> b, size_t k, uint64_
   const size_t i = index_offset(b);
   set_le64(b, i + 40 + 24 * k, offset);
   set_le64(b, i + 48 + 24 * k, size);
+  reseal(b);
+  return b;
+}
+
+// A container taken apart (by doc/format.md's layout, not cspz's reader), for tests that rewrite
+// a file as a hostile writer would: change the metadata, drop or resize blocks, and join it
+// again with every checksum recomputed.
+struct ContainerParts {
+  std::array<uint32_t, 2> codec_ids{};                      // field, mask
+  std::array<std::vector<std::vector<uint8_t>>, 2> blocks;  // each section's blocks, in order
+  std::string metadata;                                     // the JSON text
+};
+
+inline ContainerParts split(const std::vector<uint8_t>& b) {
+  ContainerParts p;
+  const size_t footer = b.size() - 64;
+  const size_t meta_at = static_cast<size_t>(le64(b, footer)), meta_size = static_cast<size_t>(le64(b, footer + 8));
+  p.metadata.assign(b.begin() + static_cast<long>(meta_at), b.begin() + static_cast<long>(meta_at + meta_size));
+  const size_t i = index_offset(b);
+  size_t entry = i + 40;
+  for (size_t s = 0; s < 2; ++s) {
+    p.codec_ids[s] = static_cast<uint32_t>(le64(b, i + 8 + 16 * s));
+    const uint64_t n = le64(b, i + 16 + 16 * s);
+    for (uint64_t k = 0; k < n; ++k, entry += 24) {
+      const auto at = static_cast<long>(le64(b, entry)), size = static_cast<long>(le64(b, entry + 8));
+      p.blocks[s].emplace_back(b.begin() + at, b.begin() + at + size);
+    }
+  }
+  return p;
+}
+
+// The field's blocks, then the mask's, then the metadata, the index and the footer, sealed.
+inline std::vector<uint8_t> join(const ContainerParts& p) {
+  std::vector<uint8_t> b(32, 0);
+  const uint8_t magic[8] = {0x89, 'C', 'S', 'P', 'Z', 0x0D, 0x0A, 0x1A};
+  std::copy(magic, magic + 8, b.begin());
+  set_le32(b, 8, 1);
+  std::vector<uint8_t> index(40, 0);
+  set_le32(index, 0, 2);
+  std::vector<uint8_t> entries;
+  for (size_t s = 0; s < 2; ++s) {
+    set_le32(index, 8 + 16 * s, p.codec_ids[s]);
+    set_le64(index, 16 + 16 * s, p.blocks[s].size());
+    for (const auto& block : p.blocks[s]) {
+      std::vector<uint8_t> e(24, 0);
+      set_le64(e, 0, b.size());
+      set_le64(e, 8, block.size());
+      set_le64(e, 16, XXH64(block.data(), block.size(), 0));
+      entries.insert(entries.end(), e.begin(), e.end());
+      b.insert(b.end(), block.begin(), block.end());
+    }
+  }
+  index.insert(index.end(), entries.begin(), entries.end());
+  const size_t meta_at = b.size();
+  b.insert(b.end(), p.metadata.begin(), p.metadata.end());
+  const size_t index_at = b.size();
+  b.insert(b.end(), index.begin(), index.end());
+  std::vector<uint8_t> f(64, 0);
+  set_le64(f, 0, meta_at);
+  set_le64(f, 8, p.metadata.size());
+  set_le64(f, 16, index_at);
+  set_le64(f, 24, index.size());
+  set_le64(f, 32, XXH64(p.metadata.data(), p.metadata.size(), 0));
+  const uint8_t end_magic[8] = {'C', 'S', 'P', 'Z', '-', 'E', 'N', 'D'};
+  std::copy(end_magic, end_magic + 8, f.begin() + 56);
+  b.insert(b.end(), f.begin(), f.end());
   reseal(b);
   return b;
 }
