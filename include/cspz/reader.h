@@ -89,7 +89,8 @@ struct Region {
 class Reader final : public SpaceView {
  public:
   // Maps a file (kNotFound, kInvalidArgument for a directory, kCorruption for a damaged or
-  // truncated file, kUnsupported for a newer format or an unknown codec).
+  // truncated file, kUnsupported for a newer format, an unknown codec or a file beyond the
+  // limits of cspz/limits.h).
   static Result<std::unique_ptr<Reader>> open(const std::string& path, const ReaderOptions& options = {});
   // A file in memory. REQUIRES: bytes outlive the reader.
   static Result<std::unique_ptr<Reader>> open_memory(std::span<const uint8_t> bytes, const ReaderOptions& options = {},

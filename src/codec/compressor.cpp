@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "codec/block_pipeline.h"
+#include "codec/dct_field_decoder.h"
 #include "codec/log_bisection.h"
 #include "codec/rate_control.h"
 #include "codec/tt_compress.h"
@@ -69,7 +70,9 @@ Result<BlockTiling> tiling_for(const Grid& grid, const CompressOptions& o) {
     if (e == 0) e = grid.axis(a).samples;
     edge[static_cast<size_t>(a)] = std::min<int64_t>(e, grid.axis(a).samples);
   }
-  return BlockTiling::make(grid, edge);
+  CSPZ_ASSIGN_OR_RETURN(BlockTiling tiling, BlockTiling::make(grid, edge));
+  CSPZ_RETURN_IF_ERROR(detail::check_dct_edges(tiling, "CompressOptions::block_edge"));
+  return tiling;
 }
 
 // The block compressor behind StreamingFieldCompressor, also run directly by compress_field.

@@ -183,10 +183,22 @@ Status DctFieldDecoder::evaluate(int64_t block, std::span<const uint8_t> bytes, 
   return Status::ok();
 }
 
+Status check_dct_edges(const BlockTiling& tiling, const std::string& what) {
+  for (int a = 0; a < tiling.rank(); ++a) {
+    if (tiling.edge()[a] > kMaxDctEdge) {
+      return Status::unsupported(what + ": block edge " + std::to_string(tiling.edge()[a]) + " on axis " +
+                                 std::to_string(a + 1) + " is more than the " + std::to_string(kMaxDctEdge) +
+                                 " a DCT block may span (doc/format.md, \"Limits\")");
+    }
+  }
+  return Status::ok();
+}
+
 Result<std::unique_ptr<FieldDecoder>> make_dct_field_decoder(const DecoderContext& ctx) {
   const SectionLayout& layout = ctx.metadata.section(ctx.section);
   CSPZ_ASSIGN_OR_RETURN(FieldCodecParams params, FieldCodecParams::from_json(layout.params));
   if (ctx.tiling.rank() < 1) return Status::corruption("dct field section: empty tiling");
+  CSPZ_RETURN_IF_ERROR(check_dct_edges(ctx.tiling, "dct field section"));
   return std::unique_ptr<FieldDecoder>(std::make_unique<DctFieldDecoder>(params, ctx.tiling));
 }
 

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <memory>
 #include <span>
+#include <string>
 
 #include "codec/quantizer.h"
 #include "codec/sparse_block.h"
@@ -15,6 +16,10 @@
 namespace cspz::detail {
 
 inline constexpr uint32_t kDctFieldCodecId = 2;
+// The longest block edge a DCT block may have (doc/format.md, "Limits"): the transform keeps an
+// n x n matrix per edge n (12 bytes an entry: 12 MiB at 1024); a whole-axis block of an axis
+// sampled every 0.2 degrees over 180 (901 samples) fits.
+inline constexpr int64_t kMaxDctEdge = 1024;
 
 class DctFieldDecoder final : public FieldDecoder, public SparseFieldForm {
  public:
@@ -64,8 +69,11 @@ class DctFieldDecoder final : public FieldDecoder, public SparseFieldForm {
   const double* matrix_[kMaxRank][2] = {};
 };
 
+// kUnsupported when an edge of `tiling` (named `what`) exceeds kMaxDctEdge.
+Status check_dct_edges(const BlockTiling& tiling, const std::string& what);
+
 // The registry's factory: parses the section's params (FieldCodecParams JSON) and checks the
-// tiling's rank.
+// tiling's rank and edges (kUnsupported beyond kMaxDctEdge).
 Result<std::unique_ptr<FieldDecoder>> make_dct_field_decoder(const DecoderContext& ctx);
 
 }  // namespace cspz::detail

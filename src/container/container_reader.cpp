@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "container/format.h"
+#include "container/limits.h"
 #include "cspz/container.h"
 #include "io/little_endian.h"
 
@@ -90,6 +91,7 @@ class ContainerOpener {
     }
     CSPZ_ASSIGN_OR_RETURN(r.metadata_, ContainerMetadata::from_json(
                                            std::string_view(reinterpret_cast<const char*>(meta.data()), meta.size())));
+    CSPZ_RETURN_IF_ERROR(detail::check_grid_limits(r.metadata_.grid));
     for (Section s : kSections) {
       const auto i = static_cast<size_t>(s);
       if (r.metadata_.section(s).codec_id != codec_ids[i]) {
@@ -98,6 +100,8 @@ class ContainerOpener {
                                   " in the metadata");
       }
       r.tilings_[i] = r.metadata_.tiling(s).value();  // from_json checked it
+      CSPZ_RETURN_IF_ERROR(detail::check_tiling_limits(r.tilings_[i], detail::decoded_voxel_bytes(s),
+                                                       std::string(section_name(s)) + " section"));
       const auto n = static_cast<int64_t>(r.entries_[i].size());
       if (n != 0 && n != r.tilings_[i].block_count()) {
         return Status::corruption(std::string(section_name(s)) + " section holds " + std::to_string(n) +

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <string>
 
+#include "container/limits.h"
 #include "io/little_endian.h"
 #include "mask/mask_block_class.h"
 #include "mask/mask_context_model.h"
@@ -398,9 +399,10 @@ Result<std::unique_ptr<MaskSectionDecoder>> make_tiled_mask_decoder(const nlohma
     if (ce % te[static_cast<size_t>(a)] != 0 && ce != samples)
       return Status::corruption("tiled mask block edge of axis " + std::to_string(a) + " is not whole tiles");
   }
+  CSPZ_ASSIGN_OR_RETURN(BlockTiling tiles, BlockTiling::make(grid, te));
+  CSPZ_RETURN_IF_ERROR(check_tiling_limits(tiles, 1, "the mask's tiling of tiles"));
   if (!metadata.contains("context")) return Status::corruption("mask metadata lacks its context model");
   CSPZ_ASSIGN_OR_RETURN(MaskContextModel model, MaskContextModel::from_json(metadata["context"], rank));
-  CSPZ_ASSIGN_OR_RETURN(BlockTiling tiles, BlockTiling::make(grid, te));
   return std::unique_ptr<MaskSectionDecoder>(
       std::make_unique<TiledMaskDecoder>(std::move(model), chunks, std::move(tiles)));
 }

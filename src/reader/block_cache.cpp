@@ -11,7 +11,7 @@ size_t round_up(size_t n, size_t to) { return (n + to - 1) / to * to; }
 
 size_t BlockCache::slots_for_budget(size_t budget_bytes, size_t slot_bytes, int64_t block_count) {
   const size_t slot = round_up(slot_bytes, kSlotAlignment);
-  const size_t n = std::min(budget_bytes / slot, static_cast<size_t>(block_count));
+  const size_t n = std::min({budget_bytes / slot, static_cast<size_t>(block_count), kMaxCacheSlots});
   return n == 0 ? 1 : n;
 }
 

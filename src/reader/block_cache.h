@@ -32,6 +32,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "cspz/limits.h"
 #include "cspz/status.h"
 
 namespace cspz::detail {
@@ -48,7 +49,7 @@ class BlockCache {
   static constexpr size_t kSlotAlignment = 64;
 
   // The number of slots a byte budget buys: budget / slot size, but at least one, and no more
-  // than there are blocks.
+  // than there are blocks or kMaxCacheSlots (cspz/limits.h).
   static size_t slots_for_budget(size_t budget_bytes, size_t slot_bytes, int64_t block_count);
   // An upper bound on what a cache allocates from its memory resource (for callers that hand
   // it a fixed buffer).
@@ -118,6 +119,9 @@ class BlockCache {
   static constexpr uint64_t kBusy = uint64_t{1} << 23;
   static constexpr uint64_t kPinMask = kBusy - 1;
   static constexpr int kKeyShift = 24;
+  // Every block number of a file within the limits fits the key, every slot number an int32.
+  static_assert(kMaxSectionBlocks < (int64_t{1} << (64 - kKeyShift)));
+  static_assert(kMaxCacheSlots <= static_cast<size_t>(INT32_MAX));
   static uint64_t key_of(int64_t block) { return static_cast<uint64_t>(block + 1) << kKeyShift; }
   static uint64_t key_bits(uint64_t state) { return state & ~((uint64_t{1} << kKeyShift) - 1); }
 

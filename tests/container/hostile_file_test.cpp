@@ -1,6 +1,7 @@
 // Hostile files: sound files whose metadata, index or blocks were rewritten and every checksum
 // recomputed (container_patch.h), as a user who means harm would. Each class is refused with its
-// own message, by the library and the command line (an error and exit 1 or 2, never a crash).
+// own message, before the reader sizes anything from the rewritten metadata (doc/format.md,
+// "Limits"), by the library and the command line (an error and exit 1 or 2, never a crash).
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -42,6 +43,24 @@ std::vector<uint8_t> rewritten(const std::vector<uint8_t>& good, Edit&& edit) {
   edit(p, m);
   p.metadata = m.dump();
   return testing::join(p);
+}
+
+json axes(int rank, int64_t samples) {
+  json a = json::array();
+  for (int i = 0; i < rank; ++i) a.push_back({{"min_deg", -90.0}, {"max_deg", 90.0}, {"samples", samples}});
+  return a;
+}
+
+// The grid becomes `rank` axes of `samples`, each section's block edge `field_edge` and
+// `mask_edge` on every axis, and no section stores a block.
+std::vector<uint8_t> regridded(const std::vector<uint8_t>& good, int rank, int64_t samples, int64_t field_edge,
+                               int64_t mask_edge) {
+  return rewritten(good, [&](ContainerParts& p, json& m) {
+    p.blocks = {};
+    m["grid"]["axes"] = axes(rank, samples);
+    m["sections"]["field"]["block_edge"] = std::vector<int64_t>(static_cast<size_t>(rank), field_edge);
+    m["sections"]["mask"]["block_edge"] = std::vector<int64_t>(static_cast<size_t>(rank), mask_edge);
+  });
 }
 
 // The mask section becomes the analytic mask of an inchworm of `robot` (no blocks).
@@ -86,6 +105,7 @@ class HostileFile : public ::testing::Test {
     EXPECT_EQ(run.exit_code, code) << command << ": " << run.err;
     EXPECT_NE(run.err.find(words), std::string::npos) << command << ": " << run.err;
   }
+  std::string out(const std::string& name) const { return dir_.file(name); }
 
   testing::TempDir dir_;
 };
@@ -103,6 +123,88 @@ TEST_F(HostileFile, TheRewritingKeepsASoundFileSound) {
     EXPECT_EQ(got.forbidden, want.forbidden);
     EXPECT_TRUE(Reader::open_memory(same).is_ok());
   }
+}
+
+TEST_F(HostileFile, TooManyVoxelsAreRefusedAtOpen) {
+  const auto good = dct_file();
+  // The files: 6 x 1,000 and 8 x 200 samples, with empty sections.
+  expect_status(open_status(regridded(good, 6, 1000, 100, 100)), StatusCode::kUnsupported,
+                "the grid has 1000000000000000000 voxels, more than the 1099511627776");
+  const auto eight = regridded(good, 8, 200, 100, 100);
+  expect_status(open_status(eight), StatusCode::kUnsupported, "the grid has 2560000000000000000 voxels");
+  expect_status(reader_status(eight), StatusCode::kUnsupported, "hostile.cspz: the grid has");
+  expect_tool(eight, "info", {}, 2, "voxels, more than the 1099511627776 this cspz reads");
+  expect_tool(eight, "decompress", {"-o", out("back.h5")}, 2, "voxels, more than");
+  expect_tool(eight, "decompress", {"-o", out("back.npy")}, 2, "voxels, more than");
+  expect_tool(eight, "verify", {}, 1, "voxels, more than");
+  expect_tool(eight, "query", {"--at", "0,0,0,0,0,0,0,0"}, 2, "voxels, more than");
+}
+
+TEST_F(HostileFile, TooManyBlocksAreRefusedAtOpen) {
+  // 10^8 voxels (within the grid limit) in blocks of one voxel: 10^8 field blocks.
+  const auto file = regridded(dct_file(), 8, 10, 1, 10);
+  expect_status(open_status(file), StatusCode::kUnsupported,
+                "field section has 100000000 blocks, more than the 67108864");
+  expect_status(open_status(regridded(dct_file(), 8, 10, 10, 1)), StatusCode::kUnsupported,
+                "mask section has 100000000 blocks");
+  // A tiled mask's tiles are the blocks of its cache: 2^28 voxels in 256 blocks of 2^19 tiles.
+  const auto tiles = rewritten(dct_file(), [](ContainerParts& p, json& m) {
+    m["grid"]["axes"] = axes(1, int64_t{1} << 28);
+    m["sections"]["field"]["block_edge"] = {1024};
+    m["sections"]["mask"]["block_edge"] = {int64_t{1} << 20};
+    m["sections"]["mask"]["params"]["rank"] = 1;
+    m["sections"]["mask"]["params"]["tile"] = {2};
+    p.blocks[kField].assign(size_t{1} << 18, {});
+    p.blocks[kMask].assign(256, {});
+  });
+  auto container = ContainerReader::open(MemoryFile::borrowing(tiles, "hostile.cspz")).value();
+  expect_status(make_mask_decoder(*container).status(), StatusCode::kUnsupported,
+                "the mask's tiling of tiles has 134217728 blocks, more than the 67108864");
+  expect_status(reader_status(tiles), StatusCode::kUnsupported, "the mask's tiling of tiles has 134217728 blocks");
+}
+
+TEST_F(HostileFile, BlocksLargerThanTheLimitsAreRefusedAtOpen) {
+  const auto good = dct_file();
+  // 40^6 voxels: one field block of 4.1e9 voxels, more than 2^31.
+  expect_status(open_status(regridded(good, 6, 40, 40, 4)), StatusCode::kUnsupported,
+                "field section's largest block has 4096000000 voxels, more than the 2147483648");
+  expect_status(open_status(regridded(good, 6, 40, 4, 40)), StatusCode::kUnsupported,
+                "mask section's largest block has 4096000000 voxels");
+  // 33^6 voxels in one block: under 2^31 voxels, but 5.2 GB decoded as float32.
+  const auto wide = regridded(good, 6, 33, 33, 3);
+  expect_status(open_status(wide), StatusCode::kUnsupported,
+                "field section's largest block has 5165871876 bytes decoded, more than the 4294967296");
+  expect_tool(wide, "verify", {}, 1, "bytes decoded, more than");
+  // A DCT block of edge 2^20: within the container's limits, but its transform matrix would
+  // take 2^40 entries.
+  const auto long_edge = rewritten(good, [](ContainerParts& p, json& m) {
+    m["grid"]["axes"] = axes(1, int64_t{1} << 20);
+    m["sections"]["field"]["block_edge"] = {int64_t{1} << 20};
+    m["sections"]["mask"]["block_edge"] = {int64_t{1} << 20};
+    m["sections"]["mask"]["params"]["rank"] = 1;
+    m["sections"]["mask"]["params"]["tile"] = {2};
+    p.blocks[kField].assign(1, {});
+    p.blocks[kMask].assign(1, {});
+  });
+  ASSERT_TRUE(open_status(long_edge).is_ok());
+  expect_status(reader_status(long_edge), StatusCode::kUnsupported,
+                "dct field section: block edge 1048576 on axis 1 is more than the 1024 a DCT block may span");
+  expect_tool(long_edge, "verify", {}, 1, "is more than the 1024 a DCT block may span");
+}
+
+TEST_F(HostileFile, ABlockLongerThanItsCodecDeclaresIsRefusedWhenRead) {
+  // Field block 0 holds 4 x 4 x 3 x 5 = 240 bytes of raw voxels; the hostile one 4 more.
+  const auto longer = rewritten(raw_file(), [](ContainerParts& p, json&) { p.blocks[kField][0].resize(244, 0); });
+  auto container = ContainerReader::open(MemoryFile::borrowing(longer, "hostile.cspz")).value();
+  EXPECT_TRUE(container->verify().is_ok()) << "every checksum was recomputed";
+  expect_status(decode_space(*container).status(), StatusCode::kCorruption, "field block 0: 244 bytes, raw needs 240");
+  auto r = Reader::open_memory(longer, {}, "hostile.cspz").value();
+  float v = 0;
+  expect_status(r->value_at(Coord{}, &v), StatusCode::kCorruption, "field block 0: 244 bytes, raw needs 240");
+  expect_tool(longer, "verify", {}, 1, "field block 0: 244 bytes, raw needs 240");
+  // A block the index says runs past the block region is refused at open.
+  const auto past = testing::with_entry(raw_file(), 0, 32, uint64_t{1} << 40);
+  expect_status(open_status(past), StatusCode::kCorruption, "bytes run outside the block region");
 }
 
 TEST_F(HostileFile, ASectionThatMustHoldBlocksButHoldsNoneIsCorrupt) {
