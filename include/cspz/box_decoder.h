@@ -45,7 +45,8 @@ class BoxDecoder {
   std::vector<int64_t> blocks_;
 };
 
-// The whole space: both sections decoded, with the metadata's names and robot.
+// The whole space: both sections decoded, with the metadata's names and robot. kUnsupported for
+// a grid of more than kMaxWholeDecodeVoxels voxels (cspz/limits.h), before anything is allocated.
 Result<SampledSpace> decode_space(const ContainerReader& reader);
 
 }  // namespace cspz

@@ -22,5 +22,11 @@ inline constexpr uint64_t kMaxDecodedBlockBytes = uint64_t{4} << 30;
 // Slots of a reader's block cache (a budget that buys more gets this many): 2^22, whose
 // bookkeeping takes 256 MiB.
 inline constexpr size_t kMaxCacheSlots = size_t{1} << 22;
+// A reader's one-block minimum (whatever the budget, it keeps one decoded block of each section)
+// may exceed a nonzero cache budget only up to this: 64 MiB, the default budget. Beyond, open
+// fails and names the budget the file needs (a budget of 0 asks for the minimum, whatever it is).
+inline constexpr size_t kMaxOverBudgetBlockBytes = size_t{64} << 20;
+// Voxels of a whole-space decode (decode_space: 5 bytes per voxel in memory): 2^32.
+inline constexpr int64_t kMaxWholeDecodeVoxels = int64_t{1} << 32;
 
 }  // namespace cspz

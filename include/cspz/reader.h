@@ -56,6 +56,9 @@ struct ReaderOptions {
   // a decoded field block exceeds a nonzero budget and its codec has a sparse form, the field
   // gets half the budget (at least 64 KiB) and keeps its blocks in sparse form only (a query on
   // a block whose sparse form exceeds that fails, naming the block and the sizes).
+  // A nonzero budget smaller than that one-block minimum is refused at open (kInvalidArgument,
+  // naming the budget the file needs) when the minimum exceeds kMaxOverBudgetBlockBytes
+  // (cspz/limits.h, 64 MiB); 0 asks for the minimum, whatever it is (up to the format's limits).
   size_t cache_bytes = size_t{64} << 20;
   // Angles outside an axis's range are an error, or, when clamp is set, moved to its nearer end.
   bool clamp = false;

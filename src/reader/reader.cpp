@@ -186,7 +186,7 @@ Status Reader::value(std::span<const double> deg, Interpolation interpolation, f
 
 namespace {
 
-Status check_box(const Grid& grid, const IndexBox& box, size_t field_size, size_t forbidden_size) {
+Status check_box_in_grid(const Grid& grid, const IndexBox& box) {
   for (int a = 0; a < grid.rank(); ++a) {
     if (box.lo[a] < 0 || box.hi[a] > grid.shape()[a] || box.lo[a] >= box.hi[a]) {
       return Status::invalid_argument("box axis " + std::to_string(a + 1) + " [" + std::to_string(box.lo[a]) + ", " +
@@ -194,6 +194,11 @@ Status check_box(const Grid& grid, const IndexBox& box, size_t field_size, size_
                                       std::to_string(grid.shape()[a]) + ")");
     }
   }
+  return Status::ok();
+}
+
+Status check_box(const Grid& grid, const IndexBox& box, size_t field_size, size_t forbidden_size) {
+  CSPZ_RETURN_IF_ERROR(check_box_in_grid(grid, box));
   const auto n = static_cast<size_t>(box.voxels(grid.rank()));
   if (field_size != n || forbidden_size != n) {
     return Status::invalid_argument("box of " + std::to_string(n) + " voxels needs arrays of that size");
@@ -240,6 +245,8 @@ Status Reader::read_box(const IndexBox& box, std::span<float> field, std::span<u
 }
 
 Status Reader::region(const IndexBox& box, Region* out) const {
+  // Before the arrays are sized from the box.
+  CSPZ_RETURN_IF_ERROR(check_box_in_grid(grid(), box));
   const int rank = grid().rank();
   out->box = box;
   out->shape.fill(1);

@@ -4,6 +4,8 @@
 #include <limits>
 #include <vector>
 
+#include "cspz/limits.h"
+
 namespace cspz::detail {
 
 namespace {
@@ -55,6 +57,17 @@ CacheLayout layout_of(const ContainerReader& c, const BlockTiling& mask_units, b
   return l;
 }
 
+// Whatever the budget, the caches keep one slot of each section; a nonzero budget may be exceeded
+// by that minimum only up to kMaxOverBudgetBlockBytes (cspz/limits.h).
+Status check_budget(const CacheLayout& l, size_t budget) {
+  const size_t minimum = l.field_slot_bytes + l.mask_slot_bytes;
+  if (budget == 0 || minimum <= budget || minimum <= kMaxOverBudgetBlockBytes) return Status::ok();
+  return Status::invalid_argument("one field block and one mask block take " + std::to_string(minimum) +
+                                  " bytes decoded, more than ReaderOptions::cache_bytes (" + std::to_string(budget) +
+                                  "); open with a budget of at least " + std::to_string(minimum) +
+                                  ", or 0 for one block of each");
+}
+
 // The per-block classes the caches keep, or the tile directories a tiled codec binds.
 size_t mask_class_bytes(const ContainerReader& c, MaskDecoder& mask) {
   if (MaskTileAccess* tiles = mask.tile_access()) return tiles->bind_bytes();
@@ -70,6 +83,7 @@ size_t SectionCaches::memory_bytes(const ContainerReader& c, size_t budget, bool
   if (!field.is_ok() || !mask.is_ok()) return 0;  // make() fails the same way
   const BlockTiling& units = mask_units(c, **mask);
   const CacheLayout l = layout_of(c, units, sparse && (*field)->sparse_form() != nullptr, budget);
+  if (!check_budget(l, budget).is_ok()) return 0;
   return BlockCache::memory_bytes(c.tiling(Section::kField).block_count(), l.field_slot_bytes, l.field_slots) +
          BlockCache::memory_bytes(units.block_count(), l.mask_slot_bytes, l.mask_slots) + mask_class_bytes(c, **mask) +
          DecodeScratchPool::memory_bytes(DecodeScratchPool::count_for(scratches), **field, **mask,
@@ -103,6 +117,9 @@ Result<std::unique_ptr<SectionCaches>> SectionCaches::make(const ContainerReader
                                                            std::pmr::memory_resource* memory) {
   CSPZ_ASSIGN_OR_RETURN(auto field, make_field_decoder(container));
   CSPZ_ASSIGN_OR_RETURN(auto mask, make_mask_decoder(container));
+  const CacheLayout l =
+      layout_of(container, mask_units(container, *mask), sparse && field->sparse_form() != nullptr, budget_bytes);
+  CSPZ_RETURN_IF_ERROR(check_budget(l, budget_bytes).with_context(container.file().name()));
   if (MaskTileAccess* tiles = mask->tile_access()) {
     // Every block is read (and its checksum checked) once, here; tiles are then read in place.
     const int64_t n = container.tiling(Section::kMask).block_count();

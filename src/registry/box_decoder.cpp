@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstring>
 
+#include "cspz/limits.h"
+
 namespace cspz {
 
 namespace {
@@ -99,6 +101,11 @@ Status BoxDecoder::decode_box(const IndexBox& box, std::span<float> field, std::
 
 Result<SampledSpace> decode_space(const ContainerReader& reader) {
   const ContainerMetadata& m = reader.metadata();
+  if (m.grid.size() > kMaxWholeDecodeVoxels) {
+    return Status::unsupported(reader.file().name() + ": the whole space of " + std::to_string(m.grid.size()) +
+                               " voxels is more than the " + std::to_string(kMaxWholeDecodeVoxels) +
+                               " a whole decode holds in memory; read it by region (cspz::Reader)");
+  }
   SampledSpace space;
   space.grid = m.grid;
   space.info = m.info;

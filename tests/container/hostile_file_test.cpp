@@ -1,7 +1,8 @@
 // Hostile files: sound files whose metadata, index or blocks were rewritten and every checksum
 // recomputed (container_patch.h), as a user who means harm would. Each class is refused with its
 // own message, before the reader sizes anything from the rewritten metadata (doc/format.md,
-// "Limits"), by the library and the command line (an error and exit 1 or 2, never a crash).
+// "Limits"), by the library, the C API and the command line (an error and exit 1 or 2, never a
+// crash).
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -11,6 +12,7 @@
 #include "../reader/dct_test_file.h"
 #include "../reader/test_space.h"
 #include "container_patch.h"
+#include "cspz/cspz.h"
 #include "cspz/reader.h"
 #include "cspz/robot.h"
 #include "temp_dir.h"
@@ -77,8 +79,8 @@ Status open_status(const std::vector<uint8_t>& bytes) {
   return ContainerReader::open(MemoryFile::borrowing(bytes, "hostile.cspz")).status();
 }
 
-Status reader_status(const std::vector<uint8_t>& bytes) {
-  return Reader::open_memory(bytes, {}, "hostile.cspz").status();
+Status reader_status(const std::vector<uint8_t>& bytes, const ReaderOptions& options = {}) {
+  return Reader::open_memory(bytes, options, "hostile.cspz").status();
 }
 
 void expect_status(const Status& st, StatusCode code, const std::string& words) {
@@ -257,6 +259,63 @@ TEST_F(HostileFile, ARobotOfTheWrongShapeIsRefused) {
                 "robot JSON needs a \"model\" string");
   expect_tool(with_robot({{"model", "inchworm"}, {"links", 4}}), "query", {"--at", "0,0,0"}, 2,
               "the robot has 4 joints but the grid 3 axes");
+}
+
+// 10^8 voxels in one DCT field block (its 0-byte payload decodes) and one analytic mask block
+// of 100 MB decoded: within the format's limits, but not within a cache budget of 1 MiB.
+std::vector<uint8_t> one_huge_block() {
+  return rewritten(dct_file(), [](ContainerParts& p, json& m) {
+    make_analytic(p, m, {{"model", "inchworm"}, {"links", 8}});
+    m["grid"]["axes"] = axes(8, 10);
+    m["sections"]["field"]["block_edge"] = std::vector<int64_t>(8, 10);
+    m["sections"]["mask"]["block_edge"] = std::vector<int64_t>(8, 10);
+    p.blocks[kField] = {{}};
+  });
+}
+
+TEST_F(HostileFile, ABlockBeyondTheCacheBudgetIsRefusedBeforeAllocating) {
+  const auto file = one_huge_block();
+  ASSERT_TRUE(open_status(file).is_ok());
+  const std::string words = "more than ReaderOptions::cache_bytes (1048576); open with a budget of at least";
+  expect_status(reader_status(file, {.cache_bytes = size_t{1} << 20}), StatusCode::kInvalidArgument, words);
+  // The C API: the work size asks nothing for a file it cannot open, and open says why.
+  size_t need = 0;
+  cspz_error error;
+  ASSERT_EQ(cspz_work_size(file.data(), file.size(), size_t{1} << 20, &need, &error), CSPZ_OK) << error.message;
+  alignas(64) static uint8_t work[1 << 16];
+  ASSERT_LE(need, sizeof work);
+  cspz_reader* reader = nullptr;
+  EXPECT_EQ(cspz_open(file.data(), file.size(), size_t{1} << 20, work, need, &reader, &error), CSPZ_INVALID_ARGUMENT);
+  EXPECT_EQ(reader, nullptr);
+  EXPECT_NE(std::string(error.message).find("open with a budget of at least"), std::string::npos) << error.message;
+  expect_tool(file, "query", {"--at", "0,0,0,0,0,0,0,0", "--cache-bytes", "1048576"}, 2,
+              "more than --cache-bytes (1048576)");
+}
+
+TEST_F(HostileFile, AWholeDecodeBeyondItsLimitIsRefused) {
+  // 17^8 = 7.0e9 voxels, in 256 blocks a section: a reader reads it by region, a whole decode
+  // would need 35 GB.
+  const auto file = rewritten(dct_file(), [](ContainerParts& p, json& m) {
+    make_analytic(p, m, {{"model", "inchworm"}, {"links", 8}});
+    m["grid"]["axes"] = axes(8, 17);
+    m["sections"]["field"]["block_edge"] = std::vector<int64_t>(8, 9);
+    m["sections"]["mask"]["block_edge"] = std::vector<int64_t>(8, 9);
+    p.blocks[kField].assign(256, {});
+  });
+  auto container = ContainerReader::open(MemoryFile::borrowing(file, "hostile.cspz")).value();
+  expect_status(decode_space(*container).status(), StatusCode::kUnsupported,
+                "the whole space of 6975757441 voxels is more than the 4294967296 a whole decode holds");
+  expect_tool(file, "decompress", {"-o", out("back.npy")}, 2, "a whole decode holds in memory; read it by region");
+}
+
+TEST_F(HostileFile, ARegionOutsideTheGridIsRefusedBeforeItsArraysAreSized) {
+  auto r = Reader::open_memory(raw_file()).value();
+  IndexBox box;
+  for (int a = 0; a < 3; ++a) box.hi[a] = int64_t{1} << 40;  // 2^120 voxels: no array holds them
+  Region region;
+  expect_status(r->region(box, &region), StatusCode::kInvalidArgument, "box axis 1 [0, 1099511627776) is empty or");
+  EXPECT_TRUE(region.field.empty());
+  EXPECT_TRUE(region.forbidden.empty());
 }
 
 }  // namespace

@@ -22,6 +22,7 @@ constexpr std::pair<const char*, const char*> kOptionFlags[] = {
     {"MaskOptions::budget_bytes", "--mask-budget"},
     {"MaskOptions::tile_edge", "--mask-tile"},
     {"MaskOptions::max_free_loss", "--mask-tolerance"},
+    {"ReaderOptions::cache_bytes", "--cache-bytes"},
 };
 
 }  // namespace
