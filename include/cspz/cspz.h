@@ -44,7 +44,7 @@ typedef enum cspz_status {
   CSPZ_CORRUPTION = 3,  /* the file's bytes disagree with the format or a checksum */
   CSPZ_UNSUPPORTED = 4, /* a newer format or a codec this build does not know */
   CSPZ_IO_ERROR = 5,
-  CSPZ_INTERNAL = 6,
+  CSPZ_INTERNAL = 6,      /* a bug in cspz, or the heap ran out: what no other status says; never an abort */
   CSPZ_WORK_TOO_SMALL = 7 /* the work memory is smaller than cspz_work_size reports */
 } cspz_status;
 
@@ -73,7 +73,7 @@ cspz_status cspz_open(const void* file, size_t file_size, size_t cache_bytes, vo
 /* Releases the reader; NULL is allowed. */
 void cspz_close(cspz_reader* reader);
 
-/* The number of joints (angles per query). */
+/* The number of joints (angles per query); 0 for NULL. */
 int cspz_rank(const cspz_reader* reader);
 
 /* The field at `angles_deg` (angle_count degrees, one per joint). */

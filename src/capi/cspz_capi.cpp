@@ -58,6 +58,23 @@ cspz_status report(const cspz::Status& st, cspz_error* error) {
   return fail(error, status_of(st.code()), st.to_string().c_str());
 }
 
+// Runs fn, turning an exception that escapes it into CSPZ_INTERNAL with its message: no function
+// of the C API throws (cspz.h).
+template <typename Fn>
+cspz_status guarded(cspz_error* error, Fn&& fn) noexcept {
+  try {
+    return fn();
+  } catch (const std::bad_alloc&) {
+    return fail(error, CSPZ_INTERNAL, "internal error: out of memory");
+  } catch (const std::exception& e) {
+    char m[CSPZ_ERROR_CAPACITY];
+    std::snprintf(m, sizeof m, "internal error: %s", e.what());
+    return fail(error, CSPZ_INTERNAL, m);
+  } catch (...) {
+    return fail(error, CSPZ_INTERNAL, "internal error: an unknown exception");
+  }
+}
+
 std::span<const uint8_t> bytes_of(const void* file, size_t size) { return {static_cast<const uint8_t*>(file), size}; }
 
 }  // namespace
@@ -68,14 +85,12 @@ cspz_status cspz_work_size(const void* file, size_t file_size, size_t cache_byte
                            cspz_error* error) {
   if (file == nullptr || work_size == nullptr)
     return fail(error, CSPZ_INVALID_ARGUMENT, "file and work_size must not be NULL");
-  try {
+  return guarded(error, [&] {
     auto container = cspz::ContainerReader::open(cspz::MemoryFile::borrowing(bytes_of(file, file_size)));
     if (!container.is_ok()) return report(container.status(), error);
     *work_size = kHeadBytes + cspz::Reader::cache_memory_bytes(**container, options_for(cache_bytes));
     return report(cspz::Status::ok(), error);
-  } catch (const std::exception& e) {
-    return fail(error, CSPZ_INTERNAL, e.what());
-  }
+  });
 }
 
 cspz_status cspz_open(const void* file, size_t file_size, size_t cache_bytes, void* work, size_t work_size,
@@ -96,30 +111,30 @@ cspz_status cspz_open(const void* file, size_t file_size, size_t cache_bytes, vo
     return fail(error, CSPZ_WORK_TOO_SMALL, m);
   }
   auto* r = new (work) cspz_reader(static_cast<uint8_t*>(work) + kHeadBytes, work_size - kHeadBytes);
-  try {
-    auto opened = cspz::Reader::open(cspz::MemoryFile::borrowing(bytes_of(file, file_size)), options_for(cache_bytes),
+  const cspz_status opened = guarded(error, [&] {
+    try {
+      auto made = cspz::Reader::open(cspz::MemoryFile::borrowing(bytes_of(file, file_size)), options_for(cache_bytes),
                                      &r->memory);
-    if (!opened.is_ok()) {
-      r->~cspz_reader();
-      return report(opened.status(), error);
+      if (!made.is_ok()) return report(made.status(), error);
+      r->reader = std::move(made).value();
+      return report(cspz::Status::ok(), error);
+    } catch (const std::bad_alloc&) {
+      return fail(error, CSPZ_WORK_TOO_SMALL, "work memory ran out while opening");
     }
-    r->reader = std::move(opened).value();
-  } catch (const std::bad_alloc&) {
+  });
+  if (opened != CSPZ_OK) {
     r->~cspz_reader();
-    return fail(error, CSPZ_WORK_TOO_SMALL, "work memory ran out while opening");
-  } catch (const std::exception& e) {
-    r->~cspz_reader();
-    return fail(error, CSPZ_INTERNAL, e.what());
+    return opened;
   }
   *reader = r;
-  return report(cspz::Status::ok(), error);
+  return CSPZ_OK;
 }
 
 void cspz_close(cspz_reader* reader) {
   if (reader != nullptr) reader->~cspz_reader();
 }
 
-int cspz_rank(const cspz_reader* reader) { return reader->reader->grid().rank(); }
+int cspz_rank(const cspz_reader* reader) { return reader == nullptr ? 0 : reader->reader->grid().rank(); }
 
 cspz_status cspz_value(const cspz_reader* reader, const double* angles_deg, size_t angle_count,
                        cspz_interpolation interpolation, float* value, cspz_error* error) {
@@ -130,7 +145,7 @@ cspz_status cspz_value(const cspz_reader* reader, const double* angles_deg, size
     return fail(error, CSPZ_INVALID_ARGUMENT, "interpolation must be CSPZ_NEAREST or CSPZ_LINEAR");
   }
   const auto interp = interpolation == CSPZ_LINEAR ? cspz::Interpolation::kLinear : cspz::Interpolation::kNearest;
-  return report(reader->reader->value({angles_deg, angle_count}, interp, value), error);
+  return guarded(error, [&] { return report(reader->reader->value({angles_deg, angle_count}, interp, value), error); });
 }
 
 cspz_status cspz_is_free(const cspz_reader* reader, const double* angles_deg, size_t angle_count, int* is_free,
@@ -138,10 +153,12 @@ cspz_status cspz_is_free(const cspz_reader* reader, const double* angles_deg, si
   if (reader == nullptr || angles_deg == nullptr || is_free == nullptr) {
     return fail(error, CSPZ_INVALID_ARGUMENT, "reader, angles and is_free must not be NULL");
   }
-  bool free = false;
-  const cspz::Status st = reader->reader->is_free({angles_deg, angle_count}, &free);
-  if (st.is_ok()) *is_free = free ? 1 : 0;
-  return report(st, error);
+  return guarded(error, [&] {
+    bool free = false;
+    const cspz::Status st = reader->reader->is_free({angles_deg, angle_count}, &free);
+    if (st.is_ok()) *is_free = free ? 1 : 0;
+    return report(st, error);
+  });
 }
 
 const char* cspz_status_name(cspz_status status) {

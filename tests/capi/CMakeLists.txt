@@ -20,3 +20,8 @@ set_tests_properties(capi_test PROPERTIES FIXTURES_REQUIRED capi_file)
 # The C API allocates nothing after cspz_open (its own executable: it replaces operator new).
 cspz_add_test(capi_no_alloc_test SOURCES capi_no_alloc_test.cpp)
 target_include_directories(capi_no_alloc_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/reader)
+
+# No function of the C API throws, even when the heap runs out (its own executable: it replaces
+# operator new).
+cspz_add_test(capi_no_throw_test SOURCES capi_no_throw_test.cpp)
+target_include_directories(capi_no_throw_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/reader)

@@ -49,6 +49,12 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
+  } catch (const std::exception& e) {
+    // A bug (the library returns a Status, it does not throw) or memory running out: an error
+    // with a message and exit 1, never an abort.
+    const auto& run = app.get_subcommands();
+    cspz::tool::print_error(run.empty() ? "" : run.front()->get_name(), std::string("internal error: ") + e.what());
+    return 1;
   }
   return exit_code;
 }
