@@ -56,6 +56,9 @@ struct ReaderOptions {
   // a decoded field block exceeds a nonzero budget and its codec has a sparse form, the field
   // gets half the budget (at least 64 KiB) and keeps its blocks in sparse form only (a query on
   // a block whose sparse form exceeds that fails, naming the block and the sizes).
+  // A nonzero budget smaller than that one-block minimum is refused at open (kInvalidArgument,
+  // naming the budget the file needs) when the minimum exceeds kMaxOverBudgetBlockBytes
+  // (cspz/limits.h, 64 MiB); 0 asks for the minimum, whatever it is (up to the format's limits).
   size_t cache_bytes = size_t{64} << 20;
   // Angles outside an axis's range are an error, or, when clamp is set, moved to its nearer end.
   bool clamp = false;
@@ -89,7 +92,8 @@ struct Region {
 class Reader final : public SpaceView {
  public:
   // Maps a file (kNotFound, kInvalidArgument for a directory, kCorruption for a damaged or
-  // truncated file, kUnsupported for a newer format or an unknown codec).
+  // truncated file, kUnsupported for a newer format, an unknown codec or a file beyond the
+  // limits of cspz/limits.h).
   static Result<std::unique_ptr<Reader>> open(const std::string& path, const ReaderOptions& options = {});
   // A file in memory. REQUIRES: bytes outlive the reader.
   static Result<std::unique_ptr<Reader>> open_memory(std::span<const uint8_t> bytes, const ReaderOptions& options = {},
