@@ -32,8 +32,11 @@ cmake --install "$build" --prefix "$work/full" >"$work/install-full.log"
 consume "$work/full" ON full
 
 log "core alone: configure and build without the robotics packages"
+# Built unoptimised: this step shows that the core builds and installs without those packages,
+# and an optimised build of it costs CI minutes for nothing (the consumer's run is tiny).
 PKG_CONFIG_LIBDIR=$work/empty-pkgconfig PKG_CONFIG_PATH= \
-  cmake -S "$src" -B "$work/core-build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCSPZ_BUILD_ROBOTICS=OFF \
+  cmake -S "$src" -B "$work/core-build" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-O0 \
+  -DCMAKE_C_FLAGS_DEBUG=-O0 -DCSPZ_BUILD_ROBOTICS=OFF \
   -DCMAKE_DISABLE_FIND_PACKAGE_ompl=ON \
   >"$work/core-configure.log" 2>&1 || { cat "$work/core-configure.log"; exit 1; }
 cmake --build "$work/core-build" -j "$(nproc)" >"$work/core-build.log" 2>&1 || { tail -50 "$work/core-build.log"; exit 1; }
