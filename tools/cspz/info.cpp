@@ -3,56 +3,14 @@
 #include <fmt/ranges.h>
 
 #include <iostream>
-#include <nlohmann/json.hpp>
 
 #include "command.h"
 #include "container_input.h"
 #include "cspz/container.h"
+#include "cspz/describe.h"
 
 namespace cspz::tool {
 namespace {
-
-// The tt field's bond ranks (the section's parameters, checked against the payload when it is
-// decoded); empty for other codecs.
-std::vector<int> field_ranks(const ContainerMetadata& m) {
-  const SectionLayout& f = m.section(Section::kField);
-  if (f.codec != "tt") return {};
-  const auto params = nlohmann::json::parse(f.params, nullptr, /*allow_exceptions=*/false);
-  std::vector<int> ranks;
-  if (params.is_object() && params.contains("ranks") && params["ranks"].is_array()) {
-    for (const auto& r : params["ranks"]) {
-      if (r.is_number_integer()) ranks.push_back(r.get<int>());
-    }
-  }
-  return ranks;
-}
-
-// ratio_f32 compares the file with the field alone as float32 (4 bytes a voxel), the baseline
-// the paper's ratios use.
-nlohmann::json describe(const ContainerReader& r) {
-  const ContainerMetadata& m = r.metadata();
-  const uint64_t total = r.file().size();
-  nlohmann::json j = {{"format_version", kFormatVersion},
-                      {"tool_version", m.tool_version},
-                      {"rank", m.grid.rank()},
-                      {"axes", nlohmann::json::parse(axes_json(m.grid))},
-                      {"voxels", m.grid.size()},
-                      {"field_name", m.info.name},
-                      {"field_unit", m.info.unit},
-                      {"total_bytes", total},
-                      {"ratio_f32", 4.0 * static_cast<double>(m.grid.size()) / static_cast<double>(total)},
-                      {"forbidden_fraction", m.forbidden_fraction}};
-  for (Section s : kSections) {
-    const std::string p = section_name(s);
-    j[p + "_codec"] = m.section(s).codec;
-    j[p + "_codec_id"] = m.section(s).codec_id;
-    j[p + "_block_edge"] = m.section(s).block_edge;
-    j[p + "_blocks"] = r.stores_blocks(s) ? r.tiling(s).block_count() : 0;
-    j[p + "_bytes"] = r.section_bytes(s);
-  }
-  if (const std::vector<int> ranks = field_ranks(m); !ranks.empty()) j["field_ranks"] = ranks;
-  return j;
-}
 
 std::string edge_text(const std::vector<int64_t>& edge) {
   std::string s;
@@ -75,7 +33,7 @@ void print_text(const std::string& path, const ContainerReader& r) {
                              std::string(section_name(s)) + " data", l.codec, l.codec_id, edge_text(l.block_edge),
                              r.stores_blocks(s) ? r.tiling(s).block_count() : 0, r.section_bytes(s));
   }
-  if (const std::vector<int> ranks = field_ranks(m); !ranks.empty()) {
+  if (const std::vector<int> ranks = field_tt_ranks(m); !ranks.empty()) {
     std::cout << fmt::format("field tt   bond ranks {}\n", fmt::join(ranks, ","));
   }
   std::cout << fmt::format("forbidden  {:.4f} of the voxels\n", m.forbidden_fraction);
@@ -96,7 +54,7 @@ int run_info(const InfoOptions& o) {
     return exit_code_for(st);
   }
   if (o.json) {
-    std::cout << describe(*r.value()).dump(1) << "\n";
+    std::cout << describe_json(*r.value()) << "\n";
   } else {
     print_text(o.path, *r.value());
   }

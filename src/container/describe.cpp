@@ -1,0 +1,45 @@
+#include "cspz/describe.h"
+
+#include <nlohmann/json.hpp>
+
+namespace cspz {
+
+std::vector<int> field_tt_ranks(const ContainerMetadata& m) {
+  const SectionLayout& f = m.section(Section::kField);
+  if (f.codec != "tt") return {};
+  const auto params = nlohmann::json::parse(f.params, nullptr, /*allow_exceptions=*/false);
+  std::vector<int> ranks;
+  if (params.is_object() && params.contains("ranks") && params["ranks"].is_array()) {
+    for (const auto& r : params["ranks"]) {
+      if (r.is_number_integer()) ranks.push_back(r.get<int>());
+    }
+  }
+  return ranks;
+}
+
+std::string describe_json(const ContainerReader& r) {
+  const ContainerMetadata& m = r.metadata();
+  const uint64_t total = r.file().size();
+  nlohmann::json j = {{"format_version", kFormatVersion},
+                      {"tool_version", m.tool_version},
+                      {"rank", m.grid.rank()},
+                      {"axes", nlohmann::json::parse(axes_json(m.grid))},
+                      {"voxels", m.grid.size()},
+                      {"field_name", m.info.name},
+                      {"field_unit", m.info.unit},
+                      {"total_bytes", total},
+                      {"ratio_f32", 4.0 * static_cast<double>(m.grid.size()) / static_cast<double>(total)},
+                      {"forbidden_fraction", m.forbidden_fraction}};
+  for (Section s : kSections) {
+    const std::string p = section_name(s);
+    j[p + "_codec"] = m.section(s).codec;
+    j[p + "_codec_id"] = m.section(s).codec_id;
+    j[p + "_block_edge"] = m.section(s).block_edge;
+    j[p + "_blocks"] = r.stores_blocks(s) ? r.tiling(s).block_count() : 0;
+    j[p + "_bytes"] = r.section_bytes(s);
+  }
+  if (const std::vector<int> ranks = field_tt_ranks(m); !ranks.empty()) j["field_ranks"] = ranks;
+  return j.dump(1);
+}
+
+}  // namespace cspz
