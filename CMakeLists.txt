@@ -20,12 +20,27 @@ cmake_dependent_option(CSPZ_BUILD_TESTS "Build the tests (they run the command-l
 cmake_dependent_option(CSPZ_BUILD_BENCH "Build the benchmarks and their peer compressors" ${PROJECT_IS_TOP_LEVEL}
                        "CSPZ_BUILD_TOOLS" OFF)
 option(CSPZ_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# The Python module (python/): built by default when pybind11 and the Python it is built for are
+# found (scripts/install-deps.sh installs them), never by default under the sanitizers (an
+# instrumented module needs their runtime preloaded into python3).
+set(cspz_python_default OFF)
+if(PROJECT_IS_TOP_LEVEL AND CSPZ_BUILD_ROBOTICS AND NOT CSPZ_SANITIZE)
+  include(cmake/python.cmake)
+  set(cspz_python_default ${pybind11_FOUND})
+endif()
+cmake_dependent_option(CSPZ_BUILD_PYTHON "Build the Python module cspz (pybind11, numpy)" ${cspz_python_default}
+                       "CSPZ_BUILD_ROBOTICS" OFF)
 
 if(CSPZ_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+if(CSPZ_BUILD_PYTHON)
+  # The module is a shared object that links the static libraries.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 
 set(CSPZ_VERSION "${PROJECT_VERSION}")
 find_package(Threads REQUIRED)
@@ -46,6 +61,15 @@ if(CSPZ_BUILD_TOOLS OR CSPZ_BUILD_BENCH)
   # Everything in-tree at once, for the tests and the benchmarks.
   add_library(cspz_all INTERFACE)
   target_link_libraries(cspz_all INTERFACE cspz cspz_c cspz_robotics cspz_experiments cspz_peers)
+endif()
+
+if(CSPZ_BUILD_PYTHON)
+  include(cmake/python.cmake)
+  if(NOT pybind11_FOUND)
+    message(FATAL_ERROR "CSPZ_BUILD_PYTHON needs pybind11 (pybind11-dev, python3-pybind11) and ${Python_EXECUTABLE} "
+                        "with its headers (python3-dev); scripts/install-deps.sh installs them")
+  endif()
+  add_subdirectory(python)
 endif()
 
 if(CSPZ_BUILD_TESTS)
