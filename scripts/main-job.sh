@@ -1,12 +1,18 @@
 #!/usr/bin/env bash
-# The main job: builds cspz (installing missing Debian packages) and runs it end to end on the
-# default 6-joint inchworm: sample, compress, info, plan the default climbing step on the
-# compressed map and on the raw data, and write out/main/report.md with a picture of the motion.
+# The main job: builds cspz (installing missing Debian packages), installs its Python module, and
+# runs it end to end on the default 6-joint inchworm: sample, compress, info, plan the default
+# climbing step on the compressed map and on the raw data, and write out/main/report.md with a
+# picture of the motion.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/install-deps.sh
-cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
-cmake --build build/release -j "$(nproc)" --target cspz
+cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCSPZ_BUILD_PYTHON=ON >/dev/null
+cmake --build build/release -j "$(nproc)" --target cspz cspz_python
+# The Python module into the system Python's site directory (doc/python.md), so that
+# `python3 -c "import cspz"` works from any directory.
+sudo_cmd=()
+[ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
+"${sudo_cmd[@]}" cmake --install build/release --component python >/dev/null
 tool=build/release/tools/cspz/cspz
 "$tool" --version
 
