@@ -9,13 +9,15 @@ cd "$(dirname "$0")/.."
 "$(pwd)/scripts/install-deps.sh"
 
 build=build/release
-flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo)
+# The release build holds the Python module and its tests (tests/python); the sanitizer builds
+# leave it out (python3 would need their runtimes preloaded).
+flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCSPZ_BUILD_PYTHON=ON)
 targets=()
 tests=()
 case "${1:-}" in
   --sanitize)
     build=build/asan
-    flags=(-DCMAKE_BUILD_TYPE=Debug -DCSPZ_SANITIZE=ON)
+    flags=(-DCMAKE_BUILD_TYPE=Debug -DCSPZ_SANITIZE=ON -DCSPZ_BUILD_PYTHON=OFF)
     export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
     export CSPZ_TEST_SCALE=small
     ;;
@@ -26,7 +28,7 @@ case "${1:-}" in
     # still caught; their reports show the racing accesses' frames only.
     tsan="-fsanitize=thread --param=tsan-instrument-func-entry-exit=0"
     flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS=$tsan" "-DCMAKE_C_FLAGS=$tsan"
-           -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread)
+           -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread -DCSPZ_BUILD_PYTHON=OFF)
     export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
     export CSPZ_TEST_SCALE=small
     targets=(--target reader_block_cache_test reader_test reader_dct_test)

@@ -1,0 +1,59 @@
+"""cspz.sample against the inchworm of doc/design.md computed in numpy."""
+import numpy as np
+
+import cspz
+from conftest import voxel_angles
+
+LINK, JOINT1_X, RADIUS, G = 0.10, 0.10, 0.015, 9.81
+LINK_MASS, SERVO_MASS, FOOT_MASS = 0.05, 0.066, 0.04
+
+
+def joint_positions(q_deg):
+    """P_0 (joint 1) .. P_n (the free foot) of configurations q_deg (N, n): x and y, (N, n + 1)."""
+    theta = np.cumsum(np.radians(q_deg), axis=1)
+    zeros = np.zeros((len(q_deg), 1))
+    x = JOINT1_X + np.hstack([zeros, np.cumsum(LINK * np.cos(theta), axis=1)])
+    y = np.hstack([zeros, np.cumsum(LINK * np.sin(theta), axis=1)])
+    return x, y
+
+
+def tau1(q_deg):
+    """g * sum m_j (x_j - x_joint1): link midpoints, servos at joints 2..n, the foot at the tip."""
+    x, _ = joint_positions(q_deg)
+    moment = LINK_MASS * ((x[:, :-1] + x[:, 1:]) / 2 - JOINT1_X).sum(axis=1)
+    moment += SERVO_MASS * (x[:, 1:-1] - JOINT1_X).sum(axis=1)
+    moment += FOOT_MASS * (x[:, -1] - JOINT1_X)
+    return G * moment
+
+
+def test_shapes_axes_and_dtypes(space):
+    field, forbidden, axes = space
+    assert field.shape == forbidden.shape == (13, 13, 13)
+    assert field.dtype == np.float32 and forbidden.dtype == np.bool_
+    assert axes == [(-90.0, 90.0, 13)] * 3
+
+
+def test_field_is_the_static_torque_at_joint_1(space):
+    field, _, axes = space
+    index = np.argwhere(np.ones(field.shape, dtype=bool))
+    expected = tau1(voxel_angles(axes, index))
+    np.testing.assert_allclose(field.reshape(-1), expected, rtol=1e-5, atol=1e-6)
+
+
+def test_links_reaching_into_the_truss_are_forbidden(space):
+    _, forbidden, axes = space
+    index = np.argwhere(np.ones(forbidden.shape, dtype=bool))
+    x, _ = joint_positions(voxel_angles(axes, index))
+    # A joint or the tip closer to x = 0 than the capsule radius puts a capsule into the truss.
+    into_truss = x.min(axis=1) < RADIUS
+    assert into_truss.any()
+    assert forbidden.reshape(-1)[into_truss].all()
+    # Stretched straight out along +x, clear of the truss and the obstacle box.
+    assert not forbidden[6, 6, 6]
+    assert 0.0 < forbidden.mean() < 1.0
+
+
+def test_other_fields_and_joint_counts():
+    field, forbidden, axes = cspz.sample(dof=4, samples=5, field="effort")
+    assert field.shape == (5, 5, 5, 5) and len(axes) == 4
+    assert (field >= 0).all()
