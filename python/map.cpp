@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstring>
 #include <span>
 #include <string>
 #include <vector>
@@ -55,7 +56,7 @@ void for_each_row(const Reader& reader, const py::array& angles, Answer&& answer
     py::gil_scoped_release release;
     std::array<double, kMaxRank> row{};
     for (py::ssize_t i = 0; i < rows; ++i) {
-      for (int a = 0; a < rank; ++a) row[a] = *reinterpret_cast<const double*>(data + i * s0 + a * s1);
+      for (int a = 0; a < rank; ++a) std::memcpy(&row[a], data + i * s0 + a * s1, sizeof(double));  // any alignment
       status = answer(std::span<const double>(row.data(), rank), first + i);
       if (!status.is_ok()) {
         failed = first + i;

@@ -8,7 +8,7 @@ if(CSPZ_BUILD_PYTHON)
     set_tests_properties(
       python_${name}
       PROPERTIES ENVIRONMENT
-                 "PYTHONPATH=$<TARGET_FILE_DIR:cspz_python>;CSPZ_TOOL=$<TARGET_FILE:cspz_tool>;CSPZ_SOURCE_DIR=${PROJECT_SOURCE_DIR};MPLBACKEND=Agg"
+                 "PYTHONPATH=$<TARGET_FILE_DIR:cspz_python>;CSPZ_TOOL=$<TARGET_FILE:cspz_tool>;CSPZ_SOURCE_DIR=${PROJECT_SOURCE_DIR};CSPZ_BUILD_DIR=${PROJECT_BINARY_DIR};MPLBACKEND=Agg"
                  TIMEOUT 300)
   endforeach()
 endif()
