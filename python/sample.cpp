@@ -54,7 +54,11 @@ py::tuple sample_urdf(const std::string& path, const std::string& base, const st
   spec.torque_joint = torque_joint;
   spec.allowed_pairs = allowed_pairs;
   Result<std::unique_ptr<RobotModel>> model = make_urdf_robot(spec);
-  if (!model.is_ok()) raise(model.status().with_context(path));
+  if (!model.is_ok()) {
+    // The file was read: what is not found is a link or joint the caller named, a bad argument.
+    const Status st = model.status().with_context(path);
+    raise(st.code() == StatusCode::kNotFound ? Status::invalid_argument(st.message()) : st);
+  }
   return sample_model(**model, samples, field, threads);
 }
 

@@ -1,8 +1,11 @@
 """cspz.sample against the inchworm of doc/design.md computed in numpy."""
+import subprocess
+
 import numpy as np
+import pytest
 
 import cspz
-from conftest import voxel_angles
+from conftest import TOOL, voxel_angles
 
 LINK, JOINT1_X, RADIUS, G = 0.10, 0.10, 0.015, 9.81
 LINK_MASS, SERVO_MASS, FOOT_MASS = 0.05, 0.066, 0.04
@@ -57,3 +60,15 @@ def test_other_fields_and_joint_counts():
     field, forbidden, axes = cspz.sample(dof=4, samples=5, field="effort")
     assert field.shape == (5, 5, 5, 5) and len(axes) == 4
     assert (field >= 0).all()
+
+
+def test_the_inchworm_as_urdf_samples_as_the_built_in_model(space, tmp_path):
+    urdf = tmp_path / "inchworm3.urdf"
+    subprocess.run([TOOL, "robot", "inchworm", "--dof", "3", "--urdf", str(urdf)], check=True)
+    field, forbidden, axes = cspz.sample_urdf(str(urdf), "foot", "free_foot", samples=13)
+    assert axes == space[2]
+    index = np.argwhere(np.ones(field.shape, dtype=bool))
+    np.testing.assert_allclose(field.reshape(-1), tau1(voxel_angles(axes, index)), rtol=1e-5, atol=1e-6)
+    np.testing.assert_array_equal(forbidden, space[1])
+    with pytest.raises(ValueError, match="no link named 'hand'"):
+        cspz.sample_urdf(str(urdf), "foot", "hand")
