@@ -9,10 +9,11 @@ cd "$(dirname "$0")/.."
 cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCSPZ_BUILD_PYTHON=ON >/dev/null
 cmake --build build/release -j "$(nproc)" --target cspz cspz_python
 # The Python module into the system Python's site directory (doc/python.md), so that
-# `python3 -c "import cspz"` works from any directory.
+# `python3 -c "import cspz"` works from any directory; stripped (3 MB instead of 108 MB with the
+# debug information of RelWithDebInfo).
 sudo_cmd=()
 [ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
-"${sudo_cmd[@]}" cmake --install build/release --component python >/dev/null
+"${sudo_cmd[@]}" cmake --install build/release --component python --strip >/dev/null
 tool=build/release/tools/cspz/cspz
 "$tool" --version
 
