@@ -1,6 +1,7 @@
-// Editing container bytes for tests that build bad files: little-endian fields, and resealing
-// the header, index and footer checksums (with xxhash directly, not cspz's code) so that a
-// reader gets past them to the check under test.
+// Editing container bytes for tests that build bad files and for the container fuzz target's
+// mutator (tests/fuzz): little-endian fields, and resealing the checksums (with xxhash directly,
+// not cspz's code) so that a reader gets past them to the check under test. Every function but
+// with_entry takes any bytes, however damaged, and reads nothing outside them.
 #pragma once
 
 #include <xxhash.h>
@@ -8,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,14 +28,35 @@ inline void set_le32(std::vector<uint8_t>& b, size_t at, uint32_t v) {
 }
 inline uint64_t xxh(const std::vector<uint8_t>& b, size_t at, size_t n) { return XXH64(b.data() + at, n, 0); }
 
+// Whether [at, at + n) lies in a file of `size` bytes.
+inline bool inside(size_t size, uint64_t at, uint64_t n) { return at <= size && n <= size - at; }
+
 // Recomputes the header checksum, the index checksum (when the footer's index range lies in
-// the file) and the footer checksum.
+// the file) and the footer checksum. Does nothing to a file shorter than header + footer.
 inline void reseal(std::vector<uint8_t>& b) {
+  if (b.size() < 96) return;
   set_le64(b, 24, xxh(b, 0, 24));
   const size_t footer = b.size() - 64;
   const uint64_t index_at = le64(b, footer + 16), index_size = le64(b, footer + 24);
-  if (index_at <= b.size() && index_size <= b.size() - index_at) set_le64(b, footer + 40, xxh(b, index_at, index_size));
+  if (inside(b.size(), index_at, index_size)) set_le64(b, footer + 40, xxh(b, index_at, index_size));
   set_le64(b, footer + 48, xxh(b, footer, 48));
+}
+
+// As reseal, and first every checksum inside: the metadata's and each index entry's whose
+// range lies in the file (the entries of both sections, as many as the index holds).
+inline void reseal_all(std::vector<uint8_t>& b) {
+  if (b.size() < 96) return;
+  const size_t footer = b.size() - 64;
+  const uint64_t meta_at = le64(b, footer), meta_size = le64(b, footer + 8);
+  if (inside(b.size(), meta_at, meta_size)) set_le64(b, footer + 32, xxh(b, meta_at, meta_size));
+  const uint64_t index_at = le64(b, footer + 16), index_size = le64(b, footer + 24);
+  if (inside(b.size(), index_at, index_size) && index_size >= 40) {
+    for (uint64_t e = index_at + 40; e + 24 <= index_at + index_size; e += 24) {
+      const uint64_t at = le64(b, e), size = le64(b, e + 8);
+      if (inside(b.size(), at, size)) set_le64(b, e + 16, xxh(b, at, size));
+    }
+  }
+  reseal(b);
 }
 
 // The index's offset, read from the footer.
@@ -57,19 +80,26 @@ struct ContainerParts {
   std::string metadata;                                     // the JSON text
 };
 
-inline ContainerParts split(const std::vector<uint8_t>& b) {
+// The parts of `b`, or nothing when its footer, index or blocks do not lie in it.
+inline std::optional<ContainerParts> split(const std::vector<uint8_t>& b) {
+  if (b.size() < 96) return std::nullopt;
   ContainerParts p;
   const size_t footer = b.size() - 64;
-  const size_t meta_at = static_cast<size_t>(le64(b, footer)), meta_size = static_cast<size_t>(le64(b, footer + 8));
+  const uint64_t meta_at = le64(b, footer), meta_size = le64(b, footer + 8);
+  const uint64_t i = le64(b, footer + 16), index_size = le64(b, footer + 24);
+  if (!inside(b.size(), meta_at, meta_size) || !inside(b.size(), i, index_size) || index_size < 40) {
+    return std::nullopt;
+  }
   p.metadata.assign(b.begin() + static_cast<long>(meta_at), b.begin() + static_cast<long>(meta_at + meta_size));
-  const size_t i = index_offset(b);
-  size_t entry = i + 40;
+  uint64_t entry = i + 40;
   for (size_t s = 0; s < 2; ++s) {
     p.codec_ids[s] = static_cast<uint32_t>(le64(b, i + 8 + 16 * s));
     const uint64_t n = le64(b, i + 16 + 16 * s);
+    if (n > (i + index_size - entry) / 24) return std::nullopt;
     for (uint64_t k = 0; k < n; ++k, entry += 24) {
-      const auto at = static_cast<long>(le64(b, entry)), size = static_cast<long>(le64(b, entry + 8));
-      p.blocks[s].emplace_back(b.begin() + at, b.begin() + at + size);
+      const uint64_t at = le64(b, entry), size = le64(b, entry + 8);
+      if (!inside(b.size(), at, size)) return std::nullopt;
+      p.blocks[s].emplace_back(b.begin() + static_cast<long>(at), b.begin() + static_cast<long>(at + size));
     }
   }
   return p;

@@ -40,7 +40,7 @@ std::vector<uint8_t> raw_file() {
 // `good` taken apart, edited by `edit` (the parts, and the metadata as JSON), joined and sealed.
 template <typename Edit>
 std::vector<uint8_t> rewritten(const std::vector<uint8_t>& good, Edit&& edit) {
-  ContainerParts p = testing::split(good);
+  ContainerParts p = testing::split(good).value();
   json m = json::parse(p.metadata);
   edit(p, m);
   p.metadata = m.dump();
@@ -125,6 +125,25 @@ TEST_F(HostileFile, TheRewritingKeepsASoundFileSound) {
     EXPECT_EQ(got.forbidden, want.forbidden);
     EXPECT_TRUE(Reader::open_memory(same).is_ok());
   }
+}
+
+TEST_F(HostileFile, ResealingAllChecksumsGetsAChangedByteToTheDecoder) {
+  // The fuzz mutator's resealing: a changed block byte fails its checksum until resealed, then
+  // passes every checksum; a file too damaged to take apart is left as it was.
+  const std::vector<uint8_t> good = dct_file();
+  std::vector<uint8_t> b = good;
+  b[40] ^= 0x5a;
+  auto r = ContainerReader::open(MemoryFile::borrowing(b));
+  ASSERT_TRUE(r.is_ok()) << r.status().to_string();
+  EXPECT_EQ((*r)->verify().code(), StatusCode::kCorruption);
+  testing::reseal_all(b);
+  r = ContainerReader::open(MemoryFile::borrowing(b));
+  ASSERT_TRUE(r.is_ok()) << r.status().to_string();
+  EXPECT_TRUE((*r)->verify().is_ok());
+  EXPECT_FALSE(testing::split(std::vector<uint8_t>(good.begin(), good.begin() + 95)).has_value());
+  std::vector<uint8_t> short_file(good.begin(), good.begin() + 95);
+  testing::reseal_all(short_file);
+  EXPECT_EQ(short_file, std::vector<uint8_t>(good.begin(), good.begin() + 95));
 }
 
 TEST_F(HostileFile, TooManyVoxelsAreRefusedAtOpen) {
