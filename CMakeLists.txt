@@ -12,16 +12,24 @@ endif()
 
 # What to build. The core library is always built; doc/design.md says what each part holds.
 include(CMakeDependentOption)
+option(CSPZ_FUZZ "Build the libFuzzer targets of tests/fuzz alone (clang; doc/fuzzing.md)" OFF)
 option(CSPZ_BUILD_ROBOTICS "Build cspz_robotics: robot models (URDF via urdfdom, KDL, FCL), sampler, planners (OMPL)" ON)
 cmake_dependent_option(CSPZ_BUILD_TOOLS "Build the cspz command-line tool and the paper's experiments" ON
-                       "CSPZ_BUILD_ROBOTICS" OFF)
+                       "CSPZ_BUILD_ROBOTICS;NOT CSPZ_FUZZ" OFF)
 cmake_dependent_option(CSPZ_BUILD_TESTS "Build the tests (they run the command-line tool)" ${PROJECT_IS_TOP_LEVEL}
                        "CSPZ_BUILD_TOOLS" OFF)
 cmake_dependent_option(CSPZ_BUILD_BENCH "Build the benchmarks and their peer compressors" ${PROJECT_IS_TOP_LEVEL}
                        "CSPZ_BUILD_TOOLS" OFF)
 option(CSPZ_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
-if(CSPZ_SANITIZE)
+if(CSPZ_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "CSPZ_FUZZ needs clang (libFuzzer): CC=clang-14 CXX=clang++-14, or scripts/fuzz.sh")
+  endif()
+  # Coverage for libFuzzer in every library; the targets link libFuzzer (tests/fuzz).
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+if(CSPZ_SANITIZE OR CSPZ_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
@@ -71,4 +79,8 @@ endif()
 
 if(CSPZ_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+
+if(CSPZ_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
