@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages that cspz's build, tests, benchmarks and experiments need.
 # Idempotent: packages already installed are skipped, and apt is not touched when none is missing.
+#   scripts/install-deps.sh          the build's packages
+#   scripts/install-deps.sh --fuzz   and the fuzz build's (clang and libFuzzer; scripts/fuzz.sh)
 set -euo pipefail
 
 packages=(
@@ -13,6 +15,7 @@ packages=(
   python3 python3-matplotlib
   clang-format-14
 )
+[ "${1:-}" = --fuzz ] && packages+=(clang-14 libclang-rt-14-dev)
 
 missing=()
 for p in "${packages[@]}"; do
