@@ -98,9 +98,13 @@ Result<UrdfChain> build_urdf_chain(const std::string& urdf_text, const std::stri
   if (!model->getLink(base)) return Status::not_found("the URDF has no link named '" + base + "' (base)");
   if (!model->getLink(tip)) return Status::not_found("the URDF has no link named '" + tip + "' (tip)");
 
-  // The links from tip up to base.
+  // The links from tip up to base. urdfdom accepts links whose parents form a cycle: a walk
+  // longer than the document's links went round one.
   std::vector<urdf::LinkConstSharedPtr> path;
   for (urdf::LinkConstSharedPtr l = model->getLink(tip); l; l = l->getParent()) {
+    if (path.size() == model->links_.size()) {
+      return Status::invalid_argument("the URDF's links above '" + tip + "' form a cycle");
+    }
     path.push_back(l);
     if (l->name == base) break;
   }

@@ -235,6 +235,11 @@ TEST(UrdfArm, BadInputsAreRejectedWithClearMessages) {
   s = arm_spec();
   s.tip_link = "base";
   expect(s, StatusCode::kInvalidArgument, "no movable joint");
+  // A link its own parent (urdfdom accepts it): the walk up from the tip would never end.
+  s = arm_spec();
+  s.urdf_text =
+      replaced(kArm, "<parent link=\"l2b\"/><child link=\"l3\"/>", "<parent link=\"l3\"/><child link=\"l3\"/>");
+  expect(s, StatusCode::kInvalidArgument, "form a cycle");
 }
 
 }  // namespace
