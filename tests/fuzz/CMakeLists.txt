@@ -16,6 +16,10 @@ function(cspz_fuzz_target name)
   else()
     target_sources(fuzz_${name} PRIVATE replay_main.cpp)
     add_test(NAME fuzz_replay_${name} COMMAND fuzz_${name} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
+    # The sanitizer build replays the corpus under LeakSanitizer too: the system libraries' own
+    # leaks (lsan.supp) are not cspz's (urdfdom leaks on the corpus's cyclic URDF).
+    set_tests_properties(fuzz_replay_${name} PROPERTIES ENVIRONMENT
+                                                        "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
   endif()
 endfunction()
 
