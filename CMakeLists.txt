@@ -91,7 +91,11 @@ if(CSPZ_BUILD_TESTS)
     target_link_libraries(${name} PRIVATE cspz_all GTest::gtest GTest::gtest_main ${T_LIBS})
     target_compile_definitions(${name} PRIVATE CSPZ_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                CSPZ_TOOL="$<TARGET_FILE:cspz_tool>")
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+    # Under the sanitizers, the system libraries' own leaks (tests/fuzz/lsan.supp: urdfdom's on a
+    # cyclic URDF, libhdf5's on a damaged file) are not cspz's.
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+                         PROPERTIES TIMEOUT 600 ENVIRONMENT
+                                    "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/fuzz/lsan.supp")
   endfunction()
   file(GLOB cspz_test_dirs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/*/CMakeLists.txt)
   foreach(m ${cspz_test_dirs})
