@@ -51,4 +51,15 @@ void walk_box(int rank, const IndexBox& box, Walker& walker, float* field, uint8
   BoxWalk<Walker>(rank, box, walker, field, forbidden).run();
 }
 
+// The walk's answer at one voxel, for collision checks alone: places the joints in order at the
+// voxel's samples and stops at the first through which the configuration is forbidden (no leaf
+// value). Equals walk_box's mask entry there: the same placements in the same order.
+template <typename Walker>
+bool walk_voxel_forbidden(int rank, const Coord& voxel, Walker& walker) {
+  for (int joint = 0; joint < rank; ++joint) {
+    if (walker.place(joint, voxel[joint], false)) return true;
+  }
+  return false;
+}
+
 }  // namespace cspz::detail

@@ -64,12 +64,7 @@ class InchwormEvaluator final : public ConfigEvaluator {
     turns_.build(grid, [](double q) { return Vec2{std::cos(q), std::sin(q)}; });
   }
 
-  bool forbidden_voxel(const Coord& voxel) override {
-    for (int k = 0; k < chain_.links(); ++k) {
-      if (place(k, voxel[k], false)) return true;
-    }
-    return false;
-  }
+  bool forbidden_voxel(const Coord& voxel) override { return walk_voxel_forbidden(chain_.links(), voxel, *this); }
 
   // The BoxWalk walker.
   bool place(int joint, int64_t sample, bool prefix_forbidden) {

@@ -143,10 +143,7 @@ void UrdfEvaluator::bind_grid(const Grid& grid) {
 }
 
 bool UrdfEvaluator::forbidden_voxel(const Coord& voxel) {
-  for (size_t j = 0; j < chain_.joints.size(); ++j) {
-    if (place(static_cast<int>(j), voxel[j], false)) return true;
-  }
-  return false;
+  return walk_voxel_forbidden(static_cast<int>(chain_.joints.size()), voxel, *this);
 }
 
 }  // namespace cspz::detail
