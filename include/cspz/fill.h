@@ -34,7 +34,7 @@ enum class FillMethod {
 // The name used on the command line (`--fill mean|neighbour|harmonic|biharmonic`).
 const char* fill_method_name(FillMethod method);
 // "mean, neighbour, harmonic, biharmonic": for help texts.
-const char* fill_method_names();
+std::string fill_method_names();
 // An invalid-argument error naming the choices when `name` is none of them.
 Result<FillMethod> parse_fill_method(std::string_view name);
 

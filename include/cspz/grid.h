@@ -47,6 +47,23 @@ struct IndexBox {
   bool empty(int rank) const { return voxels(rank) == 0; }
 };
 
+// The voxels in both boxes over the first `rank` axes (empty, with hi == lo on some axis, when
+// they do not overlap).
+IndexBox intersection(int rank, const IndexBox& a, const IndexBox& b);
+
+// Steps `at` to the next coordinate of the box [lo, hi) in C order over its first `axes` axes
+// (the others are left as they are): returns the lowest axis whose entry changed, or -1 after the
+// box's last coordinate, when `at` is back at `lo` on those axes. The one odometer of cspz: a
+// walk over a box is `at = lo; do { ... } while (next_coord(axes, lo, hi, at) >= 0);`.
+// REQUIRES: lo[a] <= at[a] < hi[a] on those axes.
+inline int next_coord(int axes, const Coord& lo, const Coord& hi, Coord& at) {
+  for (int a = axes - 1; a >= 0; --a) {
+    if (++at[a] < hi[a]) return a;
+    at[a] = lo[a];
+  }
+  return -1;
+}
+
 class Grid {
  public:
   // Validates: rank 1..kMaxRank; finite angles; samples >= 1; min < max when samples > 1 and
@@ -115,6 +132,9 @@ class BlockTiling {
   // Appends, in ascending order, the blocks that `box` (clipped to the grid) touches.
   void blocks_in_box(const IndexBox& box, std::vector<int64_t>* out) const;
   std::vector<int64_t> blocks_in_box(const IndexBox& box) const;
+  // The blocks that `box` (clipped to the grid) touches, as a box of block coordinates (empty
+  // when the box misses the grid).
+  IndexBox block_range(const IndexBox& box) const;
 
  private:
   int rank_ = 0;
@@ -124,53 +144,55 @@ class BlockTiling {
   int64_t block_count_ = 0;
 };
 
-// Calls fn(src_offset, dst_offset, run) for every contiguous run along the last axis of `box`,
-// where src offsets are in an array of shape `src_shape` whose origin is `src_origin`, and dst
-// offsets are in the dense C-order array of the box itself.
-// REQUIRES: box lies inside [src_origin, src_origin + src_shape) and is non-empty.
+// Calls fn(src, dst, run, at) for every run of `part` along the last axis, in C order, where
+// src is the run's offset in a dense C-order array over `src_box`, dst its offset in a dense
+// C-order array over `dst_box`, and `at` the coordinates of its first voxel.
+// REQUIRES: part is non-empty and lies inside both boxes.
 template <typename Fn>
-void for_each_box_run(int rank, const IndexBox& box, const Coord& src_origin, const Coord& src_shape, Fn&& fn) {
-  Coord src_strides{};
-  int64_t s = 1;
+void for_each_box_run(int rank, const IndexBox& part, const IndexBox& src_box, const IndexBox& dst_box, Fn&& fn) {
+  Coord src_strides{}, dst_strides{};
+  int64_t ss = 1, ds = 1;
   for (int a = rank - 1; a >= 0; --a) {
-    src_strides[a] = s;
-    s *= src_shape[a];
+    src_strides[a] = ss;
+    dst_strides[a] = ds;
+    ss *= src_box.hi[a] - src_box.lo[a];
+    ds *= dst_box.hi[a] - dst_box.lo[a];
   }
   const int last = rank - 1;
-  const int64_t run = box.hi[last] - box.lo[last];
-  Coord i = box.lo;
-  int64_t dst = 0;
-  for (;;) {
-    int64_t src = 0;
-    for (int a = 0; a < rank; ++a) src += (i[a] - src_origin[a]) * src_strides[a];
-    fn(src, dst, run);
-    dst += run;
-    int a = last - 1;
-    for (; a >= 0; --a) {
-      if (++i[a] < box.hi[a]) break;
-      i[a] = box.lo[a];
+  const int64_t run = part.hi[last] - part.lo[last];
+  Coord at = part.lo;
+  do {
+    int64_t src = 0, dst = 0;
+    for (int a = 0; a < rank; ++a) {
+      src += (at[a] - src_box.lo[a]) * src_strides[a];
+      dst += (at[a] - dst_box.lo[a]) * dst_strides[a];
     }
-    if (a < 0) return;
-  }
+    fn(src, dst, run, static_cast<const Coord&>(at));
+  } while (next_coord(last, part.lo, part.hi, at) >= 0);
+}
+
+// Copies the voxels of `part` from a dense C-order array over `src_box` into one over `dst_box`.
+// Does nothing when part is empty. REQUIRES: part lies inside both boxes.
+template <typename T>
+void copy_box_part(int rank, const IndexBox& part, const IndexBox& src_box, const T* src, const IndexBox& dst_box,
+                   T* dst) {
+  if (part.empty(rank)) return;
+  for_each_box_run(rank, part, src_box, dst_box, [&](int64_t s, int64_t d, int64_t run, const Coord&) {
+    std::memcpy(dst + d, src + s, static_cast<size_t>(run) * sizeof(T));
+  });
 }
 
 // Copies the voxels of `box` out of the full C-order array over `grid` into `out` (dense,
 // C-order over the box).
 template <typename T>
 void copy_box_out(const Grid& grid, const IndexBox& box, const T* full, T* out) {
-  if (box.empty(grid.rank())) return;
-  for_each_box_run(grid.rank(), box, Coord{}, grid.shape(), [&](int64_t src, int64_t dst, int64_t run) {
-    std::memcpy(out + dst, full + src, static_cast<size_t>(run) * sizeof(T));
-  });
+  copy_box_part(grid.rank(), box, grid.whole(), full, box, out);
 }
 
 // The inverse of copy_box_out: writes the dense box array `in` into the full array.
 template <typename T>
 void copy_box_in(const Grid& grid, const IndexBox& box, const T* in, T* full) {
-  if (box.empty(grid.rank())) return;
-  for_each_box_run(grid.rank(), box, Coord{}, grid.shape(), [&](int64_t src, int64_t dst, int64_t run) {
-    std::memcpy(full + src, in + dst, static_cast<size_t>(run) * sizeof(T));
-  });
+  copy_box_part(grid.rank(), box, box, in, grid.whole(), full);
 }
 
 }  // namespace cspz

@@ -99,10 +99,7 @@ void CoefficientTree::assign_dense(int rank, const Coord& box, const Coord& shap
       }
       std::copy(src, src + box[last], line(node).begin());
     }
-    for (int a = last - 1; a >= 0; --a) {
-      if (++p[a] < box[a]) break;
-      p[a] = 0;
-    }
+    next_coord(last, Coord{}, box, p);
   }
 }
 

@@ -1,47 +1,28 @@
 // FieldCodecParams as JSON, and the quantiser norm's names.
 #include <nlohmann/json.hpp>
 
+#include "container/json_fields.h"
+#include "core/name_table.h"
 #include "cspz/compressor.h"
 
 namespace cspz {
 
-Result<QuantizerNorm> parse_quantizer_norm(const std::string& name) {
-  if (name == "1") return QuantizerNorm::kL1;
-  if (name == "2") return QuantizerNorm::kL2;
-  if (name == "inf") return QuantizerNorm::kLInf;
-  return Status::invalid_argument("unknown quantiser norm '" + name + "' (choose 1, 2 or inf)");
-}
+namespace {
 
-Result<FieldCodec> parse_field_codec(std::string_view name) {
-  if (name == "dct") return FieldCodec::kDct;
-  if (name == "tt") return FieldCodec::kTt;
-  if (name == "auto") return FieldCodec::kAuto;
-  return Status::invalid_argument("unknown field codec '" + std::string(name) + "' (choose dct, tt or auto)");
-}
+constexpr detail::NameTable<QuantizerNorm, 3> kNormNames{
+    {{{QuantizerNorm::kL1, "1"}, {QuantizerNorm::kL2, "2"}, {QuantizerNorm::kLInf, "inf"}}}};
+constexpr detail::NameTable<FieldCodec, 3> kCodecNames{
+    {{{FieldCodec::kDct, "dct"}, {FieldCodec::kTt, "tt"}, {FieldCodec::kAuto, "auto"}}}};
 
-const char* field_codec_name(FieldCodec codec) {
-  switch (codec) {
-    case FieldCodec::kDct:
-      return "dct";
-    case FieldCodec::kTt:
-      return "tt";
-    case FieldCodec::kAuto:
-      return "auto";
-  }
-  return "?";
-}
+}  // namespace
 
-const char* quantizer_norm_name(QuantizerNorm norm) {
-  switch (norm) {
-    case QuantizerNorm::kL1:
-      return "1";
-    case QuantizerNorm::kL2:
-      return "2";
-    case QuantizerNorm::kLInf:
-      return "inf";
-  }
-  return "?";
-}
+Result<QuantizerNorm> parse_quantizer_norm(const std::string& name) { return kNormNames.parse(name, "quantiser norm"); }
+
+Result<FieldCodec> parse_field_codec(std::string_view name) { return kCodecNames.parse(name, "field codec"); }
+
+const char* field_codec_name(FieldCodec codec) { return kCodecNames.name(codec); }
+
+const char* quantizer_norm_name(QuantizerNorm norm) { return kNormNames.name(norm); }
 
 std::string FieldCodecParams::to_json() const {
   nlohmann::json j;
@@ -54,28 +35,22 @@ std::string FieldCodecParams::to_json() const {
 
 Result<FieldCodecParams> FieldCodecParams::from_json(const std::string& json) {
   const auto j = nlohmann::json::parse(json, nullptr, /*allow_exceptions=*/false);
-  if (j.is_discarded() || !j.is_object()) return Status::corruption("dct codec parameters are not a JSON object");
+  if (!j.is_object()) return Status::corruption("dct codec parameters are not a JSON object");
+  detail::JsonFields fields = detail::JsonFields::metadata(j, "sections.field.params");
   FieldCodecParams p;
-  const auto v = j.find("codec_version");
-  if (v == j.end() || !v->is_number_integer()) return Status::corruption("dct codec parameters: no codec_version");
-  p.codec_version = v->get<int>();
-  if (p.codec_version != kDctCodecVersion) {
-    return Status::unsupported("dct codec version " + std::to_string(p.codec_version) + " (this cspz reads version " +
+  CSPZ_ASSIGN_OR_RETURN(const int64_t version, fields.int64("codec_version"));
+  if (version != kDctCodecVersion) {
+    return Status::unsupported("dct codec version " + std::to_string(version) + " (this cspz reads version " +
                                std::to_string(kDctCodecVersion) + ")");
   }
-  const auto slope = j.find("slope");
-  const auto norm = j.find("norm");
-  const auto normalisation = j.find("normalisation");
-  if (slope == j.end() || !slope->is_number() || norm == j.end() || !norm->is_string() || normalisation == j.end() ||
-      !normalisation->is_number()) {
-    return Status::corruption("dct codec parameters need slope, norm and normalisation");
-  }
-  p.slope = slope->get<double>();
+  p.codec_version = kDctCodecVersion;
+  CSPZ_ASSIGN_OR_RETURN(p.slope, fields.number("slope"));
   if (!(p.slope >= 0.0 && p.slope <= 1e6)) return Status::corruption("dct codec parameters: slope out of range");
-  auto n = parse_quantizer_norm(norm->get<std::string>());
+  CSPZ_ASSIGN_OR_RETURN(const std::string norm, fields.string("norm"));
+  auto n = parse_quantizer_norm(norm);
   if (!n.is_ok()) return Status::corruption("dct codec parameters: " + n.status().message());
   p.norm = *n;
-  p.normalisation = normalisation->get<double>();
+  CSPZ_ASSIGN_OR_RETURN(p.normalisation, fields.number("normalisation"));
   return p;
 }
 

@@ -29,10 +29,7 @@ void for_each_weight(const QuantizerShape& qs, int rank, const Coord& box, Fn&& 
   Coord k{};
   for (int64_t i = 0; i < n; ++i) {
     fn(i, k, frequency_weight(qs, rank, k));
-    for (int a = rank - 1; a >= 0; --a) {
-      if (++k[a] < box[a]) break;
-      k[a] = 0;
-    }
+    next_coord(rank, Coord{}, box, k);
   }
 }
 

@@ -104,13 +104,8 @@ void for_each_tt_product(const TtView& tt, Fn&& fn) {
       fn(flat + j, v);
     }
     flat += n_last;
-    int a = last - 1;
-    for (; a >= 0; --a) {
-      if (++i[a] < tt.shape[a]) break;
-      i[a] = 0;
-    }
-    if (a < 0) return;
-    from = a;
+    from = next_coord(last, Coord{}, tt.shape, i);
+    if (from < 0) return;
   }
 }
 

@@ -7,6 +7,8 @@
 #include <new>
 #include <vector>
 
+#include "container/json_fields.h"
+
 namespace cspz::detail {
 
 namespace {
@@ -52,28 +54,22 @@ std::string TtCodecParams::to_json() const {
 
 Result<TtCodecParams> TtCodecParams::from_json(const std::string& json) {
   const auto j = nlohmann::json::parse(json, nullptr, /*allow_exceptions=*/false);
-  if (j.is_discarded() || !j.is_object()) return Status::corruption("tt codec parameters are not a JSON object");
-  const auto v = j.find("codec_version");
-  if (v == j.end() || !v->is_number_integer()) return Status::corruption("tt codec parameters: no codec_version");
-  TtCodecParams p;
-  p.codec_version = v->get<int>();
-  if (p.codec_version != kTtCodecVersion) {
-    return Status::unsupported("tt codec version " + std::to_string(p.codec_version) + " (this cspz reads version " +
+  if (!j.is_object()) return Status::corruption("tt codec parameters are not a JSON object");
+  JsonFields fields = JsonFields::metadata(j, "sections.field.params");
+  CSPZ_ASSIGN_OR_RETURN(const int64_t version, fields.int64("codec_version"));
+  if (version != kTtCodecVersion) {
+    return Status::unsupported("tt codec version " + std::to_string(version) + " (this cspz reads version " +
                                std::to_string(kTtCodecVersion) + ")");
   }
-  const auto n = j.find("normalisation");
-  if (n == j.end() || !n->is_number()) return Status::corruption("tt codec parameters need normalisation");
-  p.normalisation = n->get<double>();
-  const auto r = j.find("ranks");
-  if (r == j.end() || !r->is_array() || r->size() > static_cast<size_t>(kMaxRank)) {
-    return Status::corruption("tt codec parameters need ranks, an array of at most " + std::to_string(kMaxRank - 1) +
-                              " bond ranks");
-  }
-  for (const auto& b : *r) {
-    if (!b.is_number_integer() || b.get<int64_t>() < 0 || b.get<int64_t>() > kMaxTtBondRank) {
+  TtCodecParams p;
+  p.codec_version = kTtCodecVersion;
+  CSPZ_ASSIGN_OR_RETURN(p.normalisation, fields.number("normalisation"));
+  CSPZ_ASSIGN_OR_RETURN(const std::vector<int64_t> ranks, fields.int64_array("ranks", kMaxRank - 1));
+  for (const int64_t b : ranks) {
+    if (b < 0 || b > kMaxTtBondRank) {
       return Status::corruption("tt codec parameters: a bond rank outside [0, " + std::to_string(kMaxTtBondRank) + "]");
     }
-    p.ranks.push_back(b.get<int>());
+    p.ranks.push_back(static_cast<int>(b));
   }
   return p;
 }

@@ -1,5 +1,6 @@
 #include "cspz/grid.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -22,6 +23,15 @@ int64_t Axis::nearest_index(double deg) const {
 }
 
 bool Axis::contains(double deg, double tol) const { return deg >= min_deg - tol && deg <= max_deg + tol; }
+
+IndexBox intersection(int rank, const IndexBox& a, const IndexBox& b) {
+  IndexBox r;
+  for (int i = 0; i < rank; ++i) {
+    r.lo[i] = std::max(a.lo[i], b.lo[i]);
+    r.hi[i] = std::max(r.lo[i], std::min(a.hi[i], b.hi[i]));
+  }
+  return r;
+}
 
 int64_t IndexBox::voxels(int rank) const {
   int64_t n = 1;
@@ -234,24 +244,24 @@ int64_t BlockTiling::block_of_voxel(const Coord& voxel) const {
 }
 
 void BlockTiling::blocks_in_box(const IndexBox& box, std::vector<int64_t>* out) const {
-  IndexBox bb;  // the box in block coordinates
+  const IndexBox bb = block_range(box);
+  if (bb.empty(rank_)) return;
+  Coord c = bb.lo;
+  do {
+    out->push_back(block_id(c));
+  } while (next_coord(rank_, bb.lo, bb.hi, c) >= 0);
+}
+
+IndexBox BlockTiling::block_range(const IndexBox& box) const {
+  IndexBox bb;
   for (int a = 0; a < rank_; ++a) {
     const int64_t lo = std::max<int64_t>(box.lo[a], 0);
     const int64_t hi = std::min<int64_t>(box.hi[a], grid_shape_[a]);
-    if (hi <= lo) return;
+    if (hi <= lo) return IndexBox{};
     bb.lo[a] = lo / edge_[a];
     bb.hi[a] = (hi - 1) / edge_[a] + 1;
   }
-  Coord c = bb.lo;
-  for (;;) {
-    out->push_back(block_id(c));
-    int a = rank_ - 1;
-    for (; a >= 0; --a) {
-      if (++c[a] < bb.hi[a]) break;
-      c[a] = bb.lo[a];
-    }
-    if (a < 0) return;
-  }
+  return bb;
 }
 
 std::vector<int64_t> BlockTiling::blocks_in_box(const IndexBox& box) const {

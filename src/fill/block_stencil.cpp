@@ -28,10 +28,7 @@ void BlockStencil::reset(int rank, const Coord& shape) {
     }
     masks_[static_cast<size_t>(i)] = m;
     degrees_[static_cast<size_t>(i)] = d;
-    for (int a = rank - 1; a >= 0; --a) {
-      if (++c[a] < shape[a]) break;
-      c[a] = 0;
-    }
+    next_coord(rank, Coord{}, shape, c);
   }
 }
 

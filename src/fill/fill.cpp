@@ -4,33 +4,25 @@
 #include <cassert>
 #include <string>
 
+#include "core/name_table.h"
 #include "fill/fill_buffers.h"
 
 namespace cspz {
 
-const char* fill_method_name(FillMethod method) {
-  switch (method) {
-    case FillMethod::kMean:
-      return "mean";
-    case FillMethod::kNeighbour:
-      return "neighbour";
-    case FillMethod::kHarmonic:
-      return "harmonic";
-    case FillMethod::kBiharmonic:
-      return "biharmonic";
-  }
-  return "unknown";
-}
+namespace {
 
-const char* fill_method_names() { return "mean, neighbour, harmonic, biharmonic"; }
+constexpr detail::NameTable<FillMethod, 4> kFillNames{{{{FillMethod::kMean, "mean"},
+                                                        {FillMethod::kNeighbour, "neighbour"},
+                                                        {FillMethod::kHarmonic, "harmonic"},
+                                                        {FillMethod::kBiharmonic, "biharmonic"}}}};
 
-Result<FillMethod> parse_fill_method(std::string_view name) {
-  for (FillMethod m : {FillMethod::kMean, FillMethod::kNeighbour, FillMethod::kHarmonic, FillMethod::kBiharmonic}) {
-    if (name == fill_method_name(m)) return m;
-  }
-  return Status::invalid_argument("unknown fill method '" + std::string(name) + "' (choose one of " +
-                                  fill_method_names() + ")");
-}
+}  // namespace
+
+const char* fill_method_name(FillMethod method) { return kFillNames.name(method); }
+
+std::string fill_method_names() { return kFillNames.choices(); }
+
+Result<FillMethod> parse_fill_method(std::string_view name) { return kFillNames.parse(name, "fill method"); }
 
 FillScratch::FillScratch() : buffers_(std::make_unique<Buffers>()) {}
 FillScratch::~FillScratch() = default;

@@ -65,12 +65,8 @@ Result<EncodedMask> encode_analytic_mask(const Grid& grid, std::string_view robo
 Result<std::unique_ptr<MaskSectionDecoder>> make_analytic_mask_decoder(const nlohmann::json& metadata,
                                                                        const BlockTiling& tiling, const Grid& grid,
                                                                        std::string_view robot_json) {
-  if (!metadata.contains("codec_version") || metadata["codec_version"] != kCodecVersion) {
-    return Status::unsupported(
-        "analytic mask codec version " +
-        (metadata.contains("codec_version") ? metadata["codec_version"].dump() : std::string("(none)")) +
-        " is not supported (this build reads 1)");
-  }
+  JsonFields fields = JsonFields::metadata(metadata, kMaskParamsPath);
+  CSPZ_RETURN_IF_ERROR(check_mask_codec_version(fields, "analytic", kCodecVersion, "1"));
   if (grid.shape() != tiling.grid_shape())
     return Status::corruption("analytic mask tiling does not tile the file's grid");
   CSPZ_ASSIGN_OR_RETURN(auto oracle, oracle_for(grid, robot_json));

@@ -19,10 +19,7 @@ void for_each_fine_voxel(int rank, const Coord& shape, int level, Fn&& fn) {
     int64_t coarse = 0;
     for (int a = 0; a < rank; ++a) coarse = coarse * cshape[a] + (c[a] >> level);
     fn(f, coarse);
-    for (int a = rank - 1; a >= 0; --a) {
-      if (++c[a] < shape[a]) break;
-      c[a] = 0;
-    }
+    next_coord(rank, Coord{}, shape, c);
   }
 }
 }  // namespace

@@ -209,21 +209,13 @@ Result<EncodedMask> encode_coded_mask(const SampledSpace& space, const BlockTili
 
 Result<std::unique_ptr<MaskSectionDecoder>> make_coded_mask_decoder(MaskScheme scheme, const nlohmann::json& metadata,
                                                                     const BlockTiling& tiling) {
-  if (!metadata.contains("codec_version") || !metadata["codec_version"].is_number_integer()) {
-    return Status::corruption("mask metadata lacks codec_version");
-  }
-  if (metadata["codec_version"].get<int64_t>() != kCodecVersion) {
-    const bool older = metadata["codec_version"].get<int64_t>() < kCodecVersion;
-    // The lossless scheme's version 4 is the tiled layout (tiled_mask_scheme.h).
-    const std::string read = std::to_string(kCodecVersion) + (scheme == MaskScheme::kLossless ? " and 4" : "");
-    return Status::unsupported("mask codec version " + metadata["codec_version"].dump() +
-                               " is not supported (this build reads " + read +
-                               (older ? "; compress the space again" : "") + ")");
-  }
-  if (!metadata.contains("rank") || metadata["rank"] != tiling.rank())
-    return Status::corruption("mask metadata rank differs from the tiling's");
-  if (!metadata.contains("context")) return Status::corruption("mask metadata lacks its context model");
-  CSPZ_ASSIGN_OR_RETURN(MaskContextModel model, MaskContextModel::from_json(metadata["context"], tiling.rank()));
+  JsonFields fields = JsonFields::metadata(metadata, kMaskParamsPath);
+  // The lossless scheme's version 4 is the tiled layout (tiled_mask_scheme.h).
+  CSPZ_RETURN_IF_ERROR(check_mask_codec_version(fields, mask_scheme_name(scheme), kCodecVersion,
+                                                scheme == MaskScheme::kLossless ? "3 and 4" : "3"));
+  CSPZ_RETURN_IF_ERROR(check_mask_rank(fields, tiling.rank()));
+  CSPZ_ASSIGN_OR_RETURN(const nlohmann::json* context, fields.object("context"));
+  CSPZ_ASSIGN_OR_RETURN(MaskContextModel model, MaskContextModel::from_json(*context, tiling.rank()));
   return std::unique_ptr<MaskSectionDecoder>(std::make_unique<CodedMaskDecoder>(scheme, std::move(model), tiling));
 }
 

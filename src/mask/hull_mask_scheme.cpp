@@ -129,10 +129,7 @@ class HullMaskDecoder final : public MaskSectionDecoder {
     for (size_t i = 0; i < n; ++i) {
       for (int a = 0; a < rank; ++a) x[a] = static_cast<double>(c[a]);
       out[i] = hulls_.forbidden(x) ? 1 : 0;
-      for (int a = rank - 1; a >= 0; --a) {
-        if (++c[a] < box.hi[a]) break;
-        c[a] = box.lo[a];
-      }
+      next_coord(rank, box.lo, box.hi, c);
     }
     return Status::ok();
   }
@@ -309,17 +306,15 @@ Result<EncodedMask> encode_hull_mask(const SampledSpace& space, const BlockTilin
 
 Result<std::unique_ptr<MaskSectionDecoder>> make_hull_mask_decoder(const nlohmann::json& metadata,
                                                                    const BlockTiling& tiling) {
-  if (!metadata.contains("codec_version") || metadata["codec_version"] != kCodecVersion) {
-    return Status::unsupported("hull mask codec version is not supported (this build reads 1)");
-  }
-  if (!metadata.contains("rank") || metadata["rank"] != tiling.rank())
-    return Status::corruption("hull mask metadata rank differs from the tiling's");
-  if (!metadata.contains("hulls") || !metadata["hulls"].is_array())
-    return Status::corruption("hull mask metadata lacks its hulls");
+  JsonFields fields = JsonFields::metadata(metadata, kMaskParamsPath);
+  CSPZ_RETURN_IF_ERROR(check_mask_codec_version(fields, "hull", kCodecVersion, "1"));
+  CSPZ_RETURN_IF_ERROR(check_mask_rank(fields, tiling.rank()));
+  CSPZ_ASSIGN_OR_RETURN(const nlohmann::json* hulls, fields.member("hulls"));
+  if (!hulls->is_array()) return Status::corruption("hull mask metadata lacks its hulls");
   const int rank = tiling.rank();
   std::vector<double> all;
   std::vector<std::vector<int>> clusters;
-  for (const auto& h : metadata["hulls"]) {
+  for (const auto& h : *hulls) {
     if (!h.is_string()) return Status::corruption("hull mask vertices are not a base64 string");
     CSPZ_ASSIGN_OR_RETURN(const std::vector<uint8_t> bytes, base64_decode(h.get<std::string>()));
     if (bytes.size() % (2 * static_cast<size_t>(rank)) != 0)

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <string>
 
+#include "core/name_table.h"
 #include "cspz/mask.h"
 #include "mask/analytic_mask_scheme.h"
 #include "mask/coded_mask_scheme.h"
@@ -12,6 +13,15 @@
 namespace cspz {
 
 namespace {
+
+constexpr detail::NameTable<MaskScheme, 4> kSchemeNames{{{{MaskScheme::kLossless, "lossless"},
+                                                          {MaskScheme::kConservative, "conservative"},
+                                                          {MaskScheme::kHull, "hull"},
+                                                          {MaskScheme::kAnalytic, "analytic"}}}};
+constexpr detail::NameTable<MaskScheme, 4> kCodecNames{{{{MaskScheme::kLossless, "mask-lossless"},
+                                                         {MaskScheme::kConservative, "mask-conservative"},
+                                                         {MaskScheme::kHull, "mask-hull"},
+                                                         {MaskScheme::kAnalytic, "mask-analytic"}}}};
 
 // The default mask block's largest size: 12 Mi voxels (a decoded block of 12 MiB). The
 // inchworm's 19-sample axes give blocks of 6.9 M voxels at rank 6 and 10 M at rank 7.
@@ -61,41 +71,11 @@ Status measure_errors(const SampledSpace& space, EncodedMask* enc) {
 
 }  // namespace
 
-std::string_view mask_scheme_name(MaskScheme scheme) {
-  switch (scheme) {
-    case MaskScheme::kLossless:
-      return "lossless";
-    case MaskScheme::kConservative:
-      return "conservative";
-    case MaskScheme::kHull:
-      return "hull";
-    case MaskScheme::kAnalytic:
-      return "analytic";
-  }
-  return "unknown";
-}
+std::string_view mask_scheme_name(MaskScheme scheme) { return kSchemeNames.name(scheme); }
 
-std::string_view mask_codec_name(MaskScheme scheme) {
-  switch (scheme) {
-    case MaskScheme::kLossless:
-      return "mask-lossless";
-    case MaskScheme::kConservative:
-      return "mask-conservative";
-    case MaskScheme::kHull:
-      return "mask-hull";
-    case MaskScheme::kAnalytic:
-      return "mask-analytic";
-  }
-  return "unknown";
-}
+std::string_view mask_codec_name(MaskScheme scheme) { return kCodecNames.name(scheme); }
 
-Result<MaskScheme> mask_scheme_from_name(std::string_view name) {
-  for (MaskScheme s : {MaskScheme::kLossless, MaskScheme::kConservative, MaskScheme::kHull, MaskScheme::kAnalytic}) {
-    if (name == mask_scheme_name(s)) return s;
-  }
-  return Status::invalid_argument("unknown mask scheme '" + std::string(name) +
-                                  "' (lossless, conservative, hull, analytic)");
-}
+Result<MaskScheme> mask_scheme_from_name(std::string_view name) { return kSchemeNames.parse(name, "mask scheme"); }
 
 std::vector<int64_t> default_mask_block_edge(const Grid& grid) {
   const int rank = grid.rank();
@@ -188,20 +168,38 @@ Result<EncodedMask> encode_mask(const SampledSpace& space, const MaskOptions& op
 
 namespace detail {
 
+Status check_mask_codec_version(JsonFields& fields, std::string_view scheme, int64_t reads,
+                                std::string_view reads_text) {
+  CSPZ_ASSIGN_OR_RETURN(const int64_t version, fields.int64("codec_version"));
+  if (version == reads) return Status::ok();
+  return Status::unsupported(std::string(scheme) + " mask codec version " + std::to_string(version) +
+                             " is not supported (this build reads " + std::string(reads_text) +
+                             (version < reads ? "; compress the space again" : "") + ")");
+}
+
+Status check_mask_rank(JsonFields& fields, int rank) {
+  CSPZ_ASSIGN_OR_RETURN(const int64_t r, fields.int64("rank"));
+  if (r != rank) return Status::corruption("mask metadata rank differs from the tiling's");
+  return Status::ok();
+}
+
 Result<std::unique_ptr<MaskSectionDecoder>> MaskSectionDecoder::make(const nlohmann::json& metadata,
                                                                      const BlockTiling& tiling, const Grid& grid,
                                                                      std::string_view robot_json) {
-  if (!metadata.is_object() || !metadata.contains("scheme") || !metadata["scheme"].is_string()) {
-    return Status::corruption("mask metadata lacks a scheme name");
-  }
-  Result<MaskScheme> scheme = mask_scheme_from_name(metadata["scheme"].get<std::string>());
+  if (!metadata.is_object()) return Status::corruption("mask metadata is not a JSON object");
+  JsonFields fields = JsonFields::metadata(metadata, kMaskParamsPath);
+  CSPZ_ASSIGN_OR_RETURN(const std::string name, fields.string("scheme"));
+  Result<MaskScheme> scheme = mask_scheme_from_name(name);
   if (!scheme) return Status::unsupported("mask section: " + scheme.status().message());
   switch (*scheme) {
-    case MaskScheme::kLossless:
-      // Version 4 is tiled; the decoder of version 3's whole blocks reads older files.
-      if (metadata.contains("codec_version") && metadata["codec_version"] == 4)
-        return make_tiled_mask_decoder(metadata, tiling, grid);
+    case MaskScheme::kLossless: {
+      // Version 4 is tiled; the decoder of version 3's whole blocks reads older files (and
+      // rejects other versions).
+      int version = 0;
+      fields.optional_int("codec_version", &version);
+      if (version == 4) return make_tiled_mask_decoder(metadata, tiling, grid);
       return make_coded_mask_decoder(*scheme, metadata, tiling);
+    }
     case MaskScheme::kConservative:
       return make_coded_mask_decoder(*scheme, metadata, tiling);
     case MaskScheme::kAnalytic:

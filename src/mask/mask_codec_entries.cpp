@@ -13,12 +13,12 @@ namespace {
 Result<std::unique_ptr<MaskDecoder>> make_for(MaskScheme scheme, const DecoderContext& ctx) {
   const nlohmann::json params =
       nlohmann::json::parse(ctx.metadata.section(ctx.section).params, nullptr, /*allow_exceptions=*/false);
-  if (!params.is_object() || !params.contains("scheme") || params["scheme"] != mask_scheme_name(scheme)) {
+  CSPZ_ASSIGN_OR_RETURN(auto decoder,
+                        MaskSectionDecoder::make(params, ctx.tiling, ctx.metadata.grid, ctx.metadata.robot_json));
+  if (decoder->scheme() != scheme) {
     return Status::corruption(std::string(mask_codec_name(scheme)) + " section params do not name scheme '" +
                               std::string(mask_scheme_name(scheme)) + "'");
   }
-  CSPZ_ASSIGN_OR_RETURN(auto decoder,
-                        MaskSectionDecoder::make(params, ctx.tiling, ctx.metadata.grid, ctx.metadata.robot_json));
   return std::unique_ptr<MaskDecoder>(std::move(decoder));
 }
 

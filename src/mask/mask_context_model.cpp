@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "container/json_fields.h"
 #include "mask/base64.h"
 #include "mask/context_prior.h"
 #include "mask/mixed_block_coder.h"
@@ -71,17 +72,20 @@ nlohmann::json MaskContextModel::to_json() const {
 }
 
 Result<MaskContextModel> MaskContextModel::from_json(const nlohmann::json& j, int rank) {
-  if (!j.is_object() || !j.contains("template") || !j["template"].is_array() || !j.contains("priors") ||
-      !j["priors"].is_string() || !j.contains("primary") || !j["primary"].is_number_integer()) {
-    return Status::corruption("mask metadata lacks a context template, its primary length or priors");
-  }
+  if (!j.is_object()) return Status::corruption("mask context model is not a JSON object");
+  JsonFields fields = JsonFields::metadata(j, "sections.mask.params.context");
+  CSPZ_ASSIGN_OR_RETURN(const int64_t primary, fields.int64("primary"));
+  CSPZ_ASSIGN_OR_RETURN(const std::string priors, fields.string("priors"));
+  CSPZ_ASSIGN_OR_RETURN(const nlohmann::json* offsets, fields.member("template"));
+  if (!offsets->is_array() || offsets->size() > static_cast<size_t>(kMaskTemplateMax))
+    return Status::corruption("mask context template is not an array of at most " + std::to_string(kMaskTemplateMax) +
+                              " offsets");
   MaskContextModel m;
   m.tmpl.rank = rank;
-  const int64_t primary = j["primary"].get<int64_t>();
   if (primary < 0 || primary > kMaskPrimaryMax)
     return Status::corruption("mask context primary length is outside 0..12");
   m.tmpl.primary = static_cast<int>(primary);
-  for (const nlohmann::json& row : j["template"]) {
+  for (const nlohmann::json& row : *offsets) {
     if (!row.is_array() || row.size() != static_cast<size_t>(rank)) {
       return Status::corruption("mask context offset does not have one entry per axis");
     }
@@ -89,17 +93,15 @@ Result<MaskContextModel> MaskContextModel::from_json(const nlohmann::json& j, in
     for (int a = 0; a < rank; ++a) {
       if (!row[static_cast<size_t>(a)].is_number_integer())
         return Status::corruption("mask context offset entry is not an integer");
-      const int v = row[static_cast<size_t>(a)].get<int>();
+      const int64_t v = row[static_cast<size_t>(a)].get<int64_t>();
       if (v < -kMaskOffsetReach || v > kMaskOffsetReach)
         return Status::corruption("mask context offset reaches beyond 2 voxels");
       o[a] = static_cast<int8_t>(v);
     }
     m.tmpl.offsets.push_back(o);
-    if (m.tmpl.offsets.size() > static_cast<size_t>(kMaskTemplateMax))
-      return Status::corruption("mask context template is too long");
   }
   if (Status s = m.tmpl.validate(); !s) return Status::corruption(s.message());
-  CSPZ_ASSIGN_OR_RETURN(const std::vector<uint8_t> coded, base64_decode(j["priors"].get<std::string>()));
+  CSPZ_ASSIGN_OR_RETURN(const std::vector<uint8_t> coded, base64_decode(priors));
   CSPZ_ASSIGN_OR_RETURN(m.prior_codes, decode_prior_table(coded, static_cast<size_t>(m.tmpl.primary_contexts())));
   for (uint8_t c : m.prior_codes) {
     if (c > kPriorCodeMax && c != kPriorUnused)

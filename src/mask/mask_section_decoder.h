@@ -9,12 +9,25 @@
 
 #include <nlohmann/json.hpp>
 
+#include "container/json_fields.h"
 #include "cspz/codec.h"
 #include "cspz/grid.h"
 #include "cspz/mask.h"
 #include "cspz/status.h"
 
 namespace cspz::detail {
+
+// Where the mask section's params sit in a file's metadata, as errors name their keys.
+inline constexpr const char* kMaskParamsPath = "sections.mask.params";
+
+// The params' codec_version, checked against the one version a scheme's decoder reads:
+// unsupported when it differs ("<scheme> mask codec version V is not supported (this build reads
+// R[; compress the space again])", the advice for versions older than `reads`), corruption when
+// it is missing. `reads_text` is how the message names what this build reads.
+Status check_mask_codec_version(JsonFields& fields, std::string_view scheme, int64_t reads,
+                                std::string_view reads_text);
+// The params' rank: corruption unless it is the tiling's.
+Status check_mask_rank(JsonFields& fields, int rank);
 
 // Safe to share between threads: decode_block keeps no state.
 class MaskSectionDecoder : public MaskDecoder, public MaskBlockClassifier {

@@ -194,13 +194,8 @@ void walk_mixed_block_fixed(const MaskContextTemplate& tmpl, const Coord& shape,
       row[i] = static_cast<uint8_t>(next_bit(ctx | row_face, base + i));
     }
     for (; i < row_len; ++i) row[i] = static_cast<uint8_t>(next_bit(context_checked(i), base + i));
-    for (int a = row_axis - 1; a >= 0; --a) {
-      if (++c[a] < shape[a]) {
-        refresh_from(a);
-        break;
-      }
-      c[a] = 0;
-    }
+    const int changed = next_coord(row_axis, Coord{}, shape, c);
+    if (changed >= 0) refresh_from(changed);
   }
 }
 

@@ -32,10 +32,7 @@ void for_each_tile(int rank, const Coord& tiles, std::span<const MaskBlockClass>
     const int ctx =
         class_before(rank, tiles, at, i, rank - 1, classes) + 4 * class_before(rank, tiles, at, i, rank - 2, classes);
     if (!fn(i, ctx)) return;
-    for (int a = rank - 1; a >= 0; --a) {
-      if (++at[a] < tiles[a]) break;
-      at[a] = 0;
-    }
+    next_coord(rank, Coord{}, tiles, at);
   }
 }
 

@@ -135,9 +135,7 @@ class TiledMaskDecoder final : public MaskSectionDecoder, public MaskTileAccess 
       } else {
         std::fill(tile.begin(), tile.end(), c == MaskBlockClass::kAllForbidden ? 1 : 0);
       }
-      for_each_box_run(rank, box, Coord{}, layout.shape, [&](int64_t src, int64_t dst, int64_t run) {
-        std::copy(tile.begin() + dst, tile.begin() + dst + run, out.begin() + src);
-      });
+      copy_box_part(rank, box, box, tile.data(), IndexBox{Coord{}, layout.shape}, out.data());
     }
     return Status::ok();
   }
@@ -387,26 +385,24 @@ Result<EncodedMask> encode_tiled_mask(const SampledSpace& space, const BlockTili
 Result<std::unique_ptr<MaskSectionDecoder>> make_tiled_mask_decoder(const nlohmann::json& metadata,
                                                                     const BlockTiling& chunks, const Grid& grid) {
   const int rank = chunks.rank();
-  if (!metadata.contains("rank") || metadata["rank"] != rank)
-    return Status::corruption("mask metadata rank differs from the tiling's");
-  if (!metadata.contains("tile") || !metadata["tile"].is_array() ||
-      metadata["tile"].size() != static_cast<size_t>(rank))
+  JsonFields fields = JsonFields::metadata(metadata, kMaskParamsPath);
+  CSPZ_RETURN_IF_ERROR(check_mask_rank(fields, rank));
+  CSPZ_ASSIGN_OR_RETURN(const std::vector<int64_t> te, fields.int64_array("tile", static_cast<size_t>(rank)));
+  if (te.size() != static_cast<size_t>(rank))
     return Status::corruption("tiled mask metadata lacks one tile edge per axis");
-  std::vector<int64_t> te(static_cast<size_t>(rank));
   for (int a = 0; a < rank; ++a) {
-    const nlohmann::json& e = metadata["tile"][static_cast<size_t>(a)];
+    const int64_t e = te[static_cast<size_t>(a)];
     const int64_t samples = grid.axis(a).samples;
-    if (!e.is_number_integer() || e.get<int64_t>() < std::min<int64_t>(2, samples) || e.get<int64_t>() > samples)
+    if (e < std::min<int64_t>(2, samples) || e > samples)
       return Status::corruption("tiled mask tile edge of axis " + std::to_string(a) + " is outside 2..samples");
-    te[static_cast<size_t>(a)] = e.get<int64_t>();
     const int64_t ce = chunks.edge()[a];
     if (ce % te[static_cast<size_t>(a)] != 0 && ce != samples)
       return Status::corruption("tiled mask block edge of axis " + std::to_string(a) + " is not whole tiles");
   }
   CSPZ_ASSIGN_OR_RETURN(BlockTiling tiles, BlockTiling::make(grid, te));
   CSPZ_RETURN_IF_ERROR(check_tiling_limits(tiles, 1, "the mask's tiling of tiles"));
-  if (!metadata.contains("context")) return Status::corruption("mask metadata lacks its context model");
-  CSPZ_ASSIGN_OR_RETURN(MaskContextModel model, MaskContextModel::from_json(metadata["context"], rank));
+  CSPZ_ASSIGN_OR_RETURN(const nlohmann::json* context, fields.object("context"));
+  CSPZ_ASSIGN_OR_RETURN(MaskContextModel model, MaskContextModel::from_json(*context, rank));
   return std::unique_ptr<MaskSectionDecoder>(
       std::make_unique<TiledMaskDecoder>(std::move(model), chunks, std::move(tiles)));
 }

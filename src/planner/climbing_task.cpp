@@ -16,12 +16,7 @@ Result<ClimbingTask> choose_climbing_task(const SpaceView& space, const FootPosi
   Coord voxel{};
   // Invariant: voxel is the voxel of flat index f (C order, last axis fastest).
   for (int64_t f = 0; f < grid.size(); ++f) {
-    if (f > 0) {
-      for (int a = rank - 1; a >= 0; --a) {
-        if (++voxel[a] < grid.shape()[a]) break;
-        voxel[a] = 0;
-      }
-    }
+    if (f > 0) next_coord(rank, Coord{}, grid.shape(), voxel);
     bool free = false;
     CSPZ_RETURN_IF_ERROR(space.is_free_at(voxel, &free));
     if (!free) continue;

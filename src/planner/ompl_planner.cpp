@@ -11,6 +11,7 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "core/name_table.h"
 #include "cspz/planner.h"
 #include "planner/endpoints.h"
 #include "planner/ompl_adapter.h"
@@ -22,15 +23,9 @@ namespace og = ompl::geometric;
 
 namespace {
 
-struct NamedPlanner {
-  OmplPlannerKind kind;
-  const char* name;
-};
-constexpr NamedPlanner kPlanners[] = {
-    {OmplPlannerKind::kPrmStar, "prm-star"},
-    {OmplPlannerKind::kLazyPrmStar, "lazy-prm-star"},
-    {OmplPlannerKind::kRrtConnect, "rrt-connect"},
-};
+constexpr detail::NameTable<OmplPlannerKind, 3> kPlannerNames{{{{OmplPlannerKind::kPrmStar, "prm-star"},
+                                                                {OmplPlannerKind::kLazyPrmStar, "lazy-prm-star"},
+                                                                {OmplPlannerKind::kRrtConnect, "rrt-connect"}}}};
 
 ob::PlannerPtr make_planner(OmplPlannerKind kind, const ob::SpaceInformationPtr& si) {
   switch (kind) {
@@ -116,20 +111,10 @@ Result<OmplPlan> run_planner(const SpaceView& space, std::span<const double> sta
 }  // namespace
 
 Result<OmplPlannerKind> ompl_planner_from_name(const std::string& name) {
-  std::string choices;
-  for (const NamedPlanner& p : kPlanners) {
-    if (name == p.name) return p.kind;
-    choices += std::string(choices.empty() ? "" : ", ") + p.name;
-  }
-  return Status::invalid_argument("unknown OMPL planner '" + name + "' (choose " + choices + ")");
+  return kPlannerNames.parse(name, "OMPL planner");
 }
 
-const char* ompl_planner_name(OmplPlannerKind kind) {
-  for (const NamedPlanner& p : kPlanners) {
-    if (p.kind == kind) return p.name;
-  }
-  return "?";
-}
+const char* ompl_planner_name(OmplPlannerKind kind) { return kPlannerNames.name(kind); }
 
 Result<OmplPlan> plan_with_ompl(const SpaceView& space, std::span<const double> start_deg,
                                 std::span<const double> goal_deg, const OmplOptions& options) {

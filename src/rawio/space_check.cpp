@@ -21,10 +21,7 @@ Status check_box_values(const std::string& source, const Grid& grid, const Index
       return Status::invalid_argument(source + ": field is " + (std::isnan(field[k]) ? "NaN" : "infinite") + where +
                                       ", which the mask calls free");
     }
-    for (int a = rank - 1; a >= 0; --a) {
-      if (++c[a] < box.hi[a]) break;
-      c[a] = box.lo[a];
-    }
+    next_coord(rank, box.lo, box.hi, c);
   }
   return Status::ok();
 }

@@ -185,15 +185,6 @@ Status check_box(const Grid& grid, const IndexBox& box, size_t field_size, size_
   return Status::ok();
 }
 
-IndexBox intersection(int rank, const IndexBox& a, const IndexBox& b) {
-  IndexBox r;
-  for (int i = 0; i < rank; ++i) {
-    r.lo[i] = std::max(a.lo[i], b.lo[i]);
-    r.hi[i] = std::min(a.hi[i], b.hi[i]);
-  }
-  return r;
-}
-
 }  // namespace
 
 Status Reader::read_box(const IndexBox& box, std::span<float> field, std::span<uint8_t> forbidden) const {
@@ -218,7 +209,7 @@ Status Reader::read_box(const IndexBox& box, std::span<float> field, std::span<u
       return Status::ok();
     }
     CSPZ_RETURN_IF_ERROR(caches_->sections->pin_mask(b, &pin));
-    detail::copy_block_part(rank, part, block_box, pin.data(), box, forbidden.data());
+    copy_box_part(rank, part, block_box, pin.data(), box, forbidden.data());
     return Status::ok();
   });
 }

@@ -148,10 +148,10 @@ float FieldPin::sparse_value(const Coord& voxel) const {
 void FieldPin::copy_part(int rank, const IndexBox& part, const IndexBox& block_box, const IndexBox& box,
                          float* out) const {
   if (sparse_ == nullptr) {
-    copy_block_part(rank, part, block_box, reinterpret_cast<const float*>(pin_.data()), box, out);
+    copy_box_part(rank, part, block_box, reinterpret_cast<const float*>(pin_.data()), box, out);
     return;
   }
-  for_each_part_run(rank, part, block_box, box, [&](int64_t, int64_t dst, int64_t run, const Coord& at) {
+  for_each_box_run(rank, part, block_box, box, [&](int64_t, int64_t dst, int64_t run, const Coord& at) {
     Coord local{};
     for (int a = 0; a < rank; ++a) local[a] = at[a] - block_box.lo[a];
     for (int64_t i = 0; i < run; ++i, ++local[rank - 1]) {
@@ -213,7 +213,7 @@ Status SectionCaches::copy_field_part(int64_t block, const IndexBox& part, const
     const DecodeScratchPool::Lease scratch = scratch_pool_->borrow();
     CSPZ_RETURN_IF_ERROR(field_decoder_->decode_block_with(block, bytes, decoded, scratch.field())
                              .with_context(container_.file().name()));
-    copy_block_part(rank, part, block_box, decoded.data(), box, out);
+    copy_box_part(rank, part, block_box, decoded.data(), box, out);
     return Status::ok();
   }
   pin->copy_part(rank, part, block_box, box, out);

@@ -7,52 +7,6 @@
 
 namespace cspz {
 
-namespace {
-
-IndexBox intersect(int rank, const IndexBox& a, const IndexBox& b) {
-  IndexBox r;
-  for (int i = 0; i < rank; ++i) {
-    r.lo[i] = std::max(a.lo[i], b.lo[i]);
-    r.hi[i] = std::max(r.lo[i], std::min(a.hi[i], b.hi[i]));
-  }
-  return r;
-}
-
-Coord extent(int rank, const IndexBox& box) {
-  Coord c;
-  c.fill(1);
-  for (int i = 0; i < rank; ++i) c[i] = box.hi[i] - box.lo[i];
-  return c;
-}
-
-// Copies the part `part` of a block (dense over `block_box`) into `out` (dense over `box`).
-template <typename T>
-void copy_part(int rank, const IndexBox& part, const IndexBox& block_box, const T* block, const IndexBox& box, T* out) {
-  const Coord box_shape = extent(rank, box);
-  Coord box_strides;
-  box_strides.fill(0);
-  int64_t s = 1;
-  for (int a = rank - 1; a >= 0; --a) {
-    box_strides[a] = s;
-    s *= box_shape[a];
-  }
-  const Coord block_shape = extent(rank, block_box);
-  // The runs of `part` inside the block, in C order; the matching offset in `out` follows from
-  // the run's start coordinate, which advances in the same C order.
-  Coord at = part.lo;
-  for_each_box_run(rank, part, block_box.lo, block_shape, [&](int64_t src, int64_t, int64_t run) {
-    int64_t dst = 0;
-    for (int a = 0; a < rank; ++a) dst += (at[a] - box.lo[a]) * box_strides[a];
-    std::memcpy(out + dst, block + src, static_cast<size_t>(run) * sizeof(T));
-    for (int a = rank - 2; a >= 0; --a) {
-      if (++at[a] < part.hi[a]) break;
-      at[a] = part.lo[a];
-    }
-  });
-}
-
-}  // namespace
-
 BoxDecoder::BoxDecoder(const ContainerReader& reader, std::unique_ptr<FieldDecoder> field,
                        std::unique_ptr<MaskDecoder> mask)
     : reader_(reader), field_decoder_(std::move(field)), mask_decoder_(std::move(mask)) {
@@ -89,7 +43,7 @@ Status BoxDecoder::decode_section(Section s, SectionState<T, Decoder>& state, co
       state.cached_block = b;
     }
     const IndexBox block_box = tiling.block_box(b);
-    copy_part(rank, intersect(rank, box, block_box), block_box, state.voxels.data(), box, out.data());
+    copy_box_part(rank, intersection(rank, box, block_box), block_box, state.voxels.data(), box, out.data());
   }
   return Status::ok();
 }

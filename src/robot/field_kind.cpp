@@ -1,27 +1,20 @@
 #include <string>
 
+#include "core/name_table.h"
 #include "cspz/robot.h"
 
 namespace cspz {
 
-const char* field_kind_name(FieldKind kind) {
-  switch (kind) {
-    case FieldKind::kTau1:
-      return "tau1";
-    case FieldKind::kMaxTorque:
-      return "max-torque";
-    case FieldKind::kEffort:
-      return "effort";
-  }
-  return "?";
-}
+namespace {
 
-Result<FieldKind> parse_field_kind(std::string_view name) {
-  for (FieldKind k : {FieldKind::kTau1, FieldKind::kMaxTorque, FieldKind::kEffort}) {
-    if (name == field_kind_name(k)) return k;
-  }
-  return Status::invalid_argument("unknown field \"" + std::string(name) + "\" (expected tau1, max-torque or effort)");
-}
+constexpr detail::NameTable<FieldKind, 3> kFieldKindNames{
+    {{{FieldKind::kTau1, "tau1"}, {FieldKind::kMaxTorque, "max-torque"}, {FieldKind::kEffort, "effort"}}}};
+
+}  // namespace
+
+const char* field_kind_name(FieldKind kind) { return kFieldKindNames.name(kind); }
+
+Result<FieldKind> parse_field_kind(std::string_view name) { return kFieldKindNames.parse(name, "field"); }
 
 FieldInfo field_info_for(FieldKind kind) {
   // Every field is computed at every configuration, forbidden or not.

@@ -87,6 +87,17 @@ std::vector<double> direct_dct(const Shape& s, const std::vector<double>& f) {
 }
 
 // FFTW's unnormalised REDFT10 on every axis, scaled to the orthonormal DCT-II.
+// FFTW's REDFT10 is 2 sum x cos(...): the factor that makes coefficient k orthonormal.
+double orthonormal_scale(const Shape& s, int64_t k) {
+  const Coord kc = unflatten(s, k);
+  double scale = 1;
+  for (int a = 0; a < s.rank; ++a) {
+    const double N = static_cast<double>(s.shape[a]);
+    scale *= (kc[a] == 0 ? std::sqrt(1.0 / N) : std::sqrt(2.0 / N)) / 2.0;
+  }
+  return scale;
+}
+
 template <typename T>
 std::vector<double> fftw_dct(const Shape& s, const std::vector<double>& f);
 
@@ -100,13 +111,7 @@ std::vector<double> fftw_dct<double>(const Shape& s, const std::vector<double>& 
   fftw_execute(p);
   fftw_destroy_plan(p);
   for (int64_t k = 0; k < s.size(); ++k) {
-    const Coord kc = unflatten(s, k);
-    double scale = 1;
-    for (int a = 0; a < s.rank; ++a) {
-      const double N = static_cast<double>(s.shape[a]);
-      scale *= (kc[a] == 0 ? std::sqrt(1.0 / N) : std::sqrt(2.0 / N)) / 2.0;
-    }
-    out[static_cast<size_t>(k)] *= scale;
+    out[static_cast<size_t>(k)] *= orthonormal_scale(s, k);
   }
   return out;
 }
@@ -122,13 +127,7 @@ std::vector<double> fftw_dct<float>(const Shape& s, const std::vector<double>& f
   fftwf_destroy_plan(p);
   std::vector<double> res(f.size());
   for (int64_t k = 0; k < s.size(); ++k) {
-    const Coord kc = unflatten(s, k);
-    double scale = 1;
-    for (int a = 0; a < s.rank; ++a) {
-      const double N = static_cast<double>(s.shape[a]);
-      scale *= (kc[a] == 0 ? std::sqrt(1.0 / N) : std::sqrt(2.0 / N)) / 2.0;
-    }
-    res[static_cast<size_t>(k)] = out[static_cast<size_t>(k)] * scale;
+    res[static_cast<size_t>(k)] = out[static_cast<size_t>(k)] * orthonormal_scale(s, k);
   }
   return res;
 }

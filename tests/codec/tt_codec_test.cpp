@@ -56,6 +56,21 @@ class KeepBlock final : public BlockSink {
   std::vector<uint8_t> payload;
 };
 
+// A tensor train of `rank` cores of the given shape and bond ranks (bonds[0] and bonds[rank]
+// are 1), its entries standard normal.
+detail::TtCores random_tt(std::mt19937& rng, int rank, const Coord& shape, const std::vector<int>& bonds) {
+  std::normal_distribution<double> normal;
+  detail::TtCores tt;
+  tt.rank = rank;
+  tt.shape = shape;
+  for (int k = 0; k <= rank; ++k) tt.bond[k] = bonds[static_cast<size_t>(k)];
+  for (int k = 0; k < rank; ++k) {
+    tt.cores.emplace_back(static_cast<size_t>(tt.shape[k] * tt.bond[k] * tt.bond[k + 1]));
+    for (double& x : tt.cores.back()) x = normal(rng);
+  }
+  return tt;
+}
+
 SampledSpace empty_space(int rank, int64_t samples) {
   SampledSpace s;
   std::vector<Axis> axes(static_cast<size_t>(rank), Axis{-90.0, 90.0, samples});
@@ -100,16 +115,7 @@ std::vector<float> decode(const SampledSpace& s, const TtCompressResult& r, cons
 
 TEST(TtEval, WholeGridWalkEqualsPointProductBitForBit) {
   std::mt19937 rng(7);
-  std::normal_distribution<double> normal;
-  detail::TtCores tt;
-  tt.rank = 4;
-  tt.shape = {5, 3, 4, 6, 1, 1, 1, 1};
-  const int bonds[] = {1, 2, 3, 2, 1};
-  for (int k = 0; k <= 4; ++k) tt.bond[k] = bonds[k];
-  for (int k = 0; k < 4; ++k) {
-    tt.cores.emplace_back(static_cast<size_t>(tt.shape[k] * tt.bond[k] * tt.bond[k + 1]));
-    for (double& x : tt.cores.back()) x = normal(rng);
-  }
+  const detail::TtCores tt = random_tt(rng, 4, {5, 3, 4, 6, 1, 1, 1, 1}, {1, 2, 3, 2, 1});
   const detail::TtView v = tt.view();
   Grid g = *Grid::make({{0, 1, 5}, {0, 1, 3}, {0, 1, 4}, {0, 1, 6}});
   int64_t seen = 0;
@@ -144,16 +150,7 @@ TEST(TtEval, WholeGridWalkEqualsPointProductBitForBit) {
 
 TEST(TtCodec, RandomTtIsRecoveredWithinBoundAndKnownRanks) {
   std::mt19937 rng(11);
-  std::normal_distribution<double> normal;
-  detail::TtCores truth;
-  truth.rank = 5;
-  truth.shape = {8, 7, 9, 6, 8, 1, 1, 1};
-  const int bonds[] = {1, 2, 3, 3, 2, 1};
-  for (int k = 0; k <= 5; ++k) truth.bond[k] = bonds[k];
-  for (int k = 0; k < 5; ++k) {
-    truth.cores.emplace_back(static_cast<size_t>(truth.shape[k] * truth.bond[k] * truth.bond[k + 1]));
-    for (double& x : truth.cores.back()) x = normal(rng);
-  }
+  const detail::TtCores truth = random_tt(rng, 5, {8, 7, 9, 6, 8, 1, 1, 1}, {1, 2, 3, 3, 2, 1});
   SampledSpace s;
   s.grid = *Grid::make({{0, 1, 8}, {0, 1, 7}, {0, 1, 9}, {0, 1, 6}, {0, 1, 8}});
   s.field.resize(static_cast<size_t>(s.grid.size()));
@@ -166,7 +163,7 @@ TEST(TtCodec, RandomTtIsRecoveredWithinBoundAndKnownRanks) {
     KeepBlock sink;
     auto r = compress_field_tt(s, o, sink);
     ASSERT_TRUE(r.is_ok()) << r.status().to_string();
-    for (int k = 1; k < 5; ++k) EXPECT_LE(r->bond[k], bonds[k]) << "bond " << k << " at " << e;
+    for (int k = 1; k < 5; ++k) EXPECT_LE(r->bond[k], truth.bond[k]) << "bond " << k << " at " << e;
     const std::vector<float> out = decode(s, *r, sink.payload);
     const double bound = e * s.max_abs_free();
     for (size_t i = 0; i < out.size(); ++i) ASSERT_LE(std::abs(static_cast<double>(out[i]) - s.field[i]), bound) << i;

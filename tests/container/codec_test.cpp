@@ -94,10 +94,7 @@ TEST(BoxDecoder, AnyBoxMatchesTheSourceForEveryRank) {
         const auto flat = static_cast<size_t>(s.grid.flat_index(c));
         ASSERT_EQ(f[k], s.field[flat]) << "rank " << rank << " voxel " << voxel_to_string(c, rank);
         ASSERT_EQ(m[k], s.forbidden[flat]);
-        for (int a = rank - 1; a >= 0; --a) {
-          if (++c[a] < box.hi[a]) break;
-          c[a] = box.lo[a];
-        }
+        next_coord(rank, box.lo, box.hi, c);
       }
     }
   }

@@ -175,6 +175,69 @@ TEST_P(GridByRank, CopyBoxOutAndInRoundTrip) {
   }
 }
 
+IndexBox random_box(const Grid& g, std::mt19937& rng) {
+  IndexBox box;
+  for (int a = 0; a < g.rank(); ++a) {
+    box.lo[a] = std::uniform_int_distribution<int64_t>(0, g.shape()[a] - 1)(rng);
+    box.hi[a] = std::uniform_int_distribution<int64_t>(box.lo[a] + 1, g.shape()[a])(rng);
+  }
+  return box;
+}
+
+bool inside(const Grid& g, const IndexBox& box, const Coord& v) {
+  for (int a = 0; a < g.rank(); ++a) {
+    if (v[a] < box.lo[a] || v[a] >= box.hi[a]) return false;
+  }
+  return true;
+}
+
+TEST_P(GridByRank, NextCoordWalksTheBoxInCOrder) {
+  std::mt19937 rng(400 + GetParam());
+  for (int trial = 0; trial < 10; ++trial) {
+    const Grid g = random_grid(GetParam(), rng);
+    const IndexBox box = random_box(g, rng);
+    std::vector<Coord> expected;
+    for (const Coord& v : all_voxels(g)) {
+      if (inside(g, box, v)) expected.push_back(v);
+    }
+    Coord at = box.lo;
+    size_t k = 0;
+    for (;;) {
+      ASSERT_LT(k, expected.size());
+      EXPECT_EQ(at, expected[k]);
+      const Coord before = at;
+      const int changed = next_coord(g.rank(), box.lo, box.hi, at);
+      ++k;
+      if (changed < 0) break;
+      // The axis it names is the lowest that changed.
+      for (int a = 0; a < changed; ++a) EXPECT_EQ(at[a], before[a]);
+      EXPECT_NE(at[changed], before[changed]);
+    }
+    EXPECT_EQ(k, expected.size());
+    EXPECT_EQ(at, box.lo);
+  }
+}
+
+TEST_P(GridByRank, CopyBoxPartMovesTheIntersectionBetweenTwoBoxes) {
+  std::mt19937 rng(500 + GetParam());
+  for (int trial = 0; trial < 10; ++trial) {
+    const Grid g = random_grid(GetParam(), rng);
+    const IndexBox src = random_box(g, rng), dst = random_box(g, rng);
+    const IndexBox part = intersection(g.rank(), src, dst);
+    std::vector<int64_t> from, to(static_cast<size_t>(dst.voxels(g.rank())), -1);
+    for (const Coord& v : all_voxels(g)) {
+      if (inside(g, src, v)) from.push_back(g.flat_index(v));
+    }
+    copy_box_part(g.rank(), part, src, from.data(), dst, to.data());
+    size_t k = 0;
+    for (const Coord& v : all_voxels(g)) {
+      if (!inside(g, dst, v)) continue;
+      EXPECT_EQ(to[k++], inside(g, src, v) ? g.flat_index(v) : -1);
+    }
+    EXPECT_EQ(part.empty(g.rank()), std::none_of(to.begin(), to.end(), [](int64_t x) { return x >= 0; }));
+  }
+}
+
 TEST_P(GridByRank, BoxFromDegreesSelectsSamplesInRange) {
   std::mt19937 rng(400 + GetParam());
   const Grid g = random_grid(GetParam(), rng);

@@ -158,15 +158,6 @@ Coord random_voxel_in(const IndexBox& box, int rank, std::mt19937_64& rng) {
   return v;
 }
 
-IndexBox intersection(const IndexBox& x, const IndexBox& y, int rank) {
-  IndexBox b;
-  for (int a = 0; a < rank; ++a) {
-    b.lo[a] = std::max(x.lo[a], y.lo[a]);
-    b.hi[a] = std::min(x.hi[a], y.hi[a]);
-  }
-  return b;
-}
-
 using Queries = std::vector<std::vector<double>>;
 
 // The planner's two answers at one place.
@@ -459,7 +450,7 @@ std::vector<IndexBox> working_cells(const Grid& grid, const BlockTiling& field, 
     if (f.size() + (f.count(fb) == 0) > field_slots || m.size() + (m.count(mb) == 0) > mask_slots) continue;
     f.insert(fb);
     m.insert(mb);
-    cells.push_back(intersection(field.block_box(fb), mask.block_box(mb), grid.rank()));
+    cells.push_back(intersection(grid.rank(), field.block_box(fb), mask.block_box(mb)));
   }
   *blocks = {f.size(), m.size()};
   return cells;

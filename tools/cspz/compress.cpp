@@ -205,7 +205,7 @@ CommandRegistration reg{
       cmd->add_option("--dead-zone", a->dead_zone, "|c|/Q(k) below this rounds to 0 (default 0.5: plain rounding)");
       cmd->add_option("--fill", a->fill,
                       std::string("Fill of forbidden voxels: ") + fill_method_names() +
-                          ", or keep: code the values given at forbidden voxels (default: keep with --robot, whose "
+                          "; or keep: code the values given at forbidden voxels (default: keep with --robot, whose "
                           "field is defined everywhere, and for files that say their field is defined there, as "
                           "cspz sample writes them; biharmonic for other files)");
       cmd->add_option(
