@@ -68,11 +68,13 @@ TtCores tt_round(const TtCores& input, double drop_below, int max_bond) {
     tt.cores[ku - 1] = from_left_unfolding(left * upper.transpose());
     tt.bond[k] = static_cast<int>(m);
   }
-  // Left to right: truncated SVDs of each core's left unfolding, the rest pushed right.
+  // Left to right: truncated SVDs of each core's left unfolding, the rest pushed right. Jacobi:
+  // an unfolding has at most kMaxTtBondRank columns, where it is accurate and quick (Eigen's
+  // BDCSVD runs it itself below 16 columns), and it compiles in well under half the time.
   for (int k = 0; k + 1 < d; ++k) {
     const size_t ku = static_cast<size_t>(k);
     const Eigen::MatrixXd left = left_unfolding(tt.cores[ku], tt.shape[k], tt.bond[k], tt.bond[k + 1]);
-    const Eigen::BDCSVD<Eigen::MatrixXd> svd(left, Eigen::ComputeThinU | Eigen::ComputeThinV);
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(left, Eigen::ComputeThinU | Eigen::ComputeThinV);
     const Eigen::VectorXd& sigma = svd.singularValues();
     Eigen::Index keep = 0;
     while (keep < sigma.size() && keep < max_bond && sigma(keep) > drop_below) ++keep;

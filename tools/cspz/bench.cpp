@@ -681,8 +681,7 @@ CommandRegistration registration{
         nlohmann::ordered_json out;
         const Status st = bench_query(*args, &out);
         if (!st.is_ok()) {
-          print_error("bench query", st.to_string());
-          exit_code = exit_code_for(st);
+          exit_code = finish("bench query", st);
           return;
         }
         if (args->json) {

@@ -17,6 +17,8 @@
 #include <string>
 #include <vector>
 
+#include "cspz/status.h"
+
 namespace cspz::tool {
 
 using CommandSetup = std::function<void(CLI::App& root, int& exit_code)>;
@@ -41,6 +43,10 @@ std::string flags_for_options(std::string message);
 
 // Prints "cspz <command>: <message>" on stderr, options named as flags.
 void print_error(const std::string& command, const std::string& message);
+
+// How a subcommand ends on a Status: prints it as print_error does, with its kind ("invalid
+// argument: ..."), unless it is ok, and returns its exit code (cspz::exit_code_for).
+int finish(const std::string& command, const Status& status);
 
 // True when stderr is a terminal (progress is shown only then).
 bool stderr_is_terminal();

@@ -239,8 +239,7 @@ CommandRegistration reg{
           if (n->count()) opts.rate = {RateMode::kTargetBytes, a->target_bytes};
           st = run_compress(*a, opts);
         }
-        if (!st.is_ok()) print_error("compress", st.to_string());
-        exit_code = exit_code_for(st);
+        exit_code = finish("compress", st);
       });
     }};
 

@@ -53,11 +53,7 @@ CommandRegistration reg{"decompress", 30, [](CLI::App& root, int& exit_code) {
                           cmd->add_option("-o,--output", opts->output,
                                           "OUT.h5 (doc/design.md's layout) or OUT.npy (+ OUT.mask.npy, OUT.meta.json)")
                               ->required();
-                          cmd->callback([opts, &exit_code] {
-                            const Status st = decompress(*opts);
-                            if (!st.is_ok()) print_error("decompress", st.to_string());
-                            exit_code = exit_code_for(st);
-                          });
+                          cmd->callback([opts, &exit_code] { exit_code = finish("decompress", decompress(*opts)); });
                         }};
 
 }  // namespace

@@ -50,10 +50,7 @@ int run_paper(const PaperArgs& args) {
   const Status s = experiments::run_paper_experiment(options, [progress](const std::string& line) {
     if (progress) std::cerr << "cspz experiment: " << line << "\n";
   });
-  if (!s.is_ok()) {
-    print_error("experiment", s.message());
-    return exit_code_for(s);
-  }
+  if (!s.is_ok()) return finish("experiment", s);
   std::cout << args.out << "/report.md\n";
   return 0;
 }
@@ -71,10 +68,7 @@ int run_motion(const MotionArgs& args) {
     text.assign(std::istreambuf_iterator<char>(in), {});
   }
   const Status s = experiments::write_motion_figure(text, args.out, /*plots=*/true);
-  if (!s.is_ok()) {
-    print_error("experiment", (args.plan + ": ") + s.message());
-    return exit_code_for(s);
-  }
+  if (!s.is_ok()) return finish("experiment", s.with_context(args.plan));
   std::cout << args.out << "/motion.png\n";
   return 0;
 }

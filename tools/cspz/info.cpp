@@ -49,9 +49,7 @@ struct InfoOptions {
 int run_info(const InfoOptions& o) {
   auto r = ContainerReader::open(o.path);
   if (!r.is_ok()) {
-    const Status st = explain_not_a_container(o.path, r.status());
-    print_error("info", st.to_string());
-    return exit_code_for(st);
+    return finish("info", explain_not_a_container(o.path, r.status()));
   }
   if (o.json) {
     std::cout << describe_json(*r.value()) << "\n";

@@ -31,6 +31,11 @@ void print_error(const std::string& command, const std::string& message) {
   std::cerr << "cspz " << command << ": " << flags_for_options(message) << "\n";
 }
 
+int finish(const std::string& command, const Status& status) {
+  if (!status.is_ok()) print_error(command, status.to_string());
+  return exit_code_for(status);
+}
+
 bool stderr_is_terminal() { return isatty(STDERR_FILENO) == 1; }
 
 }  // namespace cspz::tool

@@ -86,11 +86,7 @@ CommandRegistration reg{
                       "Block edge, one for all axes or one per axis (default 8, at most the axis)")
           ->delimiter(',');
       cmd->add_option("--mask-block", opts->mask_block, "The mask's block edge (default: as --block)")->delimiter(',');
-      cmd->callback([opts, &exit_code] {
-        const Status st = pack(*opts);
-        if (!st.is_ok()) print_error("pack", st.to_string());
-        exit_code = exit_code_for(st);
-      });
+      cmd->callback([opts, &exit_code] { exit_code = finish("pack", pack(*opts)); });
     }};
 
 }  // namespace

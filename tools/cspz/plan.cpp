@@ -216,10 +216,7 @@ void print_text(const std::string& planner, const PlanReport& r, const FieldInfo
 }
 
 int run_plan(const PlanArgs& args) {
-  const auto fail = [](const Status& s) {
-    print_error("plan", s.message());
-    return exit_code_for(s);
-  };
+  const auto fail = [](const Status& s) { return finish("plan", s); };
   const bool roadmap = args.planner == "roadmap";
   const bool grid_search = args.planner == "grid";
   Result<OmplPlannerKind> ompl_kind = OmplPlannerKind::kRrtConnect;

@@ -91,10 +91,7 @@ struct Answer {
 double shortest(float v) { return std::stod(fmt::format("{}", v)); }
 
 int run_query(const QueryArgs& args) {
-  auto fail = [](const Status& st) {
-    print_error("query", st.to_string());
-    return exit_code_for(st);
-  };
+  auto fail = [](const Status& st) { return finish("query", st); };
   std::vector<std::vector<double>> configurations;
   for (size_t i = 0; i < args.at.size(); ++i) {
     auto q = parse_configuration(args.at[i], "--at " + args.at[i]);
