@@ -281,6 +281,7 @@ int main(int argc, char** argv) {
     spec.urdf_text = cspz::inchworm_urdf(params);
     spec.base_link = "foot";
     spec.tip_link = "free_foot";
+    spec.scene = cspz::Scene::default_scene();  // the built-in inchworm's
     auto model = cspz::make_urdf_robot(spec);
     if (!model.is_ok()) {
       std::fprintf(stderr, "%s\n", model.status().to_string().c_str());

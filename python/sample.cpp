@@ -53,6 +53,7 @@ py::tuple sample_urdf(const std::string& path, const std::string& base, const st
   spec.tip_link = tip;
   spec.torque_joint = torque_joint;
   spec.allowed_pairs = allowed_pairs;
+  spec.scene = Scene::default_scene();  // the module's documented scene (the CLI's URDF default has no obstacles)
   Result<std::unique_ptr<RobotModel>> model = make_urdf_robot(spec);
   if (!model.is_ok()) {
     // The file was read: what is not found is a link or joint the caller named, a bad argument.

@@ -60,6 +60,21 @@ class ConfigEvaluator {
   // no weight computed: the check stops at the first link found in collision. Allocates nothing.
   // REQUIRES: the grid bound last (by bind_grid or evaluate_box) holds `voxel`.
   virtual bool forbidden_voxel(const Coord& voxel) = 0;
+
+  // Which of the model's part_pairs() touch at one configuration (touching[i] = 1 when pair i
+  // does), whether the model checks the pair or not; the configuration is forbidden exactly when
+  // a checked pair touches. Models that do not offer part pairs answer unsupported.
+  // REQUIRES: q_deg.size() == dof(); touching.size() == part_pairs().size().
+  virtual Status contacts(std::span<const double> q_deg, std::span<uint8_t> touching);
+};
+
+// Two parts a model's collision test can look at: two links, or a moving link and a scene object.
+struct PartPair {
+  std::string a, b;         // link names; b names a scene object ("truss", "box 0") when with_scene
+  bool with_scene = false;  // b is a scene object
+  bool adjacent = false;    // links one joint apart (they meet at it): never checked
+  bool checked = true;      // the forbidden test looks at the pair (not adjacent, not an allowed pair)
+  bool operator==(const PartPair&) const = default;
 };
 
 struct InchwormParams;
@@ -79,6 +94,10 @@ class RobotModel {
   // The built-in inchworm's parameters (the default climbing task needs its kinematics), or
   // nullptr for any other model.
   virtual const InchwormParams* inchworm_params() const { return nullptr; }
+  // Every pair of parts with collision shapes that the forbidden test could look at, checked or
+  // not: links two by two, and each moving link with each scene object; the answers of
+  // ConfigEvaluator::contacts come in this order. Empty when the model does not offer them.
+  virtual std::vector<PartPair> part_pairs() const { return {}; }
 
   // Conveniences that build an evaluator per call (planners that query often keep one).
   // REQUIRES: q_deg.size() == dof().
@@ -141,9 +160,11 @@ struct UrdfRobotSpec {
   // The joint whose torque is tau1; empty: the first joint whose gravity torque is not
   // identically zero.
   std::string torque_joint;
-  // Link pairs never checked against each other (as SRDF's disable_collisions).
+  // Link pairs never checked against each other (as SRDF's disable_collisions; cspz/srdf.h reads
+  // them from an SRDF).
   std::vector<std::pair<std::string, std::string>> allowed_pairs;
-  Scene scene = Scene::default_scene();
+  // No obstacles by default (the inchworm's truss and box are the built-in robot's scene).
+  Scene scene;
 };
 
 // Parses the URDF and builds the base-to-tip chain. Errors (exit 2 at the CLI): unparsable URDF,

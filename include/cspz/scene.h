@@ -37,6 +37,8 @@ struct Scene {
   static Result<Scene> from_json(std::string_view json_text);
   // The JSON form as compact text.
   std::string to_json() const;
+  // In words, for people: "no obstacles", "truss x < 0 m and 1 box", "2 boxes".
+  std::string describe() const;
 
   bool operator==(const Scene&) const = default;
 };

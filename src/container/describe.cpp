@@ -39,6 +39,11 @@ std::string describe_json(const ContainerReader& r) {
     j[p + "_bytes"] = r.section_bytes(s);
   }
   if (const std::vector<int> ranks = field_tt_ranks(m); !ranks.empty()) j["field_ranks"] = ranks;
+  // The robot model's name and its scene (doc/scene.md), as the file's robot JSON says.
+  const auto robot = nlohmann::json::parse(m.robot_json, nullptr, /*allow_exceptions=*/false);
+  const bool has_robot = robot.is_object();
+  j["robot_model"] = has_robot && robot.contains("model") ? robot["model"] : nlohmann::json(nullptr);
+  j["scene"] = has_robot && robot.contains("scene") ? robot["scene"] : nlohmann::json(nullptr);
   return j.dump(1);
 }
 

@@ -33,17 +33,19 @@ void InchwormChain::place(int k, double c, double s) {
   moment_[k + 1] = moment_[k] + link_mass_ * mid_[k].x + end_mass_[k] * p_[k + 1].x;
 }
 
+bool InchwormChain::touches_link(int k, int j) const {
+  const double dx = mid_[k].x - mid_[j].x, dy = mid_[k].y - mid_[j].y;
+  if (dx * dx + dy * dy >= near_mid2_) return false;
+  return segment_segment_dist2(p_[k], p_[k + 1], p_[j], p_[j + 1]) < self_limit2_;
+}
+
 bool InchwormChain::link_collides(int k) const {
-  const Vec2 a = p_[k], b = p_[k + 1];
-  if (has_truss_ && std::min(a.x, b.x) < truss_limit_) return true;
-  for (const Box2& box : boxes_) {
-    if (segment_near_box(a, b, box, radius_)) return true;
+  if (touches_truss(k)) return true;
+  for (int b = 0; b < boxes(); ++b) {
+    if (touches_box(k, b)) return true;
   }
-  const Vec2 m = mid_[k];
   for (int j = 0; j + 1 < k; ++j) {
-    const double dx = m.x - mid_[j].x, dy = m.y - mid_[j].y;
-    if (dx * dx + dy * dy >= near_mid2_) continue;
-    if (segment_segment_dist2(a, b, p_[j], p_[j + 1]) < self_limit2_) return true;
+    if (touches_link(k, j)) return true;
   }
   return false;
 }

@@ -2,6 +2,7 @@
 // kinematics, torques and capsule tests behind the inchworm model.
 #pragma once
 
+#include <algorithm>
 #include <vector>
 
 #include "cspz/robot.h"
@@ -21,6 +22,13 @@ class InchwormChain {
   // Whether link k's capsule reaches the truss, comes within the radius of a box, or overlaps
   // an earlier non-adjacent link's capsule. REQUIRES: links 0..k are placed.
   bool link_collides(int k) const;
+  // The parts of link_collides: link k's capsule reaches the truss (false when there is none);
+  // comes within the radius of box b; overlaps link j's capsule (j < k; adjacent capsules, which
+  // share a joint, always do). REQUIRES: links 0..k are placed.
+  bool touches_truss(int k) const { return has_truss_ && std::min(p_[k].x, p_[k + 1].x) < truss_limit_; }
+  bool touches_box(int k, int b) const { return segment_near_box(p_[k], p_[k + 1], boxes_[b], radius_); }
+  bool touches_link(int k, int j) const;
+  int boxes() const { return static_cast<int>(boxes_.size()); }
   // REQUIRES: every link is placed.
   double value(FieldKind kind) const;
   // Joint position i: P_0 is joint 1, P_n the free foot's tip. REQUIRES: links 0..i-1 placed.

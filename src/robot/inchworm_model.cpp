@@ -38,7 +38,7 @@ namespace {
 class InchwormEvaluator final : public ConfigEvaluator {
  public:
   InchwormEvaluator(const InchwormParams& params, const Scene& scene, FieldKind kind)
-      : chain_(params, scene), kind_(kind) {}
+      : chain_(params, scene), kind_(kind), has_truss_(scene.truss_x.has_value()) {}
 
   Status evaluate(std::span<const double> q_deg, double* value, bool* forbidden) override {
     bool f = false;
@@ -66,6 +66,24 @@ class InchwormEvaluator final : public ConfigEvaluator {
 
   bool forbidden_voxel(const Coord& voxel) override { return walk_voxel_forbidden(chain_.links(), voxel, *this); }
 
+  // In InchwormModel::part_pairs' order.
+  Status contacts(std::span<const double> q_deg, std::span<uint8_t> touching) override {
+    const int n = chain_.links();
+    for (int k = 0; k < n; ++k) {
+      const double q = radians(q_deg[k]);
+      chain_.place(k, std::cos(q), std::sin(q));
+    }
+    size_t p = 0;
+    for (int j = 0; j < n; ++j) {
+      for (int k = j + 1; k < n; ++k) touching[p++] = chain_.touches_link(k, j) ? 1 : 0;
+    }
+    for (int k = 0; k < n; ++k) {
+      if (has_truss_) touching[p++] = chain_.touches_truss(k) ? 1 : 0;
+      for (int b = 0; b < chain_.boxes(); ++b) touching[p++] = chain_.touches_box(k, b) ? 1 : 0;
+    }
+    return Status::ok();
+  }
+
   // The BoxWalk walker.
   bool place(int joint, int64_t sample, bool prefix_forbidden) {
     const Vec2& turn = turns_.at(joint, sample);
@@ -77,6 +95,7 @@ class InchwormEvaluator final : public ConfigEvaluator {
  private:
   InchwormChain chain_;
   FieldKind kind_;
+  bool has_truss_;
   SampleTable<Vec2> turns_;
 };
 
@@ -85,6 +104,20 @@ class InchwormEvaluator final : public ConfigEvaluator {
 std::vector<Axis> InchwormModel::default_axes(int64_t samples) const {
   return std::vector<Axis>(static_cast<size_t>(params_.links),
                            Axis{params_.joint_min_deg, params_.joint_max_deg, samples});
+}
+
+std::vector<PartPair> InchwormModel::part_pairs() const {
+  auto link = [](int k) { return "link_" + std::to_string(k + 1); };
+  std::vector<PartPair> pairs;
+  for (int j = 0; j < params_.links; ++j) {
+    for (int k = j + 1; k < params_.links; ++k) pairs.push_back({link(j), link(k), false, k == j + 1, k > j + 1});
+  }
+  for (int k = 0; k < params_.links; ++k) {
+    if (scene_.truss_x) pairs.push_back({link(k), "truss", true, false, true});
+    for (size_t b = 0; b < scene_.boxes.size(); ++b)
+      pairs.push_back({link(k), "box " + std::to_string(b), true, false, true});
+  }
+  return pairs;
 }
 
 std::unique_ptr<ConfigEvaluator> InchwormModel::make_evaluator(FieldKind kind) const {

@@ -22,6 +22,8 @@ class InchwormModel final : public RobotModel {
   const InchwormParams& params() const { return params_; }
   const Scene& scene() const override { return scene_; }
   const InchwormParams* inchworm_params() const override { return &params_; }
+  // Links "link_1".."link_n", as inchworm_urdf names them.
+  std::vector<PartPair> part_pairs() const override;
 
  private:
   InchwormParams params_;

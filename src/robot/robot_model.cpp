@@ -12,6 +12,10 @@ Status RobotModel::evaluate(std::span<const double> q_deg, FieldKind kind, doubl
   return make_evaluator(kind)->evaluate(q_deg, value, forbidden);
 }
 
+Status ConfigEvaluator::contacts(std::span<const double>, std::span<uint8_t>) {
+  return Status::unsupported("this robot model does not report which of its parts touch");
+}
+
 bool RobotModel::is_forbidden(std::span<const double> q_deg) const {
   double value = 0;
   bool forbidden = true;

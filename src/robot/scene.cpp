@@ -82,6 +82,14 @@ Result<Scene> Scene::from_json(std::string_view json_text) {
 
 std::string Scene::to_json() const { return detail::scene_to_json(*this).dump(); }
 
+std::string Scene::describe() const {
+  std::ostringstream s;
+  if (truss_x) s << "truss x < " << *truss_x << " m";
+  if (truss_x && !boxes.empty()) s << " and ";
+  if (!boxes.empty()) s << boxes.size() << (boxes.size() == 1 ? " box" : " boxes");
+  return truss_x || !boxes.empty() ? s.str() : "no obstacles";
+}
+
 Result<Scene> load_scene_file(const std::string& path) {
   std::ifstream in(path);
   if (!in) return Status::not_found("cannot read scene file " + path);

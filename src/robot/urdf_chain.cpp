@@ -85,24 +85,25 @@ Result<std::vector<CollisionShape>> link_shapes(const urdf::Link& link) {
 
 }  // namespace
 
-Result<UrdfChain> build_urdf_chain(const std::string& urdf_text, const std::string& base, const std::string& tip) {
-  urdf::ModelInterfaceSharedPtr model;
-  {
-    CapturedLog log;
-    model = urdf::parseURDF(urdf_text);
-    if (!model) {
-      return Status::invalid_argument("cannot parse the URDF" +
-                                      (log.first_error().empty() ? "" : ": " + log.first_error()));
-    }
+Result<std::shared_ptr<urdf::ModelInterface>> parse_urdf(const std::string& urdf_text) {
+  CapturedLog log;
+  urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(urdf_text);
+  if (!model) {
+    return Status::invalid_argument("cannot parse the URDF" +
+                                    (log.first_error().empty() ? "" : ": " + log.first_error()));
   }
-  if (!model->getLink(base)) return Status::not_found("the URDF has no link named '" + base + "' (base)");
-  if (!model->getLink(tip)) return Status::not_found("the URDF has no link named '" + tip + "' (tip)");
+  return model;
+}
 
+Result<std::vector<urdf::LinkConstSharedPtr>> chain_path(const urdf::ModelInterface& model, const std::string& base,
+                                                         const std::string& tip) {
+  if (!model.getLink(base)) return Status::not_found("the URDF has no link named '" + base + "' (base)");
+  if (!model.getLink(tip)) return Status::not_found("the URDF has no link named '" + tip + "' (tip)");
   // The links from tip up to base. urdfdom accepts links whose parents form a cycle: a walk
   // longer than the document's links went round one.
   std::vector<urdf::LinkConstSharedPtr> path;
-  for (urdf::LinkConstSharedPtr l = model->getLink(tip); l; l = l->getParent()) {
-    if (path.size() == model->links_.size()) {
+  for (urdf::LinkConstSharedPtr l = model.getLink(tip); l; l = l->getParent()) {
+    if (path.size() == model.links_.size()) {
       return Status::invalid_argument("the URDF's links above '" + tip + "' form a cycle");
     }
     path.push_back(l);
@@ -111,7 +112,12 @@ Result<UrdfChain> build_urdf_chain(const std::string& urdf_text, const std::stri
   if (path.back()->name != base)
     return Status::invalid_argument("link '" + tip + "' is not below base link '" + base + "'");
   std::reverse(path.begin(), path.end());
+  return path;
+}
 
+Result<UrdfChain> build_urdf_chain(const std::string& urdf_text, const std::string& base, const std::string& tip) {
+  CSPZ_ASSIGN_OR_RETURN(const std::shared_ptr<urdf::ModelInterface> model, parse_urdf(urdf_text));
+  CSPZ_ASSIGN_OR_RETURN(const std::vector<urdf::LinkConstSharedPtr> path, chain_path(*model, base, tip));
   UrdfChain out;
   for (size_t i = 0; i < path.size(); ++i) {
     const urdf::Link& link = *path[i];

@@ -3,7 +3,9 @@
 // links along the chain with their collision primitives.
 #pragma once
 
+#include <urdf_model/model.h>
 #include <kdl/chain.hpp>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -36,6 +38,14 @@ struct UrdfChain {
   std::vector<MovableJoint> joints;  // base to tip
   std::vector<ChainLink> links;      // links[0] is the base; link i > 0 is the tip of segment i - 1
 };
+
+// Parses `urdf_text` with urdfdom; the error quotes urdfdom's first message.
+Result<std::shared_ptr<urdf::ModelInterface>> parse_urdf(const std::string& urdf_text);
+
+// The links from `base` down to `tip`, base first. Errors: an unknown link, tip not below base,
+// links whose parents form a cycle.
+Result<std::vector<urdf::LinkConstSharedPtr>> chain_path(const urdf::ModelInterface& model, const std::string& base,
+                                                         const std::string& tip);
 
 // Parses `urdf_text` and builds the chain from `base` down to `tip`. Errors name the link, joint
 // or shape: unknown link, tip not below base, a prismatic/floating/planar joint, a revolute joint

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <set>
+#include <string>
 
 #include "robot/urdf_model.h"
 
@@ -35,14 +36,47 @@ std::vector<UrdfCollisionPlan::SceneObject> fcl_scene(const Scene& scene) {
     // Solid where n . p < d: x < truss_x.
     auto h = std::make_shared<fcl::Halfspaced>(fcl::Vector3d(1, 0, 0), *scene.truss_x);
     h->computeLocalAABB();
-    out.push_back({h, KDL::Frame::Identity()});
+    out.push_back({h, KDL::Frame::Identity(), "truss"});
   }
-  for (const SceneBox& b : scene.boxes) {
+  for (size_t i = 0; i < scene.boxes.size(); ++i) {
+    const SceneBox& b = scene.boxes[i];
     auto box = std::make_shared<fcl::Boxd>(b.x_max - b.x_min, kSceneBoxDepth, b.y_max - b.y_min);
     box->computeLocalAABB();
-    out.push_back({box, KDL::Frame(KDL::Vector((b.x_min + b.x_max) / 2, 0, (b.y_min + b.y_max) / 2))});
+    out.push_back({box, KDL::Frame(KDL::Vector((b.x_min + b.x_max) / 2, 0, (b.y_min + b.y_max) / 2)),
+                   "box " + std::to_string(i)});
   }
   return out;
+}
+
+// The part pairs of the links with shapes: link with link (in chain order), then each moving
+// link with each scene object.
+void add_part_pairs(const UrdfChain& chain, const std::set<std::pair<int, int>>& allowed, UrdfCollisionPlan& plan) {
+  const int links = static_cast<int>(chain.links.size());
+  std::vector<std::vector<int>> shapes_of(static_cast<size_t>(links));
+  for (size_t s = 0; s < plan.shapes.size(); ++s)
+    shapes_of[static_cast<size_t>(plan.shapes[s].link)].push_back(static_cast<int>(s));
+  for (int la = 0; la < links; ++la) {
+    for (int lb = la + 1; lb < links; ++lb) {
+      if (shapes_of[static_cast<size_t>(la)].empty() || shapes_of[static_cast<size_t>(lb)].empty()) continue;
+      const bool adjacent = lb - la == 1;
+      plan.part_pairs.push_back({chain.links[static_cast<size_t>(la)].name, chain.links[static_cast<size_t>(lb)].name,
+                                 false, adjacent, !adjacent && !allowed.count({la, lb})});
+      std::vector<std::pair<int, int>> shape_pairs;
+      for (int a : shapes_of[static_cast<size_t>(la)]) {
+        for (int b : shapes_of[static_cast<size_t>(lb)]) shape_pairs.push_back({a, b});
+      }
+      plan.part_shapes.push_back(std::move(shape_pairs));
+    }
+  }
+  for (int l = 0; l < links; ++l) {
+    if (chain.links[static_cast<size_t>(l)].moved_by == 0 || shapes_of[static_cast<size_t>(l)].empty()) continue;
+    for (size_t o = 0; o < plan.scene.size(); ++o) {
+      plan.part_pairs.push_back({chain.links[static_cast<size_t>(l)].name, plan.scene[o].name, true, false, true});
+      std::vector<std::pair<int, int>> shape_pairs;
+      for (int a : shapes_of[static_cast<size_t>(l)]) shape_pairs.push_back({a, static_cast<int>(o)});
+      plan.part_shapes.push_back(std::move(shape_pairs));
+    }
+  }
 }
 
 }  // namespace
@@ -111,6 +145,7 @@ Result<UrdfCollisionPlan> plan_urdf_collisions(const UrdfChain& chain, const Urd
       (moved == 0 ? plan.static_pairs : plan.pairs[static_cast<size_t>(moved - 1)]).push_back({a, b});
     }
   }
+  add_part_pairs(chain, allowed, plan);
   return plan;
 }
 

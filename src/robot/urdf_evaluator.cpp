@@ -77,10 +77,7 @@ bool UrdfEvaluator::collide(const fcl::CollisionObjectd& a, const fcl::Collision
   return result.isCollision();
 }
 
-bool UrdfEvaluator::place_radians(int joint, double q, bool prefix_forbidden) {
-  q_(static_cast<unsigned>(joint)) = q;
-  // Torques depend on q alone: a forbidden prefix needs no frames or collision checks.
-  if (prefix_forbidden) return true;
+void UrdfEvaluator::move_links(int joint) {
   for (int s : segments_of_joint_[static_cast<size_t>(joint)]) {
     const int j = segment_joint_[static_cast<size_t>(s)];
     const double qs = j < 0 ? 0.0 : q_(static_cast<unsigned>(j));
@@ -88,6 +85,13 @@ bool UrdfEvaluator::place_radians(int joint, double q, bool prefix_forbidden) {
         frames_[static_cast<size_t>(s)] * kinematics_.getSegment(static_cast<unsigned>(s)).pose(qs);
     pose_link_shapes(s + 1);
   }
+}
+
+bool UrdfEvaluator::place_radians(int joint, double q, bool prefix_forbidden) {
+  q_(static_cast<unsigned>(joint)) = q;
+  // Torques depend on q alone: a forbidden prefix needs no frames or collision checks.
+  if (prefix_forbidden) return true;
+  move_links(joint);
   if (joint == 0 && static_forbidden_) return true;
   for (const auto& [a, o] : plan_.scene_pairs[static_cast<size_t>(joint)]) {
     if (collide(shapes_[static_cast<size_t>(a)], scene_[static_cast<size_t>(o)])) return true;
@@ -96,6 +100,22 @@ bool UrdfEvaluator::place_radians(int joint, double q, bool prefix_forbidden) {
     if (collide(shapes_[static_cast<size_t>(a)], shapes_[static_cast<size_t>(b)])) return true;
   }
   return false;
+}
+
+Status UrdfEvaluator::contacts(std::span<const double> q_deg, std::span<uint8_t> touching) {
+  for (size_t j = 0; j < chain_.joints.size(); ++j) {
+    q_(static_cast<unsigned>(j)) = radians(q_deg[j]);
+    move_links(static_cast<int>(j));
+  }
+  for (size_t p = 0; p < plan_.part_pairs.size(); ++p) {
+    const auto& others = plan_.part_pairs[p].with_scene ? scene_ : shapes_;
+    bool touch = false;
+    for (const auto& [a, b] : plan_.part_shapes[p]) {
+      touch = touch || collide(shapes_[static_cast<size_t>(a)], others[static_cast<size_t>(b)]);
+    }
+    touching[p] = touch ? 1 : 0;
+  }
+  return Status::ok();
 }
 
 double UrdfEvaluator::value() {

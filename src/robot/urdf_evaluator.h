@@ -31,6 +31,7 @@ class UrdfEvaluator final : public ConfigEvaluator {
                       std::span<uint8_t> forbidden) override;
   void bind_grid(const Grid& grid) override;
   bool forbidden_voxel(const Coord& voxel) override;
+  Status contacts(std::span<const double> q_deg, std::span<uint8_t> touching) override;
 
   // The BoxWalk walker.
   bool place(int joint, int64_t sample, bool prefix_forbidden) {
@@ -42,6 +43,8 @@ class UrdfEvaluator final : public ConfigEvaluator {
   // Sets joint j; when the prefix is not yet forbidden, moves the links that joint j moves and
   // checks the pairs it decides. Returns whether the configuration is forbidden through joint j.
   bool place_radians(int joint, double q, bool prefix_forbidden);
+  // Poses the links that joint j moves, at the angles in q_.
+  void move_links(int joint);
   bool collide(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b);
   void pose_link_shapes(int link);
   double value();

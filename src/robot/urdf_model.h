@@ -4,6 +4,7 @@
 
 #include <fcl/geometry/collision_geometry.h>
 #include <memory>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -25,7 +26,8 @@ struct UrdfCollisionPlan {
   };
   struct SceneObject {
     std::shared_ptr<fcl::CollisionGeometryd> geometry;
-    KDL::Frame pose;  // in the base frame
+    KDL::Frame pose;   // in the base frame
+    std::string name;  // "truss", "box 0", ...
   };
   std::vector<Shape> shapes;
   std::vector<SceneObject> scene;
@@ -34,6 +36,10 @@ struct UrdfCollisionPlan {
   std::vector<std::vector<std::pair<int, int>>> pairs, scene_pairs;
   // Pairs between links fixed to the base: decided once.
   std::vector<std::pair<int, int>> static_pairs;
+  // RobotModel::part_pairs() and, for each, its (shape, shape) pairs, or (shape, scene object)
+  // pairs when it is with the scene.
+  std::vector<PartPair> part_pairs;
+  std::vector<std::vector<std::pair<int, int>>> part_shapes;
 };
 
 class UrdfRobot final : public RobotModel {
@@ -47,6 +53,7 @@ class UrdfRobot final : public RobotModel {
   std::unique_ptr<ConfigEvaluator> make_evaluator(FieldKind kind) const override;
   std::string to_json() const override;
   const Scene& scene() const override { return spec_.scene; }
+  std::vector<PartPair> part_pairs() const override { return plan_.part_pairs; }
 
  private:
   UrdfRobot(UrdfRobotSpec spec, UrdfChain chain) : spec_(std::move(spec)), chain_(std::move(chain)) {}

@@ -22,6 +22,7 @@ inline UrdfRobotSpec urdf_inchworm_spec(int links) {
   spec.urdf_text = inchworm_urdf(p);
   spec.base_link = "foot";
   spec.tip_link = "free_foot";
+  spec.scene = Scene::default_scene();  // the built-in inchworm's (a URDF robot's default has no obstacles)
   return spec;
 }
 

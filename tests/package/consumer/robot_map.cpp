@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   spec.urdf_text = cspz::inchworm_urdf(params);
   spec.base_link = "foot";
   spec.tip_link = "free_foot";
+  spec.scene = cspz::Scene::default_scene();
   const auto urdf = cspz::make_urdf_robot(spec);
   if (!urdf) return std::fprintf(stderr, "%s\n", urdf.status().message().c_str()), 1;
 
