@@ -99,8 +99,7 @@ TEST(PartPairs, UrdfContactsMatchTheIndependentCheckAndTheForbiddenTest) {
   EXPECT_EQ(std::count_if(pairs.begin(), pairs.end(), [](const PartPair& p) { return p.checked; }), 5);
   const std::vector<std::string> names{"base", "l1", "l2", "l3", "l4"};
   const auto links = testing::arm_links();
-  const std::vector<double> poses =
-      random_configurations(robot->default_axes(2), test::scaled(400, 100), /*seed=*/7);
+  const std::vector<double> poses = random_configurations(robot->default_axes(2), test::scaled(400, 100), /*seed=*/7);
   const CollisionCensus census = collision_census(*robot, poses, 2).value();
   ASSERT_EQ(census.configurations, static_cast<int64_t>(poses.size() / 4));
   int64_t forbidden = 0;

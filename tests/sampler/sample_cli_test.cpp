@@ -93,9 +93,13 @@ TEST(SampleCli, StepKeepsBothEnds) {
 TEST(SampleCli, InchwormUrdfThroughTheCliMatchesTheBuiltIn) {
   const testing::TempDir dir;
   const std::string urdf = dir.file("inchworm3.urdf"), a = dir.file("builtin.h5"), b = dir.file("urdf.h5");
+  // A URDF robot has no obstacles unless --scene gives them: here the inchworm's.
+  const std::string scene = dir.file("truss.json");
+  std::ofstream(scene) << Scene::default_scene().to_json();
   ASSERT_EQ(run_tool(split_words("robot inchworm --dof 3 --urdf " + urdf)).exit_code, 0);
   ASSERT_EQ(run_tool(split_words("sample --robot inchworm --dof 3 --samples 9 -o " + a)).exit_code, 0);
-  const ToolRun r = run_tool(split_words("sample --urdf " + urdf + " --base foot --tip free_foot --samples 9 -o " + b));
+  const ToolRun r = run_tool(
+      split_words("sample --urdf " + urdf + " --base foot --tip free_foot --samples 9 --scene " + scene + " -o " + b));
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto fa = read_raw(a), fb = read_raw(b);
   ASSERT_TRUE(fa.is_ok() && fb.is_ok());

@@ -41,6 +41,9 @@ std::string flags_for_options(std::string message);
 
 // Prints "cspz <command>: <message>" on stderr, options named as flags.
 void print_error(const std::string& command, const std::string& message);
+// Prints "cspz <command>: <message>" on stderr: what a run found that the user should know (what
+// an SRDF gave, a warning), whatever the output format.
+void print_note(const std::string& command, const std::string& message);
 
 // True when stderr is a terminal (progress is shown only then).
 bool stderr_is_terminal();

@@ -1,4 +1,4 @@
-// cspz compress RAW.h5|X.npy|--robot inchworm --dof N -o MAP.cspz: the field with the tensor-train
+// cspz compress RAW.h5|X.npy|--robot inchworm --dof N|--urdf FILE ... -o MAP.cspz: the field with the tensor-train
 // or the block DCT codec (doc/tt.md, doc/codec.md; by default the smaller), the mask with a mask
 // scheme (doc/mask.md): from a file, any scheme (lossless by default); sampled from the robot,
 // analytic (the robot is in the file).
@@ -6,6 +6,7 @@
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,7 @@
 #include "cspz/raw_io.h"
 #include "cspz/robot.h"
 #include "cspz/sampler.h"
+#include "robot_flags.h"
 
 namespace cspz::tool {
 namespace {
@@ -31,20 +33,20 @@ constexpr const char* kCompressFooter = R"(Rate control (give at most one; defau
   --target-bytes N   the finest uniform step whose field blocks fit in N bytes (files only)
 Field codec (--field-codec): tt, the tensor train of the whole grid (doc/tt.md); dct, the block DCT (doc/codec.md);
 auto (the default) writes both and keeps the smaller field (tt on a tie), dct alone with --threshold or --block.
-Without --block each DCT axis is one block. With --robot and --field-codec dct the space is sampled and compressed as a
-stream (normalisation: the running max, doc/codec.md); tt and auto sample grids of up to 2^28 voxels in memory.
+Without --block each DCT axis is one block. With a robot (--robot, or --urdf with --base, --tip and optionally --srdf,
+--scene: as cspz sample) and --field-codec dct the space is sampled and compressed as a stream (normalisation: the
+running max, doc/codec.md); tt and auto sample grids of up to 2^28 voxels in memory.
 Fill (--fill): a raw file whose field_defined_at_forbidden attribute is 1 (doc/design.md; cspz sample sets it) keeps
-its values at forbidden voxels, as --robot does; other files are filled biharmonically. An explicit --fill wins.
+its values at forbidden voxels, as a robot does; other files are filled biharmonically. An explicit --fill wins.
 Output: the mask's errors (free space lost: free voxels decoded forbidden / free voxels; forbidden called free:
 forbidden voxels decoded free / forbidden voxels) say "not measured" when the mask was never compared with a sampled
-one (the analytic mask with --robot, exact by construction); --json gives mask_false_forbidden and mask_false_free,
+one (the analytic mask of a robot, exact by construction); --json gives mask_false_forbidden and mask_false_free,
 null when not measured.)";
 
 struct CompressArgs {
   std::string input;
   std::string output;
-  std::string robot;
-  int dof = 6;
+  RobotFlags robot;
   int64_t samples = 19;
   std::string field = "tau1";
   std::vector<int64_t> block;
@@ -70,7 +72,7 @@ Result<CompressOptions> options_from(const CompressArgs& a) {
   CSPZ_ASSIGN_OR_RETURN(o.norm, parse_quantizer_norm(a.norm));
   o.dead_zone = a.dead_zone;
   // A file's default is settled once the file is read (run_compress).
-  const std::string fill = !a.fill.empty() ? a.fill : (a.robot.empty() ? "biharmonic" : "keep");
+  const std::string fill = !a.fill.empty() ? a.fill : (a.robot.given() ? "keep" : "biharmonic");
   if (fill == "keep") {
     o.fill.reset();
   } else {
@@ -84,11 +86,11 @@ Result<CompressOptions> options_from(const CompressArgs& a) {
 Result<MaskOptions> mask_options_from(const CompressArgs& a) {
   MaskOptions o;
   CSPZ_ASSIGN_OR_RETURN(o.scheme,
-                        mask_scheme_from_name(!a.mask.empty() ? a.mask : (a.robot.empty() ? "lossless" : "analytic")));
-  if (!a.robot.empty() && o.scheme != MaskScheme::kAnalytic) {
-    return Status::invalid_argument(
-        "--mask " + a.mask +
-        " needs the whole mask: sample to a file first (cspz sample), or use --mask analytic with --robot");
+                        mask_scheme_from_name(!a.mask.empty() ? a.mask : (a.robot.given() ? "analytic" : "lossless")));
+  if (a.robot.given() && o.scheme != MaskScheme::kAnalytic) {
+    return Status::invalid_argument("--mask " + a.mask +
+                                    " needs the whole mask: sample to a file first (cspz sample), or use --mask "
+                                    "analytic with --robot or --urdf");
   }
   if (a.mask_budget < 0) return Status::invalid_argument("--mask-budget must be positive");
   if (a.mask_tolerance < 0 || a.mask_tolerance >= 1)
@@ -106,12 +108,12 @@ Result<MaskOptions> mask_options_from(const CompressArgs& a) {
 Status run_compress(const CompressArgs& a, const CompressOptions& options) {
   CSPZ_ASSIGN_OR_RETURN(const MaskOptions mask_options, mask_options_from(a));
   MapSummary map;
-  if (!a.robot.empty()) {
-    if (a.robot != "inchworm")
-      return Status::invalid_argument("--robot: only 'inchworm' is built in, got '" + a.robot + "'");
-    InchwormParams params;
-    params.links = a.dof;
-    CSPZ_ASSIGN_OR_RETURN(auto model, make_inchworm(params, Scene::default_scene()));
+  std::optional<SrdfPairs> srdf;
+  if (a.robot.given()) {
+    CSPZ_ASSIGN_OR_RETURN(BuiltRobot robot, build_robot(a.robot));
+    const std::unique_ptr<RobotModel>& model = robot.model;
+    srdf = robot.srdf;
+    if (srdf) print_note("compress", srdf_summary(a.robot.srdf, *srdf));
     if (a.samples < 2) return Status::invalid_argument("--samples must be at least 2");
     CSPZ_ASSIGN_OR_RETURN(const Grid grid, Grid::make(model->default_axes(a.samples)));
     SampleOptions so;
@@ -121,7 +123,8 @@ Status run_compress(const CompressArgs& a, const CompressOptions& options) {
     CSPZ_ASSIGN_OR_RETURN(auto writer, ContainerWriter::create(a.output));
     CSPZ_ASSIGN_OR_RETURN(map, write_sampled_map(*model, grid, so, options, *writer, mask_options.block_edge));
   } else {
-    if (a.input.empty()) return Status::invalid_argument("give a raw file (RAW.h5 or X.npy) or --robot inchworm");
+    if (a.input.empty())
+      return Status::invalid_argument("give a raw file (RAW.h5 or X.npy), --robot inchworm or --urdf FILE");
     SampledSpace space;
     if (is_npy_path(a.input)) {
       CSPZ_ASSIGN_OR_RETURN(space, read_npy(a.input));
@@ -159,6 +162,7 @@ Status run_compress(const CompressArgs& a, const CompressOptions& options) {
       j["mask_false_forbidden"] = mask_errors.false_forbidden_fraction();
     }
     if (!result.ranks.empty()) j["field_ranks"] = result.ranks;
+    if (srdf) j["srdf"] = srdf_json(a.robot.srdf, *srdf);
     std::cout << j.dump() << "\n";
   } else {
     std::cout << a.output << ": field " << result.codec << ", " << s.payload_bytes << " bytes in " << s.blocks
@@ -180,10 +184,9 @@ CommandRegistration reg{
       auto* cmd = root.add_subcommand("compress",
                                       "Compress a configuration space into a .cspz file (tt or block DCT field codec)");
       cmd->footer(kCompressFooter);
-      cmd->add_option("input", a->input, "RAW.h5 (doc/design.md's layout) or X.npy; or use --robot");
+      cmd->add_option("input", a->input, "RAW.h5 (doc/design.md's layout) or X.npy; or use --robot or --urdf");
       cmd->add_option("-o,--output", a->output, "The .cspz file to write")->required();
-      cmd->add_option("--robot", a->robot, "Sample a built-in robot instead of reading a file: inchworm");
-      cmd->add_option("--dof", a->dof, "Joints of the built-in robot (default 6)");
+      add_robot_flags(*cmd, a->robot, /*builtin=*/true);
       cmd->add_option("--samples", a->samples, "Samples per joint when sampling (default 19)");
       cmd->add_option("--field", a->field, "Field to sample: tau1, max-torque, effort (default tau1)");
       auto* t = cmd->add_option("--threshold", a->threshold, "The paper's threshold T (see below)");
@@ -203,16 +206,17 @@ CommandRegistration reg{
       cmd->add_option("--slope", a->slope, "Quantiser slope: Q(k) = step (1 + slope ||k||_p) (default 0)");
       cmd->add_option("--norm", a->norm, "Frequency norm p of the quantiser: 1, 2, inf (default 2)");
       cmd->add_option("--dead-zone", a->dead_zone, "|c|/Q(k) below this rounds to 0 (default 0.5: plain rounding)");
-      cmd->add_option("--fill", a->fill,
-                      std::string("Fill of forbidden voxels: ") + fill_method_names() +
-                          ", or keep: code the values given at forbidden voxels (default: keep with --robot, whose "
-                          "field is defined everywhere, and for files that say their field is defined there, as "
-                          "cspz sample writes them; biharmonic for other files)");
       cmd->add_option(
-          "--mask", a->mask,
-          "Mask scheme: lossless, conservative, hull, analytic (default: lossless for files, analytic with --robot)");
+          "--fill", a->fill,
+          std::string("Fill of forbidden voxels: ") + fill_method_names() +
+              ", or keep: code the values given at forbidden voxels (default: keep with --robot or --urdf, whose "
+              "field is defined everywhere, and for files that say their field is defined there, as "
+              "cspz sample writes them; biharmonic for other files)");
+      cmd->add_option("--mask", a->mask,
+                      "Mask scheme: lossless, conservative, hull, analytic (default: lossless for files, analytic with "
+                      "--robot or --urdf)");
       cmd->add_option("--mask-block", a->mask_block,
-                      "Mask block edge, one for all axes or one per axis (default: doc/mask.md); with --robot the "
+                      "Mask block edge, one for all axes or one per axis (default: doc/mask.md); with a robot the "
                       "analytic mask's blocks, which a reader evaluates whole")
           ->delimiter(',');
       cmd->add_option("--mask-tile", a->mask_tile,

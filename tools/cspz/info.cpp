@@ -1,13 +1,16 @@
-// cspz info FILE [--json]: the grid, the codecs, the sizes, the ratio and the forbidden fraction.
+// cspz info FILE [--json]: the grid, the codecs, the sizes, the ratio, the forbidden fraction, and
+// the robot and scene the space was sampled from.
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
 #include <iostream>
+#include <nlohmann/json.hpp>
 
 #include "command.h"
 #include "container_input.h"
 #include "cspz/container.h"
 #include "cspz/describe.h"
+#include "cspz/robot.h"
 
 namespace cspz::tool {
 namespace {
@@ -37,6 +40,11 @@ void print_text(const std::string& path, const ContainerReader& r) {
     std::cout << fmt::format("field tt   bond ranks {}\n", fmt::join(ranks, ","));
   }
   std::cout << fmt::format("forbidden  {:.4f} of the voxels\n", m.forbidden_fraction);
+  if (auto robot = robot_from_json(m.robot_json); robot.is_ok()) {
+    std::cout << fmt::format("robot      {}, {} joints\n",
+                             nlohmann::json::parse(m.robot_json)["model"].get<std::string>(), (*robot)->dof());
+    std::cout << fmt::format("scene      {}\n", (*robot)->scene().describe());
+  }
   std::cout << fmt::format("total      {} bytes, ratio {:.4g} against the field as float32\n", r.file().size(),
                            4.0 * static_cast<double>(m.grid.size()) / static_cast<double>(r.file().size()));
 }
@@ -68,7 +76,7 @@ CommandRegistration reg{
       cmd->add_option("file", opts->path, "The .cspz file")->required();
       cmd->add_flag("--json", opts->json,
                     "Print one JSON object (rank, axes, field_codec, field_ranks for tt, mask_codec, field_bytes, "
-                    "mask_bytes, total_bytes, ratio_f32, forbidden_fraction, ...)");
+                    "mask_bytes, total_bytes, ratio_f32, forbidden_fraction, robot_model, scene, ...)");
       cmd->callback([opts, &exit_code] { exit_code = run_info(*opts); });
     }};
 

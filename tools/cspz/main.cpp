@@ -27,8 +27,12 @@ std::vector<RegisteredCommand> registered_commands() {
   return commands;
 }
 
+void print_note(const std::string& command, const std::string& message) {
+  std::cerr << "cspz " << command << ": " << message << "\n";
+}
+
 void print_error(const std::string& command, const std::string& message) {
-  std::cerr << "cspz " << command << ": " << flags_for_options(message) << "\n";
+  print_note(command, flags_for_options(message));
 }
 
 bool stderr_is_terminal() { return isatty(STDERR_FILENO) == 1; }
