@@ -10,7 +10,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libfmt-dev
   libzstd-dev libxxhash-dev liblzma-dev libhdf5-dev libeigen3-dev libfftw3-dev
-  liburdfdom-dev libtinyxml-dev liborocos-kdl-dev libfcl-dev libompl-dev libtbb-dev
+  liburdfdom-dev libtinyxml-dev libassimp-dev liborocos-kdl-dev libfcl-dev libompl-dev libtbb-dev
   libzfp-dev libroaring-dev libqhull-dev
   python3 python3-dev python3-matplotlib python3-numpy python3-pytest pybind11-dev python3-pybind11
   clang-format-14

@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <span>
 #include <string>
@@ -153,6 +154,14 @@ std::string inchworm_urdf(const InchwormParams& params);
 
 // ---- URDF robots ----
 
+// A triangle mesh of a URDF mesh collision shape, in its file's units (the URDF's scale is applied
+// when the model is built).
+struct TriangleMesh {
+  std::vector<double> vertices;     // x, y, z of each vertex
+  std::vector<uint32_t> triangles;  // three vertex indices per triangle
+  bool operator==(const TriangleMesh&) const = default;
+};
+
 struct UrdfRobotSpec {
   std::string urdf_text;  // the URDF document itself (it travels inside the model's JSON)
   std::string base_link;
@@ -165,11 +174,15 @@ struct UrdfRobotSpec {
   std::vector<std::pair<std::string, std::string>> allowed_pairs;
   // No obstacles by default (the inchworm's truss and box are the built-in robot's scene).
   Scene scene;
+  // The chain's mesh collision shapes, by the URDF's filename attribute as written
+  // (cspz/urdf_meshes.h loads them). They travel in the model's JSON: a model read from a file
+  // never opens a path the file names.
+  std::map<std::string, TriangleMesh> meshes;
 };
 
 // Parses the URDF and builds the base-to-tip chain. Errors (exit 2 at the CLI): unparsable URDF,
 // unknown link or joint, tip not below base, a joint other than revolute, continuous or fixed,
-// a collision shape other than sphere, box or cylinder.
+// a mesh collision shape that `meshes` lacks, or a mesh with no triangle or an index out of range.
 Result<std::unique_ptr<RobotModel>> make_urdf_robot(const UrdfRobotSpec& spec);
 
 }  // namespace cspz

@@ -48,7 +48,29 @@ KDL::RigidBodyInertia link_inertia(const urdf::Link& link) {
 // Rounds a limit converted to degrees to 1e-9 degrees, so that -pi/2 reads as -90.
 double limit_deg(double rad) { return std::round(rad * (180.0 / std::numbers::pi) * 1e9) / 1e9; }
 
-Result<std::vector<CollisionShape>> link_shapes(const urdf::Link& link) {
+// The mesh `filename` of `link` from `meshes`, checked.
+Result<std::shared_ptr<const TriangleMesh>> link_mesh(const urdf::Link& link, const std::string& filename,
+                                                      const std::map<std::string, TriangleMesh>& meshes) {
+  const auto it = meshes.find(filename);
+  if (it == meshes.end()) {
+    return Status::invalid_argument("link '" + link.name + "' has the mesh collision shape '" + filename +
+                                    "', which UrdfRobotSpec::meshes lacks");
+  }
+  const TriangleMesh& m = it->second;
+  const size_t vertices = m.vertices.size() / 3;
+  bool valid = m.vertices.size() % 3 == 0 && m.triangles.size() % 3 == 0 && !m.triangles.empty();
+  for (double v : m.vertices) valid = valid && std::isfinite(v);
+  for (uint32_t t : m.triangles) valid = valid && t < vertices;
+  if (!valid) {
+    return Status::invalid_argument("mesh '" + filename + "' of link '" + link.name +
+                                    "' is not a triangle mesh (finite x, y, z per vertex, three vertex indices in "
+                                    "range per triangle, at least one triangle)");
+  }
+  return std::make_shared<const TriangleMesh>(m);
+}
+
+Result<std::vector<CollisionShape>> link_shapes(const urdf::Link& link,
+                                                const std::map<std::string, TriangleMesh>& meshes) {
   std::vector<CollisionShape> shapes;
   for (const auto& c : link.collision_array) {
     if (!c || !c->geometry) continue;
@@ -74,9 +96,15 @@ Result<std::vector<CollisionShape>> link_shapes(const urdf::Link& link) {
         s.size[1] = y.length;
         break;
       }
-      default:
-        return Status::unsupported("link '" + link.name +
-                                   "' has a mesh collision shape; only sphere, box and cylinder are supported");
+      case urdf::Geometry::MESH: {
+        const auto& m = static_cast<const urdf::Mesh&>(*c->geometry);
+        s.kind = CollisionShape::Kind::kMesh;
+        s.size[0] = m.scale.x;
+        s.size[1] = m.scale.y;
+        s.size[2] = m.scale.z;
+        CSPZ_ASSIGN_OR_RETURN(s.mesh, link_mesh(link, m.filename, meshes));
+        break;
+      }
     }
     shapes.push_back(s);
   }
@@ -115,7 +143,8 @@ Result<std::vector<urdf::LinkConstSharedPtr>> chain_path(const urdf::ModelInterf
   return path;
 }
 
-Result<UrdfChain> build_urdf_chain(const std::string& urdf_text, const std::string& base, const std::string& tip) {
+Result<UrdfChain> build_urdf_chain(const std::string& urdf_text, const std::string& base, const std::string& tip,
+                                   const std::map<std::string, TriangleMesh>& meshes) {
   CSPZ_ASSIGN_OR_RETURN(const std::shared_ptr<urdf::ModelInterface> model, parse_urdf(urdf_text));
   CSPZ_ASSIGN_OR_RETURN(const std::vector<urdf::LinkConstSharedPtr> path, chain_path(*model, base, tip));
   UrdfChain out;
@@ -123,7 +152,7 @@ Result<UrdfChain> build_urdf_chain(const std::string& urdf_text, const std::stri
     const urdf::Link& link = *path[i];
     ChainLink cl;
     cl.name = link.name;
-    CSPZ_ASSIGN_OR_RETURN(cl.shapes, link_shapes(link));
+    CSPZ_ASSIGN_OR_RETURN(cl.shapes, link_shapes(link, meshes));
     if (i > 0) {
       const urdf::Joint& j = *link.parent_joint;
       const KDL::Frame to_joint = to_kdl(j.parent_to_joint_origin_transform);

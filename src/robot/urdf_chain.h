@@ -5,19 +5,23 @@
 
 #include <urdf_model/model.h>
 #include <kdl/chain.hpp>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "cspz/robot.h"
 #include "cspz/status.h"
 
 namespace cspz::detail {
 
 // One collision element of a link, posed in the link's frame.
 struct CollisionShape {
-  enum class Kind { kSphere, kBox, kCylinder };
+  enum class Kind { kSphere, kBox, kCylinder, kMesh };
   Kind kind = Kind::kSphere;
-  double size[3] = {0, 0, 0};  // sphere: radius; box: x, y, z edges; cylinder: radius, length
+  // sphere: radius; box: x, y, z edges; cylinder: radius, length; mesh: the x, y, z scale
+  double size[3] = {0, 0, 0};
+  std::shared_ptr<const TriangleMesh> mesh;  // kMesh: its triangles, in the mesh file's units
   KDL::Frame origin;
 };
 
@@ -47,9 +51,11 @@ Result<std::shared_ptr<urdf::ModelInterface>> parse_urdf(const std::string& urdf
 Result<std::vector<urdf::LinkConstSharedPtr>> chain_path(const urdf::ModelInterface& model, const std::string& base,
                                                          const std::string& tip);
 
-// Parses `urdf_text` and builds the chain from `base` down to `tip`. Errors name the link, joint
-// or shape: unknown link, tip not below base, a prismatic/floating/planar joint, a revolute joint
-// with an empty range, a mesh collision shape, a chain without movable joints.
-Result<UrdfChain> build_urdf_chain(const std::string& urdf_text, const std::string& base, const std::string& tip);
+// Parses `urdf_text` and builds the chain from `base` down to `tip`, its mesh shapes from
+// `meshes` (UrdfRobotSpec::meshes). Errors name the link, joint or shape: unknown link, tip not
+// below base, a prismatic/floating/planar joint, a revolute joint with an empty range, a mesh
+// that `meshes` lacks or that is not a valid triangle mesh, a chain without movable joints.
+Result<UrdfChain> build_urdf_chain(const std::string& urdf_text, const std::string& base, const std::string& tip,
+                                   const std::map<std::string, TriangleMesh>& meshes);
 
 }  // namespace cspz::detail

@@ -1,3 +1,4 @@
+#include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/halfspace.h>
@@ -24,6 +25,21 @@ std::shared_ptr<fcl::CollisionGeometryd> fcl_geometry(const CollisionShape& s) {
     case CollisionShape::Kind::kCylinder:
       g = std::make_shared<fcl::Cylinderd>(s.size[0], s.size[1]);
       break;
+    case CollisionShape::Kind::kMesh: {
+      const TriangleMesh& m = *s.mesh;
+      std::vector<fcl::Vector3d> points;
+      for (size_t v = 0; v + 2 < m.vertices.size(); v += 3)
+        points.emplace_back(m.vertices[v] * s.size[0], m.vertices[v + 1] * s.size[1], m.vertices[v + 2] * s.size[2]);
+      std::vector<fcl::Triangle> triangles;
+      for (size_t t = 0; t + 2 < m.triangles.size(); t += 3)
+        triangles.emplace_back(m.triangles[t], m.triangles[t + 1], m.triangles[t + 2]);
+      auto bvh = std::make_shared<MeshGeometry>();
+      bvh->beginModel();
+      bvh->addSubModel(points, triangles);
+      bvh->endModel();
+      g = bvh;
+      break;
+    }
   }
   g->computeLocalAABB();
   return g;
@@ -95,6 +111,9 @@ std::shared_ptr<fcl::CollisionGeometryd> copy_geometry(const fcl::CollisionGeome
       break;
     case fcl::GEOM_HALFSPACE:
       copy = std::make_shared<fcl::Halfspaced>(static_cast<const fcl::Halfspaced&>(g));
+      break;
+    case fcl::BV_OBBRSS:
+      copy = std::make_shared<MeshGeometry>(static_cast<const MeshGeometry&>(g));
       break;
     default:
       std::abort();  // plan_urdf_collisions makes no other shape

@@ -1,6 +1,7 @@
 #include "robot/urdf_model.h"
 
 #include <cmath>
+#include <cstdint>
 #include <kdl/chaindynparam.hpp>
 
 #include "container/json_fields.h"
@@ -39,7 +40,7 @@ int first_loaded_joint(const UrdfChain& chain) {
 }  // namespace
 
 Result<std::unique_ptr<RobotModel>> UrdfRobot::make(const UrdfRobotSpec& spec) {
-  CSPZ_ASSIGN_OR_RETURN(UrdfChain chain, build_urdf_chain(spec.urdf_text, spec.base_link, spec.tip_link));
+  CSPZ_ASSIGN_OR_RETURN(UrdfChain chain, build_urdf_chain(spec.urdf_text, spec.base_link, spec.tip_link, spec.meshes));
   std::unique_ptr<UrdfRobot> robot(new UrdfRobot(spec, std::move(chain)));
   const auto& joints = robot->chain_.joints;
   if (spec.torque_joint.empty()) {
@@ -73,12 +74,15 @@ std::unique_ptr<ConfigEvaluator> UrdfRobot::make_evaluator(FieldKind kind) const
 std::string UrdfRobot::to_json() const {
   nlohmann::json pairs = nlohmann::json::array();
   for (const auto& [a, b] : spec_.allowed_pairs) pairs.push_back({a, b});
+  nlohmann::json meshes = nlohmann::json::object();
+  for (const auto& [name, m] : spec_.meshes) meshes[name] = {{"vertices", m.vertices}, {"triangles", m.triangles}};
   return nlohmann::json{{"model", "urdf"},
                         {"urdf", spec_.urdf_text},
                         {"base", spec_.base_link},
                         {"tip", spec_.tip_link},
                         {"torque_joint", spec_.torque_joint},
                         {"allowed_pairs", pairs},
+                        {"meshes", meshes},
                         {"scene", scene_to_json(spec_.scene)}}
       .dump();
 }
@@ -98,6 +102,27 @@ Result<std::unique_ptr<RobotModel>> urdf_robot_from_json(const nlohmann::json& j
         return Status::invalid_argument("urdf model: each allowed pair must be [link, link]");
       }
       spec.allowed_pairs.emplace_back(p[0].get<std::string>(), p[1].get<std::string>());
+    }
+  }
+  if (j.contains("meshes")) {
+    f.ignore("meshes");
+    if (!j.at("meshes").is_object()) return Status::invalid_argument("urdf model: \"meshes\" must be an object");
+    for (const auto& [name, m] : j.at("meshes").items()) {
+      const bool shaped = m.is_object() && m.size() == 2 && m.contains("vertices") && m["vertices"].is_array() &&
+                          m.contains("triangles") && m["triangles"].is_array();
+      TriangleMesh mesh;
+      for (const auto& v : shaped ? m["vertices"] : nlohmann::json::array()) {
+        if (!v.is_number())
+          return Status::invalid_argument("urdf model: mesh '" + name + "': a vertex is not a number");
+        mesh.vertices.push_back(v.get<double>());
+      }
+      for (const auto& t : shaped ? m["triangles"] : nlohmann::json::array()) {
+        if (!t.is_number_unsigned() || t.get<uint64_t>() > UINT32_MAX)
+          return Status::invalid_argument("urdf model: mesh '" + name + "': a vertex index is not a uint32");
+        mesh.triangles.push_back(t.get<uint32_t>());
+      }
+      if (!shaped) return Status::invalid_argument("urdf model: mesh '" + name + "' must be {vertices, triangles}");
+      spec.meshes[name] = std::move(mesh);
     }
   }
   if (j.contains("scene")) {

@@ -2,7 +2,9 @@
 // chain's links (non-adjacent, not in the allowed pairs) and between moving links and the scene.
 #pragma once
 
+#include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/collision_geometry.h>
+#include <fcl/math/bv/OBBRSS.h>
 #include <memory>
 #include <string>
 #include <utility>
@@ -67,8 +69,11 @@ class UrdfRobot final : public RobotModel {
 // Reads the "model": "urdf" form written by UrdfRobot::to_json.
 Result<std::unique_ptr<RobotModel>> urdf_robot_from_json(const nlohmann::json& j);
 
+// A mesh collision shape: FCL's bounding-volume hierarchy of its triangles.
+using MeshGeometry = fcl::BVHModel<fcl::OBBRSSd>;
+
 // A new geometry equal to `g` (any shape plan_urdf_collisions makes: sphere, box, cylinder,
-// halfspace), for an evaluator to own. REQUIRES: g is one of those shapes.
+// mesh, halfspace), for an evaluator to own. REQUIRES: g is one of those shapes.
 std::shared_ptr<fcl::CollisionGeometryd> copy_geometry(const fcl::CollisionGeometryd& g);
 
 // Builds the shape list and the per-joint pair lists. Errors: an allowed pair naming a link

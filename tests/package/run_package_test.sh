@@ -41,7 +41,7 @@ PKG_CONFIG_LIBDIR=$work/empty-pkgconfig PKG_CONFIG_PATH= \
   >"$work/core-configure.log" 2>&1 || { cat "$work/core-configure.log"; exit 1; }
 cmake --build "$work/core-build" -j "$(nproc)" >"$work/core-build.log" 2>&1 || { tail -50 "$work/core-build.log"; exit 1; }
 cmake --install "$work/core-build" --prefix "$work/core" >"$work/install-core.log"
-if ls "$work/core/include/cspz" | grep -E '^(collision_census|planner|robot|sampler|scene|srdf)\.h$'; then
+if ls "$work/core/include/cspz" | grep -E '^(collision_census|planner|robot|sampler|scene|srdf|urdf_meshes)\.h$'; then
   echo "the core package installs robotics headers" >&2
   exit 1
 fi

@@ -6,3 +6,5 @@ pkg_check_modules(CSPZ_TEST_FCL REQUIRED IMPORTED_TARGET fcl)
 cspz_add_test(srdf_test SOURCES srdf_test.cpp srdf_cli_test.cpp LIBS Eigen3::Eigen PkgConfig::CSPZ_TEST_FCL
               nlohmann_json::nlohmann_json)
 add_dependencies(srdf_test cspz_tool)
+cspz_add_test(urdf_mesh_test SOURCES urdf_mesh_test.cpp)
+add_dependencies(urdf_mesh_test cspz_tool)

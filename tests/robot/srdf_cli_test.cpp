@@ -114,7 +114,7 @@ TEST_F(SrdfCli, BadSrdfsExitTwoWithOneLineAndWriteNothing) {
       {"sample " + arm_flags() + " --srdf " + not_xml + " -o " + out, "--srdf " + not_xml + ": the SRDF is not XML"},
       {"sample " + arm_flags() + " --srdf " + ghost + " -o " + out, "names link 'ghost', which the URDF lacks"},
       {"sample " + arm_flags() + " --srdf " + dir.file("absent.srdf") + " -o " + out, "absent.srdf"},
-      {"sample --robot inchworm --dof 3 --srdf " + srdf + " -o " + out, "--srdf need --urdf"},
+      {"sample --robot inchworm --dof 3 --srdf " + srdf + " -o " + out, "--srdf and --package-path need --urdf"},
       {"compress " + arm_flags() + " --srdf " + ghost + " -o " + map, "ghost"},
       {"robot " + arm_flags() + " --srdf " + not_xml + " --check", "not XML"},
       {"robot --check", "--urdf"},
@@ -162,8 +162,9 @@ TEST_F(SrdfCli, RobotCheckClassifiesThePairs) {
   }
   EXPECT_DOUBLE_EQ(j["forbidden_fraction_disabled"].get<double>(), static_cast<double>(forbidden) / poses);
   EXPECT_LT(forbidden, poses);
-  EXPECT_NE(j["srdf_fragment"].get<std::string>().find(R"(<disable_collisions link1="l2" link2="l4" reason="Default"/>)"),
-            std::string::npos);
+  EXPECT_NE(
+      j["srdf_fragment"].get<std::string>().find(R"(<disable_collisions link1="l2" link2="l4" reason="Default"/>)"),
+      std::string::npos);
   const auto& flags = j["allow_pair_flags"];
   EXPECT_NE(std::find(flags.begin(), flags.end(), "--allow-pair l2,l4"), flags.end());
 

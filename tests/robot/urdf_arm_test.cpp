@@ -222,7 +222,7 @@ TEST(UrdfArm, BadInputsAreRejectedWithClearMessages) {
   expect(s, StatusCode::kUnsupported, "prismatic");
   s = arm_spec();
   s.urdf_text = replaced(kArm, "<sphere radius=\"0.05\"/>", "<mesh filename=\"hand.stl\"/>");
-  expect(s, StatusCode::kUnsupported, "mesh");
+  expect(s, StatusCode::kInvalidArgument, "mesh collision shape 'hand.stl', which UrdfRobotSpec::meshes lacks");
   s = arm_spec();
   s.urdf_text = "<robot name=\"x\"><link name=\"a\"/>";
   expect(s, StatusCode::kInvalidArgument, "cannot parse");

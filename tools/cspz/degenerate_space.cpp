@@ -75,8 +75,9 @@ std::optional<nlohmann::json> degenerate_space_warning(const RobotModel& model, 
       message += fmt::format(" (of {} forbidden random grid samples: {})", census->forbidden(), fmt::join(parts, ", "));
     }
   }
-  w["message"] = message + "; --scene, --srdf and --allow-pair change what is checked (cspz robot --check suggests "
-                           "pairs to disable)";
+  w["message"] = message +
+                 "; --scene, --srdf and --allow-pair change what is checked (cspz robot --check suggests "
+                 "pairs to disable)";
   return w;
 }
 

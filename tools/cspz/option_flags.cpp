@@ -23,6 +23,7 @@ constexpr std::pair<const char*, const char*> kOptionFlags[] = {
     {"MaskOptions::tile_edge", "--mask-tile"},
     {"MaskOptions::max_free_loss", "--mask-tolerance"},
     {"ReaderOptions::cache_bytes", "--cache-bytes"},
+    {"UrdfMeshOptions::package_path", "--package-path DIR"},
 };
 
 }  // namespace

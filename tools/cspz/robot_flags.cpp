@@ -1,5 +1,8 @@
 #include "robot_flags.h"
 
+#include "cspz/urdf_meshes.h"
+
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -32,6 +35,10 @@ Result<BuiltRobot> build_urdf(const RobotFlags& f, const Scene& scene) {
   spec.tip_link = f.tip;
   spec.torque_joint = f.torque_joint;
   spec.scene = scene;
+  UrdfMeshOptions mesh_options{f.package_path, std::filesystem::path(f.urdf).parent_path().string()};
+  Result<std::map<std::string, TriangleMesh>> meshes = load_urdf_meshes(spec, mesh_options);
+  if (!meshes.is_ok()) return meshes.status().with_context(f.urdf);
+  spec.meshes = std::move(*meshes);
   for (const std::string& pair : f.allow_pairs) {
     CSPZ_ASSIGN_OR_RETURN(auto p, parse_pair(pair));
     spec.allowed_pairs.push_back(std::move(p));
@@ -62,6 +69,9 @@ void add_robot_flags(CLI::App& cmd, RobotFlags& f, bool builtin) {
   cmd.add_option("--tip", f.tip, "URDF: the chain's tip link");
   cmd.add_option("--torque-joint", f.torque_joint, "URDF: the joint whose torque is tau1");
   cmd.add_option("--allow-pair", f.allow_pairs, "URDF: LINK,LINK never checked for collision (repeatable)");
+  cmd.add_option("--package-path", f.package_path,
+                 "URDF: where package://NAME/... meshes are read from (DIR/NAME/...); other relative mesh paths are "
+                 "read beside the URDF. The meshes travel in the robot model");
   cmd.add_option("--srdf", f.srdf,
                  "URDF: SRDF file whose disable_collisions pairs on the chain are never checked (others are ignored, "
                  "with a message)");
@@ -76,9 +86,12 @@ Result<BuiltRobot> build_robot(const RobotFlags& f) {
     CSPZ_ASSIGN_OR_RETURN(scene, load_scene_file(f.scene));
   }
   if (!f.urdf.empty()) return build_urdf(f, scene);
-  if (f.robot != "inchworm") return Status::invalid_argument("--robot " + f.robot + ": the built-in robot is 'inchworm'");
-  if (!f.base.empty() || !f.tip.empty() || !f.torque_joint.empty() || !f.allow_pairs.empty() || !f.srdf.empty()) {
-    return Status::invalid_argument("--base, --tip, --torque-joint, --allow-pair and --srdf need --urdf");
+  if (f.robot != "inchworm")
+    return Status::invalid_argument("--robot " + f.robot + ": the built-in robot is 'inchworm'");
+  if (!f.base.empty() || !f.tip.empty() || !f.torque_joint.empty() || !f.allow_pairs.empty() || !f.srdf.empty() ||
+      !f.package_path.empty()) {
+    return Status::invalid_argument(
+        "--base, --tip, --torque-joint, --allow-pair, --srdf and --package-path need --urdf");
   }
   InchwormParams p;
   p.links = f.dof;

@@ -1,6 +1,6 @@
 // The flags that name a robot, shared by `cspz sample`, `cspz compress` and `cspz robot`: the
 // built-in inchworm (--robot inchworm --dof N) or a URDF chain (--urdf FILE --base LINK --tip
-// LINK, --torque-joint, --allow-pair, --srdf), and the scene (--scene FILE; by default the
+// LINK, --torque-joint, --allow-pair, --srdf, --package-path), and the scene (--scene FILE; by default the
 // inchworm's truss and box, and no obstacles for a URDF robot).
 #pragma once
 
@@ -19,7 +19,7 @@ namespace cspz::tool {
 struct RobotFlags {
   std::string robot;  // "inchworm" or empty
   int dof = 6;
-  std::string urdf, base, tip, torque_joint, srdf, scene;
+  std::string urdf, base, tip, torque_joint, srdf, scene, package_path;
   std::vector<std::string> allow_pairs;
 
   bool given() const { return !robot.empty() || !urdf.empty(); }

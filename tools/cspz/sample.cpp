@@ -20,7 +20,9 @@ namespace {
 constexpr const char* kSampleFooter = R"(Robots: --robot inchworm --dof N (the climber of doc/design.md, N = 1..8), or
 --urdf FILE --base LINK --tip LINK (a serial chain of revolute/continuous/fixed joints; joint
 ranges from the URDF limits, continuous joints -180..180; gravity torques by KDL, collisions
-by FCL on sphere/box/cylinder shapes; --allow-pair A,B never checks links A and B; --srdf FILE
+by FCL on sphere/box/cylinder shapes and on meshes (STL, DAE, ...: package://NAME/... read
+from --package-path DIR/NAME/..., the URDF's scale applied, the triangles carried in the file);
+--allow-pair A,B never checks links A and B; --srdf FILE
 never checks the SRDF's disable_collisions pairs whose links are on the chain, and says on
 stderr how many others it ignored and why; doc/robots.md).
 Grid: --samples K per joint (default 19: 10 degree steps over -90..90), both ends of every
