@@ -48,7 +48,29 @@ KDL::RigidBodyInertia link_inertia(const urdf::Link& link) {
 // Rounds a limit converted to degrees to 1e-9 degrees, so that -pi/2 reads as -90.
 double limit_deg(double rad) { return std::round(rad * (180.0 / std::numbers::pi) * 1e9) / 1e9; }
 
-Result<std::vector<CollisionShape>> link_shapes(const urdf::Link& link) {
+// The mesh `filename` of `link` from `meshes`, checked.
+Result<std::shared_ptr<const TriangleMesh>> link_mesh(const urdf::Link& link, const std::string& filename,
+                                                      const std::map<std::string, TriangleMesh>& meshes) {
+  const auto it = meshes.find(filename);
+  if (it == meshes.end()) {
+    return Status::invalid_argument("link '" + link.name + "' has the mesh collision shape '" + filename +
+                                    "', which UrdfRobotSpec::meshes lacks");
+  }
+  const TriangleMesh& m = it->second;
+  const size_t vertices = m.vertices.size() / 3;
+  bool valid = m.vertices.size() % 3 == 0 && m.triangles.size() % 3 == 0 && !m.triangles.empty();
+  for (double v : m.vertices) valid = valid && std::isfinite(v);
+  for (uint32_t t : m.triangles) valid = valid && t < vertices;
+  if (!valid) {
+    return Status::invalid_argument("mesh '" + filename + "' of link '" + link.name +
+                                    "' is not a triangle mesh (finite x, y, z per vertex, three vertex indices in "
+                                    "range per triangle, at least one triangle)");
+  }
+  return std::make_shared<const TriangleMesh>(m);
+}
+
+Result<std::vector<CollisionShape>> link_shapes(const urdf::Link& link,
+                                                const std::map<std::string, TriangleMesh>& meshes) {
   std::vector<CollisionShape> shapes;
   for (const auto& c : link.collision_array) {
     if (!c || !c->geometry) continue;
@@ -74,9 +96,15 @@ Result<std::vector<CollisionShape>> link_shapes(const urdf::Link& link) {
         s.size[1] = y.length;
         break;
       }
-      default:
-        return Status::unsupported("link '" + link.name +
-                                   "' has a mesh collision shape; only sphere, box and cylinder are supported");
+      case urdf::Geometry::MESH: {
+        const auto& m = static_cast<const urdf::Mesh&>(*c->geometry);
+        s.kind = CollisionShape::Kind::kMesh;
+        s.size[0] = m.scale.x;
+        s.size[1] = m.scale.y;
+        s.size[2] = m.scale.z;
+        CSPZ_ASSIGN_OR_RETURN(s.mesh, link_mesh(link, m.filename, meshes));
+        break;
+      }
     }
     shapes.push_back(s);
   }
@@ -85,24 +113,25 @@ Result<std::vector<CollisionShape>> link_shapes(const urdf::Link& link) {
 
 }  // namespace
 
-Result<UrdfChain> build_urdf_chain(const std::string& urdf_text, const std::string& base, const std::string& tip) {
-  urdf::ModelInterfaceSharedPtr model;
-  {
-    CapturedLog log;
-    model = urdf::parseURDF(urdf_text);
-    if (!model) {
-      return Status::invalid_argument("cannot parse the URDF" +
-                                      (log.first_error().empty() ? "" : ": " + log.first_error()));
-    }
+Result<std::shared_ptr<urdf::ModelInterface>> parse_urdf(const std::string& urdf_text) {
+  CapturedLog log;
+  urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(urdf_text);
+  if (!model) {
+    return Status::invalid_argument("cannot parse the URDF" +
+                                    (log.first_error().empty() ? "" : ": " + log.first_error()));
   }
-  if (!model->getLink(base)) return Status::not_found("the URDF has no link named '" + base + "' (base)");
-  if (!model->getLink(tip)) return Status::not_found("the URDF has no link named '" + tip + "' (tip)");
+  return model;
+}
 
+Result<std::vector<urdf::LinkConstSharedPtr>> chain_path(const urdf::ModelInterface& model, const std::string& base,
+                                                         const std::string& tip) {
+  if (!model.getLink(base)) return Status::not_found("the URDF has no link named '" + base + "' (base)");
+  if (!model.getLink(tip)) return Status::not_found("the URDF has no link named '" + tip + "' (tip)");
   // The links from tip up to base. urdfdom accepts links whose parents form a cycle: a walk
   // longer than the document's links went round one.
   std::vector<urdf::LinkConstSharedPtr> path;
-  for (urdf::LinkConstSharedPtr l = model->getLink(tip); l; l = l->getParent()) {
-    if (path.size() == model->links_.size()) {
+  for (urdf::LinkConstSharedPtr l = model.getLink(tip); l; l = l->getParent()) {
+    if (path.size() == model.links_.size()) {
       return Status::invalid_argument("the URDF's links above '" + tip + "' form a cycle");
     }
     path.push_back(l);
@@ -111,13 +140,19 @@ Result<UrdfChain> build_urdf_chain(const std::string& urdf_text, const std::stri
   if (path.back()->name != base)
     return Status::invalid_argument("link '" + tip + "' is not below base link '" + base + "'");
   std::reverse(path.begin(), path.end());
+  return path;
+}
 
+Result<UrdfChain> build_urdf_chain(const std::string& urdf_text, const std::string& base, const std::string& tip,
+                                   const std::map<std::string, TriangleMesh>& meshes) {
+  CSPZ_ASSIGN_OR_RETURN(const std::shared_ptr<urdf::ModelInterface> model, parse_urdf(urdf_text));
+  CSPZ_ASSIGN_OR_RETURN(const std::vector<urdf::LinkConstSharedPtr> path, chain_path(*model, base, tip));
   UrdfChain out;
   for (size_t i = 0; i < path.size(); ++i) {
     const urdf::Link& link = *path[i];
     ChainLink cl;
     cl.name = link.name;
-    CSPZ_ASSIGN_OR_RETURN(cl.shapes, link_shapes(link));
+    CSPZ_ASSIGN_OR_RETURN(cl.shapes, link_shapes(link, meshes));
     if (i > 0) {
       const urdf::Joint& j = *link.parent_joint;
       const KDL::Frame to_joint = to_kdl(j.parent_to_joint_origin_transform);

@@ -2,8 +2,11 @@
 // chain's links (non-adjacent, not in the allowed pairs) and between moving links and the scene.
 #pragma once
 
+#include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/collision_geometry.h>
+#include <fcl/math/bv/OBBRSS.h>
 #include <memory>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -25,7 +28,8 @@ struct UrdfCollisionPlan {
   };
   struct SceneObject {
     std::shared_ptr<fcl::CollisionGeometryd> geometry;
-    KDL::Frame pose;  // in the base frame
+    KDL::Frame pose;   // in the base frame
+    std::string name;  // "truss", "box 0", ...
   };
   std::vector<Shape> shapes;
   std::vector<SceneObject> scene;
@@ -34,6 +38,10 @@ struct UrdfCollisionPlan {
   std::vector<std::vector<std::pair<int, int>>> pairs, scene_pairs;
   // Pairs between links fixed to the base: decided once.
   std::vector<std::pair<int, int>> static_pairs;
+  // RobotModel::part_pairs() and, for each, its (shape, shape) pairs, or (shape, scene object)
+  // pairs when it is with the scene.
+  std::vector<PartPair> part_pairs;
+  std::vector<std::vector<std::pair<int, int>>> part_shapes;
 };
 
 class UrdfRobot final : public RobotModel {
@@ -47,6 +55,7 @@ class UrdfRobot final : public RobotModel {
   std::unique_ptr<ConfigEvaluator> make_evaluator(FieldKind kind) const override;
   std::string to_json() const override;
   const Scene& scene() const override { return spec_.scene; }
+  std::vector<PartPair> part_pairs() const override { return plan_.part_pairs; }
 
  private:
   UrdfRobot(UrdfRobotSpec spec, UrdfChain chain) : spec_(std::move(spec)), chain_(std::move(chain)) {}
@@ -60,8 +69,11 @@ class UrdfRobot final : public RobotModel {
 // Reads the "model": "urdf" form written by UrdfRobot::to_json.
 Result<std::unique_ptr<RobotModel>> urdf_robot_from_json(const nlohmann::json& j);
 
+// A mesh collision shape: FCL's bounding-volume hierarchy of its triangles.
+using MeshGeometry = fcl::BVHModel<fcl::OBBRSSd>;
+
 // A new geometry equal to `g` (any shape plan_urdf_collisions makes: sphere, box, cylinder,
-// halfspace), for an evaluator to own. REQUIRES: g is one of those shapes.
+// mesh, halfspace), for an evaluator to own. REQUIRES: g is one of those shapes.
 std::shared_ptr<fcl::CollisionGeometryd> copy_geometry(const fcl::CollisionGeometryd& g);
 
 // Builds the shape list and the per-joint pair lists. Errors: an allowed pair naming a link

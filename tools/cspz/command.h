@@ -43,6 +43,9 @@ std::string flags_for_options(std::string message);
 
 // Prints "cspz <command>: <message>" on stderr, options named as flags.
 void print_error(const std::string& command, const std::string& message);
+// Prints "cspz <command>: <message>" on stderr: what a run found that the user should know (what
+// an SRDF gave, a warning), whatever the output format.
+void print_note(const std::string& command, const std::string& message);
 
 // How a subcommand ends on a Status: prints it as print_error does, with its kind ("invalid
 // argument: ..."), unless it is ok, and returns its exit code (cspz::exit_code_for).
