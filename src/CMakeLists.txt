@@ -19,6 +19,15 @@ function(cspz_module name)
   set_property(GLOBAL APPEND PROPERTY CSPZ_INSTALLED_TARGETS ${name})
 endfunction()
 
+# cspz_hot_sources(FILES...): the library's inner loops, where the tests spend their time (Eigen's
+# SVDs, the mask coder's walk): the sanitizer build, unoptimised elsewhere so that it compiles
+# fast, optimises these a little (at -O0 they run the tests about ten times slower).
+function(cspz_hot_sources)
+  if(CSPZ_SANITIZE)
+    set_property(SOURCE ${ARGN} APPEND PROPERTY COMPILE_OPTIONS -O1)
+  endif()
+endfunction()
+
 # Header-only libraries that only internal headers include: in-tree users see them, the
 # installed package does not ask for them.
 set(CSPZ_JSON $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)

@@ -11,5 +11,6 @@ target_link_libraries(cspz_codec PRIVATE $<BUILD_INTERFACE:Eigen3::Eigen>)
 # memory allocated by one and freed by the other; AddressSanitizer caught it in cspz plan).
 set_source_files_properties(tt_decompose.cpp tt_round.cpp PROPERTIES COMPILE_OPTIONS
                             "-fvisibility=hidden;-fvisibility-inlines-hidden")
+cspz_hot_sources(tt_decompose.cpp tt_round.cpp tt_compress.cpp tt_encoder.cpp)
 # The transform and the entropy coder are the decoder's hot loops.
 target_compile_options(cspz_codec PRIVATE $<$<NOT:$<CONFIG:Debug>>:-O3>)

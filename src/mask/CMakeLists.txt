@@ -13,6 +13,7 @@ cspz_module(cspz_mask SOURCES
   prior_table_coder.cpp tile_directory.cpp tiled_mask_scheme.cpp analytic_mask_scheme.cpp forbidden_oracle.cpp hull_mask_scheme.cpp convex_hull.cpp
   ${hull_builder}
   PUBLIC cspz_container cspz_entropy ${CSPZ_JSON})
+cspz_hot_sources(mixed_block_coder.cpp context_search.cpp)
 if(CSPZ_QHULL_FOUND)
   target_link_libraries(cspz_mask PRIVATE PkgConfig::CSPZ_QHULL)
 endif()

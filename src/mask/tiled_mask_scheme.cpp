@@ -183,8 +183,22 @@ class TiledMaskDecoder final : public MaskSectionDecoder, public MaskTileAccess 
         offset += sizes[i];
       }
     }
-    for (int64_t t = 0; t < tiles_.block_count(); ++t)
-      tile_class_[static_cast<size_t>(t)] = class_[static_cast<size_t>(locate(t).slot)];
+    // The classes again by tile index, chunk by chunk: a chunk's tiles are the grid's tiles from
+    // the chunk's origin on (its edges are whole tiles), its slots those tiles in C order.
+    for (int64_t c = 0; c < chunks_.block_count(); ++c) {
+      const ChunkTiles layout(chunks_, tiles_.edge(), c);
+      const Coord origin = chunks_.block_origin(c);
+      IndexBox box;
+      for (int a = 0; a < rank; ++a) {
+        box.lo[a] = origin[a] / tiles_.edge()[a];
+        box.hi[a] = box.lo[a] + layout.tiles[a];
+      }
+      auto slot = static_cast<size_t>(chunk_first_[static_cast<size_t>(c)]);
+      Coord at = box.lo;
+      do {
+        tile_class_[static_cast<size_t>(tiles_.block_id(at))] = class_[slot++];
+      } while (next_coord(rank, box.lo, box.hi, at) >= 0);
+    }
     return Status::ok();
   }
 

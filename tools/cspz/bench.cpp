@@ -41,6 +41,8 @@ constexpr const char* kBenchQueryFooter =
                         counts them), opened untimed as a controller's would be: on the file
                         mapped once, its caches in memory written once that each reader takes
                         over in turn
+  open_us               Reader::open of those fresh readers (the file mapped, their memory
+                        given), mean over cold_readers: what a controller pays once
   cold_value_us, cold_is_free_us  the same queries asking value alone and is_free alone, each on
                         fresh readers of its own
   cold_query_us_c_api   the same queries through the C API (cspz_open on the file in memory with
@@ -259,6 +261,7 @@ enum class Ask { kQuery, kValue, kIsFree };
 // A cold run's time and the reader's counters over its queries.
 struct ColdRun {
   Timing time;
+  Timing open;  // the readers' Reader::open
   size_t queries = 0, readers = 0;
   uint64_t decoded = 0, sparse = 0, hits = 0;
   nlohmann::json counts() const {
@@ -294,7 +297,9 @@ Status run_cold(const std::shared_ptr<RandomAccessFile>& file, const ReaderOptio
                 const ColdPlan& plan, Ask ask, double budget, double* sink, ColdRun* run) {
   for (size_t r = 0; r + 1 < plan.starts.size() && run->time.wall < budget; ++r) {
     std::pmr::monotonic_buffer_resource memory(pool.memory.get(), pool.bytes, std::pmr::null_memory_resource());
+    Stopwatch opening;
     CSPZ_ASSIGN_OR_RETURN(const auto reader, Reader::open(file, options, &memory));
+    run->open += stop(opening);
     const ReaderStats before = reader->stats();
     Stopwatch w;
     size_t i = plan.starts[r];
@@ -582,7 +587,8 @@ Status bench_query(const BenchQueryArgs& args, nlohmann::ordered_json* out) {
     auto secs = [cpu](const Timing& t) { return cpu ? t.cpu : t.wall; };
     const double random_per_s = per_s(random_n, secs(random)), array_random_per_s = per_s(n, secs(random_on_array));
     const double warm_per_s = per_s(warm_n, secs(warm)), array_warm_per_s = per_s(n, secs(warm_on_array));
-    return nlohmann::ordered_json{{"cold_query_us", us_each(cold.time, cold.queries, cpu)},
+    return nlohmann::ordered_json{{"open_us", us_each(cold.open, cold.readers, cpu)},
+                                  {"cold_query_us", us_each(cold.time, cold.queries, cpu)},
                                   {"cold_value_us", us_each(cold_value.time, cold_value.queries, cpu)},
                                   {"cold_is_free_us", us_each(cold_is_free.time, cold_is_free.queries, cpu)},
                                   {"cold_query_us_c_api", us_each(cold_c_api.time, cold_c_api.queries, cpu)},
