@@ -120,6 +120,12 @@ Result<std::shared_ptr<urdf::ModelInterface>> parse_urdf(const std::string& urdf
     return Status::invalid_argument("cannot parse the URDF" +
                                     (log.first_error().empty() ? "" : ": " + log.first_error()));
   }
+  // urdfdom logs some errors and goes on without what it could not read (a collision element of
+  // an unknown geometry type, such as a capsule, is dropped): the space would then be computed
+  // without it, a silent wrong answer.
+  if (!log.first_error().empty()) {
+    return Status::invalid_argument("the URDF has an element its parser (urdfdom) skips: " + log.first_error());
+  }
   return model;
 }
 

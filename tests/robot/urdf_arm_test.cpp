@@ -223,6 +223,11 @@ TEST(UrdfArm, BadInputsAreRejectedWithClearMessages) {
   s = arm_spec();
   s.urdf_text = replaced(kArm, "<sphere radius=\"0.05\"/>", "<mesh filename=\"hand.stl\"/>");
   expect(s, StatusCode::kInvalidArgument, "mesh collision shape 'hand.stl', which UrdfRobotSpec::meshes lacks");
+  // A collision shape urdfdom cannot read (it logs it and drops the shape) is an error, not a
+  // link without collisions.
+  s = arm_spec();
+  s.urdf_text = replaced(kArm, "<sphere radius=\"0.05\"/>", "<capsule radius=\"0.05\" length=\"0.1\"/>");
+  expect(s, StatusCode::kInvalidArgument, "skips: Unknown geometry type 'capsule'");
   s = arm_spec();
   s.urdf_text = "<robot name=\"x\"><link name=\"a\"/>";
   expect(s, StatusCode::kInvalidArgument, "cannot parse");
