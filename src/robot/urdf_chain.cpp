@@ -10,6 +10,8 @@
 #include <kdl/segment.hpp>
 #include <numbers>
 
+#include "robot/urdf_capsules.h"
+
 namespace cspz::detail {
 namespace {
 
@@ -113,16 +115,19 @@ Result<std::vector<CollisionShape>> link_shapes(const urdf::Link& link,
 
 }  // namespace
 
-Result<std::shared_ptr<urdf::ModelInterface>> parse_urdf(const std::string& urdf_text) {
+Result<std::shared_ptr<urdf::ModelInterface>> parse_urdf(const std::string& urdf_text,
+                                                         std::map<std::string, std::vector<CollisionShape>>* capsules) {
+  CSPZ_ASSIGN_OR_RETURN(UrdfWithoutCapsules taken, take_urdf_capsules(urdf_text));
+  if (capsules != nullptr) *capsules = std::move(taken.shapes);
   CapturedLog log;
-  urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(urdf_text);
+  urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(taken.urdf_text);
   if (!model) {
     return Status::invalid_argument("cannot parse the URDF" +
                                     (log.first_error().empty() ? "" : ": " + log.first_error()));
   }
   // urdfdom logs some errors and goes on without what it could not read (a collision element of
-  // an unknown geometry type, such as a capsule, is dropped): the space would then be computed
-  // without it, a silent wrong answer.
+  // a geometry type it does not know is dropped): the space would then be computed without it, a
+  // silent wrong answer.
   if (!log.first_error().empty()) {
     return Status::invalid_argument("the URDF has an element its parser (urdfdom) skips: " + log.first_error());
   }
@@ -151,7 +156,8 @@ Result<std::vector<urdf::LinkConstSharedPtr>> chain_path(const urdf::ModelInterf
 
 Result<UrdfChain> build_urdf_chain(const std::string& urdf_text, const std::string& base, const std::string& tip,
                                    const std::map<std::string, TriangleMesh>& meshes) {
-  CSPZ_ASSIGN_OR_RETURN(const std::shared_ptr<urdf::ModelInterface> model, parse_urdf(urdf_text));
+  std::map<std::string, std::vector<CollisionShape>> capsules;
+  CSPZ_ASSIGN_OR_RETURN(const std::shared_ptr<urdf::ModelInterface> model, parse_urdf(urdf_text, &capsules));
   CSPZ_ASSIGN_OR_RETURN(const std::vector<urdf::LinkConstSharedPtr> path, chain_path(*model, base, tip));
   UrdfChain out;
   for (size_t i = 0; i < path.size(); ++i) {
@@ -159,6 +165,8 @@ Result<UrdfChain> build_urdf_chain(const std::string& urdf_text, const std::stri
     ChainLink cl;
     cl.name = link.name;
     CSPZ_ASSIGN_OR_RETURN(cl.shapes, link_shapes(link, meshes));
+    if (const auto c = capsules.find(link.name); c != capsules.end())
+      cl.shapes.insert(cl.shapes.end(), c->second.begin(), c->second.end());
     if (i > 0) {
       const urdf::Joint& j = *link.parent_joint;
       const KDL::Frame to_joint = to_kdl(j.parent_to_joint_origin_transform);

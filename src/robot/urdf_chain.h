@@ -17,9 +17,10 @@ namespace cspz::detail {
 
 // One collision element of a link, posed in the link's frame.
 struct CollisionShape {
-  enum class Kind { kSphere, kBox, kCylinder, kMesh };
+  enum class Kind { kSphere, kBox, kCylinder, kCapsule, kMesh };
   Kind kind = Kind::kSphere;
-  // sphere: radius; box: x, y, z edges; cylinder: radius, length; mesh: the x, y, z scale
+  // sphere: radius; box: x, y, z edges; cylinder and capsule: radius, length (along z); mesh:
+  // the x, y, z scale
   double size[3] = {0, 0, 0};
   std::shared_ptr<const TriangleMesh> mesh;  // kMesh: its triangles, in the mesh file's units
   KDL::Frame origin;
@@ -43,8 +44,11 @@ struct UrdfChain {
   std::vector<ChainLink> links;      // links[0] is the base; link i > 0 is the tip of segment i - 1
 };
 
-// Parses `urdf_text` with urdfdom; the error quotes urdfdom's first message.
-Result<std::shared_ptr<urdf::ModelInterface>> parse_urdf(const std::string& urdf_text);
+// Parses `urdf_text` with urdfdom, its capsule collision elements taken out first
+// (urdf_capsules.h) and, when `capsules` is given, put there by link. The error quotes urdfdom's
+// first message, also when urdfdom logged an error and went on without what it could not read.
+Result<std::shared_ptr<urdf::ModelInterface>> parse_urdf(
+    const std::string& urdf_text, std::map<std::string, std::vector<CollisionShape>>* capsules = nullptr);
 
 // The links from `base` down to `tip`, base first. Errors: an unknown link, tip not below base,
 // links whose parents form a cycle.

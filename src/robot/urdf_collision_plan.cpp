@@ -1,5 +1,6 @@
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/capsule.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/halfspace.h>
 #include <fcl/geometry/shape/sphere.h>
@@ -24,6 +25,9 @@ std::shared_ptr<fcl::CollisionGeometryd> fcl_geometry(const CollisionShape& s) {
       break;
     case CollisionShape::Kind::kCylinder:
       g = std::make_shared<fcl::Cylinderd>(s.size[0], s.size[1]);
+      break;
+    case CollisionShape::Kind::kCapsule:
+      g = std::make_shared<fcl::Capsuled>(s.size[0], s.size[1]);
       break;
     case CollisionShape::Kind::kMesh: {
       const TriangleMesh& m = *s.mesh;
@@ -108,6 +112,9 @@ std::shared_ptr<fcl::CollisionGeometryd> copy_geometry(const fcl::CollisionGeome
       break;
     case fcl::GEOM_CYLINDER:
       copy = std::make_shared<fcl::Cylinderd>(static_cast<const fcl::Cylinderd&>(g));
+      break;
+    case fcl::GEOM_CAPSULE:
+      copy = std::make_shared<fcl::Capsuled>(static_cast<const fcl::Capsuled&>(g));
       break;
     case fcl::GEOM_HALFSPACE:
       copy = std::make_shared<fcl::Halfspaced>(static_cast<const fcl::Halfspaced&>(g));

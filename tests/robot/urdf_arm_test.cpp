@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -73,8 +74,8 @@ Affine3d origin(Vector3d xyz, Vector3d rpy) {
 
 struct Expected {
   std::vector<double> tau;
-  bool spheres_touch;
-  Vector3d s1, s3;  // sphere centres in the base frame
+  Vector3d s1, s3;    // sphere centres in the base frame
+  Vector3d c3a, c3b;  // in the base frame: l3's points (0.1, 0, 0) and (0.2, 0, 0)
 };
 
 // Forward kinematics by hand; torque_i = axis_i . sum over masses after joint i of
@@ -112,7 +113,8 @@ Expected by_hand(const std::vector<double>& q_deg) {
   }
   e.s1 = l1 * Vector3d(0, 0, 0.05);
   e.s3 = l3 * Vector3d(0.15, 0, 0);
-  e.spheres_touch = (e.s1 - e.s3).norm() < 0.22;
+  e.c3a = l3 * Vector3d(0.1, 0, 0);
+  e.c3b = l3 * Vector3d(0.2, 0, 0);
   return e;
 }
 
@@ -160,32 +162,84 @@ TEST(UrdfArm, TorquesMatchADirectSumOfMoments) {
   EXPECT_NEAR(v, by_hand(q).tau[2], 1e-9);
 }
 
+// Where l3's collision shape is, as computed by hand: the distance from l1's sphere centre to
+// l3's shape's centre (a point, or a capsule's axis), and the lowest x of that centre.
+struct Contact {
+  double distance, lowest_x;
+};
+
+// Random poses of the arm (its shapes of radius 0.05 on l3 and 0.17 on l1, the truss at x <
+// -0.2): forbidden exactly when the two shapes meet (distance < 0.22) or l3's reaches the truss
+// (lowest_x < -0.15). Poses within 1e-6 of either edge are skipped; both cases must occur.
+template <typename ContactOf>
+void expect_collisions(const RobotModel& robot, std::mt19937_64& rng, ContactOf contact_of) {
+  std::uniform_real_distribution<double> a1(-114, 114), a2(-85, 85), a3(-180, 180);
+  int touching = 0, truss = 0;
+  const int trials = test::scaled(3000, 500);
+  for (int t = 0; t < trials; ++t) {
+    const std::vector<double> q{a1(rng), a2(rng), a3(rng)};
+    const Contact c = contact_of(by_hand(q));
+    const bool touch = c.distance < 0.22, in_truss = c.lowest_x < -0.15;
+    if (std::min(std::abs(c.distance - 0.22), std::abs(c.lowest_x + 0.15)) < 1e-6) continue;
+    ASSERT_EQ(robot.is_forbidden(q), touch || in_truss) << t;
+    touching += touch;
+    truss += in_truss;
+  }
+  EXPECT_GT(touching, 0);
+  EXPECT_GT(truss, 0);
+}
+
 TEST(UrdfArm, SphereCollisionsMatchCentreDistances) {
   UrdfRobotSpec spec = arm_spec();
   spec.scene.truss_x = -0.2;
   const auto robot = make_urdf_robot(spec).value();
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> a1(-114, 114), a2(-85, 85), a3(-180, 180);
-  int touching = 0, truss = 0, trials = test::scaled(3000, 500);
-  for (int t = 0; t < trials; ++t) {
-    const std::vector<double> q{a1(rng), a2(rng), a3(rng)};
-    const Expected e = by_hand(q);
-    // l1's sphere stays on j1's axis at x = 0.05 (0.05 - 0.17 > -0.2); l3's reaches the truss
-    // when its centre's x is below -0.2 + 0.05.
-    const bool in_truss = e.s3.x() - 0.05 < -0.2;
-    const double margin = std::min(std::abs((e.s1 - e.s3).norm() - 0.22), std::abs(e.s3.x() + 0.15));
-    if (margin < 1e-6) continue;
-    ASSERT_EQ(robot->is_forbidden(q), e.spheres_touch || in_truss) << t;
-    touching += e.spheres_touch;
-    truss += in_truss;
-  }
-  EXPECT_GT(touching, 0);
-  EXPECT_GT(truss, 0);
+  // l1's sphere stays on j1's axis at x = 0.05 (0.05 - 0.17 > -0.2); l3's reaches the truss when
+  // its centre's x is below -0.2 + 0.05.
+  expect_collisions(*robot, rng, [](const Expected& e) { return Contact{(e.s1 - e.s3).norm(), e.s3.x()}; });
   // An allowed pair is never checked.
   spec.allowed_pairs = {{"l3", "l1"}};
   spec.scene = Scene{};
   const auto allowed = make_urdf_robot(spec).value();
   for (int t = 0; t < 300; ++t) EXPECT_FALSE(allowed->is_forbidden(std::vector<double>{a1(rng), a2(rng), a3(rng)}));
+}
+
+std::string replaced(std::string s, const std::string& from, const std::string& to) {
+  s.replace(s.find(from), from.size(), to);
+  return s;
+}
+
+// Distance from p to the segment [a, b].
+double segment_distance(const Vector3d& p, const Vector3d& a, const Vector3d& b) {
+  const Vector3d d = b - a;
+  const double t = std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
+  return (p - (a + t * d)).norm();
+}
+
+// l3's sphere replaced by a capsule along l3's x axis (urdfdom has no capsule; cspz reads it):
+// radius 0.05, its axis from x = 0.1 to 0.2 (length 0.1, centred at 0.15, the origin's z axis
+// turned onto x). It meets l1's sphere (radius 0.17) when that sphere's centre comes within
+// 0.22 of the axis, and the truss x < -0.2 when an axis end's x is below -0.15.
+TEST(UrdfArm, CapsuleCollisionsMatchSegmentDistances) {
+  UrdfRobotSpec spec = arm_spec();
+  spec.urdf_text = replaced(kArm, "<origin xyz=\"0.15 0 0\"/><geometry><sphere radius=\"0.05\"/>",
+                            "<origin xyz=\"0.15 0 0\" rpy=\"0 1.5707963267948966 0\"/><geometry>"
+                            "<capsule radius=\"0.05\" length=\"0.1\"/>");
+  spec.scene.truss_x = -0.2;
+  const auto robot = make_urdf_robot(spec);
+  ASSERT_TRUE(robot.is_ok()) << robot.status().to_string();
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> a1(-114, 114), a2(-85, 85), a3(-180, 180);
+  expect_collisions(**robot, rng, [](const Expected& e) {
+    return Contact{segment_distance(e.s1, e.c3a, e.c3b), std::min(e.c3a.x(), e.c3b.x())};
+  });
+  // The file's model (the URDF text with its capsule) gives the same answers.
+  const auto back = robot_from_json((*robot)->to_json()).value();
+  for (int t = 0; t < 300; ++t) {
+    const std::vector<double> q{a1(rng), a2(rng), a3(rng)};
+    EXPECT_EQ(back->is_forbidden(q), (*robot)->is_forbidden(q));
+  }
 }
 
 TEST(UrdfArm, JsonRoundTrip) {
@@ -195,11 +249,6 @@ TEST(UrdfArm, JsonRoundTrip) {
   const auto back = robot_from_json(robot->to_json());
   ASSERT_TRUE(back.is_ok()) << back.status().to_string();
   EXPECT_EQ((*back)->to_json(), robot->to_json());
-}
-
-std::string replaced(std::string s, const std::string& from, const std::string& to) {
-  s.replace(s.find(from), from.size(), to);
-  return s;
 }
 
 TEST(UrdfArm, BadInputsAreRejectedWithClearMessages) {
@@ -226,8 +275,15 @@ TEST(UrdfArm, BadInputsAreRejectedWithClearMessages) {
   // A collision shape urdfdom cannot read (it logs it and drops the shape) is an error, not a
   // link without collisions.
   s = arm_spec();
-  s.urdf_text = replaced(kArm, "<sphere radius=\"0.05\"/>", "<capsule radius=\"0.05\" length=\"0.1\"/>");
-  expect(s, StatusCode::kInvalidArgument, "skips: Unknown geometry type 'capsule'");
+  s.urdf_text = replaced(kArm, "<sphere radius=\"0.05\"/>", "<cone radius=\"0.05\" length=\"0.1\"/>");
+  expect(s, StatusCode::kInvalidArgument, "skips: Unknown geometry type 'cone'");
+  s = arm_spec();
+  s.urdf_text = replaced(kArm, "<sphere radius=\"0.05\"/>", "<capsule radius=\"-0.05\" length=\"0.1\"/>");
+  expect(s, StatusCode::kInvalidArgument, "link 'l3': capsule radius must be positive");
+  s = arm_spec();
+  s.urdf_text = replaced(kArm, "<origin xyz=\"0.15 0 0\"/><geometry><sphere radius=\"0.05\"/>",
+                         "<origin xyz=\"0.15 0\"/><geometry><capsule radius=\"0.05\" length=\"0.1\"/>");
+  expect(s, StatusCode::kInvalidArgument, "origin xyz \"0.15 0\" is not three finite numbers");
   s = arm_spec();
   s.urdf_text = "<robot name=\"x\"><link name=\"a\"/>";
   expect(s, StatusCode::kInvalidArgument, "cannot parse");
