@@ -12,6 +12,7 @@
 #include "bindings.h"
 #include "cspz/robot.h"
 #include "cspz/sampler.h"
+#include "cspz/srdf.h"
 #include "errors.h"
 
 namespace cspz::python {
@@ -40,20 +41,31 @@ py::tuple sample(const std::string& robot, int dof, int64_t samples, const std::
   return sample_model(*model, samples, field, threads);
 }
 
-py::tuple sample_urdf(const std::string& path, const std::string& base, const std::string& tip, int64_t samples,
-                      const std::string& torque_joint, const std::string& field,
-                      const std::vector<std::pair<std::string, std::string>>& allowed_pairs, int threads) {
+std::string read_text(const std::string& path, const std::string& what) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) raise(Status::not_found("cannot read the URDF file " + path));
+  if (!in) raise(Status::not_found("cannot read the " + what + " file " + path));
   std::stringstream text;
   text << in.rdbuf();
+  return text.str();
+}
+
+py::tuple sample_urdf(const std::string& path, const std::string& base, const std::string& tip, int64_t samples,
+                      const std::string& torque_joint, const std::string& field,
+                      const std::vector<std::pair<std::string, std::string>>& allowed_pairs, const std::string& srdf,
+                      int threads) {
   UrdfRobotSpec spec;
-  spec.urdf_text = text.str();
+  spec.urdf_text = read_text(path, "URDF");
   spec.base_link = base;
   spec.tip_link = tip;
   spec.torque_joint = torque_joint;
   spec.allowed_pairs = allowed_pairs;
   spec.scene = Scene::default_scene();  // the module's documented scene (the CLI's URDF default has no obstacles)
+  if (!srdf.empty()) {
+    // The SRDF's pairs on the chain are never checked, as cspz sample --srdf does.
+    const Result<SrdfPairs> pairs = read_srdf_pairs(spec, read_text(srdf, "SRDF"));
+    if (!pairs.is_ok()) raise(Status::invalid_argument(pairs.status().with_context(srdf).message()));
+    for (const SrdfDisabledPair& p : pairs->kept) spec.allowed_pairs.emplace_back(p.link1, p.link2);
+  }
   Result<std::unique_ptr<RobotModel>> model = make_urdf_robot(spec);
   if (!model.is_ok()) {
     // The file was read: what is not found is a link or joint the caller named, a bad argument.
@@ -73,11 +85,12 @@ void bind_sample(py::module_& m) {
         "defined at forbidden voxels too.");
   m.def("sample_urdf", &sample_urdf, py::arg("path"), py::arg("base"), py::arg("tip"), py::arg("samples") = 19,
         py::arg("torque_joint") = "", py::arg("field") = "tau1",
-        py::arg("allowed_pairs") = std::vector<std::pair<std::string, std::string>>{}, py::arg("threads") = 0,
+        py::arg("allowed_pairs") = std::vector<std::pair<std::string, std::string>>{}, py::arg("srdf") = "",
+        py::arg("threads") = 0,
         "Samples the serial chain from link `base` to link `tip` of a URDF file in the default scene, `samples` "
         "samples per joint over its limits: (field float32, forbidden bool, axes). torque_joint: the joint whose "
         "torque is tau1 (default: the first with a gravity torque); allowed_pairs: link pairs never checked for "
-        "collision.");
+        "collision; srdf: an SRDF file whose disabled pairs on the chain are added to them.");
 }
 
 }  // namespace cspz::python

@@ -13,7 +13,7 @@
 namespace cspz::detail {
 
 struct UrdfWithoutCapsules {
-  std::string urdf_text;                                     // the document without them
+  std::string urdf_text;                                      // the document without them
   std::map<std::string, std::vector<CollisionShape>> shapes;  // by link: its capsules (kCapsule)
 };
 

@@ -56,6 +56,28 @@ def test_links_reaching_into_the_truss_are_forbidden(space):
     assert 0.0 < forbidden.mean() < 1.0
 
 
+def test_srdf_pairs_are_allowed_pairs(tmp_path):
+    # The 5-joint inchworm: its links 1 and 5 meet in some poses that nothing else forbids.
+    urdf = tmp_path / "inchworm5.urdf"
+    subprocess.run([TOOL, "robot", "inchworm", "--dof", "5", "--urdf", str(urdf)], check=True)
+    srdf = tmp_path / "inchworm5.srdf"
+    srdf.write_text('<robot name="inchworm"><disable_collisions link1="link_1" link2="link_5" reason="Never"/></robot>')
+    _, with_srdf, _ = cspz.sample_urdf(str(urdf), "foot", "free_foot", samples=7, srdf=str(srdf))
+    # The SRDF's pair is an allowed pair: never checked.
+    _, by_hand, _ = cspz.sample_urdf(str(urdf), "foot", "free_foot", samples=7, allowed_pairs=[("link_1", "link_5")])
+    _, checked, _ = cspz.sample_urdf(str(urdf), "foot", "free_foot", samples=7)
+    np.testing.assert_array_equal(with_srdf, by_hand)
+    assert with_srdf.sum() < checked.sum()
+    srdf.write_text('<robot name="inchworm"><disable_collisions link1="link_1" link2="gripper"/></robot>')
+    with pytest.raises(ValueError, match="names link 'gripper', which the URDF lacks"):
+        cspz.sample_urdf(str(urdf), "foot", "free_foot", samples=3, srdf=str(srdf))
+    srdf.write_text("not xml <")
+    with pytest.raises(ValueError, match="not XML"):
+        cspz.sample_urdf(str(urdf), "foot", "free_foot", samples=3, srdf=str(srdf))
+    with pytest.raises(FileNotFoundError):
+        cspz.sample_urdf(str(urdf), "foot", "free_foot", samples=3, srdf=str(tmp_path / "none.srdf"))
+
+
 def test_other_fields_and_joint_counts():
     field, forbidden, axes = cspz.sample(dof=4, samples=5, field="effort")
     assert field.shape == (5, 5, 5, 5) and len(axes) == 4
