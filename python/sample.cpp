@@ -2,7 +2,9 @@
 // (sample_in_memory, cspz/sampler.h) and handed over as numpy arrays without a copy.
 #include <pybind11/stl.h>
 
+#include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -13,6 +15,7 @@
 #include "cspz/robot.h"
 #include "cspz/sampler.h"
 #include "cspz/srdf.h"
+#include "cspz/urdf_meshes.h"
 #include "errors.h"
 
 namespace cspz::python {
@@ -52,7 +55,7 @@ std::string read_text(const std::string& path, const std::string& what) {
 py::tuple sample_urdf(const std::string& path, const std::string& base, const std::string& tip, int64_t samples,
                       const std::string& torque_joint, const std::string& field,
                       const std::vector<std::pair<std::string, std::string>>& allowed_pairs, const std::string& srdf,
-                      int threads) {
+                      const std::string& package_path, int threads) {
   UrdfRobotSpec spec;
   spec.urdf_text = read_text(path, "URDF");
   spec.base_link = base;
@@ -60,6 +63,18 @@ py::tuple sample_urdf(const std::string& path, const std::string& base, const st
   spec.torque_joint = torque_joint;
   spec.allowed_pairs = allowed_pairs;
   spec.scene = Scene::default_scene();  // the module's documented scene (the CLI's URDF default has no obstacles)
+  // Mesh collision shapes, as cspz sample reads them: package:// under package_path, other
+  // relative paths beside the URDF.
+  // Once the URDF file is read, what is not found (a link or joint the caller named, a mesh file
+  // the URDF names) is a bad argument.
+  const auto fail = [&path](const Status& status) {
+    const Status st = status.with_context(path);
+    raise(st.code() == StatusCode::kNotFound ? Status::invalid_argument(st.message()) : st);
+  };
+  Result<std::map<std::string, TriangleMesh>> meshes =
+      load_urdf_meshes(spec, {package_path, std::filesystem::path(path).parent_path().string()});
+  if (!meshes.is_ok()) fail(meshes.status());
+  spec.meshes = std::move(*meshes);
   if (!srdf.empty()) {
     // The SRDF's pairs on the chain are never checked, as cspz sample --srdf does.
     const Result<SrdfPairs> pairs = read_srdf_pairs(spec, read_text(srdf, "SRDF"));
@@ -67,11 +82,7 @@ py::tuple sample_urdf(const std::string& path, const std::string& base, const st
     for (const SrdfDisabledPair& p : pairs->kept) spec.allowed_pairs.emplace_back(p.link1, p.link2);
   }
   Result<std::unique_ptr<RobotModel>> model = make_urdf_robot(spec);
-  if (!model.is_ok()) {
-    // The file was read: what is not found is a link or joint the caller named, a bad argument.
-    const Status st = model.status().with_context(path);
-    raise(st.code() == StatusCode::kNotFound ? Status::invalid_argument(st.message()) : st);
-  }
+  if (!model.is_ok()) fail(model.status());
   return sample_model(**model, samples, field, threads);
 }
 
@@ -86,11 +97,12 @@ void bind_sample(py::module_& m) {
   m.def("sample_urdf", &sample_urdf, py::arg("path"), py::arg("base"), py::arg("tip"), py::arg("samples") = 19,
         py::arg("torque_joint") = "", py::arg("field") = "tau1",
         py::arg("allowed_pairs") = std::vector<std::pair<std::string, std::string>>{}, py::arg("srdf") = "",
-        py::arg("threads") = 0,
+        py::arg("package_path") = "", py::arg("threads") = 0,
         "Samples the serial chain from link `base` to link `tip` of a URDF file in the default scene, `samples` "
         "samples per joint over its limits: (field float32, forbidden bool, axes). torque_joint: the joint whose "
         "torque is tau1 (default: the first with a gravity torque); allowed_pairs: link pairs never checked for "
-        "collision; srdf: an SRDF file whose disabled pairs on the chain are added to them.");
+        "collision; srdf: an SRDF file whose disabled pairs on the chain are added to them; package_path: where "
+        "package:// mesh paths are read (other relative mesh paths are read beside the URDF).");
 }
 
 }  // namespace cspz::python

@@ -78,6 +78,38 @@ def test_srdf_pairs_are_allowed_pairs(tmp_path):
         cspz.sample_urdf(str(urdf), "foot", "free_foot", samples=3, srdf=str(tmp_path / "none.srdf"))
 
 
+def cube_stl(path, half):
+    """An ASCII STL cube of edge 2 * half centred on the origin."""
+    corners = [(x, y, z) for x in (-half, half) for y in (-half, half) for z in (-half, half)]
+    faces = [(0, 1, 3), (0, 3, 2), (4, 6, 7), (4, 7, 5), (0, 4, 5), (0, 5, 1),
+             (2, 3, 7), (2, 7, 6), (0, 2, 6), (0, 6, 4), (1, 5, 7), (1, 7, 3)]
+    lines = ["solid cube"]
+    for f in faces:
+        lines += ["facet normal 0 0 0", "outer loop"]
+        lines += ["vertex %g %g %g" % corners[i] for i in f]
+        lines += ["endloop", "endfacet"]
+    path.write_text("\n".join(lines + ["endsolid cube", ""]))
+
+
+def test_mesh_shapes_are_read_beside_the_urdf(tmp_path):
+    urdf = tmp_path / "inchworm3.urdf"
+    subprocess.run([TOOL, "robot", "inchworm", "--dof", "3", "--urdf", str(urdf)], check=True)
+    text = urdf.read_text()
+    cylinder = '<cylinder radius="0.015" length="0.1"/>'
+    assert cylinder in text
+    # Every link's capsule-like cylinder becomes a cube of edge 0.3: far larger, so more poses touch.
+    urdf.write_text(text.replace(cylinder, '<mesh filename="cube.stl" scale="1 1 1"/>'))
+    cube_stl(tmp_path / "cube.stl", 0.15)
+    _, with_cubes, _ = cspz.sample_urdf(str(urdf), "foot", "free_foot", samples=7)
+    urdf.write_text(text)
+    _, with_cylinders, _ = cspz.sample_urdf(str(urdf), "foot", "free_foot", samples=7)
+    assert with_cubes.sum() > with_cylinders.sum()
+    (tmp_path / "cube.stl").unlink()
+    urdf.write_text(text.replace(cylinder, '<mesh filename="cube.stl"/>'))
+    with pytest.raises(ValueError, match="cube.stl"):
+        cspz.sample_urdf(str(urdf), "foot", "free_foot", samples=3)
+
+
 def test_other_fields_and_joint_counts():
     field, forbidden, axes = cspz.sample(dof=4, samples=5, field="effort")
     assert field.shape == (5, 5, 5, 5) and len(axes) == 4
