@@ -7,7 +7,7 @@ include(CMakePackageConfigHelpers)
 get_property(cspz_installed_targets GLOBAL PROPERTY CSPZ_INSTALLED_TARGETS)
 install(TARGETS ${cspz_installed_targets} EXPORT cspzTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 
-set(cspz_robotics_headers collision_census.h planner.h robot.h sampler.h scene.h srdf.h urdf_meshes.h)
+set(cspz_robotics_headers collision_census.h planner.h robot.h sampler.h scene.h srdf.h urdf_files.h urdf_meshes.h)
 set(cspz_header_filter)
 if(NOT CSPZ_BUILD_ROBOTICS)
   foreach(h ${cspz_robotics_headers})

@@ -2,10 +2,8 @@
 // (sample_in_memory, cspz/sampler.h) and handed over as numpy arrays without a copy.
 #include <pybind11/stl.h>
 
-#include <filesystem>
 #include <fstream>
-#include <map>
-#include <sstream>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -14,8 +12,7 @@
 #include "bindings.h"
 #include "cspz/robot.h"
 #include "cspz/sampler.h"
-#include "cspz/srdf.h"
-#include "cspz/urdf_meshes.h"
+#include "cspz/urdf_files.h"
 #include "errors.h"
 
 namespace cspz::python {
@@ -44,45 +41,28 @@ py::tuple sample(const std::string& robot, int dof, int64_t samples, const std::
   return sample_model(*model, samples, field, threads);
 }
 
-std::string read_text(const std::string& path, const std::string& what) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) raise(Status::not_found("cannot read the " + what + " file " + path));
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 py::tuple sample_urdf(const std::string& path, const std::string& base, const std::string& tip, int64_t samples,
                       const std::string& torque_joint, const std::string& field,
                       const std::vector<std::pair<std::string, std::string>>& allowed_pairs, const std::string& srdf,
                       const std::string& package_path, int threads) {
   UrdfRobotSpec spec;
-  spec.urdf_text = read_text(path, "URDF");
   spec.base_link = base;
   spec.tip_link = tip;
   spec.torque_joint = torque_joint;
   spec.allowed_pairs = allowed_pairs;
   spec.scene = Scene::default_scene();  // the module's documented scene (the CLI's URDF default has no obstacles)
-  // Mesh collision shapes, as cspz sample reads them: package:// under package_path, other
-  // relative paths beside the URDF.
-  // Once the URDF file is read, what is not found (a link or joint the caller named, a mesh file
-  // the URDF names) is a bad argument.
-  const auto fail = [&path](const Status& status) {
-    const Status st = status.with_context(path);
+  // A URDF or SRDF file that cannot be read raises FileNotFoundError; once they are read, what is
+  // not found (a link or joint the caller named, a mesh file the URDF names) is a bad argument.
+  for (const std::string& file : {path, srdf}) {
+    if (!file.empty() && !std::ifstream(file)) raise(Status::not_found("cannot read the file " + file));
+  }
+  const auto fail = [](const Status& st) {
     raise(st.code() == StatusCode::kNotFound ? Status::invalid_argument(st.message()) : st);
   };
-  Result<std::map<std::string, TriangleMesh>> meshes =
-      load_urdf_meshes(spec, {package_path, std::filesystem::path(path).parent_path().string()});
-  if (!meshes.is_ok()) fail(meshes.status());
-  spec.meshes = std::move(*meshes);
-  if (!srdf.empty()) {
-    // The SRDF's pairs on the chain are never checked, as cspz sample --srdf does.
-    const Result<SrdfPairs> pairs = read_srdf_pairs(spec, read_text(srdf, "SRDF"));
-    if (!pairs.is_ok()) raise(Status::invalid_argument(pairs.status().with_context(srdf).message()));
-    for (const SrdfDisabledPair& p : pairs->kept) spec.allowed_pairs.emplace_back(p.link1, p.link2);
-  }
+  if (Result<std::optional<SrdfPairs>> read = read_urdf_files({path, package_path, srdf}, &spec); !read.is_ok())
+    fail(read.status());
   Result<std::unique_ptr<RobotModel>> model = make_urdf_robot(spec);
-  if (!model.is_ok()) fail(model.status());
+  if (!model.is_ok()) fail(model.status().with_context(path));
   return sample_model(**model, samples, field, threads);
 }
 

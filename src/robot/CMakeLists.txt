@@ -9,6 +9,6 @@ pkg_check_modules(CSPZ_ASSIMP REQUIRED IMPORTED_TARGET assimp)
 cspz_module(cspz_robot SOURCES
   collision_census.cpp field_kind.cpp scene.cpp robot_model.cpp robot_oracle.cpp
   inchworm_chain.cpp inchworm_model.cpp inchworm_urdf.cpp
-  srdf.cpp urdf_capsules.cpp urdf_chain.cpp urdf_collision_plan.cpp urdf_evaluator.cpp urdf_meshes.cpp urdf_model.cpp
+  srdf.cpp urdf_capsules.cpp urdf_chain.cpp urdf_collision_plan.cpp urdf_evaluator.cpp urdf_files.cpp urdf_meshes.cpp urdf_model.cpp
   PUBLIC cspz_mask PRIVATE cspz_container ${CSPZ_JSON} PkgConfig::CSPZ_URDFDOM PkgConfig::CSPZ_KDL PkgConfig::CSPZ_FCL
   PkgConfig::CSPZ_TINYXML PkgConfig::CSPZ_ASSIMP)

@@ -24,6 +24,7 @@ constexpr std::pair<const char*, const char*> kOptionFlags[] = {
     {"MaskOptions::max_free_loss", "--mask-tolerance"},
     {"ReaderOptions::cache_bytes", "--cache-bytes"},
     {"UrdfMeshOptions::package_path", "--package-path DIR"},
+    {"UrdfFiles::srdf", "--srdf"},
 };
 
 }  // namespace

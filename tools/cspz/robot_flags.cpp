@@ -1,22 +1,9 @@
 #include "robot_flags.h"
 
-#include "cspz/urdf_meshes.h"
-
-#include <filesystem>
-#include <fstream>
-#include <map>
-#include <sstream>
+#include "cspz/urdf_files.h"
 
 namespace cspz::tool {
 namespace {
-
-Result<std::string> read_text_file(const std::string& path, const std::string& what) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Status::not_found("cannot read " + what + " " + path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 Result<std::pair<std::string, std::string>> parse_pair(const std::string& pair) {
   const size_t comma = pair.find(',');
@@ -30,27 +17,16 @@ Result<std::pair<std::string, std::string>> parse_pair(const std::string& pair) 
 Result<BuiltRobot> build_urdf(const RobotFlags& f, const Scene& scene) {
   if (f.base.empty() || f.tip.empty()) return Status::invalid_argument("--urdf needs --base LINK and --tip LINK");
   UrdfRobotSpec spec;
-  CSPZ_ASSIGN_OR_RETURN(spec.urdf_text, read_text_file(f.urdf, "URDF file"));
   spec.base_link = f.base;
   spec.tip_link = f.tip;
   spec.torque_joint = f.torque_joint;
   spec.scene = scene;
-  UrdfMeshOptions mesh_options{f.package_path, std::filesystem::path(f.urdf).parent_path().string()};
-  Result<std::map<std::string, TriangleMesh>> meshes = load_urdf_meshes(spec, mesh_options);
-  if (!meshes.is_ok()) return meshes.status().with_context(f.urdf);
-  spec.meshes = std::move(*meshes);
   for (const std::string& pair : f.allow_pairs) {
     CSPZ_ASSIGN_OR_RETURN(auto p, parse_pair(pair));
     spec.allowed_pairs.push_back(std::move(p));
   }
   BuiltRobot built;
-  if (!f.srdf.empty()) {
-    CSPZ_ASSIGN_OR_RETURN(const std::string srdf_text, read_text_file(f.srdf, "SRDF file"));
-    Result<SrdfPairs> pairs = read_srdf_pairs(spec, srdf_text);
-    if (!pairs.is_ok()) return pairs.status().with_context("--srdf " + f.srdf);
-    for (const SrdfDisabledPair& p : pairs->kept) spec.allowed_pairs.emplace_back(p.link1, p.link2);
-    built.srdf = std::move(*pairs);
-  }
+  CSPZ_ASSIGN_OR_RETURN(built.srdf, read_urdf_files({f.urdf, f.package_path, f.srdf}, &spec));
   Result<std::unique_ptr<RobotModel>> m = make_urdf_robot(spec);
   if (!m.is_ok()) return m.status().with_context(f.urdf);
   built.model = std::move(*m);
