@@ -40,6 +40,10 @@ class SparseFieldForm {
   virtual double sparse_value(const uint8_t* slot, const Coord& local) const = 0;
   // The terms sparse_value sums for the block in `slot` (its cost per voxel).
   virtual uint64_t sparse_terms(const uint8_t* slot) const = 0;
+  // The slot bytes that block `block`'s sparse form takes, told from its stored bytes without
+  // decoding them; 0 when the codec cannot tell so cheaply. A reader holds a field of one block
+  // whose size it can tell in that form, in a slot of that size, loaded when it opens.
+  virtual Result<size_t> sparse_bytes(int64_t /*block*/, std::span<const uint8_t> /*bytes*/) const { return size_t{0}; }
 };
 
 class FieldDecoder {

@@ -15,9 +15,11 @@
 // Field blocks whose codec has a sparse form (the DCT's nonzero coefficients) may be kept in it
 // and answered voxel by voxel from it, when that costs less than decoding the block: the rule is
 // in src/reader/section_caches.h (sparse while terms x voxels asked < voxels, then decoded;
-// always sparse when a decoded block exceeds the budget). Such answers equal the decoded
-// block's to float rounding, not bit for bit. Mask blocks that are all free or all forbidden are
-// answered without a decode or a cache slot.
+// always sparse when a decoded block exceeds the budget). A field of one block whose sparse form's
+// size the codec tells from its bytes (a tensor train) is loaded in that form when the reader
+// opens, into a cache slot of that size, and stays: no query loads it. Such answers equal the
+// decoded block's to float rounding, not bit for bit (a tensor train's, bit for bit). Mask blocks that are all free or
+// all forbidden are answered without a decode or a cache slot.
 //
 // Errors: a query's Status names what was wrong: the number of angles, a NaN or out-of-range
 // angle, or the file, section and block whose bytes failed their checksum or their codec. A

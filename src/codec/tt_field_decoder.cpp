@@ -195,6 +195,14 @@ Status TtFieldDecoder::load_block(int64_t block, std::span<const uint8_t> bytes,
   return Status::ok();
 }
 
+Result<size_t> TtFieldDecoder::sparse_bytes(int64_t block, std::span<const uint8_t> bytes) const {
+  CSPZ_RETURN_IF_ERROR(check_block(block));
+  if (bytes.empty()) return size_t{0};
+  TtPayloadHeader h;
+  CSPZ_RETURN_IF_ERROR(read_header(bytes, &h));
+  return sparse_form_bytes(h);
+}
+
 TtView TtFieldDecoder::slot_view(const uint8_t* slot) const {
   const auto* s = reinterpret_cast<const SparseSlotHeader*>(slot);
   const auto n = static_cast<size_t>(s->header.corrections);

@@ -17,9 +17,9 @@ namespace cspz::detail {
 inline constexpr uint32_t kTtFieldCodecId = 3;
 inline constexpr const char* kTtCodecName = "tt";
 // 1: the payload of tt_payload.h.
-inline constexpr int kTtCodecVersion = 1;
+inline constexpr int kTtCodecVersion = 2;
 
-// The section parameters: {"codec_version":1,"normalisation":12.5,"ranks":[2,3,3,3,3]}.
+// The section parameters: {"codec_version":2,"normalisation":12.5,"ranks":[2,3,3,3,3]}.
 struct TtCodecParams {
   int codec_version = kTtCodecVersion;
   double normalisation = 0.0;  // max |field| over free voxels
@@ -50,6 +50,8 @@ class TtFieldDecoder final : public FieldDecoder, public SparseFieldForm {
   double sparse_value(const uint8_t* slot, const Coord& local) const override;
   // Multiplies per voxel: sum_k r_k r_{k+1}.
   uint64_t sparse_terms(const uint8_t* slot) const override;
+  // sparse_form_bytes of the payload's header (0 for an empty payload: it has no sparse form).
+  Result<size_t> sparse_bytes(int64_t block, std::span<const uint8_t> bytes) const override;
 
   // The view of a slot that load_block left in sparse form (for interpolation and tests).
   TtView slot_view(const uint8_t* slot) const;

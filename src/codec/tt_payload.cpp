@@ -13,8 +13,8 @@ namespace cspz::detail {
 
 namespace {
 
-// The models of one core: "nonzero" in the context of the previous entry's being zero, the
-// sign, and |q| - 1 as an adaptive Elias-gamma code. Fresh for every payload.
+// The models of one core: "nonzero" in the context of the previous residual's being zero, the
+// sign, and |residual| - 1 as an adaptive Elias-gamma code. Fresh for every core.
 struct CoreModels {
   AdaptiveBit nonzero[2];
   AdaptiveBit negative;
@@ -82,9 +82,10 @@ class HeaderReader {
 
 Status corrupt(const std::string& what) { return Status::corruption("tt payload: " + what); }
 
-void encode_signed(BinaryRangeEncoder& enc, AdaptiveBit& negative, AdaptiveUIntModel& magnitude, int32_t q) {
+// REQUIRES: q nonzero, |q| <= 2^32.
+void encode_signed(BinaryRangeEncoder& enc, AdaptiveBit& negative, AdaptiveUIntModel& magnitude, int64_t q) {
   enc.encode(negative, q < 0 ? 1 : 0);
-  magnitude.encode(enc, static_cast<uint32_t>(std::abs(static_cast<int64_t>(q)) - 1));
+  magnitude.encode(enc, static_cast<uint32_t>(std::abs(q) - 1));
 }
 
 // A nonzero integer; false when the stream ran out or |q| > kMaxTtQuantum.
@@ -94,6 +95,50 @@ bool decode_signed(BinaryRangeDecoder& dec, AdaptiveBit& negative, AdaptiveUIntM
   if (!magnitude.decode(dec, &m) || m >= kMaxTtQuantum) return false;
   *q = neg ? -(static_cast<int64_t>(m) + 1) : static_cast<int64_t>(m) + 1;
   return true;
+}
+
+// The prediction of entry `at` of a core from the same (row, column) entry of the slices before
+// it (doc/tt.md, "Payload"): 0 (order 0), the previous slice's (order 1), or the line through the
+// two previous slices' (order 2). A slice without enough predecessors uses the highest order it
+// has. `q` holds the core's integers in storage order up to `at`.
+template <typename Int>
+int64_t predict(const Int* q, int64_t at, int64_t slice_entries, int order) {
+  const int64_t slice = at / slice_entries;
+  const int used = static_cast<int>(std::min<int64_t>(order, slice));
+  if (used == 0) return 0;
+  const auto previous = static_cast<int64_t>(q[at - slice_entries]);
+  if (used == 1) return previous;
+  return 2 * previous - static_cast<int64_t>(q[at - 2 * slice_entries]);
+}
+
+// Codes core k's integers as residuals of predictor `order`.
+void encode_core(BinaryRangeEncoder& enc, const std::vector<int32_t>& q, int64_t slice_entries, int order) {
+  CoreModels m;
+  int previous_zero = 0;
+  for (int64_t i = 0; i < static_cast<int64_t>(q.size()); ++i) {
+    const int64_t r = q[static_cast<size_t>(i)] - predict(q.data(), i, slice_entries, order);
+    enc.encode(m.nonzero[previous_zero], r != 0 ? 1 : 0);
+    if (r != 0) encode_signed(enc, m.negative, m.magnitude, r);
+    previous_zero = r == 0 ? 1 : 0;
+  }
+}
+
+// The predictor order whose coding of the core is shortest (the lowest order on a tie).
+int best_order(const std::vector<int32_t>& q, int64_t slice_entries) {
+  int best = 0;
+  size_t best_bytes = 0;
+  std::vector<uint8_t> trial;
+  for (int order = 0; order <= kMaxTtPredictorOrder; ++order) {
+    trial.clear();
+    BinaryRangeEncoder enc(&trial);
+    encode_core(enc, q, slice_entries, order);
+    enc.finish();
+    if (order == 0 || trial.size() < best_bytes) {
+      best = order;
+      best_bytes = trial.size();
+    }
+  }
+  return best;
 }
 
 }  // namespace
@@ -117,19 +162,18 @@ void write_tt_payload(const TtQuantized& q, const TtCorrections& corrections, st
   for (int k = 1; k < q.rank; ++k) out->push_back(static_cast<uint8_t>(q.bond[k]));
   put_f32(q.base_step, out);
   for (int k = 0; k < q.rank; ++k) out->push_back(static_cast<uint8_t>(q.exponent[k]));
+  int order[kMaxRank] = {};
+  for (int k = 0; k < q.rank; ++k) {
+    order[k] = best_order(q.q[static_cast<size_t>(k)], int64_t{q.bond[k]} * q.bond[k + 1]);
+    out->push_back(static_cast<uint8_t>(order[k]));
+  }
   put_f32(corrections.step, out);
   put_varint(corrections.index.size(), out);
 
   std::vector<uint8_t> stream;
   BinaryRangeEncoder enc(&stream);
   for (int k = 0; k < q.rank; ++k) {
-    CoreModels m;
-    int previous_zero = 0;
-    for (int32_t v : q.q[static_cast<size_t>(k)]) {
-      enc.encode(m.nonzero[previous_zero], v != 0 ? 1 : 0);
-      if (v != 0) encode_signed(enc, m.negative, m.magnitude, v);
-      previous_zero = v == 0 ? 1 : 0;
-    }
+    encode_core(enc, q.q[static_cast<size_t>(k)], int64_t{q.bond[k]} * q.bond[k + 1], order[k]);
   }
   CorrectionModels c;
   int64_t previous = -1;
@@ -191,6 +235,15 @@ Status read_tt_header(std::span<const uint8_t> bytes, int rank, const Coord& sha
     if (!r.u8(&e)) return corrupt("header cut short in the core exponents");
     h->exponent[k] = static_cast<int8_t>(e);
   }
+  for (int k = 0; k < rank; ++k) {
+    uint8_t order = 0;
+    if (!r.u8(&order)) return corrupt("header cut short in the predictor orders");
+    if (order > kMaxTtPredictorOrder) {
+      return corrupt("core " + std::to_string(k) + " has predictor order " + std::to_string(order) + " (at most " +
+                     std::to_string(kMaxTtPredictorOrder) + ")");
+    }
+    h->predictor[k] = order;
+  }
   if (!r.f32(&h->correction_step)) return corrupt("header cut short at the correction step");
   if (!std::isfinite(h->correction_step) || !(h->correction_step > 0.0f)) {
     return corrupt("correction step not a positive number");
@@ -224,18 +277,27 @@ Status TtStreamReader::read_cores(double* cores) {
   double* out = cores;
   for (int k = 0; k < header_.rank; ++k) {
     CoreModels m;
-    const double step = tt_core_step(header_.base_step, header_.exponent[k]);
     int previous_zero = 0;
     const int64_t n = header_.core_entries(k);
+    const int64_t slice_entries = int64_t{header_.bond[k]} * header_.bond[k + 1];
+    // The integers first (exact in double: |q| <= 2^30), so that the predictor reads them back.
     for (int64_t i = 0; i < n; ++i) {
-      int64_t q = 0;
-      if (dec.decode(m.nonzero[previous_zero]) && !decode_signed(dec, m.negative, m.magnitude, &q)) {
-        return corrupt("core " + std::to_string(k) + " cut short or out of range");
+      int64_t r = 0;
+      if (dec.decode(m.nonzero[previous_zero])) {
+        const int negative = dec.decode(m.negative);
+        uint32_t magnitude = 0;
+        if (!m.magnitude.decode(dec, &magnitude)) return corrupt("core " + std::to_string(k) + " cut short");
+        r = negative ? -(int64_t{magnitude} + 1) : int64_t{magnitude} + 1;
       }
-      previous_zero = q == 0 ? 1 : 0;
-      *out++ = static_cast<double>(q) * step;
+      previous_zero = r == 0 ? 1 : 0;
+      const int64_t q = predict(out, i, slice_entries, header_.predictor[k]) + r;
+      if (q < -kMaxTtQuantum || q > kMaxTtQuantum) return corrupt("core " + std::to_string(k) + " out of range");
+      out[i] = static_cast<double>(q);
     }
     if (dec.overrun()) return corrupt("cut short in core " + std::to_string(k));
+    const double step = tt_core_step(header_.base_step, header_.exponent[k]);
+    for (int64_t i = 0; i < n; ++i) out[i] *= step;
+    out += n;
   }
   return Status::ok();
 }

@@ -6,6 +6,7 @@
 //   u8       r_1 .. r_{d-1} (1 .. min(64, prod n_<=k, prod n_>k))
 //   f32      base step (finite, > 0)
 //   i8       e_0 .. e_{d-1}: core k's step is base * 2^(e_k / 4)
+//   u8       p_0 .. p_{d-1}: core k's predictor order along its slices (0, 1 or 2)
 //   f32      correction step (finite, > 0)
 //   varint   correction count (at most the grid's voxels)
 //   ...      range-coded stream to the end
@@ -22,12 +23,16 @@
 
 namespace cspz::detail {
 
+// The highest predictor order of a core's integers along its slices.
+inline constexpr int kMaxTtPredictorOrder = 2;
+
 struct TtPayloadHeader {
   int rank = 0;
   Coord shape{};
   int bond[kMaxRank + 1] = {};
   float base_step = 0.0f;
   int8_t exponent[kMaxRank] = {};
+  uint8_t predictor[kMaxRank] = {};
   float correction_step = 0.0f;
   int64_t corrections = 0;
   size_t body_offset = 0;  // where the range-coded stream starts

@@ -29,18 +29,42 @@ struct CacheLayout {
   bool sparse_only;  // field slots sized by the budget, smaller than a decoded block
 };
 
+// The slot bytes of a one-block field's sparse form, when its codec tells them from the block's
+// bytes (SparseFieldForm::sparse_bytes); 0 otherwise, and when the block is damaged: its queries
+// then fail as any damaged block's do, and the rest of the file still serves.
+size_t resident_sparse_bytes(const ContainerReader& c, const SparseFieldForm* sparse) {
+  if (sparse == nullptr || c.tiling(Section::kField).block_count() != 1 || !c.stores_blocks(Section::kField)) {
+    return 0;
+  }
+  std::span<const uint8_t> bytes;
+  if (!c.read_block(Section::kField, 0, nullptr, &bytes).is_ok()) return 0;
+  const Result<size_t> n = sparse->sparse_bytes(0, bytes);
+  if (!n.is_ok()) return 0;
+  return (*n + BlockCache::kSlotAlignment - 1) / BlockCache::kSlotAlignment * BlockCache::kSlotAlignment;
+}
+
 // The budget splits in proportion to the two sections' decoded block sizes, so both keep about
-// the same number of blocks (a query needs the field and the mask of the same place). When a
-// decoded field block exceeds a (nonzero) budget and the codec has a sparse form, the field gets
-// half the budget in up to kSparseSlots slots and holds every block in sparse form. A budget of 0
-// keeps one decoded block of each section, which serves every file.
-CacheLayout layout_of(const ContainerReader& c, const BlockTiling& mask_units, bool has_sparse, size_t budget) {
+// the same number of blocks (a query needs the field and the mask of the same place). A field of
+// one block whose sparse form's size is known (`resident` bytes) keeps it in one slot of that
+// size, and the mask gets the rest. When a decoded field block exceeds a (nonzero) budget and the
+// codec has a sparse form, the field gets half the budget in up to kSparseSlots slots and holds
+// every block in sparse form. A budget of 0 keeps one decoded block of each section, which
+// serves every file.
+CacheLayout layout_of(const ContainerReader& c, const BlockTiling& mask_units, bool has_sparse, size_t resident,
+                      size_t budget) {
   const size_t f = decoded_field_bytes(c), m = static_cast<size_t>(mask_units.max_block_voxels());
   const int64_t field_blocks = c.tiling(Section::kField).block_count();
   const int64_t mask_blocks = mask_units.block_count();
   CacheLayout l{};
   l.field_slot_bytes = f;
   l.mask_slot_bytes = m;
+  if (has_sparse && resident > 0) {
+    l.sparse_only = true;
+    l.field_slot_bytes = resident;
+    l.field_slots = 1;
+    l.mask_slots = BlockCache::slots_for_budget(budget > resident ? budget - resident : 0, m, mask_blocks);
+    return l;
+  }
   l.sparse_only = has_sparse && budget > 0 && f > budget;
   if (l.sparse_only) {
     const size_t share = budget / 2;
@@ -81,8 +105,9 @@ size_t SectionCaches::memory_bytes(const ContainerReader& c, size_t budget, bool
   auto field = make_field_decoder(c);
   auto mask = make_mask_decoder(c);
   if (!field.is_ok() || !mask.is_ok()) return 0;  // make() fails the same way
+  const SparseFieldForm* form = sparse ? (*field)->sparse_form() : nullptr;
   const BlockTiling& units = mask_units(c, **mask);
-  const CacheLayout l = layout_of(c, units, sparse && (*field)->sparse_form() != nullptr, budget);
+  const CacheLayout l = layout_of(c, units, form != nullptr, resident_sparse_bytes(c, form), budget);
   if (!check_budget(l, budget).is_ok()) return 0;
   return BlockCache::memory_bytes(c.tiling(Section::kField).block_count(), l.field_slot_bytes, l.field_slots) +
          BlockCache::memory_bytes(units.block_count(), l.mask_slot_bytes, l.mask_slots) + mask_class_bytes(c, **mask) +
@@ -91,8 +116,8 @@ size_t SectionCaches::memory_bytes(const ContainerReader& c, size_t budget, bool
 }
 
 SectionCaches::SectionCaches(const ContainerReader& container, std::unique_ptr<FieldDecoder> field,
-                             std::unique_ptr<MaskDecoder> mask, size_t budget_bytes, bool sparse, size_t scratches,
-                             std::pmr::memory_resource* memory)
+                             std::unique_ptr<MaskDecoder> mask, size_t budget_bytes, bool sparse, size_t resident_bytes,
+                             size_t scratches, std::pmr::memory_resource* memory)
     : container_(container),
       field_decoder_(std::move(field)),
       mask_decoder_(std::move(mask)),
@@ -102,7 +127,7 @@ SectionCaches::SectionCaches(const ContainerReader& container, std::unique_ptr<F
       mask_oracle_(mask_decoder_->voxel_oracle()),
       mask_units_(mask_units(container, *mask_decoder_)),
       mask_class_(mask_tiles_ != nullptr ? 0 : static_cast<size_t>(mask_tiling().block_count()), memory) {
-  const CacheLayout l = layout_of(container, mask_units_, sparse_ != nullptr, budget_bytes);
+  const CacheLayout l = layout_of(container, mask_units_, sparse_ != nullptr, resident_bytes, budget_bytes);
   sparse_only_ = l.sparse_only;
   // A sparse-only slot is filled only as far as its form reaches, so it is not pre-faulted.
   field_cache_ = std::make_unique<BlockCache>(field_tiling().block_count(), l.field_slot_bytes, l.field_slots, memory,
@@ -118,8 +143,9 @@ Result<std::unique_ptr<SectionCaches>> SectionCaches::make(const ContainerReader
                                                            std::pmr::memory_resource* memory) {
   CSPZ_ASSIGN_OR_RETURN(auto field, make_field_decoder(container));
   CSPZ_ASSIGN_OR_RETURN(auto mask, make_mask_decoder(container));
-  const CacheLayout l =
-      layout_of(container, mask_units(container, *mask), sparse && field->sparse_form() != nullptr, budget_bytes);
+  const SparseFieldForm* form = sparse ? field->sparse_form() : nullptr;
+  const size_t resident = resident_sparse_bytes(container, form);
+  const CacheLayout l = layout_of(container, mask_units(container, *mask), form != nullptr, resident, budget_bytes);
   CSPZ_RETURN_IF_ERROR(check_budget(l, budget_bytes).with_context(container.file().name()));
   if (MaskTileAccess* tiles = mask->tile_access()) {
     // Every block is read (and its checksum checked) once, here; tiles are then read in place.
@@ -129,8 +155,15 @@ Result<std::unique_ptr<SectionCaches>> SectionCaches::make(const ContainerReader
       CSPZ_RETURN_IF_ERROR(container.read_block(Section::kMask, b, nullptr, &blocks[static_cast<size_t>(b)]));
     CSPZ_RETURN_IF_ERROR(tiles->bind(blocks, memory).with_context(container.file().name()));
   }
-  return std::make_unique<SectionCaches>(container, std::move(field), std::move(mask), budget_bytes, sparse, scratches,
-                                         memory);
+  auto caches = std::make_unique<SectionCaches>(container, std::move(field), std::move(mask), budget_bytes, sparse,
+                                                resident, scratches, memory);
+  if (resident > 0) {
+    // The one field block, in sparse form, before the first query. resident_sparse_bytes read
+    // its checksum and header; should the rest be damaged, the queries that ask it say so.
+    FieldPin pin;
+    (void)caches->pin_field(0, 1, &pin);
+  }
+  return caches;
 }
 
 Status SectionCaches::read(Section s, int64_t block, std::span<const uint8_t>* bytes) const {

@@ -14,7 +14,9 @@
 // rent-or-buy rule: a block asked few voxels never pays for a decode, and one asked many pays at
 // most about twice what decoding it at once would have cost. A block whose decoded size exceeds
 // a nonzero cache budget (a whole-axis DCT file, where one block is the whole space) is kept
-// sparse whatever it is asked: its slots are then sized by the budget, not by the block.
+// sparse whatever it is asked: its slots are then sized by the budget, not by the block. A field
+// of one block whose codec tells the size of its sparse form from the block's bytes (a tensor
+// train) is loaded in that form when the caches are made, into one slot of that size, and stays.
 //
 // Decodes run in a scratch borrowed from the caches' pool (decode_scratch_pool.h) for the
 // length of the load, so that no load allocates.
@@ -105,9 +107,10 @@ class SectionCaches {
   uint64_t sparse_loads() const { return sparse_loads_.load(std::memory_order_relaxed); }
   size_t cache_bytes() const;
 
+  // `resident_bytes`: the slot of a one-block field held in sparse form from the start, or 0.
   SectionCaches(const ContainerReader& container, std::unique_ptr<FieldDecoder> field,
-                std::unique_ptr<MaskDecoder> mask, size_t budget_bytes, bool sparse, size_t scratches,
-                std::pmr::memory_resource* memory);
+                std::unique_ptr<MaskDecoder> mask, size_t budget_bytes, bool sparse, size_t resident_bytes,
+                size_t scratches, std::pmr::memory_resource* memory);
 
  private:
   Status read(Section s, int64_t block, std::span<const uint8_t>* bytes) const;

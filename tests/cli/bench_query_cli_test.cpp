@@ -68,19 +68,20 @@ nlohmann::json bench(const std::string& map, const std::string& flags) {
   return nlohmann::json::parse(run.out);
 }
 
-// The counters of one cold run: its queries and the blocks they loaded, with no cache hit.
-void expect_cold(const nlohmann::json& j, const char* run, int64_t queries, int64_t loads) {
+// The counters of one cold run: its queries, the blocks they loaded and the lookups that hit
+// the cache (none, unless the field was loaded at open).
+void expect_cold(const nlohmann::json& j, const char* run, int64_t queries, int64_t loads, int64_t hits = 0) {
   const auto& c = j.at("cold_loads").at(run);
   EXPECT_EQ(c.at("queries"), queries) << run;
   EXPECT_EQ(c.at("blocks_decoded").get<int64_t>() + c.at("blocks_sparse").get<int64_t>(), loads) << run;
-  EXPECT_EQ(c.at("cache_hits"), 0) << run;
+  EXPECT_EQ(c.at("cache_hits"), hits) << run;
 }
 
 void expect_sane_figures(const nlohmann::json& j) {
-  for (const char* key :
-       {"cold_query_us", "cold_value_us", "cold_is_free_us", "cold_query_us_c_api", "cold_block_decode_us",
-        "random_queries_per_s", "array_random_queries_per_s", "random_slowdown_vs_array", "warm_queries_per_s",
-        "array_queries_per_s", "warm_slowdown_vs_array", "neighbourhood3_us", "neighbourhood5_us"}) {
+  for (const char* key : {"cold_query_us", "cold_value_us", "cold_is_free_us", "cold_query_us_c_api",
+                          "cold_value_us_c_api", "cold_block_decode_us", "random_queries_per_s",
+                          "array_random_queries_per_s", "random_slowdown_vs_array", "warm_queries_per_s",
+                          "array_queries_per_s", "warm_slowdown_vs_array", "neighbourhood3_us", "neighbourhood5_us"}) {
     for (const auto* figures : {&j, &j.at("cpu")}) {
       ASSERT_TRUE(figures->contains(key)) << key;
       const double v = figures->at(key).get<double>();
@@ -117,6 +118,7 @@ TEST(BenchQueryCli, EveryColdQueryLoadsItsBlocks) {
   expect_cold(j, "value", mask_blocks, mask_blocks);
   expect_cold(j, "is_free", mask_blocks, mask_blocks);
   EXPECT_EQ(j.at("cold_loads").at("c_api").at("queries"), mask_blocks);
+  EXPECT_EQ(j.at("cold_loads").at("c_api_value").at("queries"), mask_blocks);
   EXPECT_EQ(j.at("answers_match_array"), true);
 
   const std::vector<uint8_t> bytes = testing::read_file_bytes(map);
@@ -130,16 +132,19 @@ TEST(BenchQueryCli, EveryColdQueryLoadsItsBlocks) {
   expect_cold(few, "query", 5, 10);
 }
 
+// `s` written raw in `dir`, then `cspz compress` with `flags`; the map's path.
+std::string compressed(const TempDir& dir, const SampledSpace& s, const std::string& flags) {
+  EXPECT_TRUE(write_raw(dir.file("raw.h5"), s).is_ok());
+  const std::string map = dir.file("coded.cspz");
+  EXPECT_EQ(run_tool(split_words("compress " + dir.file("raw.h5") + " -o " + map + " " + flags)).exit_code, 0);
+  return map;
+}
+
 // A lossless mask answers all-free and all-forbidden blocks from their class, without a load.
 TEST(BenchQueryCli, UniformMaskBlocksAreAnsweredWithoutALoad) {
   TempDir dir;
   const SampledSpace s = bench_space();
-  ASSERT_TRUE(write_raw(dir.file("raw.h5"), s).is_ok());
-  const std::string map = dir.file("coded.cspz");
-  ASSERT_EQ(run_tool(split_words("compress " + dir.file("raw.h5") + " -o " + map +
-                                 " --field-codec dct --block 3 --mask-block 2 --mask-tile 2"))
-                .exit_code,
-            0);
+  const std::string map = compressed(dir, s, "--field-codec dct --block 3 --mask-block 2 --mask-tile 2");
   const int64_t cold = blocks_of_edge(2), uniform = uniform_blocks(s, 2);
   ASSERT_GT(uniform, 0);
   ASSERT_LT(uniform, cold);
@@ -151,6 +156,25 @@ TEST(BenchQueryCli, UniformMaskBlocksAreAnsweredWithoutALoad) {
   expect_cold(j, "query", cold, 2 * cold - uniform);
   expect_cold(j, "value", cold, cold);
   expect_cold(j, "is_free", cold, cold - uniform);
+  EXPECT_EQ(j.at("field_loaded_at_open"), false);
+}
+
+// A tt field is one block that the reader loads at open: every cold value hits it, and the
+// cold queries are the mask tiles', all in one reader.
+TEST(BenchQueryCli, ATensorTrainFieldIsLoadedAtOpen) {
+  TempDir dir;
+  const SampledSpace s = bench_space();
+  const std::string map = compressed(dir, s, "--field-codec tt --mask-block 2 --mask-tile 2");
+  const int64_t cold = blocks_of_edge(2), uniform = uniform_blocks(s, 2);
+  const nlohmann::json j = bench(map, "");
+  expect_sane_figures(j);
+  EXPECT_EQ(j.at("field_loaded_at_open"), true);
+  EXPECT_EQ(j.at("cold_queries"), cold);
+  EXPECT_EQ(j.at("cold_readers"), 1);
+  expect_cold(j, "query", cold, cold - uniform, cold);
+  expect_cold(j, "value", cold, 0, cold);
+  expect_cold(j, "is_free", cold, cold - uniform);
+  EXPECT_EQ(j.at("answers_match_array"), true);
 }
 
 TEST(BenchQueryCli, BadOptionsExit2) {

@@ -290,6 +290,21 @@ TEST(TtCodec, PointValuesEqualWholeGridDecodeBitForBit) {
   }
   g_count_allocations = false;
   EXPECT_EQ(g_allocations.load(), 0);
+  // sparse_bytes tells the slot the sparse form needs, to the byte.
+  const Result<size_t> need = dec.sparse_bytes(0, sink.payload);
+  ASSERT_TRUE(need.is_ok());
+  std::vector<double> exact(*need / sizeof(double) + 1);
+  const std::span<uint8_t> exact_slot(reinterpret_cast<uint8_t*>(exact.data()), *need);
+  ASSERT_TRUE(dec.load_block(0, sink.payload, 1000, exact_slot, scratch, &form).is_ok());
+  EXPECT_EQ(form, BlockForm::kSparse);
+  EXPECT_EQ(dec.sparse_value(exact_slot.data(), s.grid.voxel_of(7)), walked[7]);
+  // A byte less, and it is not held sparse (decoded when the floats fit, else refused).
+  const Status smaller = dec.load_block(0, sink.payload, 1000, exact_slot.first(*need - 1), scratch, &form);
+  if (smaller.is_ok()) {
+    EXPECT_EQ(form, BlockForm::kDecoded);
+  } else {
+    EXPECT_EQ(smaller.code(), StatusCode::kInvalidArgument);
+  }
   // A slot too small for the sparse form, but large enough for the floats: decoded.
   std::vector<uint8_t> big(whole.size() * sizeof(float) + 64);
   ASSERT_TRUE(dec.load_block(0, sink.payload, 0, big, scratch, &form).is_ok());
@@ -316,7 +331,8 @@ TEST(TtCodec, RegistryMakesTheDecoder) {
   auto tiles = BlockTiling::make(s.grid, std::vector<int64_t>{3});
   EXPECT_EQ(make_field_decoder(DecoderContext{m, Section::kField, *tiles, true}).status().code(),
             StatusCode::kCorruption);
-  m.section(Section::kField).params = R"({"codec_version":2,"normalisation":1,"ranks":[1,1]})";
+  m.section(Section::kField).params =
+      R"({"codec_version":)" + std::to_string(detail::kTtCodecVersion + 1) + R"(,"normalisation":1,"ranks":[1,1]})";
   EXPECT_EQ(make_field_decoder(DecoderContext{m, Section::kField, *tiling, true}).status().code(),
             StatusCode::kUnsupported);
 }

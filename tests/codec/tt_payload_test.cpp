@@ -71,12 +71,14 @@ bool try_decode(const Coded& c, std::span<const uint8_t> bytes) {
 TEST(TtPayload, EveryTruncationIsAnErrorOrAValidDecode) {
   const Coded c = coded_field();
   ASSERT_TRUE(try_decode(c, c.payload));
-  int rejected = 0;
-  for (size_t n = 1; n < c.payload.size(); ++n) {
-    if (!try_decode(c, std::span<const uint8_t>(c.payload).first(n))) ++rejected;
+  size_t shortest_accepted = c.payload.size();
+  for (size_t n = c.payload.size() - 1; n >= 1; --n) {
+    if (try_decode(c, std::span<const uint8_t>(c.payload).first(n))) shortest_accepted = n;
   }
-  // Only the coder's flush (up to 4 bytes) may be cut without notice.
-  EXPECT_GE(rejected, static_cast<int>(c.payload.size()) - 5);
+  // Only the coder's tail may be cut without notice: the encoder flushes 5 bytes of its low end,
+  // and the decoder reads up to 4 bytes past the input as zeros, which may still fall inside the
+  // last symbols' interval (the cut then decodes those symbols, or others, without an error).
+  EXPECT_GE(shortest_accepted, c.payload.size() - 6);
 }
 
 TEST(TtPayload, ByteFlipsNeverCrash) {

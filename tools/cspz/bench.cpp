@@ -47,7 +47,7 @@ constexpr const char* kBenchQueryFooter =
                         fresh readers of its own
   cold_query_us_c_api   the same queries through the C API (cspz_open on the file in memory with
                         work memory of cspz_work_size bytes, written once; a fresh open where the
-                        reader's was)
+                        reader's was); cold_value_us_c_api asks value alone
   cold_loads            for each of query, value and is_free: queries, readers, blocks_decoded,
                         blocks_sparse and cache_hits from the reader's counters over the cold
                         queries; the bench fails unless no lookup hit the cache and the loads are
@@ -55,7 +55,9 @@ constexpr const char* kBenchQueryFooter =
                         mixed (cold_mask_blocks_uniform counts the queries whose mask block is
                         all free or all forbidden, answered without a load; an analytic mask
                         loads none: the robot model answers each voxel, and
-                        mask_answered_per_voxel is true)
+                        mask_answered_per_voxel is true); a field of one block that the reader
+                        loads when it opens (a tensor train: field_loaded_at_open is true) is
+                        then cached for every query, whose lookups must all hit it
   cold_block_decode_us  the peer of cold_value_us: the distinct field blocks of the cold queries
                         read and decoded whole by the field's decoder (a cold value answered from
                         a block's sparse form skips the decode); cold_blocks_decoded_whole: how many
@@ -222,7 +224,8 @@ struct Agreement {
 
 // The cold queries: each into a distinct block of the finer tiling; `starts` cuts them into the
 // runs of one reader each, so that no query's field block or mask block is one an earlier
-// query of its run loaded.
+// query of its run loaded (the field's may be, when the reader loads it at open:
+// `field_at_open`).
 struct ColdPlan {
   Queries queries;
   std::vector<int64_t> field_block, mask_block;  // of each query
@@ -230,7 +233,7 @@ struct ColdPlan {
 };
 
 ColdPlan plan_cold(const Grid& grid, const BlockTiling& field, const BlockTiling& mask, int64_t max_queries,
-                   std::mt19937_64& rng) {
+                   bool field_at_open, std::mt19937_64& rng) {
   const BlockTiling& finer = field.block_count() >= mask.block_count() ? field : mask;
   std::vector<int64_t> blocks(static_cast<size_t>(finer.block_count()));
   std::iota(blocks.begin(), blocks.end(), 0);
@@ -241,7 +244,7 @@ ColdPlan plan_cold(const Grid& grid, const BlockTiling& field, const BlockTiling
   for (const int64_t b : blocks) {
     const Coord v = random_voxel_in(finer.block_box(b), grid.rank(), rng);
     const int64_t fb = field.block_of_voxel(v), mb = mask.block_of_voxel(v);
-    if (plan.starts.empty() || field_loaded.count(fb) || mask_loaded.count(mb)) {
+    if (plan.starts.empty() || (!field_at_open && field_loaded.count(fb)) || mask_loaded.count(mb)) {
       plan.starts.push_back(plan.queries.size());
       field_loaded.clear();
       mask_loaded.clear();
@@ -376,17 +379,30 @@ Result<std::vector<uint8_t>> mask_loads(const ContainerReader& container, const 
   return loads;
 }
 
-// The reader's counters against what the cold queries must have loaded.
-Status check_cold(const char* what, const ColdRun& run, Ask ask, const std::vector<uint8_t>& mask_load) {
+// The reader's counters against what the cold queries must have loaded: each value its field
+// block (or, when the reader loaded the field at open, a hit on it), each is_free its mask unit
+// when that is mixed.
+Status check_cold(const char* what, const ColdRun& run, Ask ask, const std::vector<uint8_t>& mask_load,
+                  bool field_at_open) {
   const uint64_t mask =
       std::accumulate(mask_load.begin(), mask_load.begin() + static_cast<ptrdiff_t>(run.queries), uint64_t{0});
-  const uint64_t want = (ask != Ask::kIsFree ? run.queries : 0) + (ask != Ask::kValue ? mask : 0);
-  if (run.hits != 0 || run.decoded + run.sparse != want) {
+  const uint64_t values = ask != Ask::kIsFree ? run.queries : 0;
+  const uint64_t want = (field_at_open ? 0 : values) + (ask != Ask::kValue ? mask : 0);
+  const uint64_t want_hits = field_at_open ? values : 0;
+  if (run.hits != want_hits || run.decoded + run.sparse != want) {
     return Status::internal(std::string("the cold ") + what +
                             " queries were not cold: " + std::to_string(run.decoded + run.sparse) + " blocks loaded (" +
-                            std::to_string(want) + " expected), " + std::to_string(run.hits) + " cache hits");
+                            std::to_string(want) + " expected), " + std::to_string(run.hits) + " cache hits (" +
+                            std::to_string(want_hits) + " expected)");
   }
   return Status::ok();
+}
+
+// Whether a reader of the file loads its field at open (a one-block field held in sparse form).
+Result<bool> field_loaded_at_open(const std::string& path, const ReaderOptions& options) {
+  CSPZ_ASSIGN_OR_RETURN(const auto reader, Reader::open(path, options));
+  const ReaderStats s = reader->stats();
+  return s.blocks_decoded + s.blocks_sparse > 0;
 }
 
 // The file's bytes and work memory of cspz_work_size for the C API.
@@ -411,7 +427,7 @@ Result<CApiMemory> c_api_memory(const std::string& path, size_t cache_bytes) {
 }
 
 // The cold queries through the C API, one cspz_open per reader's run of the plan.
-Status run_cold_c_api(CApiMemory& m, size_t cache_bytes, const ColdPlan& plan, double budget, double* sink,
+Status run_cold_c_api(CApiMemory& m, size_t cache_bytes, const ColdPlan& plan, Ask ask, double budget, double* sink,
                       ColdRun* run) {
   cspz_error error{};
   for (size_t r = 0; r + 1 < plan.starts.size() && run->time.wall < budget; ++r) {
@@ -426,8 +442,8 @@ Status run_cold_c_api(CApiMemory& m, size_t cache_bytes, const ColdPlan& plan, d
       const std::vector<double>& q = plan.queries[i];
       float value = 0;
       int free = 0;
-      if (cspz_value(reader, q.data(), q.size(), CSPZ_NEAREST, &value, &error) != CSPZ_OK ||
-          cspz_is_free(reader, q.data(), q.size(), &free, &error) != CSPZ_OK) {
+      if ((ask != Ask::kIsFree && cspz_value(reader, q.data(), q.size(), CSPZ_NEAREST, &value, &error) != CSPZ_OK) ||
+          (ask != Ask::kValue && cspz_is_free(reader, q.data(), q.size(), &free, &error) != CSPZ_OK)) {
         return Status::internal(std::string("C API query: ") + error.message);
       }
       *sink += value + free;
@@ -463,13 +479,15 @@ std::vector<IndexBox> working_cells(const Grid& grid, const BlockTiling& field, 
 
 // How many blocks of each section the cache keeps, from the budget split of cspz/reader.h (the
 // budget in proportion to the decoded block sizes; half of it for the field when a decoded field
-// block exceeds it and the codec has a sparse form), 90% of it to stay clear of rounding.
+// block exceeds it and the codec has a sparse form; nearly all of it for the mask when the
+// field is one block loaded at open), 90% of it to stay clear of rounding.
 std::pair<size_t, size_t> cache_slots(const ContainerReader& container, const BlockTiling& mask_units,
-                                      size_t cache_bytes, bool sparse_form) {
+                                      size_t cache_bytes, bool sparse_form, bool field_at_open) {
   const auto f = static_cast<double>(container.tiling(Section::kField).max_block_voxels() * 4);
   const auto m = static_cast<double>(mask_units.max_block_voxels());
   const auto budget = 0.9 * static_cast<double>(cache_bytes);
   auto at_least_one = [](double slots) { return std::max<size_t>(1, static_cast<size_t>(slots)); };
+  if (field_at_open) return {1, at_least_one(budget / m)};
   if (sparse_form && cache_bytes > 0 && f > static_cast<double>(cache_bytes)) return {1, at_least_one(budget / 2 / m)};
   return {at_least_one(budget / (f + m)), at_least_one(budget / (f + m))};
 }
@@ -494,11 +512,12 @@ Status bench_query(const BenchQueryArgs& args, nlohmann::ordered_json* out) {
   std::mt19937_64 rng(args.seed);
   const auto n = static_cast<size_t>(args.queries);
 
-  const ColdPlan cold_plan = plan_cold(grid, field_tiling, mask_tiling, args.cold_blocks, rng);
+  CSPZ_ASSIGN_OR_RETURN(const bool field_at_open, field_loaded_at_open(args.input, options));
+  const ColdPlan cold_plan = plan_cold(grid, field_tiling, mask_tiling, args.cold_blocks, field_at_open, rng);
   CSPZ_ASSIGN_OR_RETURN(const std::vector<uint8_t> mask_load, mask_loads(*probe, units, cold_plan));
   CSPZ_ASSIGN_OR_RETURN(const auto field_decoder, make_field_decoder(*probe));
   const auto [field_slots, mask_slots] =
-      cache_slots(*probe, mask_tiling, args.cache_bytes, field_decoder->sparse_form() != nullptr);
+      cache_slots(*probe, mask_tiling, args.cache_bytes, field_decoder->sparse_form() != nullptr, field_at_open);
   std::pair<size_t, size_t> working_blocks;
   const std::vector<IndexBox> cells =
       working_cells(grid, field_tiling, mask_tiling, field_slots, mask_slots, rng, &working_blocks);
@@ -542,17 +561,19 @@ Status bench_query(const BenchQueryArgs& args, nlohmann::ordered_json* out) {
   const ReaderStats stats = reader->stats();
 
   // Cold: each kind of query on fresh readers of its own, then through the C API.
-  ColdRun cold, cold_value, cold_is_free, cold_c_api;
+  ColdRun cold, cold_value, cold_is_free, cold_c_api, cold_value_c_api;
   CSPZ_ASSIGN_OR_RETURN(const std::shared_ptr<RandomAccessFile> file, PosixFile::open(args.input));
   CSPZ_ASSIGN_OR_RETURN(Pool pool, make_pool(Reader::cache_memory_bytes(*probe, options)));
   CSPZ_RETURN_IF_ERROR(run_cold(file, options, pool, cold_plan, Ask::kQuery, budget, &sink, &cold));
   CSPZ_RETURN_IF_ERROR(run_cold(file, options, pool, cold_plan, Ask::kValue, budget, &sink, &cold_value));
   CSPZ_RETURN_IF_ERROR(run_cold(file, options, pool, cold_plan, Ask::kIsFree, budget, &sink, &cold_is_free));
-  CSPZ_RETURN_IF_ERROR(check_cold("value and is_free", cold, Ask::kQuery, mask_load));
-  CSPZ_RETURN_IF_ERROR(check_cold("value", cold_value, Ask::kValue, mask_load));
-  CSPZ_RETURN_IF_ERROR(check_cold("is_free", cold_is_free, Ask::kIsFree, mask_load));
+  CSPZ_RETURN_IF_ERROR(check_cold("value and is_free", cold, Ask::kQuery, mask_load, field_at_open));
+  CSPZ_RETURN_IF_ERROR(check_cold("value", cold_value, Ask::kValue, mask_load, field_at_open));
+  CSPZ_RETURN_IF_ERROR(check_cold("is_free", cold_is_free, Ask::kIsFree, mask_load, field_at_open));
   CSPZ_ASSIGN_OR_RETURN(CApiMemory c_api, c_api_memory(args.input, args.cache_bytes));
-  CSPZ_RETURN_IF_ERROR(run_cold_c_api(c_api, args.cache_bytes, cold_plan, budget, &sink, &cold_c_api));
+  CSPZ_RETURN_IF_ERROR(run_cold_c_api(c_api, args.cache_bytes, cold_plan, Ask::kQuery, budget, &sink, &cold_c_api));
+  CSPZ_RETURN_IF_ERROR(
+      run_cold_c_api(c_api, args.cache_bytes, cold_plan, Ask::kValue, budget, &sink, &cold_value_c_api));
 
   // The peers: the same queries on the field and the mask decoded into plain arrays.
   CSPZ_ASSIGN_OR_RETURN(const SampledSpace full, decode_space(reader->container()));
@@ -587,20 +608,22 @@ Status bench_query(const BenchQueryArgs& args, nlohmann::ordered_json* out) {
     auto secs = [cpu](const Timing& t) { return cpu ? t.cpu : t.wall; };
     const double random_per_s = per_s(random_n, secs(random)), array_random_per_s = per_s(n, secs(random_on_array));
     const double warm_per_s = per_s(warm_n, secs(warm)), array_warm_per_s = per_s(n, secs(warm_on_array));
-    return nlohmann::ordered_json{{"open_us", us_each(cold.open, cold.readers, cpu)},
-                                  {"cold_query_us", us_each(cold.time, cold.queries, cpu)},
-                                  {"cold_value_us", us_each(cold_value.time, cold_value.queries, cpu)},
-                                  {"cold_is_free_us", us_each(cold_is_free.time, cold_is_free.queries, cpu)},
-                                  {"cold_query_us_c_api", us_each(cold_c_api.time, cold_c_api.queries, cpu)},
-                                  {"cold_block_decode_us", us_each(cold_decode, decoded_n, cpu)},
-                                  {"random_queries_per_s", random_per_s},
-                                  {"array_random_queries_per_s", array_random_per_s},
-                                  {"random_slowdown_vs_array", array_random_per_s / random_per_s},
-                                  {"warm_queries_per_s", warm_per_s},
-                                  {"array_queries_per_s", array_warm_per_s},
-                                  {"warm_slowdown_vs_array", array_warm_per_s / warm_per_s},
-                                  {"neighbourhood3_us", secs(neighbourhood[0]) * 1e6 / centre_n[0]},
-                                  {"neighbourhood5_us", secs(neighbourhood[1]) * 1e6 / centre_n[1]}};
+    return nlohmann::ordered_json{
+        {"open_us", us_each(cold.open, cold.readers, cpu)},
+        {"cold_query_us", us_each(cold.time, cold.queries, cpu)},
+        {"cold_value_us", us_each(cold_value.time, cold_value.queries, cpu)},
+        {"cold_is_free_us", us_each(cold_is_free.time, cold_is_free.queries, cpu)},
+        {"cold_query_us_c_api", us_each(cold_c_api.time, cold_c_api.queries, cpu)},
+        {"cold_value_us_c_api", us_each(cold_value_c_api.time, cold_value_c_api.queries, cpu)},
+        {"cold_block_decode_us", us_each(cold_decode, decoded_n, cpu)},
+        {"random_queries_per_s", random_per_s},
+        {"array_random_queries_per_s", array_random_per_s},
+        {"random_slowdown_vs_array", array_random_per_s / random_per_s},
+        {"warm_queries_per_s", warm_per_s},
+        {"array_queries_per_s", array_warm_per_s},
+        {"warm_slowdown_vs_array", array_warm_per_s / warm_per_s},
+        {"neighbourhood3_us", secs(neighbourhood[0]) * 1e6 / centre_n[0]},
+        {"neighbourhood5_us", secs(neighbourhood[1]) * 1e6 / centre_n[1]}};
   };
   auto& o = *out;
   o["file"] = args.input;
@@ -615,6 +638,7 @@ Status bench_query(const BenchQueryArgs& args, nlohmann::ordered_json* out) {
   o["cpu"] = figures(true);
   o["cold_queries"] = cold.queries;
   o["cold_readers"] = cold.readers;
+  o["field_loaded_at_open"] = field_at_open;
   const bool per_voxel = units.decoder->voxel_oracle() != nullptr;
   o["mask_answered_per_voxel"] = per_voxel;
   o["cold_mask_blocks_uniform"] =
@@ -624,7 +648,8 @@ Status bench_query(const BenchQueryArgs& args, nlohmann::ordered_json* out) {
   o["cold_loads"] = {{"query", cold.counts()},
                      {"value", cold_value.counts()},
                      {"is_free", cold_is_free.counts()},
-                     {"c_api", {{"queries", cold_c_api.queries}, {"readers", cold_c_api.readers}}}};
+                     {"c_api", {{"queries", cold_c_api.queries}, {"readers", cold_c_api.readers}}},
+                     {"c_api_value", {{"queries", cold_value_c_api.queries}, {"readers", cold_value_c_api.readers}}}};
   o["cold_blocks_decoded_whole"] = decoded_n;
   o["random_queries"] = random_n;
   o["queries"] = warm_n;
