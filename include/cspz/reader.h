@@ -17,7 +17,8 @@
 // in src/reader/section_caches.h (sparse while terms x voxels asked < voxels, then decoded;
 // always sparse when a decoded block exceeds the budget). A field of one block whose sparse form's
 // size the codec tells from its bytes (a tensor train) is loaded in that form when the reader
-// opens, into a cache slot of that size, and stays: no query loads it. Such answers equal the
+// opens, into one cache slot (of that size when the budget does not hold the decoded block), and
+// stays: no query loads it. Such answers equal the
 // decoded block's to float rounding, not bit for bit (a tensor train's, bit for bit). Mask blocks that are all free or
 // all forbidden are answered without a decode or a cache slot.
 //
@@ -57,7 +58,8 @@ struct ReaderOptions {
   // their decoded block sizes. Whatever the budget, at least one block of each is kept; but when
   // a decoded field block exceeds a nonzero budget and its codec has a sparse form, the field
   // gets half the budget (at least 64 KiB) and keeps its blocks in sparse form only (a query on
-  // a block whose sparse form exceeds that fails, naming the block and the sizes).
+  // a block whose sparse form exceeds that fails, naming the block and the sizes); a field of one
+  // block loaded at open (see above) takes only its sparse form's size, the mask the rest.
   // A nonzero budget smaller than that one-block minimum is refused at open (kInvalidArgument,
   // naming the budget the file needs) when the minimum exceeds kMaxOverBudgetBlockBytes
   // (cspz/limits.h, 64 MiB); 0 asks for the minimum, whatever it is (up to the format's limits).

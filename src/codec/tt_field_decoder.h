@@ -16,7 +16,8 @@ namespace cspz::detail {
 
 inline constexpr uint32_t kTtFieldCodecId = 3;
 inline constexpr const char* kTtCodecName = "tt";
-// 1: the payload of tt_payload.h.
+// 2: the payload of tt_payload.h, each core coded as predictor residuals (1, the cores' entries
+// themselves, is no longer read).
 inline constexpr int kTtCodecVersion = 2;
 
 // The section parameters: {"codec_version":2,"normalisation":12.5,"ranks":[2,3,3,3,3]}.

@@ -86,7 +86,10 @@ class BinaryRangeDecoder {
  private:
   uint8_t next_byte() {
     if (pos_ < in_.size()) return in_[pos_++];
-    overrun_ = pos_ > in_.size() + 4 || overrun_;  // the encoder's flush may be cut by up to 4 zero bytes
+    // The decoder reads exactly the bytes the encoder wrote, so an intact stream reads none past
+    // its end; a writer may cut up to 4 zero bytes off the flush (mixed_block_coder.cpp), read
+    // back here as zeros. A fifth is an overrun.
+    overrun_ = pos_ >= in_.size() + 4 || overrun_;
     ++pos_;
     return 0;
   }

@@ -19,6 +19,12 @@ const BlockTiling& mask_units(const ContainerReader& c, MaskDecoder& mask) {
   return tiles != nullptr ? tiles->tiles() : c.tiling(Section::kMask);
 }
 
+// Whether a one-block field's sparse form of `resident` bytes is held from open: known, no larger
+// than the decoded block (`decoded`) and than a nonzero budget.
+bool resident_fits(size_t resident, size_t decoded, size_t budget) {
+  return resident > 0 && resident <= decoded && (budget == 0 || resident <= budget);
+}
+
 // A sparse-only field cache keeps up to this many slots, each at least kMinSparseSlotBytes.
 constexpr size_t kSparseSlots = 4;
 constexpr size_t kMinSparseSlotBytes = size_t{64} << 10;
@@ -45,11 +51,13 @@ size_t resident_sparse_bytes(const ContainerReader& c, const SparseFieldForm* sp
 
 // The budget splits in proportion to the two sections' decoded block sizes, so both keep about
 // the same number of blocks (a query needs the field and the mask of the same place). A field of
-// one block whose sparse form's size is known (`resident` bytes) keeps it in one slot of that
-// size, and the mask gets the rest. When a decoded field block exceeds a (nonzero) budget and the
-// codec has a sparse form, the field gets half the budget in up to kSparseSlots slots and holds
-// every block in sparse form. A budget of 0 keeps one decoded block of each section, which
-// serves every file.
+// one block whose sparse form takes `resident` bytes, no more than the block decoded nor than a
+// nonzero budget, keeps one slot: of the decoded block's size when the budget holds it and a mask
+// block beside it (the cost rule may then decode it in place), else of the sparse form's size
+// (held sparse); the mask gets the rest. When a decoded field block exceeds a (nonzero) budget and
+// the codec has a sparse form, the field gets half the budget in up to kSparseSlots slots and
+// holds every block in sparse form. A budget of 0 keeps one decoded block of each section (or
+// the resident sparse form), which serves every file.
 CacheLayout layout_of(const ContainerReader& c, const BlockTiling& mask_units, bool has_sparse, size_t resident,
                       size_t budget) {
   const size_t f = decoded_field_bytes(c), m = static_cast<size_t>(mask_units.max_block_voxels());
@@ -58,11 +66,13 @@ CacheLayout layout_of(const ContainerReader& c, const BlockTiling& mask_units, b
   CacheLayout l{};
   l.field_slot_bytes = f;
   l.mask_slot_bytes = m;
-  if (has_sparse && resident > 0) {
-    l.sparse_only = true;
-    l.field_slot_bytes = resident;
+  if (has_sparse && resident_fits(resident, f, budget)) {
+    const bool decoded_fits = budget > 0 && f + m <= budget;
+    l.sparse_only = !decoded_fits;
+    l.field_slot_bytes = decoded_fits ? f : resident;
     l.field_slots = 1;
-    l.mask_slots = BlockCache::slots_for_budget(budget > resident ? budget - resident : 0, m, mask_blocks);
+    l.mask_slots =
+        BlockCache::slots_for_budget(budget > l.field_slot_bytes ? budget - l.field_slot_bytes : 0, m, mask_blocks);
     return l;
   }
   l.sparse_only = has_sparse && budget > 0 && f > budget;
@@ -157,7 +167,7 @@ Result<std::unique_ptr<SectionCaches>> SectionCaches::make(const ContainerReader
   }
   auto caches = std::make_unique<SectionCaches>(container, std::move(field), std::move(mask), budget_bytes, sparse,
                                                 resident, scratches, memory);
-  if (resident > 0) {
+  if (resident_fits(resident, decoded_field_bytes(container), budget_bytes)) {
     // The one field block, in sparse form, before the first query. resident_sparse_bytes read
     // its checksum and header; should the rest be damaged, the queries that ask it say so.
     FieldPin pin;

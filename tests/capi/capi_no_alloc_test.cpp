@@ -2,7 +2,8 @@
 // operator new across many queries (value nearest and linear, is_free) on a raw-codec file with
 // a cache that keeps evicting, so that loads, evictions and hits all run. (DCT-coded blocks do
 // not pass yet: the coefficient decoder allocates its models for each block it parses, and the
-// inverse transform its tile; see cspz.h.)
+// inverse transform its tile; see cspz.h.) A tensor-train field, loaded at open, allocates nothing
+// either.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -10,6 +11,7 @@
 
 #include "alloc_counter.h"
 #include "cspz/cspz.h"
+#include "dct_test_file.h"
 #include "test_space.h"
 
 namespace cspz {
@@ -71,6 +73,18 @@ TEST(CapiNoAllocation, RawFileWithACacheThatKeepsEvicting) {
   const SampledSpace s = test::irregular_space({{-90, 90, 9}, {-90, 90, 8}, {-45, 45, 7}, {0, 60, 11}});
   const auto file = test::pack(s, {3, 3, 3, 3}, {4, 2, 7, 5});
   EXPECT_EQ(allocations_of_queries(file, s.grid, 40000, 300000), 0u);
+}
+
+// The work memory cspz_work_size asks for is what cspz_open takes (it fails otherwise), at a
+// budget below the decoded grid (the cores in a slot of their size) and above it.
+TEST(CapiNoAllocation, TensorTrainFieldWithALosslessMask) {
+  SampledSpace s = test::irregular_space({{-90, 90, 12}, {-60, 60, 10}, {0, 45, 9}, {-30, 30, 8}});
+  test::make_smooth(&s);
+  const auto file = test::pack_coded(s, FieldCodec::kTt, {}, {3});
+  ASSERT_FALSE(file.empty());
+  for (size_t budget : {size_t{4096}, size_t{1} << 20}) {
+    EXPECT_EQ(allocations_of_queries(file, s.grid, budget, 300000), 0u) << budget;
+  }
 }
 
 }  // namespace

@@ -62,8 +62,9 @@ int64_t uniform_blocks(const SampledSpace& s, int64_t edge) {
   return uniform;
 }
 
-nlohmann::json bench(const std::string& map, const std::string& flags) {
-  const auto run = run_tool(split_words("bench query " + map + " --json --queries 2000 --cache-bytes 65536 " + flags));
+nlohmann::json bench(const std::string& map, const std::string& flags, size_t cache_bytes = 65536) {
+  const auto run = run_tool(split_words("bench query " + map + " --json --queries 2000 --cache-bytes " +
+                                        std::to_string(cache_bytes) + " " + flags));
   EXPECT_EQ(run.exit_code, 0) << run.err;
   return nlohmann::json::parse(run.out);
 }
@@ -160,13 +161,14 @@ TEST(BenchQueryCli, UniformMaskBlocksAreAnsweredWithoutALoad) {
 }
 
 // A tt field is one block that the reader loads at open: every cold value hits it, and the
-// cold queries are the mask tiles', all in one reader.
+// cold queries are the mask tiles', all in one reader. A budget below the 1,680 decoded bytes
+// keeps it sparse (else the cost rule may decode it in place, once, during the run).
 TEST(BenchQueryCli, ATensorTrainFieldIsLoadedAtOpen) {
   TempDir dir;
   const SampledSpace s = bench_space();
   const std::string map = compressed(dir, s, "--field-codec tt --mask-block 2 --mask-tile 2");
   const int64_t cold = blocks_of_edge(2), uniform = uniform_blocks(s, 2);
-  const nlohmann::json j = bench(map, "");
+  const nlohmann::json j = bench(map, "", 1024);
   expect_sane_figures(j);
   EXPECT_EQ(j.at("field_loaded_at_open"), true);
   EXPECT_EQ(j.at("cold_queries"), cold);

@@ -75,10 +75,9 @@ TEST(TtPayload, EveryTruncationIsAnErrorOrAValidDecode) {
   for (size_t n = c.payload.size() - 1; n >= 1; --n) {
     if (try_decode(c, std::span<const uint8_t>(c.payload).first(n))) shortest_accepted = n;
   }
-  // Only the coder's tail may be cut without notice: the encoder flushes 5 bytes of its low end,
-  // and the decoder reads up to 4 bytes past the input as zeros, which may still fall inside the
-  // last symbols' interval (the cut then decodes those symbols, or others, without an error).
-  EXPECT_GE(shortest_accepted, c.payload.size() - 6);
+  // The decoder reads exactly the bytes the encoder wrote, and up to 4 past the input's end as
+  // zeros (a writer may cut that many zero bytes off the flush): only such a cut may decode.
+  EXPECT_GE(shortest_accepted, c.payload.size() - 4);
 }
 
 TEST(TtPayload, ByteFlipsNeverCrash) {

@@ -30,14 +30,15 @@ inline void make_smooth(SampledSpace* s) {
   }
 }
 
-// `s` with the DCT codec at max error 1e-3 and field edge `edge` (empty: whole axes), and the
-// lossless mask codec with blocks of `mask_edge` holding tiles of `mask_tile` (empty: one tile a
-// block, so that the tests can count mask blocks decoded).
-inline std::vector<uint8_t> pack_dct(const SampledSpace& s, std::vector<int64_t> edge, std::vector<int64_t> mask_edge,
-                                     std::vector<int64_t> mask_tile = {}) {
+// `s` with field codec `codec` at max error 1e-3 and field edge `edge` (empty: whole axes), and
+// the lossless mask codec with blocks of `mask_edge` holding tiles of `mask_tile` (empty: one tile
+// a block, so that the tests can count mask blocks decoded).
+inline std::vector<uint8_t> pack_coded(const SampledSpace& s, FieldCodec codec, std::vector<int64_t> edge,
+                                       std::vector<int64_t> mask_edge, std::vector<int64_t> mask_tile = {}) {
   std::vector<uint8_t> bytes;
   auto writer = ContainerWriter::create(std::make_unique<MemoryAppendFile>(&bytes)).value();
   CompressOptions options;
+  options.codec = codec;
   options.block_edge = std::move(edge);
   options.rate = {RateMode::kMaxError, 1e-3};
   options.threads = 1;
@@ -58,13 +59,19 @@ inline std::vector<uint8_t> pack_dct(const SampledSpace& s, std::vector<int64_t>
   const auto edges_of = [](const BlockTiling& t) {
     return std::vector<int64_t>(t.edge().begin(), t.edge().begin() + t.rank());
   };
-  m.section(Section::kField) = {kDctCodecName, codec_id_of(Section::kField, kDctCodecName).value(),
-                                edges_of(field.tiling), field.params.to_json()};
+  m.section(Section::kField) = {field.codec, codec_id_of(Section::kField, field.codec).value(), edges_of(field.tiling),
+                                field.codec_params};
   const std::string mask_codec(mask_codec_name(mask.scheme));
   m.section(Section::kMask) = {mask_codec, codec_id_of(Section::kMask, mask_codec).value(), edges_of(mask.tiling),
                                mask.metadata};
   if (!writer->commit(m).is_ok()) return {};
   return bytes;
+}
+
+// pack_coded with the DCT.
+inline std::vector<uint8_t> pack_dct(const SampledSpace& s, std::vector<int64_t> edge, std::vector<int64_t> mask_edge,
+                                     std::vector<int64_t> mask_tile = {}) {
+  return pack_coded(s, FieldCodec::kDct, std::move(edge), std::move(mask_edge), std::move(mask_tile));
 }
 
 // The whole file decoded block by block by the container's decoders: what the reader must equal.

@@ -380,22 +380,33 @@ Result<std::vector<uint8_t>> mask_loads(const ContainerReader& container, const 
 }
 
 // The reader's counters against what the cold queries must have loaded: each value its field
-// block (or, when the reader loaded the field at open, a hit on it), each is_free its mask unit
-// when that is mixed.
+// block (or, when the reader loaded the field at open, a hit on it, and at most one decode of it
+// in place per reader, where the budget holds it decoded: the cost rule), each is_free its mask
+// unit when that is mixed.
 Status check_cold(const char* what, const ColdRun& run, Ask ask, const std::vector<uint8_t>& mask_load,
                   bool field_at_open) {
   const uint64_t mask =
       std::accumulate(mask_load.begin(), mask_load.begin() + static_cast<ptrdiff_t>(run.queries), uint64_t{0});
   const uint64_t values = ask != Ask::kIsFree ? run.queries : 0;
   const uint64_t want = (field_at_open ? 0 : values) + (ask != Ask::kValue ? mask : 0);
+  const uint64_t in_place = field_at_open && values > 0 ? run.readers : 0;
   const uint64_t want_hits = field_at_open ? values : 0;
-  if (run.hits != want_hits || run.decoded + run.sparse != want) {
+  const uint64_t loads = run.decoded + run.sparse;
+  if (run.queries == 0 || run.hits != want_hits || loads < want || loads > want + in_place) {
     return Status::internal(std::string("the cold ") + what +
                             " queries were not cold: " + std::to_string(run.decoded + run.sparse) + " blocks loaded (" +
                             std::to_string(want) + " expected), " + std::to_string(run.hits) + " cache hits (" +
                             std::to_string(want_hits) + " expected)");
   }
   return Status::ok();
+}
+
+// The sparse form's bytes of a one-block field (SparseFieldForm::sparse_bytes), 0 when unknown.
+size_t resident_field_bytes(const ContainerReader& container, const FieldDecoder& field) {
+  std::span<const uint8_t> bytes;
+  if (field.sparse_form() == nullptr || !container.read_block(Section::kField, 0, nullptr, &bytes).is_ok()) return 0;
+  const Result<size_t> n = field.sparse_form()->sparse_bytes(0, bytes);
+  return n.is_ok() ? *n : 0;
 }
 
 // Whether a reader of the file loads its field at open (a one-block field held in sparse form).
@@ -479,15 +490,17 @@ std::vector<IndexBox> working_cells(const Grid& grid, const BlockTiling& field, 
 
 // How many blocks of each section the cache keeps, from the budget split of cspz/reader.h (the
 // budget in proportion to the decoded block sizes; half of it for the field when a decoded field
-// block exceeds it and the codec has a sparse form; nearly all of it for the mask when the
-// field is one block loaded at open), 90% of it to stay clear of rounding.
+// block exceeds it and the codec has a sparse form; all but the field's sparse form for the mask
+// when the field is one block loaded at open, of `field_at_open_bytes`, and the budget does not
+// hold it decoded), 90% of it to stay clear of rounding.
 std::pair<size_t, size_t> cache_slots(const ContainerReader& container, const BlockTiling& mask_units,
-                                      size_t cache_bytes, bool sparse_form, bool field_at_open) {
+                                      size_t cache_bytes, bool sparse_form, size_t field_at_open_bytes) {
   const auto f = static_cast<double>(container.tiling(Section::kField).max_block_voxels() * 4);
   const auto m = static_cast<double>(mask_units.max_block_voxels());
   const auto budget = 0.9 * static_cast<double>(cache_bytes);
   auto at_least_one = [](double slots) { return std::max<size_t>(1, static_cast<size_t>(slots)); };
-  if (field_at_open) return {1, at_least_one(budget / m)};
+  if (field_at_open_bytes > 0 && f + m > static_cast<double>(cache_bytes))
+    return {1, at_least_one((budget - static_cast<double>(field_at_open_bytes)) / m)};
   if (sparse_form && cache_bytes > 0 && f > static_cast<double>(cache_bytes)) return {1, at_least_one(budget / 2 / m)};
   return {at_least_one(budget / (f + m)), at_least_one(budget / (f + m))};
 }
@@ -517,7 +530,8 @@ Status bench_query(const BenchQueryArgs& args, nlohmann::ordered_json* out) {
   CSPZ_ASSIGN_OR_RETURN(const std::vector<uint8_t> mask_load, mask_loads(*probe, units, cold_plan));
   CSPZ_ASSIGN_OR_RETURN(const auto field_decoder, make_field_decoder(*probe));
   const auto [field_slots, mask_slots] =
-      cache_slots(*probe, mask_tiling, args.cache_bytes, field_decoder->sparse_form() != nullptr, field_at_open);
+      cache_slots(*probe, mask_tiling, args.cache_bytes, field_decoder->sparse_form() != nullptr,
+                  field_at_open ? resident_field_bytes(*probe, *field_decoder) : 0);
   std::pair<size_t, size_t> working_blocks;
   const std::vector<IndexBox> cells =
       working_cells(grid, field_tiling, mask_tiling, field_slots, mask_slots, rng, &working_blocks);
