@@ -44,6 +44,14 @@ if(CSPZ_SANITIZE OR CSPZ_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# LLVM's linker, when installed (scripts/install-deps.sh installs lld): about three times faster
+# than GNU ld on the tests' and the tool's links, which the sanitizer builds make large.
+if(PROJECT_IS_TOP_LEVEL AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  find_program(CSPZ_LLD ld.lld)
+  if(CSPZ_LLD)
+    add_link_options(-fuse-ld=lld)
+  endif()
+endif()
 
 if(CSPZ_BUILD_PYTHON)
   # The module is a shared object that links the static libraries.

@@ -6,7 +6,7 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake ninja-build pkg-config time
+  build-essential cmake ninja-build pkg-config time lld
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libfmt-dev
   libzstd-dev libxxhash-dev liblzma-dev libhdf5-dev libeigen3-dev libfftw3-dev

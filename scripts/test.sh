@@ -17,7 +17,10 @@ tests=()
 case "${1:-}" in
   --sanitize)
     build=build/asan
-    flags=(-DCMAKE_BUILD_TYPE=Debug -DCSPZ_SANITIZE=ON -DCSPZ_BUILD_PYTHON=OFF)
+    # Line tables are all a sanitizer's report needs (-g1: the build is a third faster than with
+    # -g); the benchmarks, which no test runs, are left out.
+    flags=(-DCMAKE_BUILD_TYPE=Debug -DCSPZ_SANITIZE=ON -DCSPZ_BUILD_PYTHON=OFF -DCSPZ_BUILD_BENCH=OFF
+           -DCMAKE_CXX_FLAGS_DEBUG=-g1 -DCMAKE_C_FLAGS_DEBUG=-g1)
     export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
     export CSPZ_TEST_SCALE=small
     ;;
