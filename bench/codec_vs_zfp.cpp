@@ -1,6 +1,7 @@
 // cspz's field codec against zfp (fixed accuracy, folded to at most 4-D, at the largest
 // tolerance that meets the same bound: bench/peers/zfp_peer) on the same arrays in one run, plus
 // the range coder against zstd on the same quantised symbols and a table over block edges.
+// A second table puts the tensor-train codec (tt) beside both on the same maps and bounds.
 // Prints markdown tables for BENCHMARKS.md ("## Field codec").
 //
 //   cspz_codec_vs_zfp [--dofs 3,4,5,6] [--errors 1e-2,1e-3,1e-4] [--edges-dof 5] [--no-extra]
@@ -21,6 +22,8 @@
 
 #include "codec/block_payload.h"
 #include "codec/dct_field_decoder.h"
+#include "codec/tt_compress.h"
+#include "codec/tt_field_decoder.h"
 #include "cspz/compressor.h"
 #include "cspz/robot.h"
 #include "cspz/sampler.h"
@@ -146,6 +149,63 @@ void run_cspz(const SampledSpace& s, double e, std::vector<int64_t> edge, CspzRu
   run->zstd_bytes = zstd_on_symbols(run->result, run->sink);
 }
 
+struct TtRun {
+  int64_t bytes = 0, corrections = 0;
+  double compress_s = 0, decompress_s = 0, max_error = 0, point_us = 0;
+  std::string ranks;
+};
+
+// tt at max error e: the whole grid decoded (best of two runs, as decode_all), and the point
+// query as the reader answers it: the cores loaded once into a slot (sparse form), then 100,000
+// values at random voxels, each evaluated from the cores.
+TtRun run_tt(const SampledSpace& s, double e) {
+  CompressOptions o;
+  o.rate = {RateMode::kMaxError, e};
+  o.fill = g_fill;
+  o.threads = 1;
+  KeepBlocks sink;
+  TtRun run;
+  const auto t0 = Clock::now();
+  auto r = compress_field_tt(s, o, sink);
+  run.compress_s = seconds_since(t0);
+  if (!r.is_ok()) {
+    std::fprintf(stderr, "tt: %s\n", r.status().to_string().c_str());
+    std::exit(1);
+  }
+  run.bytes = sink.total();
+  run.corrections = r->corrections;
+  for (int k = 1; k < s.grid.rank(); ++k) run.ranks += (k > 1 ? "," : "") + std::to_string(r->bond[k]);
+  const detail::TtFieldDecoder dec(r->params, r->tiling);
+  std::vector<float> full(s.field.size());
+  run.decompress_s = 1e30;
+  for (int pass = 0; pass < 2; ++pass) {
+    const auto t1 = Clock::now();
+    if (!dec.decode_block(0, sink.blocks[0], full).is_ok()) std::abort();
+    run.decompress_s = std::min(run.decompress_s, seconds_since(t1));
+  }
+  run.max_error = max_error_on_free(s, full) / r->params.normalisation;
+  const size_t need = dec.sparse_bytes(0, sink.blocks[0]).value();
+  std::vector<double> slot(need / sizeof(double) + 1);
+  std::vector<uint8_t> scratch(dec.scratch_bytes());
+  BlockForm form = BlockForm::kDecoded;
+  const std::span<uint8_t> bytes(reinterpret_cast<uint8_t*>(slot.data()), need);
+  if (!dec.load_block(0, sink.blocks[0], UINT64_MAX, bytes, scratch, &form).is_ok() || form != BlockForm::kSparse)
+    std::abort();
+  constexpr int kQueries = 100000;
+  std::mt19937_64 rng(3);
+  std::vector<Coord> voxels;
+  for (int i = 0; i < kQueries; ++i) voxels.push_back(s.grid.voxel_of(static_cast<int64_t>(rng() % s.field.size())));
+  double sum = 0;
+  const auto t2 = Clock::now();
+  for (const Coord& v : voxels) sum += dec.sparse_value(bytes.data(), v);
+  run.point_us = seconds_since(t2) * 1e6 / kQueries;
+  if (!std::isfinite(sum)) std::abort();
+  return run;
+}
+
+// The rows of the tt table, printed after the main one.
+std::vector<std::string> g_tt_rows;
+
 SampledSpace inchworm(int dof, FieldKind kind) {
   InchwormParams p;
   p.links = dof;
@@ -188,6 +248,15 @@ void compare(const std::string& name, const SampledSpace& s, const std::vector<d
                 mb / z->compress_seconds, mb / c.decompress_s, mb / z->decompress_seconds,
                 z->decompress_seconds / c.decompress_s);
     std::fflush(stdout);
+    const TtRun t = run_tt(s, e);
+    char row[512];
+    std::snprintf(row, sizeof row,
+                  "| %s | %.0e | %lld | %lld | %lld | %.2f | %.3g | %s | %lld | %.1f / %.1f | %.1f / %.1f | %.3f |",
+                  name.c_str(), e, static_cast<long long>(t.bytes), static_cast<long long>(c.bytes),
+                  static_cast<long long>(z->bytes), static_cast<double>(c.bytes) / static_cast<double>(t.bytes),
+                  t.max_error, t.ranks.c_str(), static_cast<long long>(t.corrections), mb / t.compress_s,
+                  mb / c.compress_s, mb / t.decompress_s, mb / c.decompress_s, t.point_us);
+    g_tt_rows.emplace_back(row);
   }
 }
 
@@ -269,6 +338,7 @@ int main(int argc, char** argv) {
             errors);
   if (extra) {
     compare("max-torque 6 joints", inchworm(6, FieldKind::kMaxTorque), errors);
+    compare("effort 6 joints", inchworm(6, FieldKind::kEffort), errors);
     SampledSpace noisy = inchworm(6, FieldKind::kTau1);
     float lo = 1e30f, hi = -1e30f;
     for (size_t i = 0; i < noisy.field.size(); ++i) {
@@ -282,6 +352,12 @@ int main(int argc, char** argv) {
     for (auto& v : noisy.field) v += noise(rng);
     compare("tau1 6 joints + 0.1% noise", noisy, errors);
   }
+  std::printf(
+      "\nThe tensor-train codec beside them (dct and zfp bytes from the table above):\n\n"
+      "| map | max error | tt bytes | dct bytes | zfp bytes | dct/tt | tt max err | bond ranks | corrections | "
+      "compress MB/s tt / dct | decompress MB/s tt / dct | tt point query (us) |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const std::string& row : g_tt_rows) std::printf("%s\n", row.c_str());
   if (edges_dof > 0) {
     std::printf("\nBlock edges, tau1 %d joints, max error 1e-3:\n\n", edges_dof);
     std::printf(
