@@ -154,6 +154,17 @@ RankCandidate candidate_of(TtCores tt) {
   return c;
 }
 
+// Whether some voxel is forbidden and every forbidden voxel's value is finite.
+bool defined_where_forbidden(std::span<const float> values, std::span<const uint8_t> forbidden) {
+  bool any = false;
+  for (size_t i = 0; i < values.size(); ++i) {
+    if (!forbidden[i]) continue;
+    if (!std::isfinite(values[i])) return false;
+    any = true;
+  }
+  return any;
+}
+
 }  // namespace
 
 Result<TtEncoding> encode_tt_field(int rank, const Coord& shape, std::span<const float> values,
@@ -184,23 +195,35 @@ Result<TtEncoding> encode_tt_field(int rank, const Coord& shape, std::span<const
   svd.drop_below = factors.front() * scale;
   svd.max_bond = options.max_bond;
   svd.fill_rounds = options.fill_rounds;
-  CSPZ_ASSIGN_OR_RETURN(TtCores fine, tt_svd(rank, shape, values, forbidden, svd));
+  CSPZ_ASSIGN_OR_RETURN(const TtCores fine, tt_svd(rank, shape, values, forbidden, svd));
 
   Trial best;
-  int worse_in_a_row = 0;
-  int last_bond[kMaxRank + 1] = {};
-  for (size_t f = 0; f < factors.size(); ++f) {
-    TtCores tt = f == 0 ? fine : tt_round(fine, factors[f] * scale, options.max_bond);
-    // A candidate with the bonds of the one before gives the same payloads: skip it.
-    if (f > 0 && std::equal(tt.bond, tt.bond + rank + 1, last_bond)) continue;
-    std::copy(tt.bond, tt.bond + rank + 1, last_bond);
-    Trial t = best_step(candidate_of(std::move(tt)), in, bound, best.size());
-    if (t.size() < best.size()) {
-      best = std::move(t);
-      worse_in_a_row = 0;
-    } else if (++worse_in_a_row >= 2) {
-      break;
+  // The candidates rounded from one fine TT, until two in a row do not improve on the best.
+  const auto search = [&](const TtCores& from) {
+    int worse_in_a_row = 0;
+    int last_bond[kMaxRank + 1] = {};
+    for (size_t f = 0; f < factors.size(); ++f) {
+      TtCores tt = f == 0 ? from : tt_round(from, factors[f] * scale, options.max_bond);
+      // A candidate with the bonds of the one before gives the same payloads: skip it.
+      if (f > 0 && std::equal(tt.bond, tt.bond + rank + 1, last_bond)) continue;
+      std::copy(tt.bond, tt.bond + rank + 1, last_bond);
+      Trial t = best_step(candidate_of(std::move(tt)), in, bound, best.size());
+      if (t.size() < best.size()) {
+        best = std::move(t);
+        worse_in_a_row = 0;
+      } else if (++worse_in_a_row >= 2) {
+        break;
+      }
     }
+  };
+  search(fine);
+  // Where the field is defined at the forbidden voxels too, its own values there may be what
+  // makes it low-rank: imputation at a loose bound's thresholds replaces them by a coarse TT's
+  // and can raise the ranks. So the TT of the field as given competes as well.
+  if (defined_where_forbidden(values, forbidden)) {
+    svd.fill_rounds = 0;
+    CSPZ_ASSIGN_OR_RETURN(const TtCores given, tt_svd(rank, shape, values, forbidden, svd));
+    search(given);
   }
   if (best.payload.empty()) return Status::internal("tt: no candidate met the bound");
 
