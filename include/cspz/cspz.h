@@ -18,8 +18,8 @@
  * reader. Opening also keeps on the heap, until cspz_close, the parsed metadata and the block
  * index (about 24 bytes per block).
  *
- * Allocation after cspz_open: none for queries that succeed, on the raw codecs, the DCT field
- * codec and the coded mask codecs (tests/capi/capi_no_alloc_test.cpp, and for the DCT field and
+ * Allocation after cspz_open: none for queries that succeed, on the raw codecs, the DCT and tt
+ * field codecs and the coded mask codecs (tests/capi/capi_no_alloc_test.cpp, and for the DCT field and
  * the lossless mask tests/reader/no_alloc_test.cpp). The exception: a DCT block of more than
  * about 1.5 M voxels (a whole-axis file) whose coefficients outgrow the scratch's 32 MiB takes
  * the rest from the heap for that load. A failing query builds its error message on the heap.
