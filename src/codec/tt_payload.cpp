@@ -88,11 +88,12 @@ void encode_signed(BinaryRangeEncoder& enc, AdaptiveBit& negative, AdaptiveUIntM
   magnitude.encode(enc, static_cast<uint32_t>(std::abs(q) - 1));
 }
 
-// A nonzero integer; false when the stream ran out or |q| > kMaxTtQuantum.
-bool decode_signed(BinaryRangeDecoder& dec, AdaptiveBit& negative, AdaptiveUIntModel& magnitude, int64_t* q) {
+// A nonzero integer; false when the stream ran out or |q| > max_abs.
+bool decode_signed(BinaryRangeDecoder& dec, AdaptiveBit& negative, AdaptiveUIntModel& magnitude, int64_t max_abs,
+                   int64_t* q) {
   const int neg = dec.decode(negative);
   uint32_t m = 0;
-  if (!magnitude.decode(dec, &m) || m >= kMaxTtQuantum) return false;
+  if (!magnitude.decode(dec, &m) || int64_t{m} >= max_abs) return false;
   *q = neg ? -(static_cast<int64_t>(m) + 1) : static_cast<int64_t>(m) + 1;
   return true;
 }
@@ -282,12 +283,11 @@ Status TtStreamReader::read_cores(double* cores) {
     const int64_t slice_entries = int64_t{header_.bond[k]} * header_.bond[k + 1];
     // The integers first (exact in double: |q| <= 2^30), so that the predictor reads them back.
     for (int64_t i = 0; i < n; ++i) {
+      // A residual's magnitude is any uint32 + 1; the sum below is what must be in range.
       int64_t r = 0;
-      if (dec.decode(m.nonzero[previous_zero])) {
-        const int negative = dec.decode(m.negative);
-        uint32_t magnitude = 0;
-        if (!m.magnitude.decode(dec, &magnitude)) return corrupt("core " + std::to_string(k) + " cut short");
-        r = negative ? -(int64_t{magnitude} + 1) : int64_t{magnitude} + 1;
+      if (dec.decode(m.nonzero[previous_zero]) &&
+          !decode_signed(dec, m.negative, m.magnitude, int64_t{UINT32_MAX} + 1, &r)) {
+        return corrupt("core " + std::to_string(k) + " cut short");
       }
       previous_zero = r == 0 ? 1 : 0;
       const int64_t q = predict(out, i, slice_entries, header_.predictor[k]) + r;
@@ -314,7 +314,7 @@ Status TtStreamReader::next_correction(int64_t* index_out, double* value) {
     if (piece != kGapPiece) break;
   }
   int64_t q = 0;
-  if (!decode_signed(dec, c.negative, c.magnitude, &q) || dec.overrun()) {
+  if (!decode_signed(dec, c.negative, c.magnitude, kMaxTtQuantum, &q) || dec.overrun()) {
     return corrupt("a correction cut short or out of range");
   }
   *index_out = index;

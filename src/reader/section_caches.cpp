@@ -19,12 +19,6 @@ const BlockTiling& mask_units(const ContainerReader& c, MaskDecoder& mask) {
   return tiles != nullptr ? tiles->tiles() : c.tiling(Section::kMask);
 }
 
-// Whether a one-block field's sparse form of `resident` bytes is held from open: known, no larger
-// than the decoded block (`decoded`) and than a nonzero budget.
-bool resident_fits(size_t resident, size_t decoded, size_t budget) {
-  return resident > 0 && resident <= decoded && (budget == 0 || resident <= budget);
-}
-
 // A sparse-only field cache keeps up to this many slots, each at least kMinSparseSlotBytes.
 constexpr size_t kSparseSlots = 4;
 constexpr size_t kMinSparseSlotBytes = size_t{64} << 10;
@@ -33,6 +27,7 @@ constexpr size_t kMinSparseSlotBytes = size_t{64} << 10;
 struct CacheLayout {
   size_t field_slot_bytes, field_slots, mask_slot_bytes, mask_slots;
   bool sparse_only;  // field slots sized by the budget, smaller than a decoded block
+  bool resident;     // the one field block is loaded in sparse form when the caches are made
 };
 
 // The slot bytes of a one-block field's sparse form, when its codec tells them from the block's
@@ -66,7 +61,8 @@ CacheLayout layout_of(const ContainerReader& c, const BlockTiling& mask_units, b
   CacheLayout l{};
   l.field_slot_bytes = f;
   l.mask_slot_bytes = m;
-  if (has_sparse && resident_fits(resident, f, budget)) {
+  if (has_sparse && resident > 0 && resident <= f && (budget == 0 || resident <= budget)) {
+    l.resident = true;
     const bool decoded_fits = budget > 0 && f + m <= budget;
     l.sparse_only = !decoded_fits;
     l.field_slot_bytes = decoded_fits ? f : resident;
@@ -167,7 +163,7 @@ Result<std::unique_ptr<SectionCaches>> SectionCaches::make(const ContainerReader
   }
   auto caches = std::make_unique<SectionCaches>(container, std::move(field), std::move(mask), budget_bytes, sparse,
                                                 resident, scratches, memory);
-  if (resident_fits(resident, decoded_field_bytes(container), budget_bytes)) {
+  if (l.resident) {
     // The one field block, in sparse form, before the first query. resident_sparse_bytes read
     // its checksum and header; should the rest be damaged, the queries that ask it say so.
     FieldPin pin;

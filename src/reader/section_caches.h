@@ -16,7 +16,9 @@
 // a nonzero cache budget (a whole-axis DCT file, where one block is the whole space) is kept
 // sparse whatever it is asked: its slots are then sized by the budget, not by the block. A field
 // of one block whose codec tells the size of its sparse form from the block's bytes (a tensor
-// train) is loaded in that form when the caches are made, into one slot of that size, and stays.
+// train) is loaded in that form when the caches are made, into one slot: of that size when the
+// budget does not hold the decoded block (it then stays sparse), else of the decoded block's
+// (the cost rule above may decode it in place).
 //
 // Decodes run in a scratch borrowed from the caches' pool (decode_scratch_pool.h) for the
 // length of the load, so that no load allocates.
