@@ -1,6 +1,10 @@
 #include "cspz/describe.h"
 
+#include <algorithm>
+#include <climits>
 #include <nlohmann/json.hpp>
+
+#include "container/json_fields.h"
 
 namespace cspz {
 
@@ -9,10 +13,11 @@ std::vector<int> field_tt_ranks(const ContainerMetadata& m) {
   if (f.codec != "tt") return {};
   const auto params = nlohmann::json::parse(f.params, nullptr, /*allow_exceptions=*/false);
   std::vector<int> ranks;
-  if (params.is_object() && params.contains("ranks") && params["ranks"].is_array()) {
-    for (const auto& r : params["ranks"]) {
-      if (r.is_number_integer()) ranks.push_back(r.get<int>());
-    }
+  if (!params.is_object()) return ranks;
+  // Shown as stored; the tt decoder checks them (TtCodecParams) when the field is read.
+  const Result<std::vector<int64_t>> stored = detail::JsonFields::metadata(params, "").int64_array("ranks", kMaxRank);
+  if (stored.is_ok()) {
+    for (const int64_t r : *stored) ranks.push_back(static_cast<int>(std::clamp<int64_t>(r, INT_MIN, INT_MAX)));
   }
   return ranks;
 }
@@ -41,9 +46,15 @@ std::string describe_json(const ContainerReader& r) {
   if (const std::vector<int> ranks = field_tt_ranks(m); !ranks.empty()) j["field_ranks"] = ranks;
   // The robot model's name and its scene (doc/scene.md), as the file's robot JSON says.
   const auto robot = nlohmann::json::parse(m.robot_json, nullptr, /*allow_exceptions=*/false);
-  const bool has_robot = robot.is_object();
-  j["robot_model"] = has_robot && robot.contains("model") ? robot["model"] : nlohmann::json(nullptr);
-  j["scene"] = has_robot && robot.contains("scene") ? robot["scene"] : nlohmann::json(nullptr);
+  const nlohmann::json* model = nullptr;
+  const nlohmann::json* scene = nullptr;
+  if (robot.is_object()) {
+    detail::JsonFields fields = detail::JsonFields::metadata(robot, "robot");
+    model = fields.optional_member("model");
+    scene = fields.optional_member("scene");
+  }
+  j["robot_model"] = model ? *model : nlohmann::json(nullptr);
+  j["scene"] = scene ? *scene : nlohmann::json(nullptr);
   return j.dump(1);
 }
 

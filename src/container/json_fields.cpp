@@ -56,6 +56,10 @@ bool JsonFields::holds(const nlohmann::json& v, Kind kind) const {
   switch (kind) {
     case Kind::kObject:
       return v.is_object();
+    case Kind::kArray:
+      return v.is_array();
+    case Kind::kBool:
+      return v.is_boolean();
     case Kind::kString:
       return v.is_string();
     case Kind::kNumber:
@@ -72,6 +76,10 @@ const char* JsonFields::noun(Kind kind) const {
   switch (kind) {
     case Kind::kObject:
       return "an object";
+    case Kind::kArray:
+      return "an array";
+    case Kind::kBool:
+      return "true or false";
     case Kind::kString:
       return "a string";
     case Kind::kNumber:
@@ -113,6 +121,12 @@ Result<const nlohmann::json*> JsonFields::member(const char* key) {
 
 Result<const nlohmann::json*> JsonFields::object(const char* key) {
   const nlohmann::json* v = typed(key, Kind::kObject, /*required=*/true);
+  if (v == nullptr) return status_;
+  return v;
+}
+
+Result<const nlohmann::json*> JsonFields::array(const char* key) {
+  const nlohmann::json* v = typed(key, Kind::kArray, /*required=*/true);
   if (v == nullptr) return status_;
   return v;
 }
@@ -173,6 +187,29 @@ Result<std::vector<Axis>> JsonFields::axes(const char* key) {
 
 void JsonFields::optional_number(const char* key, double* out) {
   if (const nlohmann::json* v = typed(key, Kind::kNumber, /*required=*/false)) *out = v->get<double>();
+}
+
+void JsonFields::optional_number(const char* key, std::optional<double>* out) {
+  if (const auto it = object_.find(key); it != object_.end() && it->is_null()) {
+    read_.insert(key);
+    *out = std::nullopt;
+    return;
+  }
+  if (const nlohmann::json* v = typed(key, Kind::kNumber, /*required=*/false)) *out = v->get<double>();
+}
+
+void JsonFields::optional_bool(const char* key, bool* out) {
+  if (const nlohmann::json* v = typed(key, Kind::kBool, /*required=*/false)) *out = v->get<bool>();
+}
+
+const nlohmann::json* JsonFields::optional_member(const char* key) { return find(key, /*required=*/false); }
+
+const nlohmann::json* JsonFields::optional_object(const char* key) {
+  return typed(key, Kind::kObject, /*required=*/false);
+}
+
+const nlohmann::json* JsonFields::optional_array(const char* key) {
+  return typed(key, Kind::kArray, /*required=*/false);
 }
 
 void JsonFields::optional_int(const char* key, int* out) {

@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -34,6 +35,7 @@ class JsonFields {
   // finish() reports).
   Result<const nlohmann::json*> member(const char* key);
   Result<const nlohmann::json*> object(const char* key);
+  Result<const nlohmann::json*> array(const char* key);
   Result<std::string> string(const char* key);
   Result<double> number(const char* key);
   Result<int64_t> int64(const char* key);
@@ -46,8 +48,16 @@ class JsonFields {
   // Optional fields: each reads the key when present (leaving *out untouched when absent) and
   // keeps an error when its type is wrong.
   void optional_number(const char* key, double* out);
+  // As above, and null sets *out to nullopt.
+  void optional_number(const char* key, std::optional<double>* out);
+  void optional_bool(const char* key, bool* out);
   void optional_int(const char* key, int* out);
   void optional_string(const char* key, std::string* out);
+  // The member when present (nullptr when absent, or when it holds another kind, after keeping
+  // the error); optional_member takes any kind.
+  const nlohmann::json* optional_member(const char* key);
+  const nlohmann::json* optional_object(const char* key);
+  const nlohmann::json* optional_array(const char* key);
   // Marks a key as read by the caller.
   void ignore(const char* key);
 
@@ -57,7 +67,7 @@ class JsonFields {
  private:
   enum class Source { kMetadata, kDocument };
   // What a field must hold. kNumber: a number (finite, in a document); kInt: an integer in int's range.
-  enum class Kind { kObject, kString, kNumber, kInt64, kInt };
+  enum class Kind { kObject, kArray, kString, kNumber, kBool, kInt64, kInt };
   JsonFields(const nlohmann::json& object, Source source, std::string label);
 
   // The member `key`, marked as read; nullptr when absent (after keeping the "missing" error

@@ -54,18 +54,13 @@ Status read_meta(const std::string& path, const std::vector<int64_t>& shape, Sam
                                   ", the array has " + std::to_string(shape[a]));
       }
     }
-    if (j.contains("field_name")) {
-      CSPZ_ASSIGN_OR_RETURN(s->info.name, fields.string("field_name"));
+    fields.optional_string("field_name", &s->info.name);
+    fields.optional_string("field_unit", &s->info.unit);
+    fields.optional_bool("field_defined_at_forbidden", &s->info.defined_at_forbidden);
+    if (const json* robot = fields.optional_member("robot"); robot != nullptr && !robot->is_null()) {
+      s->robot_json = robot->dump();
     }
-    if (j.contains("field_unit")) {
-      CSPZ_ASSIGN_OR_RETURN(s->info.unit, fields.string("field_unit"));
-    }
-    if (j.contains("field_defined_at_forbidden")) {
-      const json& defined = j["field_defined_at_forbidden"];
-      if (!defined.is_boolean()) return Status::corruption("field_defined_at_forbidden is not true or false");
-      s->info.defined_at_forbidden = defined.get<bool>();
-    }
-    if (j.contains("robot") && !j["robot"].is_null()) s->robot_json = j["robot"].dump();
+    CSPZ_RETURN_IF_ERROR(fields.finish());
     CSPZ_ASSIGN_OR_RETURN(s->grid, Grid::make(std::move(axes)));
     return Status::ok();
   };

@@ -155,9 +155,8 @@ Result<std::unique_ptr<RobotModel>> inchworm_from_json(const nlohmann::json& j) 
   f.optional_number("joint_max_deg", &p.joint_max_deg);
   f.ignore("model");
   Scene scene = Scene::default_scene();
-  if (j.contains("scene")) {
-    CSPZ_ASSIGN_OR_RETURN(scene, scene_from_json(j.at("scene")));
-    f.ignore("scene");
+  if (const nlohmann::json* sc = f.optional_member("scene")) {
+    CSPZ_ASSIGN_OR_RETURN(scene, scene_from_json(*sc));
   }
   CSPZ_RETURN_IF_ERROR(f.finish());
   return make_inchworm(p, scene);

@@ -1,6 +1,7 @@
 #include <string>
 
 #include <nlohmann/json.hpp>
+#include "container/json_fields.h"
 #include "cspz/robot.h"
 
 #include "robot/inchworm_model.h"
@@ -26,10 +27,7 @@ bool RobotModel::is_forbidden(std::span<const double> q_deg) const {
 Result<std::unique_ptr<RobotModel>> robot_from_json(std::string_view json_text) {
   const nlohmann::json j = nlohmann::json::parse(json_text, nullptr, /*allow_exceptions=*/false);
   if (j.is_discarded()) return Status::invalid_argument("the robot description is not valid JSON");
-  if (!j.is_object() || !j.contains("model") || !j.at("model").is_string()) {
-    return Status::invalid_argument("robot JSON needs a \"model\" string");
-  }
-  const std::string model = j.at("model").get<std::string>();
+  CSPZ_ASSIGN_OR_RETURN(const std::string model, detail::JsonFields::document(j, "robot JSON").string("model"));
   if (model == "inchworm") return detail::inchworm_from_json(j);
   if (model == "urdf") return detail::urdf_robot_from_json(j);
   return Status::invalid_argument("unknown robot model \"" + model + "\" (expected inchworm or urdf)");

@@ -38,19 +38,11 @@ namespace detail {
 Result<Scene> scene_from_json(const nlohmann::json& j) {
   Scene s;
   detail::JsonFields f = detail::JsonFields::document(j, "scene");
-  if (j.is_object() && j.contains("truss_x") && !j.at("truss_x").is_null()) {
-    double x = 0;
-    f.optional_number("truss_x", &x);
-    s.truss_x = x;
-  }
-  f.ignore("truss_x");
-  if (j.is_object() && j.contains("boxes")) {
-    f.ignore("boxes");
-    const auto& boxes = j.at("boxes");
-    if (!boxes.is_array()) return Status::invalid_argument("scene: \"boxes\" must be an array");
-    for (size_t i = 0; i < boxes.size(); ++i) {
+  f.optional_number("truss_x", &s.truss_x);
+  if (const nlohmann::json* boxes = f.optional_array("boxes")) {
+    for (size_t i = 0; i < boxes->size(); ++i) {
       const std::string where = "scene: box " + std::to_string(i);
-      detail::JsonFields bf = detail::JsonFields::document(boxes[i], where);
+      detail::JsonFields bf = detail::JsonFields::document((*boxes)[i], where);
       CSPZ_ASSIGN_OR_RETURN(const nlohmann::json* x, bf.member("x"));
       CSPZ_ASSIGN_OR_RETURN(const nlohmann::json* y, bf.member("y"));
       CSPZ_RETURN_IF_ERROR(bf.finish());

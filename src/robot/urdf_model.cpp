@@ -95,39 +95,36 @@ Result<std::unique_ptr<RobotModel>> urdf_robot_from_json(const nlohmann::json& j
   f.optional_string("base", &spec.base_link);
   f.optional_string("tip", &spec.tip_link);
   f.optional_string("torque_joint", &spec.torque_joint);
-  if (j.contains("allowed_pairs")) {
-    f.ignore("allowed_pairs");
-    for (const auto& p : j.at("allowed_pairs")) {
+  if (const nlohmann::json* pairs = f.optional_array("allowed_pairs")) {
+    for (const auto& p : *pairs) {
       if (!p.is_array() || p.size() != 2 || !p[0].is_string() || !p[1].is_string()) {
         return Status::invalid_argument("urdf model: each allowed pair must be [link, link]");
       }
       spec.allowed_pairs.emplace_back(p[0].get<std::string>(), p[1].get<std::string>());
     }
   }
-  if (j.contains("meshes")) {
-    f.ignore("meshes");
-    if (!j.at("meshes").is_object()) return Status::invalid_argument("urdf model: \"meshes\" must be an object");
-    for (const auto& [name, m] : j.at("meshes").items()) {
-      const bool shaped = m.is_object() && m.size() == 2 && m.contains("vertices") && m["vertices"].is_array() &&
-                          m.contains("triangles") && m["triangles"].is_array();
+  if (const nlohmann::json* meshes = f.optional_object("meshes")) {
+    for (const auto& [name, m] : meshes->items()) {
+      JsonFields mf = JsonFields::document(m, "urdf model: mesh '" + name + "'");
+      CSPZ_ASSIGN_OR_RETURN(const nlohmann::json* vertices, mf.array("vertices"));
+      CSPZ_ASSIGN_OR_RETURN(const nlohmann::json* triangles, mf.array("triangles"));
+      CSPZ_RETURN_IF_ERROR(mf.finish());
       TriangleMesh mesh;
-      for (const auto& v : shaped ? m["vertices"] : nlohmann::json::array()) {
+      for (const auto& v : *vertices) {
         if (!v.is_number())
           return Status::invalid_argument("urdf model: mesh '" + name + "': a vertex is not a number");
         mesh.vertices.push_back(v.get<double>());
       }
-      for (const auto& t : shaped ? m["triangles"] : nlohmann::json::array()) {
+      for (const auto& t : *triangles) {
         if (!t.is_number_unsigned() || t.get<uint64_t>() > UINT32_MAX)
           return Status::invalid_argument("urdf model: mesh '" + name + "': a vertex index is not a uint32");
         mesh.triangles.push_back(t.get<uint32_t>());
       }
-      if (!shaped) return Status::invalid_argument("urdf model: mesh '" + name + "' must be {vertices, triangles}");
       spec.meshes[name] = std::move(mesh);
     }
   }
-  if (j.contains("scene")) {
-    f.ignore("scene");
-    CSPZ_ASSIGN_OR_RETURN(spec.scene, scene_from_json(j.at("scene")));
+  if (const nlohmann::json* sc = f.optional_member("scene")) {
+    CSPZ_ASSIGN_OR_RETURN(spec.scene, scene_from_json(*sc));
   }
   CSPZ_RETURN_IF_ERROR(f.finish());
   return make_urdf_robot(spec);

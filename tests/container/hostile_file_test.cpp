@@ -275,7 +275,7 @@ TEST_F(HostileFile, ARobotOfTheWrongShapeIsRefused) {
   expect_status(reader_status(with_robot({{"model", "snake"}})), StatusCode::kInvalidArgument,
                 "unknown robot model \"snake\"");
   expect_status(reader_status(with_robot({{"links", 3}})), StatusCode::kInvalidArgument,
-                "robot JSON needs a \"model\" string");
+                "robot JSON: missing \"model\"");
   expect_tool(with_robot({{"model", "inchworm"}, {"links", 4}}), "query", {"--at", "0,0,0"}, 2,
               "the robot has 4 joints but the grid 3 axes");
 }

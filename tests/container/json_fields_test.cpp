@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <optional>
 
 namespace cspz::detail {
 namespace {
@@ -114,6 +115,62 @@ TEST(JsonFieldsDocument, OptionalFieldsReadWhenPresent) {
   EXPECT_EQ(absent_number, 7);
   EXPECT_EQ(absent_int, 7);
   EXPECT_EQ(absent_string, "before");
+}
+
+TEST(JsonFieldsDocument, OptionalMembersBooleansAndNullableNumbers) {
+  const json j = json::parse(R"({"boxes": [1], "meshes": {"m": 0}, "scene": null, "defined": true,
+                                 "truss_x": null, "x": -1.5})");
+  JsonFields f = JsonFields::document(j, "robot");
+  ASSERT_NE(f.optional_array("boxes"), nullptr);
+  EXPECT_EQ(*f.optional_array("boxes"), json::array({1}));
+  EXPECT_EQ(*f.optional_object("meshes"), j["meshes"]);
+  EXPECT_TRUE(f.optional_member("scene")->is_null());
+  EXPECT_EQ(f.optional_member("tip"), nullptr);
+  EXPECT_EQ(f.optional_array("pairs"), nullptr);
+  bool defined = false, absent_bool = true;
+  f.optional_bool("defined", &defined);
+  f.optional_bool("flag", &absent_bool);
+  std::optional<double> truss = 2.0, x, absent = 3.0;
+  f.optional_number("truss_x", &truss);
+  f.optional_number("x", &x);
+  f.optional_number("y", &absent);
+  EXPECT_TRUE(f.finish().is_ok()) << f.finish().message();
+  EXPECT_TRUE(defined);
+  EXPECT_TRUE(absent_bool);
+  EXPECT_EQ(truss, std::nullopt);  // null clears
+  EXPECT_EQ(x, -1.5);
+  EXPECT_EQ(absent, 3.0);  // absent leaves it
+
+  const auto bad = StatusCode::kInvalidArgument;
+  auto first_error = [](const char* text, auto read) {
+    const json doc = json::parse(text);
+    JsonFields g = JsonFields::document(doc, "robot");
+    read(g);
+    return g.finish();
+  };
+  expect_error(first_error(R"({"boxes": {}})", [](JsonFields& g) { g.optional_array("boxes"); }), bad,
+               "robot: \"boxes\" must be an array");
+  expect_error(first_error(R"({"meshes": []})", [](JsonFields& g) { g.optional_object("meshes"); }), bad,
+               "robot: \"meshes\" must be an object");
+  expect_error(first_error(R"({"v": 1})", [](JsonFields& g) { (void)g.array("vertices"); }), bad,
+               "robot: missing \"vertices\"");
+  expect_error(first_error(R"({"defined": 1})",
+                           [](JsonFields& g) {
+                             bool b = false;
+                             g.optional_bool("defined", &b);
+                           }),
+               bad, "robot: \"defined\" must be true or false");
+  expect_error(first_error(R"({"truss_x": "left"})",
+                           [](JsonFields& g) {
+                             std::optional<double> t;
+                             g.optional_number("truss_x", &t);
+                           }),
+               bad, "robot: \"truss_x\" must be a finite number");
+  const json meta = json::parse(R"({"field_defined_at_forbidden": "yes"})");
+  JsonFields m = JsonFields::metadata(meta, "");
+  bool b = false;
+  m.optional_bool("field_defined_at_forbidden", &b);
+  expect_error(m.finish(), StatusCode::kCorruption, "metadata key field_defined_at_forbidden is not true or false");
 }
 
 TEST(JsonFieldsDocument, ErrorsNameTheDocumentAndTheKey) {

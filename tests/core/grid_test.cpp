@@ -58,7 +58,9 @@ TEST(Grid, AnglesOfTheDefaultAxis) {
     EXPECT_NEAR(ax.angle_deg(i), -90.0 + 10.0 * i, 1e-12);
     EXPECT_EQ(ax.nearest_index(-90.0 + 10.0 * i), i);
     EXPECT_EQ(ax.nearest_index(-90.0 + 10.0 * i + 4.9), i);
-    if (i > 0) EXPECT_EQ(ax.nearest_index(-90.0 + 10.0 * i - 4.9), i);
+    if (i > 0) {
+      EXPECT_EQ(ax.nearest_index(-90.0 + 10.0 * i - 4.9), i);
+    }
   }
   EXPECT_EQ(ax.angle_deg(18), 90.0);
   EXPECT_EQ(ax.nearest_index(-1000), 0);
@@ -165,13 +167,17 @@ TEST_P(GridByRank, CopyBoxOutAndInRoundTrip) {
   for (const Coord& v : all_voxels(g)) {
     bool inside = true;
     for (int a = 0; a < g.rank(); ++a) inside = inside && v[a] >= box.lo[a] && v[a] < box.hi[a];
-    if (inside) EXPECT_EQ(part[k++], g.flat_index(v));
+    if (inside) {
+      EXPECT_EQ(part[k++], g.flat_index(v));
+    }
   }
   EXPECT_EQ(k, part.size());
   std::vector<int> back(g.size(), -1);
   copy_box_in(g, box, part.data(), back.data());
   for (int64_t i = 0; i < g.size(); ++i) {
-    if (back[i] != -1) EXPECT_EQ(back[i], full[i]);
+    if (back[i] != -1) {
+      EXPECT_EQ(back[i], full[i]);
+    }
   }
 }
 

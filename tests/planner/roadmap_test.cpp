@@ -120,7 +120,9 @@ TEST(Roadmap, DijkstraMatchesBruteForceAndPathsAreFree) {
       EXPECT_EQ(plan.vertices.back(), goal);
       for (size_t i = 0; i < plan.path.voxels.size(); ++i) {
         EXPECT_FALSE(s.forbidden[static_cast<size_t>(s.grid.flat_index(plan.path.voxels[i]))]);
-        if (i > 0) EXPECT_TRUE(testing::are_neighbours(s.grid, plan.path.voxels[i - 1], plan.path.voxels[i]));
+        if (i > 0) {
+          EXPECT_TRUE(testing::are_neighbours(s.grid, plan.path.voxels[i - 1], plan.path.voxels[i]));
+        }
       }
       for (const Coord& v : plan.vertices) {
         EXPECT_NE(std::find(plan.path.voxels.begin(), plan.path.voxels.end(), v), plan.path.voxels.end());

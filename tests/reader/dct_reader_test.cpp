@@ -223,7 +223,9 @@ TEST(ReaderOnDct, TiledMaskBlocksAreReadOneTileAtATime) {
     bool free = false;
     ASSERT_TRUE(r->is_free_at(s.grid.voxel_of(i), &free).is_ok());
     ASSERT_EQ(free, s.forbidden[static_cast<size_t>(i)] == 0) << i;
-    if (i == 0) EXPECT_EQ(r->stats().blocks_decoded, 0u) << "an all-forbidden tile needs no decode";
+    if (i == 0) {
+      EXPECT_EQ(r->stats().blocks_decoded, 0u) << "an all-forbidden tile needs no decode";
+    }
   }
   EXPECT_EQ(r->stats().blocks_decoded, static_cast<uint64_t>(mixed_tiles)) << "each mixed tile decoded once";
   Region region;

@@ -147,14 +147,16 @@ TEST_F(SrdfCli, RobotCheckClassifiesThePairs) {
   for (const auto& p : j["pairs"]) {
     const int a = static_cast<int>(std::find(names.begin(), names.end(), p["link1"]) - names.begin());
     const int b = static_cast<int>(std::find(names.begin(), names.end(), p["link2"]) - names.begin());
-    if (b == a + 1) EXPECT_EQ(p["reason"], "Adjacent") << p.dump();
+    if (b == a + 1) {
+      EXPECT_EQ(p["reason"], "Adjacent") << p.dump();
+    }
     if (a == 2 && b == 4) {
       EXPECT_EQ(p["reason"], "Default");
       EXPECT_EQ(p["touching_fraction"], 1.0);
     }
     if (!p["reason"].is_null()) disabled.push_back({a, b});
   }
-  const auto model = make_urdf_robot({testing::kSrdfArmUrdf, "base", "l4", "", {}, {}}).value();
+  const auto model = make_urdf_robot({testing::kSrdfArmUrdf, "base", "l4", "", {}, {}, {}}).value();
   const std::vector<double> q = random_configurations(model->default_axes(2), poses, /*seed=*/1);
   int forbidden = 0;
   for (int c = 0; c < poses; ++c) {

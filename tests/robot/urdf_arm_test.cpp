@@ -251,57 +251,84 @@ TEST(UrdfArm, JsonRoundTrip) {
   EXPECT_EQ((*back)->to_json(), robot->to_json());
 }
 
-TEST(UrdfArm, BadInputsAreRejectedWithClearMessages) {
-  auto expect = [](UrdfRobotSpec spec, StatusCode code, const std::string& words) {
-    const auto r = make_urdf_robot(spec);
-    ASSERT_FALSE(r.is_ok()) << words;
-    EXPECT_EQ(r.status().code(), code) << r.status().to_string();
-    EXPECT_NE(r.status().message().find(words), std::string::npos) << r.status().message();
-    EXPECT_EQ(exit_code_for(r.status()), 2);
-  };
-  UrdfRobotSpec s = arm_spec();
-  s.tip_link = "hand";
-  expect(s, StatusCode::kNotFound, "hand");
-  s = arm_spec();
-  s.base_link = "l3";
-  s.tip_link = "l1";
-  expect(s, StatusCode::kInvalidArgument, "not below base");
-  s = arm_spec();
-  s.urdf_text = replaced(kArm, "name=\"j2\" type=\"revolute\"", "name=\"j2\" type=\"prismatic\"");
-  expect(s, StatusCode::kUnsupported, "prismatic");
-  s = arm_spec();
-  s.urdf_text = replaced(kArm, "<sphere radius=\"0.05\"/>", "<mesh filename=\"hand.stl\"/>");
-  expect(s, StatusCode::kInvalidArgument, "mesh collision shape 'hand.stl', which UrdfRobotSpec::meshes lacks");
-  // A collision shape urdfdom cannot read (it logs it and drops the shape) is an error, not a
-  // link without collisions.
-  s = arm_spec();
-  s.urdf_text = replaced(kArm, "<sphere radius=\"0.05\"/>", "<cone radius=\"0.05\" length=\"0.1\"/>");
-  expect(s, StatusCode::kInvalidArgument, "skips: Unknown geometry type 'cone'");
-  s = arm_spec();
-  s.urdf_text = replaced(kArm, "<sphere radius=\"0.05\"/>", "<capsule radius=\"-0.05\" length=\"0.1\"/>");
-  expect(s, StatusCode::kInvalidArgument, "link 'l3': capsule radius must be positive");
-  s = arm_spec();
-  s.urdf_text = replaced(kArm, "<origin xyz=\"0.15 0 0\"/><geometry><sphere radius=\"0.05\"/>",
-                         "<origin xyz=\"0.15 0\"/><geometry><capsule radius=\"0.05\" length=\"0.1\"/>");
-  expect(s, StatusCode::kInvalidArgument, "origin xyz \"0.15 0\" is not three finite numbers");
-  s = arm_spec();
-  s.urdf_text = "<robot name=\"x\"><link name=\"a\"/>";
-  expect(s, StatusCode::kInvalidArgument, "cannot parse");
-  s = arm_spec();
-  s.torque_joint = "j9";
-  expect(s, StatusCode::kNotFound, "j9");
-  s = arm_spec();
-  s.allowed_pairs = {{"l1", "gripper"}};
-  expect(s, StatusCode::kNotFound, "gripper");
-  s = arm_spec();
-  s.tip_link = "base";
-  expect(s, StatusCode::kInvalidArgument, "no movable joint");
-  // A link its own parent (urdfdom accepts it): the walk up from the tip would never end.
-  s = arm_spec();
-  s.urdf_text =
-      replaced(kArm, "<parent link=\"l2b\"/><child link=\"l3\"/>", "<parent link=\"l3\"/><child link=\"l3\"/>");
-  expect(s, StatusCode::kInvalidArgument, "form a cycle");
+// One bad spec each: the error code and the words its message must hold.
+struct BadSpec {
+  const char* name;
+  void (*spoil)(UrdfRobotSpec*);
+  StatusCode code;
+  const char* words;
+};
+
+class UrdfArmBadInput : public ::testing::TestWithParam<BadSpec> {};
+
+TEST_P(UrdfArmBadInput, IsRejectedWithAClearMessage) {
+  UrdfRobotSpec spec = arm_spec();
+  GetParam().spoil(&spec);
+  const auto r = make_urdf_robot(spec);
+  ASSERT_FALSE(r.is_ok()) << GetParam().words;
+  EXPECT_EQ(r.status().code(), GetParam().code) << r.status().to_string();
+  EXPECT_NE(r.status().message().find(GetParam().words), std::string::npos) << r.status().message();
+  EXPECT_EQ(exit_code_for(r.status()), 2);
 }
+
+INSTANTIATE_TEST_SUITE_P(
+    UrdfArm, UrdfArmBadInput,
+    ::testing::Values(
+        BadSpec{"UnknownTip", [](UrdfRobotSpec* s) { s->tip_link = "hand"; }, StatusCode::kNotFound, "hand"},
+        BadSpec{"TipAboveBase",
+                [](UrdfRobotSpec* s) {
+                  s->base_link = "l3";
+                  s->tip_link = "l1";
+                },
+                StatusCode::kInvalidArgument, "not below base"},
+        BadSpec{"PrismaticJoint",
+                [](UrdfRobotSpec* s) {
+                  s->urdf_text = replaced(kArm, "name=\"j2\" type=\"revolute\"", "name=\"j2\" type=\"prismatic\"");
+                },
+                StatusCode::kUnsupported, "prismatic"},
+        BadSpec{"MeshNotGiven",
+                [](UrdfRobotSpec* s) {
+                  s->urdf_text = replaced(kArm, "<sphere radius=\"0.05\"/>", "<mesh filename=\"hand.stl\"/>");
+                },
+                StatusCode::kInvalidArgument, "mesh collision shape 'hand.stl', which UrdfRobotSpec::meshes lacks"},
+        // A collision shape urdfdom cannot read (it logs it and drops the shape) is an error, not a
+        // link without collisions.
+        BadSpec{"UnreadableShape",
+                [](UrdfRobotSpec* s) {
+                  s->urdf_text = replaced(kArm, "<sphere radius=\"0.05\"/>", "<cone radius=\"0.05\" length=\"0.1\"/>");
+                },
+                StatusCode::kInvalidArgument, "skips: Unknown geometry type 'cone'"},
+        BadSpec{"NegativeCapsuleRadius",
+                [](UrdfRobotSpec* s) {
+                  s->urdf_text =
+                      replaced(kArm, "<sphere radius=\"0.05\"/>", "<capsule radius=\"-0.05\" length=\"0.1\"/>");
+                },
+                StatusCode::kInvalidArgument, "link 'l3': capsule radius must be positive"},
+        BadSpec{"BadOrigin",
+                [](UrdfRobotSpec* s) {
+                  s->urdf_text =
+                      replaced(kArm, "<origin xyz=\"0.15 0 0\"/><geometry><sphere radius=\"0.05\"/>",
+                               "<origin xyz=\"0.15 0\"/><geometry><capsule radius=\"0.05\" length=\"0.1\"/>");
+                },
+                StatusCode::kInvalidArgument, "origin xyz \"0.15 0\" is not three finite numbers"},
+        BadSpec{"NotXml", [](UrdfRobotSpec* s) { s->urdf_text = "<robot name=\"x\"><link name=\"a\"/>"; },
+                StatusCode::kInvalidArgument, "cannot parse"},
+        BadSpec{"UnknownTorqueJoint", [](UrdfRobotSpec* s) { s->torque_joint = "j9"; }, StatusCode::kNotFound, "j9"},
+        BadSpec{"UnknownAllowedLink",
+                [](UrdfRobotSpec* s) {
+                  s->allowed_pairs = {{"l1", "gripper"}};
+                },
+                StatusCode::kNotFound, "gripper"},
+        BadSpec{"NoMovableJoint", [](UrdfRobotSpec* s) { s->tip_link = "base"; }, StatusCode::kInvalidArgument,
+                "no movable joint"},
+        // A link its own parent (urdfdom accepts it): the walk up from the tip would never end.
+        BadSpec{"LinkItsOwnParent",
+                [](UrdfRobotSpec* s) {
+                  s->urdf_text = replaced(kArm, "<parent link=\"l2b\"/><child link=\"l3\"/>",
+                                          "<parent link=\"l3\"/><child link=\"l3\"/>");
+                },
+                StatusCode::kInvalidArgument, "form a cycle"}),
+    [](const ::testing::TestParamInfo<BadSpec>& info) { return std::string(info.param.name); });
 
 }  // namespace
 }  // namespace cspz
