@@ -30,6 +30,7 @@ cspz_fuzz_target(npy LIBS cspz_rawio)
 cspz_fuzz_target(hdf5 LIBS cspz_rawio)
 cspz_fuzz_target(robot_json LIBS cspz_robot)
 cspz_fuzz_target(scene_json LIBS cspz_robot)
+cspz_fuzz_target(urdf LIBS cspz_robot)
 # The container target's mutator reseals checksums with the tests' container helpers.
 if(CSPZ_FUZZ)
   target_sources(fuzz_container PRIVATE container_mutator.cpp)

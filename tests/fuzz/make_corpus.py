@@ -6,7 +6,8 @@ cspz tool writes (a 3-joint inchworm, 7 samples per joint, every codec and mask 
 
 container: the .cspz files; field_block, mask_block: (metadata, block) inputs of
 tests/fuzz/block_input.h cut from them; npy, hdf5: the raw spaces; robot_json, scene_json: the
-robot models the files carry (the inchworm, built in and as URDF), and their scenes. Inputs libFuzzer found (crashes made regression
+robot models the files carry (the inchworm, built in and as URDF), and their scenes; urdf: the
+inchworm's URDF, with and without an SRDF. Inputs libFuzzer found (crashes made regression
 tests) sit beside the seeds under other names and are kept."""
 import json
 import os
@@ -87,6 +88,13 @@ def main():
         run("pack", "urdf.h5", "-o", "urdf.cspz")
         with open(os.path.join(tmp, "urdf.cspz"), "rb") as f:
             write("robot_json", "urdf_inchworm3.json", json.dumps(json.loads(split(f.read())[0])["robot"]).encode())
+        # The files `cspz sample --urdf --base --tip --srdf` reads, as tests/fuzz/urdf_fuzz.cpp takes them.
+        with open(os.path.join(tmp, "inchworm.urdf"), "rb") as f:
+            urdf = b"foot\nfree_foot\n" + f.read()
+        write("urdf", "inchworm3.txt", urdf)
+        srdf = (b'<robot name="inchworm_3">\n  <disable_collisions link1="link_1" link2="link_2" reason="Adjacent"/>\n'
+                b'  <disable_collisions link1="foot" link2="link_3" reason="Never"/>\n</robot>\n')
+        write("urdf", "inchworm3_srdf.txt", urdf.rstrip(b"\n") + b"\nSRDF\n" + srdf)
 
 
 if __name__ == "__main__":
