@@ -2,19 +2,12 @@
 // whose URDF text travels inside), as a file's metadata carries it. A model that parses must
 // survive its own round trip unchanged and evaluate one configuration.
 #include <string_view>
-#include <vector>
 
 #include "cspz/robot.h"
-#include "fuzz_check.h"
+#include "robot_check.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const auto model = cspz::robot_from_json(std::string_view(reinterpret_cast<const char*>(data), size));
-  if (!model) return 0;
-  const std::string text = (*model)->to_json();
-  const auto again = cspz::robot_from_json(text);
-  CSPZ_FUZZ_CHECK(again && (*again)->to_json() == text);
-  std::vector<double> q;
-  for (const cspz::Axis& a : (*model)->default_axes(3)) q.push_back(a.angle_deg(1));
-  (void)(*model)->is_forbidden(q);
+  if (model) cspz::fuzz::check_model(**model);
   return 0;
 }

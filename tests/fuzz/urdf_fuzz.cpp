@@ -4,13 +4,14 @@
 // that builds must survive its model's JSON round trip and evaluate one configuration; an SRDF
 // that reads splits its pairs into kept and ignored ones, and a chain that builds builds with
 // the kept ones as its allowed pairs.
+#include <algorithm>
 #include <string>
 #include <string_view>
-#include <vector>
 
 #include "cspz/robot.h"
 #include "cspz/srdf.h"
 #include "fuzz_check.h"
+#include "robot_check.h"
 
 namespace {
 
@@ -34,14 +35,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const size_t split = rest.find("\nSRDF\n");
   spec.urdf_text = std::string(rest.substr(0, split));
   const auto model = cspz::make_urdf_robot(spec);
-  if (model) {
-    const std::string text = (*model)->to_json();
-    const auto again = cspz::robot_from_json(text);
-    CSPZ_FUZZ_CHECK(again && (*again)->to_json() == text);
-    std::vector<double> q;
-    for (const cspz::Axis& a : (*model)->default_axes(3)) q.push_back(a.angle_deg(1));
-    (void)(*model)->is_forbidden(q);
-  }
+  if (model) cspz::fuzz::check_model(**model);
   if (split == std::string_view::npos) return 0;
   const auto pairs = cspz::read_srdf_pairs(spec, rest.substr(split + 6));
   if (!pairs || !model) return 0;
