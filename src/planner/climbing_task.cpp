@@ -14,16 +14,20 @@ Result<ClimbingTask> choose_climbing_task(const SpaceView& space, const FootPosi
   bool have_start = false;
   bool have_goal = false;
   Coord voxel{};
-  // Invariant: voxel is the voxel of flat index f (C order, last axis fastest).
+  grid.angles_of(voxel, q);
+  // Invariant: voxel is the voxel of flat index f (C order, last axis fastest), q its angles.
   for (int64_t f = 0; f < grid.size(); ++f) {
-    if (f > 0) next_coord(rank, Coord{}, grid.shape(), voxel);
-    bool free = false;
-    CSPZ_RETURN_IF_ERROR(space.is_free_at(voxel, &free));
-    if (!free) continue;
-    grid.angles_of(voxel, q);
+    if (f > 0) {
+      const int changed = next_coord(rank, Coord{}, grid.shape(), voxel);
+      for (int a = changed; a < rank; ++a) q[static_cast<size_t>(a)] = grid.axis(a).angle_deg(voxel[a]);
+    }
+    // The foot first: few configurations touch the truss, and only theirs need the mask.
     const std::array<double, 2> p = foot(q);
     const bool touches = p[0] >= scene.truss_face_x && p[0] <= scene.truss_face_x + scene.contact_band;
     if (!touches) continue;
+    bool free = false;
+    CSPZ_RETURN_IF_ERROR(space.is_free_at(voxel, &free));
+    if (!free) continue;
     if (!have_start || p[1] < task.start_foot[1]) {
       have_start = true;
       task.start = voxel;

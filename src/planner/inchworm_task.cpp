@@ -5,6 +5,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <vector>
 
 #include "cspz/planner.h"
 #include "cspz/robot.h"
@@ -39,15 +40,34 @@ Result<ClimbingTask> default_climbing_task(const SpaceView& space, const std::st
   // The task's scan asks configurations in C order, so that most differ from the previous one
   // in the last angle alone: the links of the unchanged leading angles stay placed (a link's
   // placement depends on its own angle and the links before it only).
+  // The cosine and sine of every sample angle are computed once: the scan asks only those.
   detail::InchwormChain chain(params, Scene{});
+  const Grid& grid = space.grid();
+  std::vector<std::vector<std::array<double, 2>>> turns(static_cast<size_t>(grid.rank()));
+  for (int a = 0; a < grid.rank(); ++a) {
+    for (int64_t i = 0; i < grid.axis(a).samples; ++i) {
+      const double q = grid.axis(a).angle_deg(i) * std::numbers::pi / 180.0;
+      turns[static_cast<size_t>(a)].push_back({std::cos(q), std::sin(q)});
+    }
+  }
+  auto place = [&](int k, double q_deg) {
+    const Axis& axis = grid.axis(k);
+    const int64_t i = std::llround((q_deg - axis.min_deg) / axis.step_deg());
+    if (i >= 0 && i < axis.samples && axis.angle_deg(i) == q_deg) {
+      const auto& [c, s] = turns[static_cast<size_t>(k)][static_cast<size_t>(i)];
+      chain.place(k, c, s);
+    } else {
+      const double q = q_deg * std::numbers::pi / 180.0;
+      chain.place(k, std::cos(q), std::sin(q));
+    }
+  };
   std::array<double, kMaxRank> placed_deg{};
   int placed = 0;  // links 0..placed-1 are placed at placed_deg
   const FootPosition foot = [&](std::span<const double> q_deg) {
     int k = 0;
     while (k < placed && q_deg[static_cast<size_t>(k)] == placed_deg[static_cast<size_t>(k)]) ++k;
     for (; k < chain.links(); ++k) {
-      const double q = q_deg[static_cast<size_t>(k)] * std::numbers::pi / 180.0;
-      chain.place(k, std::cos(q), std::sin(q));
+      place(k, q_deg[static_cast<size_t>(k)]);
       placed_deg[static_cast<size_t>(k)] = q_deg[static_cast<size_t>(k)];
     }
     placed = chain.links();
