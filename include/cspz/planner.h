@@ -181,10 +181,11 @@ struct ClimbingTask {
 // without a truss or a box.
 Result<ClimbingTask> default_climbing_task(const SpaceView& space, const std::string& robot_json);
 
-// Scans every free voxel once. Start: among free voxels whose foot x lies within
-// [truss_face_x, truss_face_x + contact_band], the one with the lowest foot y. Goal: among those
-// with foot y > obstacle_top_y, the one with the lowest foot y. Ties go to the smaller flat
-// index. An error when either set is empty.
+// Start: among free voxels whose foot x lies within [truss_face_x, truss_face_x + contact_band],
+// the one with the lowest foot y. Goal: among those with foot y > obstacle_top_y, the one with
+// the lowest foot y. Ties go to the smaller flat index. An error when either set is empty. Scans
+// the grid once in C order, computing every voxel's foot, and asks `space` whether a voxel is
+// free only where its foot would make it a better start or goal than the ones found so far.
 Result<ClimbingTask> choose_climbing_task(const SpaceView& space, const FootPosition& foot, const ClimbingScene& scene);
 
 }  // namespace cspz
