@@ -37,9 +37,37 @@ int first_loaded_joint(const UrdfChain& chain) {
   return 0;
 }
 
+// The model's JSON (to_json).
+nlohmann::json spec_json(const UrdfRobotSpec& spec) {
+  nlohmann::json pairs = nlohmann::json::array();
+  for (const auto& [a, b] : spec.allowed_pairs) pairs.push_back({a, b});
+  nlohmann::json meshes = nlohmann::json::object();
+  for (const auto& [name, m] : spec.meshes) meshes[name] = {{"vertices", m.vertices}, {"triangles", m.triangles}};
+  return nlohmann::json{{"model", "urdf"},
+                        {"urdf", spec.urdf_text},
+                        {"base", spec.base_link},
+                        {"tip", spec.tip_link},
+                        {"torque_joint", spec.torque_joint},
+                        {"allowed_pairs", pairs},
+                        {"meshes", meshes},
+                        {"scene", scene_to_json(spec.scene)}};
+}
+
+// The model's JSON travels inside the files written from it, and nlohmann::json refuses to write
+// a string that is not UTF-8 (it throws type_error 316): such a spec is refused here instead.
+Status check_utf8(const UrdfRobotSpec& spec) {
+  try {
+    (void)spec_json(spec).dump();
+  } catch (const nlohmann::json::type_error&) {
+    return Status::invalid_argument("the URDF text, a link or joint name, or a mesh name is not valid UTF-8");
+  }
+  return Status::ok();
+}
+
 }  // namespace
 
 Result<std::unique_ptr<RobotModel>> UrdfRobot::make(const UrdfRobotSpec& spec) {
+  CSPZ_RETURN_IF_ERROR(check_utf8(spec));
   CSPZ_ASSIGN_OR_RETURN(UrdfChain chain, build_urdf_chain(spec.urdf_text, spec.base_link, spec.tip_link, spec.meshes));
   std::unique_ptr<UrdfRobot> robot(new UrdfRobot(spec, std::move(chain)));
   const auto& joints = robot->chain_.joints;
@@ -71,21 +99,7 @@ std::unique_ptr<ConfigEvaluator> UrdfRobot::make_evaluator(FieldKind kind) const
   return std::make_unique<UrdfEvaluator>(chain_, plan_, torque_joint_, kind);
 }
 
-std::string UrdfRobot::to_json() const {
-  nlohmann::json pairs = nlohmann::json::array();
-  for (const auto& [a, b] : spec_.allowed_pairs) pairs.push_back({a, b});
-  nlohmann::json meshes = nlohmann::json::object();
-  for (const auto& [name, m] : spec_.meshes) meshes[name] = {{"vertices", m.vertices}, {"triangles", m.triangles}};
-  return nlohmann::json{{"model", "urdf"},
-                        {"urdf", spec_.urdf_text},
-                        {"base", spec_.base_link},
-                        {"tip", spec_.tip_link},
-                        {"torque_joint", spec_.torque_joint},
-                        {"allowed_pairs", pairs},
-                        {"meshes", meshes},
-                        {"scene", scene_to_json(spec_.scene)}}
-      .dump();
-}
+std::string UrdfRobot::to_json() const { return spec_json(spec_).dump(); }
 
 Result<std::unique_ptr<RobotModel>> urdf_robot_from_json(const nlohmann::json& j) {
   JsonFields f = JsonFields::document(j, "urdf model");

@@ -311,6 +311,10 @@ INSTANTIATE_TEST_SUITE_P(
                                "<origin xyz=\"0.15 0\"/><geometry><capsule radius=\"0.05\" length=\"0.1\"/>");
                 },
                 StatusCode::kInvalidArgument, "origin xyz \"0.15 0\" is not three finite numbers"},
+        // The model's JSON carries the URDF text, and JSON text is UTF-8.
+        BadSpec{"NotUtf8",
+                [](UrdfRobotSpec* s) { s->urdf_text = replaced(kArm, "<robot", "<!-- \xff\xfe -->\n<robot"); },
+                StatusCode::kInvalidArgument, "is not valid UTF-8"},
         BadSpec{"NotXml", [](UrdfRobotSpec* s) { s->urdf_text = "<robot name=\"x\"><link name=\"a\"/>"; },
                 StatusCode::kInvalidArgument, "cannot parse"},
         BadSpec{"UnknownTorqueJoint", [](UrdfRobotSpec* s) { s->torque_joint = "j9"; }, StatusCode::kNotFound, "j9"},
