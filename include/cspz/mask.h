@@ -46,8 +46,9 @@ struct MaskHullOptions {
 
 struct MaskOptions {
   MaskScheme scheme = MaskScheme::kLossless;
-  // One edge per axis, or one for all; empty: default_mask_block_edge(grid). Lossless: rounded
-  // up to whole tiles.
+  // One edge per axis, or one for all; empty: default_mask_block_edge(grid), and for the
+  // analytic scheme the lossless scheme's default tile edge (a region read evaluates whole
+  // blocks; a query evaluates none). Lossless: rounded up to whole tiles.
   std::vector<int64_t> block_edge;
   // lossless: the edge of the tiles a block holds, each decoded alone by a reader (one edge per
   // axis, or one for all, at least 2 on axes of 2 samples or more); empty: the largest edge

@@ -28,7 +28,10 @@ constexpr detail::NameTable<MaskScheme, 4> kCodecNames{{{{MaskScheme::kLossless,
 constexpr int64_t kDefaultBlockVoxels = int64_t{12} << 20;
 
 Result<BlockTiling> mask_tiling(const Grid& grid, const MaskOptions& options) {
-  const std::vector<int64_t> edge = options.block_edge.empty() ? default_mask_block_edge(grid) : options.block_edge;
+  // An analytic block is only what a region read evaluates at once: small, as a tile.
+  const std::vector<int64_t> edge = !options.block_edge.empty()               ? options.block_edge
+                                    : options.scheme == MaskScheme::kAnalytic ? detail::default_mask_tile_edge(grid)
+                                                                              : default_mask_block_edge(grid);
   if (edge.size() != 1 && edge.size() != static_cast<size_t>(grid.rank())) {
     return Status::invalid_argument("MaskOptions::block_edge needs 1 or " + std::to_string(grid.rank()) +
                                     " values, got " + std::to_string(edge.size()));
@@ -116,6 +119,7 @@ int64_t EncodedMask::total_bytes() const { return block_bytes() + static_cast<in
 Result<EncodedMask> encode_analytic_mask(const Grid& grid, std::string_view robot_json,
                                          const std::vector<int64_t>& block_edge) {
   MaskOptions options;
+  options.scheme = MaskScheme::kAnalytic;
   options.block_edge = block_edge;
   CSPZ_ASSIGN_OR_RETURN(const BlockTiling tiling, mask_tiling(grid, options));
   return detail::encode_analytic_mask(grid, robot_json, tiling);
