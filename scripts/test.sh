@@ -11,7 +11,11 @@ cd "$(dirname "$0")/.."
 build=build/release
 # The release build holds the Python module and its tests (tests/python); the sanitizer builds
 # leave it out (python3 would need their runtimes preloaded).
-flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCSPZ_BUILD_PYTHON=ON)
+# RelWithDebInfo with line tables only (-g1): a failing test's backtrace still has files and
+# lines, and the build takes about a quarter less CPU than with the full -g (types and locals).
+relwithdebinfo=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG"
+                "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG")
+flags=("${relwithdebinfo[@]}" -DCSPZ_BUILD_PYTHON=ON)
 targets=()
 tests=()
 case "${1:-}" in
