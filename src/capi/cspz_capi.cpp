@@ -45,6 +45,17 @@ cspz_status status_of(cspz::StatusCode code) {
   return CSPZ_INTERNAL;
 }
 
+// A C enum argument as the int a C caller passed: C allows any int value in an enum, C++ only
+// those of its enumerators' range, so reading an out-of-range one as the enum is undefined in
+// C++ (clang's -fsanitize=enum reports it). Its bytes are read instead, never the enum itself.
+template <typename E>
+int c_enum_value(const E* e) {
+  static_assert(sizeof(E) == sizeof(int));
+  int v;
+  std::memcpy(&v, e, sizeof v);
+  return v;
+}
+
 cspz_status fail(cspz_error* error, cspz_status status, const char* message) {
   if (error != nullptr) std::snprintf(error->message, CSPZ_ERROR_CAPACITY, "%s", message);
   return status;
@@ -141,10 +152,11 @@ cspz_status cspz_value(const cspz_reader* reader, const double* angles_deg, size
   if (reader == nullptr || angles_deg == nullptr || value == nullptr) {
     return fail(error, CSPZ_INVALID_ARGUMENT, "reader, angles and value must not be NULL");
   }
-  if (interpolation != CSPZ_NEAREST && interpolation != CSPZ_LINEAR) {
+  const int mode = c_enum_value(&interpolation);
+  if (mode != CSPZ_NEAREST && mode != CSPZ_LINEAR) {
     return fail(error, CSPZ_INVALID_ARGUMENT, "interpolation must be CSPZ_NEAREST or CSPZ_LINEAR");
   }
-  const auto interp = interpolation == CSPZ_LINEAR ? cspz::Interpolation::kLinear : cspz::Interpolation::kNearest;
+  const auto interp = mode == CSPZ_LINEAR ? cspz::Interpolation::kLinear : cspz::Interpolation::kNearest;
   return guarded(error, [&] { return report(reader->reader->value({angles_deg, angle_count}, interp, value), error); });
 }
 
@@ -162,7 +174,7 @@ cspz_status cspz_is_free(const cspz_reader* reader, const double* angles_deg, si
 }
 
 const char* cspz_status_name(cspz_status status) {
-  switch (status) {
+  switch (c_enum_value(&status)) {
     case CSPZ_OK:
       return "ok";
     case CSPZ_INVALID_ARGUMENT:
