@@ -2,7 +2,8 @@
 # Installs the Debian 12 packages that cspz's build, tests, benchmarks and experiments need.
 # Idempotent: packages already installed are skipped, and apt is not touched when none is missing.
 #   scripts/install-deps.sh          the build's packages
-#   scripts/install-deps.sh --fuzz   and the fuzz build's (clang and libFuzzer; scripts/fuzz.sh)
+#   scripts/install-deps.sh --fuzz   the same (clang and libFuzzer, which scripts/fuzz.sh needs,
+#                                    are in the build's packages: test.sh --sanitize uses clang)
 set -euo pipefail
 
 packages=(
@@ -14,8 +15,8 @@ packages=(
   libzfp-dev libroaring-dev libqhull-dev
   python3 python3-dev python3-matplotlib python3-numpy python3-pytest pybind11-dev python3-pybind11
   clang-format-14
+  clang-14 libclang-rt-14-dev
 )
-[ "${1:-}" = --fuzz ] && packages+=(clang-14 libclang-rt-14-dev)
 
 missing=()
 for p in "${packages[@]}"; do

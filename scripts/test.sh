@@ -23,7 +23,11 @@ case "${1:-}" in
     build=build/asan
     # Line tables are all a sanitizer's report needs (-g1: the build is a third faster than with
     # -g); the benchmarks, which no test runs, are left out.
-    flags=(-DCMAKE_BUILD_TYPE=Debug -DCSPZ_SANITIZE=ON -DCSPZ_BUILD_PYTHON=OFF -DCSPZ_BUILD_BENCH=OFF
+    # Built with clang (scripts/install-deps.sh installs clang-14): about 30% less CPU than GCC
+    # for this build, and its UBSan reports an out-of-range enum load that GCC's did not. The
+    # system libraries (gtest, OMPL, FCL) are GCC's: the same libstdc++ ABI.
+    flags=(-DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14
+           -DCMAKE_BUILD_TYPE=Debug -DCSPZ_SANITIZE=ON -DCSPZ_BUILD_PYTHON=OFF -DCSPZ_BUILD_BENCH=OFF
            -DCMAKE_CXX_FLAGS_DEBUG=-g1 -DCMAKE_C_FLAGS_DEBUG=-g1)
     export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
     export CSPZ_TEST_SCALE=small
