@@ -38,7 +38,7 @@ case "${1:-}" in
     # (src/codec/dct.cpp), which run before the TSan runtime is up and crash there. Races are
     # still caught; their reports show the racing accesses' frames only.
     tsan="-fsanitize=thread --param=tsan-instrument-func-entry-exit=0"
-    flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS=$tsan" "-DCMAKE_C_FLAGS=$tsan"
+    flags=("${relwithdebinfo[@]}" "-DCMAKE_CXX_FLAGS=$tsan" "-DCMAKE_C_FLAGS=$tsan"
            -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread -DCSPZ_BUILD_PYTHON=OFF)
     export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
     export CSPZ_TEST_SCALE=small
