@@ -11,7 +11,11 @@ cd "$(dirname "$0")/.."
 build=build/release
 # The release build holds the Python module and its tests (tests/python); the sanitizer builds
 # leave it out (python3 would need their runtimes preloaded).
-flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCSPZ_BUILD_PYTHON=ON)
+# RelWithDebInfo with line tables only (-g1): a failing test's backtrace still has files and
+# lines, and the build takes about a quarter less CPU than with the full -g (types and locals).
+relwithdebinfo=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG"
+                "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG")
+flags=("${relwithdebinfo[@]}" -DCSPZ_BUILD_PYTHON=ON)
 targets=()
 tests=()
 case "${1:-}" in
@@ -19,7 +23,11 @@ case "${1:-}" in
     build=build/asan
     # Line tables are all a sanitizer's report needs (-g1: the build is a third faster than with
     # -g); the benchmarks, which no test runs, are left out.
-    flags=(-DCMAKE_BUILD_TYPE=Debug -DCSPZ_SANITIZE=ON -DCSPZ_BUILD_PYTHON=OFF -DCSPZ_BUILD_BENCH=OFF
+    # Built with clang (scripts/install-deps.sh installs clang-14): about 30% less CPU than GCC
+    # for this build, and its UBSan reports an out-of-range enum load that GCC's did not. The
+    # system libraries (gtest, OMPL, FCL) are GCC's: the same libstdc++ ABI.
+    flags=(-DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14
+           -DCMAKE_BUILD_TYPE=Debug -DCSPZ_SANITIZE=ON -DCSPZ_BUILD_PYTHON=OFF -DCSPZ_BUILD_BENCH=OFF
            -DCMAKE_CXX_FLAGS_DEBUG=-g1 -DCMAKE_C_FLAGS_DEBUG=-g1)
     export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
     export CSPZ_TEST_SCALE=small
@@ -30,7 +38,7 @@ case "${1:-}" in
     # (src/codec/dct.cpp), which run before the TSan runtime is up and crash there. Races are
     # still caught; their reports show the racing accesses' frames only.
     tsan="-fsanitize=thread --param=tsan-instrument-func-entry-exit=0"
-    flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS=$tsan" "-DCMAKE_C_FLAGS=$tsan"
+    flags=("${relwithdebinfo[@]}" "-DCMAKE_CXX_FLAGS=$tsan" "-DCMAKE_C_FLAGS=$tsan"
            -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread -DCSPZ_BUILD_PYTHON=OFF)
     export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
     export CSPZ_TEST_SCALE=small
