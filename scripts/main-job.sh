@@ -6,7 +6,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/install-deps.sh
-cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCSPZ_BUILD_PYTHON=ON >/dev/null
+source scripts/release-flags.sh
+cmake -S . -B build/release -G Ninja "${release_flags[@]}" >/dev/null
 cmake --build build/release -j "$(nproc)" --target cspz cspz_python
 # The Python module into the system Python's site directory (doc/python.md), so that
 # `python3 -c "import cspz"` works from any directory; stripped (3 MB instead of 108 MB with the

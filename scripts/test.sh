@@ -11,11 +11,8 @@ cd "$(dirname "$0")/.."
 build=build/release
 # The release build holds the Python module and its tests (tests/python); the sanitizer builds
 # leave it out (python3 would need their runtimes preloaded).
-# RelWithDebInfo with line tables only (-g1): a failing test's backtrace still has files and
-# lines, and the build takes about a quarter less CPU than with the full -g (types and locals).
-relwithdebinfo=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG"
-                "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG")
-flags=("${relwithdebinfo[@]}" -DCSPZ_BUILD_PYTHON=ON)
+source scripts/release-flags.sh
+flags=("${release_flags[@]}")
 targets=()
 tests=()
 case "${1:-}" in
@@ -38,7 +35,7 @@ case "${1:-}" in
     # (src/codec/dct.cpp), which run before the TSan runtime is up and crash there. Races are
     # still caught; their reports show the racing accesses' frames only.
     tsan="-fsanitize=thread --param=tsan-instrument-func-entry-exit=0"
-    flags=("${relwithdebinfo[@]}" "-DCMAKE_CXX_FLAGS=$tsan" "-DCMAKE_C_FLAGS=$tsan"
+    flags=("${release_flags[@]}" "-DCMAKE_CXX_FLAGS=$tsan" "-DCMAKE_C_FLAGS=$tsan"
            -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread -DCSPZ_BUILD_PYTHON=OFF)
     export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
     export CSPZ_TEST_SCALE=small

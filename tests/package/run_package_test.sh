@@ -33,9 +33,15 @@ consume "$work/full" ON full
 
 log "core alone: configure and build without the robotics packages"
 # Built unoptimised: this step shows that the core builds and installs without those packages,
-# and an optimised build of it costs CI minutes for nothing (the consumer's run is tiny).
+# and an optimised build of it costs CI minutes for nothing (the consumer's run is tiny). With
+# clang when it is installed (scripts/install-deps.sh installs it): it compiles the core in about
+# two thirds of GCC's time, and the consumer, built by the default compiler, links it all the same.
+compilers=()
+if command -v clang++-14 >/dev/null && command -v clang-14 >/dev/null; then
+  compilers=(-DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14)
+fi
 PKG_CONFIG_LIBDIR=$work/empty-pkgconfig PKG_CONFIG_PATH= \
-  cmake -S "$src" -B "$work/core-build" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-O0 \
+  cmake -S "$src" -B "$work/core-build" -G Ninja "${compilers[@]}" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-O0 \
   -DCMAKE_C_FLAGS_DEBUG=-O0 -DCSPZ_BUILD_ROBOTICS=OFF \
   -DCMAKE_DISABLE_FIND_PACKAGE_ompl=ON \
   >"$work/core-configure.log" 2>&1 || { cat "$work/core-configure.log"; exit 1; }
