@@ -13,7 +13,7 @@ packages=(
   libzstd-dev libxxhash-dev liblzma-dev libhdf5-dev libeigen3-dev libfftw3-dev
   liburdfdom-dev libtinyxml-dev libassimp-dev liborocos-kdl-dev libfcl-dev libompl-dev libtbb-dev
   libzfp-dev libroaring-dev libqhull-dev
-  python3 python3-dev python3-matplotlib python3-numpy python3-pytest pybind11-dev python3-pybind11
+  python3 python3-dev python3-matplotlib python3-numpy python3-scipy python3-h5py python3-pytest pybind11-dev python3-pybind11
   clang-format-14
   clang-14 libclang-rt-14-dev
 )
