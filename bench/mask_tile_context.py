@@ -75,13 +75,17 @@ def ternary_ctx(known_fn):
         c = c * 3 + np.where(kn, v, 2)
     return c
 
-# tile-local: neighbour known if in same tile (causal by template), or its tile uniform
-def known_tile(o):
-    same = shift(tile_id, o, -1) == tile_id
-    nt = shift(tile_id, o, -1)
-    ncls = np.where(nt >= 0, tcls[np.maximum(nt, 0)], 3)
-    return same | (ncls < 2)
-c = ternary_ctx(known_tile)
+# A neighbour is known when it lies in the voxel's own tile (causal by the template) or in a
+# uniform region (class 0 or 1) of the partition `region_id` with classes `region_cls`.
+def known_in(region_id, region_cls):
+    def known(o):
+        same = shift(tile_id, o, -1) == tile_id
+        nr = shift(region_id, o, -1)
+        ncls = np.where(nr >= 0, region_cls[np.maximum(nr, 0)], 3)
+        return same | (ncls < 2)
+    return known
+# tile-local: the regions are the tiles themselves
+c = ternary_ctx(known_in(tile_id, tcls))
 b, u = kt_bits(c[mixed_t], M[mixed_t])
 print(f"tile-local {T}^n, ternary: {b/8:.0f} bytes, contexts {u}")
 
@@ -107,16 +111,10 @@ nm = Cg != 2
 b2, u2 = kt_bits(cc[nm], (Cg[nm] == 1).astype(np.uint8))
 print(f"coarse level whole: {(b1+b2)/8:.0f} bytes, contexts {u1}+{u2}")
 # fine voxels in mixed cells, tile-local, neighbour known if same tile or in a uniform coarse cell
-def known_cell(o):
-    same = shift(tile_id, o, -1) == tile_id
-    nc = shift(cid, o, -1)
-    ncls = np.where(nc >= 0, ccls[np.maximum(nc, 0)], 3)
-    return same | (ncls < 2)
-c = ternary_ctx(known_cell)
+c = ternary_ctx(known_in(cid, ccls))
 b, u = kt_bits(c[mixed_c], M[mixed_c])
 print(f"fine in mixed cells, tile {T}, ternary: {b/8:.0f} bytes, contexts {u}")
 # plus parity-relative outward coarse neighbour classes (count of forbidden / free among 6)
-par = np.zeros(S, np.int64)
 nf = np.zeros(S, np.int64); nfr = np.zeros(S, np.int64)
 for a in range(n):
     p = idx[a] % C2

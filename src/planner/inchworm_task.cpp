@@ -4,12 +4,11 @@
 #include <array>
 #include <cmath>
 #include <nlohmann/json.hpp>
-#include <numbers>
-#include <vector>
 
 #include "cspz/planner.h"
 #include "cspz/robot.h"
 #include "robot/inchworm_chain.h"
+#include "robot/sample_table.h"
 
 namespace cspz {
 
@@ -43,21 +42,16 @@ Result<ClimbingTask> default_climbing_task(const SpaceView& space, const std::st
   // The cosine and sine of every sample angle are computed once: the scan asks only those.
   detail::InchwormChain chain(params, Scene{});
   const Grid& grid = space.grid();
-  std::vector<std::vector<std::array<double, 2>>> turns(static_cast<size_t>(grid.rank()));
-  for (int a = 0; a < grid.rank(); ++a) {
-    for (int64_t i = 0; i < grid.axis(a).samples; ++i) {
-      const double q = grid.axis(a).angle_deg(i) * std::numbers::pi / 180.0;
-      turns[static_cast<size_t>(a)].push_back({std::cos(q), std::sin(q)});
-    }
-  }
+  detail::SampleTable<detail::Vec2> turns;
+  turns.build(grid, [](double q) { return detail::Vec2{std::cos(q), std::sin(q)}; });
   auto place = [&](int k, double q_deg) {
     const Axis& axis = grid.axis(k);
     const int64_t i = std::llround((q_deg - axis.min_deg) / axis.step_deg());
     if (i >= 0 && i < axis.samples && axis.angle_deg(i) == q_deg) {
-      const auto& [c, s] = turns[static_cast<size_t>(k)][static_cast<size_t>(i)];
-      chain.place(k, c, s);
+      const detail::Vec2& turn = turns.at(k, i);
+      chain.place(k, turn.x, turn.y);
     } else {
-      const double q = q_deg * std::numbers::pi / 180.0;
+      const double q = detail::radians(q_deg);
       chain.place(k, std::cos(q), std::sin(q));
     }
   };
