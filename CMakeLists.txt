@@ -9,6 +9,11 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
+# No fused multiply-add where the source has a multiply and an add: the encoder verifies the
+# values that the decoder's own float operations give, which every read path then serves
+# (doc/codec.md, "One guarantee on every path"). GCC's ISO mode already does so; clang fuses
+# within an expression by default.
+add_compile_options(-ffp-contract=off)
 
 # What to build. The core library is always built; doc/design.md says what each part holds.
 include(CMakeDependentOption)

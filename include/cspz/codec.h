@@ -36,7 +36,8 @@ class SparseFieldForm {
   virtual Status load_block(int64_t block, std::span<const uint8_t> bytes, uint64_t max_sparse_terms,
                             std::span<uint8_t> slot, std::span<uint8_t> scratch, BlockForm* form) const = 0;
   // The value at block-local voxel `local` of the block load_block left in sparse form in
-  // `slot`; equals decode_block's value there to float rounding.
+  // `slot`; rounded to float, it is decode_block's value there, bit for bit (so the value the
+  // encoder verified).
   virtual double sparse_value(const uint8_t* slot, const Coord& local) const = 0;
   // The terms sparse_value sums for the block in `slot` (its cost per voxel).
   virtual uint64_t sparse_terms(const uint8_t* slot) const = 0;

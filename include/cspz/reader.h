@@ -18,8 +18,8 @@
 // always sparse when a decoded block exceeds the budget). A field of one block whose sparse form's
 // size the codec tells from its bytes (a tensor train) is loaded in that form when the reader
 // opens, into one cache slot (of that size when the budget does not hold the decoded block), and
-// stays: no query loads it. Such answers equal the decoded block's to float rounding, not bit for
-// bit (a tensor train's, bit for bit). Mask blocks that are all free or all forbidden are answered
+// stays: no query loads it. Such answers equal the decoded block's bit for bit (doc/codec.md, "One
+// guarantee on every path"). Mask blocks that are all free or all forbidden are answered
 // without a decode or a cache slot.
 //
 // Errors: a query's Status names what was wrong: the number of angles, a NaN or out-of-range

@@ -69,8 +69,8 @@ DctFieldDecoder::DctFieldDecoder(const FieldCodecParams& params, const BlockTili
   qs_ = quantizer_shape(o);
   for (int a = 0; a < tiling.rank(); ++a) {
     const int64_t edge = tiling.edge()[a], last = tiling.grid_shape()[a] - (tiling.blocks_per_axis()[a] - 1) * edge;
-    matrix_[a][0] = dct_matrix_double(edge).data();
-    matrix_[a][1] = dct_matrix_double(last).data();
+    matrix_[a][0] = dct_matrix_float(edge).data();
+    matrix_[a][1] = dct_matrix_float(last).data();
   }
 }
 
@@ -130,7 +130,7 @@ Status DctFieldDecoder::load_block(int64_t block, std::span<const uint8_t> bytes
 
 double DctFieldDecoder::sparse_value(const uint8_t* slot, const Coord& local) const {
   const SparseFormHeader& h = sparse_form_header(slot);
-  const double* matrices[kMaxRank];
+  const float* matrices[kMaxRank];
   for (int a = 0; a < h.rank; ++a) matrices[a] = matrix_[a][h.shape[a] == tiling_.edge()[a] ? 0 : 1];
   return sparse_form_value(slot, matrices, local);
 }

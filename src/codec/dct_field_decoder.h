@@ -66,7 +66,7 @@ class DctFieldDecoder final : public FieldDecoder, public SparseFieldForm {
   BlockTiling tiling_;
   // The DCT matrices of axis a's full blocks ([a][0]) and of its last, partial block ([a][1]),
   // fetched once so that sparse_value takes no lock.
-  const double* matrix_[kMaxRank][2] = {};
+  const float* matrix_[kMaxRank][2] = {};
 };
 
 // kUnsupported when an edge of `tiling` (named `what`) exceeds kMaxDctEdge.

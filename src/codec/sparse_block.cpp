@@ -1,6 +1,5 @@
 #include "codec/sparse_block.h"
 
-#include <cmath>
 #include <cstring>
 
 #include "codec/dct.h"
@@ -31,26 +30,42 @@ void write_indices(const QuantizerShape& qs, int rank, const QuantizedBlock& blo
   float* coef = coefficients_of(form);
   auto* index = reinterpret_cast<Index*>(form + indices_offset(h->terms));
   block.q.for_each_nonzero([&](const Coord& k, int32_t v) {
-    *coef = dequantized_value(v, block.step, frequency_weight(qs, rank, k));
-    h->abs_sum += std::abs(static_cast<double>(*coef));
-    ++coef;
+    *coef++ = dequantized_value(v, block.step, frequency_weight(qs, rank, k));
     for (int a = 0; a < rank; ++a) *index++ = static_cast<Index>(k[a]);
   });
 }
 
+// The decoder's sums for one voxel (tree_inverse.cpp), in its order and in float: a node of
+// depth d sums, from 0 (the root from the mean), C_d[k_d][x_d] times each child's value in
+// ascending k_d, and a line sums its coefficients times C_last[k][x]. The terms come in C order
+// of k, so the nodes on the current term's path are open, one partial sum per depth; when a
+// term's digits first differ from the previous term's at axis p, the nodes deeper than p are
+// complete and each is added into its parent.
 template <typename Index>
-double sum_terms(const SparseFormHeader& h, const uint8_t* form, const double* const* column, const int64_t* stride) {
-  const int rank = h.rank;
+float sum_tree(const SparseFormHeader& h, const uint8_t* form, const float* const* column, const int64_t* stride) {
+  const int last = h.rank - 1;
   const float* coef = coefficients_of(form);
   const Index* k = reinterpret_cast<const Index*>(form + indices_offset(h.terms));
-  double sum = 0.0;
-  for (uint64_t t = 0; t < h.terms; ++t) {
-    double p = coef[t];
-    for (int a = 0; a < rank; ++a) p *= column[a][k[a] * stride[a]];
-    sum += p;
-    k += rank;
+  float acc[kMaxRank] = {};
+  acc[0] = static_cast<float>(h.mean);
+  auto close_to = [&](const Index* prev, int p) {
+    for (int d = last; d > p; --d) {
+      acc[d - 1] += column[d - 1][prev[d - 1] * stride[d - 1]] * acc[d];
+      acc[d] = 0.0f;
+    }
+  };
+  const Index* prev = nullptr;
+  for (uint64_t t = 0; t < h.terms; ++t, k += h.rank) {
+    if (prev != nullptr) {
+      int p = 0;
+      while (p < last && k[p] == prev[p]) ++p;
+      close_to(prev, p);
+    }
+    acc[last] += coef[t] * column[last][k[last] * stride[last]];
+    prev = k;
   }
-  return sum;
+  if (prev != nullptr) close_to(prev, 0);
+  return acc[0];
 }
 
 }  // namespace
@@ -74,7 +89,6 @@ void write_sparse_form(const QuantizerShape& qs, int rank, const Coord& shape, c
   SparseFormHeader h;
   h.terms = sparse_form_terms(block);
   h.mean = block.kind == BlockKind::kEmpty ? 0.0 : block.mean;
-  h.abs_sum = std::abs(h.mean);
   h.rank = rank;
   for (int a = 0; a < rank; ++a) h.shape[a] = static_cast<int32_t>(shape[a]);
   h.index_bytes = index_bytes_for(rank, shape);
@@ -92,19 +106,17 @@ const SparseFormHeader& sparse_form_header(const uint8_t* form) {
   return *reinterpret_cast<const SparseFormHeader*>(form);
 }
 
-double sparse_form_value(const uint8_t* form, const double* const* matrices, const Coord& local) {
+float sparse_form_value(const uint8_t* form, const float* const* matrices, const Coord& local) {
   const SparseFormHeader& h = sparse_form_header(form);
   // Row k of axis a's matrix at column local[a] is matrices[a][k * n_a + local[a]]: point each
   // axis at its column once, so a term costs rank loads and multiplies.
-  const double* column[kMaxRank];
+  const float* column[kMaxRank];
   int64_t stride[kMaxRank];
   for (int a = 0; a < h.rank; ++a) {
     column[a] = matrices[a] + local[a];
     stride[a] = h.shape[a];
   }
-  const double sum =
-      h.index_bytes == 1 ? sum_terms<uint8_t>(h, form, column, stride) : sum_terms<uint32_t>(h, form, column, stride);
-  return h.mean + sum;
+  return h.index_bytes == 1 ? sum_tree<uint8_t>(h, form, column, stride) : sum_tree<uint32_t>(h, form, column, stride);
 }
 
 void SparseBlock::assign(const QuantizerShape& qs, int rank, const Coord& shape, const QuantizedBlock& block) {
@@ -119,10 +131,10 @@ void SparseBlock::assign(const QuantizerShape& qs, int rank, const Coord& shape,
   form_.resize(sparse_form_bytes(rank, shape, sparse_form_terms(block)) / sizeof(uint64_t));
   write_sparse_form(qs, rank, shape, block,
                     std::span<uint8_t>(reinterpret_cast<uint8_t*>(form_.data()), form_.size() * sizeof(uint64_t)));
-  for (int a = 0; a < rank; ++a) matrix_[a] = dct_matrix_double(shape[a]).data();
+  for (int a = 0; a < rank; ++a) matrix_[a] = dct_matrix_float(shape[a]).data();
 }
 
-double SparseBlock::value_at(const Coord& local) const {
+float SparseBlock::value_at(const Coord& local) const {
   if (form_.empty()) {
     int64_t flat = 0;
     for (int a = 0; a < rank_; ++a) flat = flat * shape_[a] + local[a];

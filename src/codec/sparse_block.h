@@ -1,6 +1,8 @@
 // Values of single voxels straight from a block's nonzero coefficients, without decoding the
 // block: value(x) = mean + sum over nonzero q(k) of Q(k) q(k) prod_a C_a[k_a][x_a]. For a reader
-// whose query touches a few voxels of a large block.
+// whose query touches a few voxels of a large block. The sums are the decoder's own, for one
+// voxel, in its order and in float, so a value equals the decoded one bit for bit: what the
+// encoder verified on the decode is what the sparse form serves.
 //
 // The terms live in a flat "sparse form" that caller memory can hold (a reader's cache slot, no
 // allocation): a SparseFormHeader, then `terms` float coefficients (dequantised, as the decoder
@@ -21,10 +23,7 @@ namespace cspz::detail {
 
 struct SparseFormHeader {
   uint64_t terms = 0;
-  double mean = 0.0;
-  // |mean| + sum of |coefficient|: bounds every value's magnitude, so it scales the rounding of
-  // a float decode against the double evaluation here.
-  double abs_sum = 0.0;
+  double mean = 0.0;  // the block's float mean
   int32_t rank = 0;
   int32_t index_bytes = 1;  // 1 or 4
   int32_t shape[kMaxRank] = {};
@@ -41,10 +40,10 @@ size_t sparse_form_bytes(int rank, const Coord& shape, uint64_t terms);
 void write_sparse_form(const QuantizerShape& qs, int rank, const Coord& shape, const QuantizedBlock& block,
                        std::span<uint8_t> out);
 const SparseFormHeader& sparse_form_header(const uint8_t* form);
-// The value at block-local voxel `local`. Equals reconstruct_block's value there to float
-// rounding. REQUIRES: form written by write_sparse_form; matrices[a] = dct_matrix_double of the
-// form's shape[a]; 0 <= local[a] < shape[a].
-double sparse_form_value(const uint8_t* form, const double* const* matrices, const Coord& local);
+// The value at block-local voxel `local`: reconstruct_block's value there, bit for bit (its
+// sign of zero aside). REQUIRES: form written by write_sparse_form; matrices[a] =
+// dct_matrix_float of the form's shape[a]; 0 <= local[a] < shape[a].
+float sparse_form_value(const uint8_t* form, const float* const* matrices, const Coord& local);
 
 // A block's sparse form in storage of its own, or a raw block's values.
 class SparseBlock {
@@ -52,9 +51,9 @@ class SparseBlock {
   // Keeps the nonzero coefficients of `block` (parsed for `shape`).
   void assign(const QuantizerShape& qs, int rank, const Coord& shape, const QuantizedBlock& block);
 
-  // The value at `local` (coordinates inside the block). Equals reconstruct_block's value at
-  // that voxel to float rounding. REQUIRES: 0 <= local[a] < shape[a].
-  double value_at(const Coord& local) const;
+  // The value at `local` (coordinates inside the block): reconstruct_block's value at that
+  // voxel. REQUIRES: 0 <= local[a] < shape[a].
+  float value_at(const Coord& local) const;
 
   int64_t nonzero_count() const;
 
@@ -63,7 +62,7 @@ class SparseBlock {
   Coord shape_{};
   std::vector<uint64_t> form_;  // the sparse form (uint64_t for its alignment); empty for raw
   std::vector<float> raw_;
-  const double* matrix_[kMaxRank] = {};
+  const float* matrix_[kMaxRank] = {};
 };
 
 }  // namespace cspz::detail

@@ -274,8 +274,8 @@ TEST(BlockEncoder, AllForbiddenCostsNothingAndConstantIsMeanOnly) {
   EXPECT_EQ(stats.max_abs_error, 0.0);
 }
 
-TEST(SparseBlock, EqualsBlockDecodeToFloatRounding) {
-  for (int rank : {1, 3, 5}) {
+TEST(SparseBlock, EqualsBlockDecodeBitForBit) {
+  for (int rank : {1, 2, 3, 5, 6}) {
     std::vector<int64_t> dims(static_cast<size_t>(rank), 6);
     dims.back() = rank == 1 ? 31 : 5;
     const TestBlock t = make_block(rank, dims, true);
@@ -300,7 +300,7 @@ TEST(SparseBlock, EqualsBlockDecodeToFloatRounding) {
         local[a] = r % t.shape[a];
         r /= t.shape[a];
       }
-      ASSERT_NEAR(sparse.value_at(local), out[i], 2e-6 * 5.0) << "voxel " << i;
+      ASSERT_EQ(sparse.value_at(local), out[i]) << "rank " << rank << " voxel " << i;
     }
   }
 }

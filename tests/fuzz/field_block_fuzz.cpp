@@ -1,6 +1,6 @@
 // Fuzz target: one block of a field codec (raw, dct, tt) decoded from (metadata, block bytes)
 // (block_input.h), through decode_block_with and, for a codec with a sparse form, load_block
-// and sparse_value. A block both paths decode must give the same values to float rounding.
+// and sparse_value. A block both paths decode must give the same values, bit for bit (signs of zero aside).
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -23,9 +23,6 @@ void check_sparse(const cspz::fuzz::BlockInput& in, const cspz::FieldDecoder& de
   const uint8_t* s = slot.span().data();
   const cspz::Coord shape = in.tiling.block_shape(in.block);
   const int rank = in.tiling.rank();
-  double scale = 0;
-  for (const float v : decoded) scale = std::max(scale, static_cast<double>(std::fabs(v)));
-  const uint64_t terms = sparse->sparse_terms(s);
   // The voxels on the block's diagonal, at most 64.
   for (int64_t i = 0; i < 64; ++i) {
     cspz::Coord local{};
@@ -34,10 +31,8 @@ void check_sparse(const cspz::fuzz::BlockInput& in, const cspz::FieldDecoder& de
       local[a] = i % shape[a];
       flat = flat * shape[a] + local[a];
     }
-    const double v = sparse->sparse_value(s, local), d = decoded[static_cast<size_t>(flat)];
-    if (std::isfinite(scale) && std::isfinite(v) && std::isfinite(d)) {
-      CSPZ_FUZZ_CHECK(std::fabs(v - d) <= 1e-4 * scale * static_cast<double>(terms + 1) + 1e-30);
-    }
+    const float v = static_cast<float>(sparse->sparse_value(s, local)), d = decoded[static_cast<size_t>(flat)];
+    CSPZ_FUZZ_CHECK(v == d || (std::isnan(v) && std::isnan(d)));
   }
 }
 

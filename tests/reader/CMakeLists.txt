@@ -14,3 +14,6 @@ cspz_add_reader_test(reader_tt_test tt_reader_test.cpp)
 cspz_add_test(reader_no_alloc_test SOURCES no_alloc_test.cpp)
 cspz_add_test(reader_query_cli_test SOURCES query_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(reader_query_cli_test cspz_tool)
+# Samples a robot's map: cspz_all.
+cspz_add_test(reader_every_path_test SOURCES every_read_path_test.cpp)
+target_include_directories(reader_every_path_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)

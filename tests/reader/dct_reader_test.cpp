@@ -30,7 +30,6 @@ std::vector<DctCase> dct_cases() {
 struct DctFile {
   std::vector<uint8_t> bytes;
   SampledSpace full;
-  std::vector<double> tolerance;  // per field block
 };
 
 DctFile make_file(const DctCase& c) {
@@ -39,15 +38,7 @@ DctFile make_file(const DctCase& c) {
   DctFile f;
   f.bytes = test::pack_dct(s, c.edge, {3});
   f.full = test::full_decode(f.bytes);
-  auto container = ContainerReader::open(MemoryFile::borrowing(f.bytes)).value();
-  for (int64_t b = 0; b < container->tiling(Section::kField).block_count(); ++b) {
-    f.tolerance.push_back(test::sparse_tolerance(f.bytes, b));
-  }
   return f;
-}
-
-double tolerance_at(const DctFile& f, const Reader& r, const Coord& v) {
-  return f.tolerance[static_cast<size_t>(r.container().tiling(Section::kField).block_of_voxel(v))];
 }
 
 bool same_bits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
@@ -62,7 +53,7 @@ bool inside(int rank, const IndexBox& box, const Coord& v) {
 // A budget smaller than one decoded block (4 KiB: the whole-axis block is 34,560 bytes decoded)
 // keeps every block sparse, as a bounded cache must serve a whole-axis file; the default budget
 // decodes a block once it has been asked enough voxels.
-TEST(ReaderOnDct, SparseAnswersEqualTheFullDecodeToFloatRounding) {
+TEST(ReaderOnDct, SparseAnswersEqualTheFullDecode) {
   for (const DctCase& c : dct_cases()) {
     const DctFile f = make_file(c);
     ASSERT_FALSE(f.bytes.empty()) << c.name;
@@ -75,7 +66,7 @@ TEST(ReaderOnDct, SparseAnswersEqualTheFullDecodeToFloatRounding) {
         float value = 0;
         ASSERT_TRUE(r->value_at(v, &value).is_ok());
         const float want = f.full.field[static_cast<size_t>(i)];
-        ASSERT_NEAR(value, want, tolerance_at(f, *r, v)) << c.name << " voxel " << i;
+        ASSERT_EQ(value, want) << c.name << " voxel " << i;
       }
       const ReaderStats st = r->stats();
       EXPECT_GT(st.blocks_sparse, 0u) << c.name;
@@ -124,7 +115,7 @@ TEST(ReaderOnDct, RegionsEqualSlicesOfTheFullDecode) {
         for (int64_t i = 0; i < f.full.grid.size(); ++i) {
           const Coord v = f.full.grid.voxel_of(i);
           if (!inside(rank, box, v)) continue;
-          ASSERT_NEAR(region.field[j], want[j], tolerance_at(f, *r, v)) << c.name << " box " << k;
+          ASSERT_EQ(region.field[j], want[j]) << c.name << " box " << k;
           ++j;
         }
         ASSERT_EQ(region.forbidden, want_mask) << c.name << " box " << k;
@@ -237,7 +228,7 @@ TEST(ReaderOnDct, TiledMaskBlocksAreReadOneTileAtATime) {
 
 // Eight threads on one reader over a blocked DCT file, with a cache of a few blocks: blocks are
 // loaded sparse, decoded in place by the cost rule and evicted while other threads read them.
-// Every answer equals the full decode to the sparse bound. Run under ThreadSanitizer too
+// Every answer equals the full decode. Run under ThreadSanitizer too
 // (scripts/test.sh --tsan).
 TEST(ReaderOnDct, EightThreadsOnSparseAndDecodedBlocksAnswerAsTheFullDecode) {
   const DctFile f = make_file(dct_cases()[1]);
@@ -256,9 +247,7 @@ TEST(ReaderOnDct, EightThreadsOnSparseAndDecodedBlocksAnswerAsTheFullDecode) {
         const Coord v = g.voxel_of(flat);
         float value = 0;
         bool free = false;
-        if (!r->value_at(v, &value).is_ok() ||
-            std::abs(value - f.full.field[static_cast<size_t>(flat)]) > tolerance_at(f, *r, v))
-          ++wrong[t];
+        if (!r->value_at(v, &value).is_ok() || value != f.full.field[static_cast<size_t>(flat)]) ++wrong[t];
         if (!r->is_free_at(v, &free).is_ok() || free != (f.full.forbidden[static_cast<size_t>(flat)] == 0)) ++wrong[t];
         if (i % 50 == 0) {
           std::vector<double> q(static_cast<size_t>(g.rank()));

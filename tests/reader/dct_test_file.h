@@ -8,9 +8,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include "codec/block_payload.h"
-#include "codec/rate_control.h"
-#include "codec/sparse_block.h"
 #include "cspz/box_decoder.h"
 #include "cspz/codec.h"
 #include "cspz/compressor.h"
@@ -30,17 +27,18 @@ inline void make_smooth(SampledSpace* s) {
   }
 }
 
-// `s` with field codec `codec` at max error 1e-3 and field edge `edge` (empty: whole axes), and
+// `s` with field codec `codec` at `rate` (max error 1e-3 unless given) and field edge `edge` (empty: whole axes), and
 // the lossless mask codec with blocks of `mask_edge` holding tiles of `mask_tile` (empty: one tile
 // a block, so that the tests can count mask blocks decoded).
 inline std::vector<uint8_t> pack_coded(const SampledSpace& s, FieldCodec codec, std::vector<int64_t> edge,
-                                       std::vector<int64_t> mask_edge, std::vector<int64_t> mask_tile = {}) {
+                                       std::vector<int64_t> mask_edge, std::vector<int64_t> mask_tile = {},
+                                       RateControl rate = {RateMode::kMaxError, 1e-3}) {
   std::vector<uint8_t> bytes;
   auto writer = ContainerWriter::create(std::make_unique<MemoryAppendFile>(&bytes)).value();
   CompressOptions options;
   options.codec = codec;
   options.block_edge = std::move(edge);
-  options.rate = {RateMode::kMaxError, 1e-3};
+  options.rate = rate;
   options.threads = 1;
   options.fill = std::nullopt;  // the smooth field is defined at forbidden voxels too
   FieldSectionSink sink(*writer);
@@ -78,34 +76,6 @@ inline std::vector<uint8_t> pack_dct(const SampledSpace& s, std::vector<int64_t>
 inline SampledSpace full_decode(const std::vector<uint8_t>& bytes) {
   auto c = ContainerReader::open(MemoryFile::borrowing(bytes)).value();
   return decode_space(*c).value();
-}
-
-// How far a sparse answer may lie from the decoded one at a voxel of field block `block`. The
-// decoder computes in float: dequantised coefficients, then one pass per axis of dot products
-// of up to shape[a] terms, then the mean; each pass adds at most shape[a] roundings of
-// 2^-24 relative to the sum of magnitudes, which is at most |mean| + sum |c| (every DCT matrix
-// entry is at most 1 in magnitude). The sparse form sums the same float coefficients in double
-// (error below 2^-50 of that scale) and rounds once to float. So
-//   |sparse - decoded| <= (sum_a shape[a] + 2) x 2^-24 x (|mean| + sum |c|).
-inline double sparse_tolerance(const std::vector<uint8_t>& bytes, int64_t block) {
-  auto c = ContainerReader::open(MemoryFile::borrowing(bytes)).value();
-  const BlockTiling& t = c->tiling(Section::kField);
-  std::span<const uint8_t> stored;
-  if (!c->read_block(Section::kField, block, nullptr, &stored).is_ok()) return 0.0;
-  detail::QuantizedBlock q;
-  const Coord shape = t.block_shape(block);
-  if (!detail::read_block_payload(t.rank(), shape, stored, &q).is_ok() || !detail::has_sparse_form(q)) return 0.0;
-  const auto params = FieldCodecParams::from_json(c->metadata().section(Section::kField).params).value();
-  CompressOptions o;
-  o.slope = params.slope;
-  o.norm = params.norm;
-  std::vector<uint64_t> form(detail::sparse_form_bytes(t.rank(), shape, detail::sparse_form_terms(q)) / 8);
-  detail::write_sparse_form(detail::quantizer_shape(o), t.rank(), shape, q,
-                            std::span<uint8_t>(reinterpret_cast<uint8_t*>(form.data()), form.size() * 8));
-  int64_t passes = 2;
-  for (int a = 0; a < t.rank(); ++a) passes += shape[a];
-  return static_cast<double>(passes) * std::ldexp(1.0, -24) *
-         detail::sparse_form_header(reinterpret_cast<const uint8_t*>(form.data())).abs_sum;
 }
 
 }  // namespace cspz::test
