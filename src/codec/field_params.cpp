@@ -41,7 +41,8 @@ Result<FieldCodecParams> FieldCodecParams::from_json(const std::string& json) {
   CSPZ_ASSIGN_OR_RETURN(const int64_t version, fields.int64("codec_version"));
   if (version != kDctCodecVersion) {
     return Status::unsupported("dct codec version " + std::to_string(version) + " (this cspz reads version " +
-                               std::to_string(kDctCodecVersion) + ")");
+                               std::to_string(kDctCodecVersion) +
+                               (version < kDctCodecVersion ? "; compress the space again" : "") + ")");
   }
   p.codec_version = kDctCodecVersion;
   CSPZ_ASSIGN_OR_RETURN(p.slope, fields.number("slope"));

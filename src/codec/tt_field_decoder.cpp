@@ -59,7 +59,8 @@ Result<TtCodecParams> TtCodecParams::from_json(const std::string& json) {
   CSPZ_ASSIGN_OR_RETURN(const int64_t version, fields.int64("codec_version"));
   if (version != kTtCodecVersion) {
     return Status::unsupported("tt codec version " + std::to_string(version) + " (this cspz reads version " +
-                               std::to_string(kTtCodecVersion) + ")");
+                               std::to_string(kTtCodecVersion) +
+                               (version < kTtCodecVersion ? "; compress the space again" : "") + ")");
   }
   TtCodecParams p;
   p.codec_version = kTtCodecVersion;

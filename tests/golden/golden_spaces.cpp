@@ -1,8 +1,17 @@
 #include "golden_spaces.h"
 
+#include <algorithm>
+#include <cmath>
+
+#include <xxhash.h>
+
 #include "../container/container_patch.h"
+#include "../reader/dct_test_file.h"
+#include "../robot/default_inchworm.h"
 #include "cspz/container.h"
 #include "cspz/raw_pack.h"
+#include "cspz/sampler.h"
+#include "mask/coded_mask_scheme.h"
 
 namespace cspz::golden {
 
@@ -41,6 +50,135 @@ std::vector<uint8_t> golden_container(int rank) {
   const Status st = pack_raw(in, box_source_of(s), *writer);
   return st.is_ok() ? bytes : std::vector<uint8_t>();
 }
+
+namespace {
+
+// sin-sum field over `grid`, forbidden inside the ball of radii 0.3 of each axis' span about the
+// grid's centre.
+SampledSpace smooth_ball(const Grid& grid) {
+  SampledSpace s;
+  s.grid = grid;
+  s.info = {"tau1", "N m"};
+  for (int64_t i = 0; i < grid.size(); ++i) {
+    const Coord c = grid.voxel_of(i);
+    double v = 0.0, r2 = 0.0;
+    for (int a = 0; a < grid.rank(); ++a) {
+      const double x = static_cast<double>(c[a]) / static_cast<double>(grid.axis(a).samples - 1);
+      v += std::sin(1.7 * x + 0.4 * a) * (1.0 + 0.25 * a);
+      r2 += (x - 0.5) * (x - 0.5) / (0.3 * 0.3);
+    }
+    s.field.push_back(static_cast<float>(v));
+    s.forbidden.push_back(r2 < 1.0 ? 1 : 0);
+  }
+  return s;
+}
+
+double max_abs_free(const SampledSpace& s) {
+  double m = 0.0;
+  for (size_t i = 0; i < s.field.size(); ++i) {
+    if (s.forbidden[i] == 0) m = std::max(m, std::abs(static_cast<double>(s.field[i])));
+  }
+  return m;
+}
+
+CompressOptions field_options(FieldCodec codec, std::vector<int64_t> edge, RateControl rate) {
+  CompressOptions o;
+  o.codec = codec;
+  o.block_edge = std::move(edge);
+  o.rate = rate;
+  o.threads = 1;
+  o.fill = std::nullopt;
+  return o;
+}
+
+CodedGolden coded(std::string name, std::string field_codec, int field_version, std::string mask_codec,
+                  int mask_version, const SampledSpace& s, const CompressOptions& o, const Result<EncodedMask>& mask) {
+  CodedGolden g{std::move(name),
+                std::move(field_codec),
+                field_version,
+                std::move(mask_codec),
+                mask_version,
+                false,
+                false,
+                0.0,
+                o.rate.mode == RateMode::kRmse,
+                s,
+                {}};
+  g.bound = o.rate.mode == RateMode::kMaxAbsError ? o.rate.value : o.rate.value * max_abs_free(s);
+  g.mask_exact = g.mask_codec == "mask-lossless" || g.mask_codec == "mask-analytic";
+  g.conservative = g.mask_exact || g.mask_codec == "mask-conservative";
+  if (mask) g.bytes = test::pack_space(s, o, *mask, kToolVersion);
+  return g;
+}
+
+}  // namespace
+
+SampledSpace coded_space() {
+  return smooth_ball(Grid::make({{-90, 90, 8}, {-60, 60, 7}, {0, 50, 6}, {-40, 40, 9}}).value());
+}
+
+std::vector<CodedGolden> coded_goldens() {
+  const SampledSpace s = coded_space();
+  std::vector<CodedGolden> out;
+  const RateControl max_error{RateMode::kMaxError, 1e-3};
+  {
+    MaskOptions mo;
+    mo.tile_edge = {3};
+    mo.block_edge = {6};
+    out.push_back(coded("dct2-lossless4", "dct", 2, "mask-lossless", 4, s,
+                        field_options(FieldCodec::kDct, {3}, max_error), encode_mask(s, mo)));
+  }
+  {
+    MaskOptions mo;
+    mo.scheme = MaskScheme::kConservative;
+    mo.max_free_loss = 0.2;
+    const RateControl abs{RateMode::kMaxAbsError, 2e-3};
+    out.push_back(coded("tt2-conservative3", "tt", 2, "mask-conservative", 3, s,
+                        field_options(FieldCodec::kTt, {}, abs), encode_mask(s, mo)));
+  }
+  {
+    // Version 3 of the lossless scheme: blocks coded whole, no longer written by encode_mask.
+    MaskOptions mo;
+    const BlockTiling tiling = BlockTiling::make(s.grid, std::vector<int64_t>{4}).value();
+    out.push_back(coded("dct2-lossless3", "dct", 2, "mask-lossless", 3, s,
+                        field_options(FieldCodec::kDct, {}, {RateMode::kRmse, 1e-3}),
+                        detail::encode_coded_mask(s, tiling, mo)));
+  }
+  {
+    MaskOptions mo;
+    mo.scheme = MaskScheme::kHull;
+    out.push_back(coded("dct2-hull1", "dct", 2, "mask-hull", 1, s, field_options(FieldCodec::kDct, {4}, max_error),
+                        encode_mask(s, mo)));
+  }
+  {
+    // The analytic mask: the 4-link inchworm's own grid and model; the section holds no blocks.
+    // Its forbidden voxels are the sampler's, which the analytic answers must equal.
+    const auto model = testing::default_inchworm(4);
+    const Grid grid = Grid::make(model->default_axes(5)).value();
+    SampledSpace a = smooth_ball(grid);
+    a.forbidden = sample_in_memory(*model, grid, {}).value().forbidden;
+    a.robot_json = model->to_json();
+    MaskOptions mo;
+    mo.scheme = MaskScheme::kAnalytic;
+    out.push_back(coded("dct2-analytic1", "dct", 2, "mask-analytic", 1, a,
+                        field_options(FieldCodec::kDct, {}, max_error), encode_mask(a, mo)));
+  }
+  return out;
+}
+
+namespace {
+std::string hex64(uint64_t v) {
+  static const char* digits = "0123456789abcdef";
+  std::string out(16, '0');
+  for (int i = 15; i >= 0; --i, v >>= 4) out[static_cast<size_t>(i)] = digits[v & 15];
+  return out;
+}
+}  // namespace
+
+std::string field_checksum(const SampledSpace& s) {
+  return hex64(XXH64(s.field.data(), s.field.size() * sizeof(float), 0));
+}
+std::string mask_checksum(const SampledSpace& s) { return hex64(XXH64(s.forbidden.data(), s.forbidden.size(), 0)); }
 
 std::vector<BadFile> bad_files() {
   using namespace testing;

@@ -23,6 +23,34 @@ SampledSpace golden_space(int rank);
 // blocks 3, so the sections are not interleaved; rank 6: blocks 2 for both, interleaved).
 std::vector<uint8_t> golden_container(int rank);
 
+// The space behind the codec golden files: 4 axes of 8, 7, 6 and 9 samples, a smooth field
+// (sines, defined at forbidden voxels too) and a ball of forbidden voxels.
+SampledSpace coded_space();
+
+// One file per codec version that this build writes, and for lossless mask version 3, which it
+// still reads; golden/codecs/<name>.cspz. `name` is <field codec><version>-<mask codec><version>.
+// `mask_exact`: the mask decodes to coded_space()'s (lossless, analytic); `conservative`: it
+// calls no forbidden voxel free. An empty `bytes`: this build cannot write it (the hull scheme
+// without qhull).
+struct CodedGolden {
+  std::string name;
+  std::string field_codec;
+  int field_version;
+  std::string mask_codec;
+  int mask_version;
+  bool mask_exact;
+  bool conservative;
+  double bound;  // the field's bound on free voxels: max |error|, or the RMSE when rmse
+  bool rmse;
+  SampledSpace space;  // what it was made from
+  std::vector<uint8_t> bytes;
+};
+std::vector<CodedGolden> coded_goldens();
+// The checksums of a space's decoded field (float32 little-endian) and mask (one byte a voxel),
+// XXH64 as 16 hex digits: golden/codecs/decoded.json holds them for every codec golden file.
+std::string field_checksum(const SampledSpace& s);
+std::string mask_checksum(const SampledSpace& s);
+
 // Bad files derived from the rank-3 container, each with the words its rejection must name:
 // the reject tests of doc/format.md as committed files.
 struct BadFile {

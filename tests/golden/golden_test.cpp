@@ -5,7 +5,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
+
 #include "../cli/run_tool.h"
+#include "../container/container_patch.h"
 #include "../container/temp_dir.h"
 #include "cspz/box_decoder.h"
 #include "cspz/container.h"
@@ -64,6 +67,95 @@ TEST(Golden, InfoJsonMatchesTheCommittedOutputAndTheSpace) {
     EXPECT_DOUBLE_EQ(got["ratio_f32"].get<double>(),
                      4.0 * static_cast<double>(s.grid.size()) / static_cast<double>(size));
     EXPECT_DOUBLE_EQ(got["forbidden_fraction"].get<double>(), s.forbidden_fraction());
+  }
+}
+
+nlohmann::json committed_checksums() {
+  const auto text = testing::read_file_bytes(golden_path("codecs/decoded.json"));
+  return nlohmann::json::parse(text.begin(), text.end());
+}
+
+// Each codec version's committed file: its sections name that codec and version, it decodes to
+// its committed checksums, its field meets its bound against the space it was made from and its
+// mask is that space's (or, conservative, calls no forbidden voxel free), and this build still
+// writes it byte for byte.
+TEST(Golden, CodecFilesDecodeAsCommittedAndAreStillWrittenTheSame) {
+  const nlohmann::json checksums = committed_checksums();
+  for (const golden::CodedGolden& g : golden::coded_goldens()) {
+    SCOPED_TRACE(g.name);
+    const auto committed = testing::read_file_bytes(golden_path("codecs/" + g.name + ".cspz"));
+    ASSERT_FALSE(committed.empty());
+    auto r = ContainerReader::open(MemoryFile::borrowing(committed));
+    ASSERT_TRUE(r.is_ok()) << r.status().to_string();
+    ASSERT_TRUE(r.value()->verify().is_ok());
+    const ContainerMetadata& m = r.value()->metadata();
+    const auto version = [](const SectionLayout& l) { return nlohmann::json::parse(l.params).at("codec_version"); };
+    EXPECT_EQ(m.section(Section::kField).codec, g.field_codec);
+    EXPECT_EQ(version(m.section(Section::kField)), g.field_version);
+    EXPECT_EQ(m.section(Section::kMask).codec, g.mask_codec);
+    EXPECT_EQ(version(m.section(Section::kMask)), g.mask_version);
+
+    const SampledSpace got = decode_space(*r.value()).value();
+    EXPECT_EQ(golden::field_checksum(got), checksums.at(g.name).at("field"));
+    EXPECT_EQ(golden::mask_checksum(got), checksums.at(g.name).at("mask"));
+    double max_err = 0.0, sse = 0.0;
+    int64_t free = 0, false_free = 0;
+    for (size_t i = 0; i < got.field.size(); ++i) {
+      if (g.space.forbidden[i] != 0) {
+        false_free += got.forbidden[i] == 0;
+        continue;
+      }
+      const double e = std::abs(static_cast<double>(got.field[i]) - static_cast<double>(g.space.field[i]));
+      max_err = std::max(max_err, e);
+      sse += e * e;
+      ++free;
+    }
+    EXPECT_LE(g.rmse ? std::sqrt(sse / static_cast<double>(free)) : max_err, g.bound);
+    if (g.mask_exact) {
+      EXPECT_EQ(got.forbidden, g.space.forbidden);
+    }
+    if (g.conservative) {
+      EXPECT_EQ(false_free, 0);
+    }
+
+    if (g.bytes.empty()) {
+      ADD_FAILURE() << "this build cannot write " << g.name;
+    } else {
+      EXPECT_EQ(committed, g.bytes) << "the bitstream of " << g.name
+                                    << " changed: bump its codec version and add golden files for the new one "
+                                       "(tests/golden/make_golden.cpp), keeping this one";
+    }
+  }
+}
+
+// A file of a codec version older than the one a build reads is refused, with the advice to
+// compress the space again; one of a newer version is refused as unsupported.
+TEST(Golden, OtherCodecVersionsAreRefusedWithAdvice) {
+  struct Case {
+    std::string file;
+    const char* section;
+    int version;
+    std::string words;
+  };
+  const std::vector<Case> cases = {
+      {"dct2-lossless4", "field", 1, "dct codec version 1 (this cspz reads version 2; compress the space again)"},
+      {"dct2-lossless4", "field", 3, "dct codec version 3 (this cspz reads version 2)"},
+      {"tt2-conservative3", "field", 1, "tt codec version 1 (this cspz reads version 2; compress the space again)"},
+      {"dct2-lossless4", "mask", 2, "compress the space again"},
+      {"tt2-conservative3", "mask", 2, "compress the space again"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.file + " " + c.section + " version " + std::to_string(c.version));
+    testing::ContainerParts p =
+        testing::split(testing::read_file_bytes(golden_path("codecs/" + c.file + ".cspz"))).value();
+    nlohmann::json m = nlohmann::json::parse(p.metadata);
+    m["sections"][c.section]["params"]["codec_version"] = c.version;
+    p.metadata = m.dump();
+    const std::vector<uint8_t> bytes = testing::join(p);
+    auto r = ContainerReader::open(MemoryFile::borrowing(bytes));
+    const Status st = r.is_ok() ? decode_space(*r.value()).status() : r.status();
+    ASSERT_FALSE(st.is_ok());
+    EXPECT_NE(st.message().find(c.words), std::string::npos) << st.to_string();
   }
 }
 

@@ -116,8 +116,8 @@ TEST(EveryReadPath, MeetsTheBoundOnEveryFreeVoxel) {
           max_err = std::max(max_err, e);
           sse += e * e;
         }
-        const std::string what = std::string(l.name) + ", rate mode " + std::to_string(static_cast<int>(rate.mode)) +
-                                 ", " + s.path;
+        const std::string what =
+            std::string(l.name) + ", rate mode " + std::to_string(static_cast<int>(rate.mode)) + ", " + s.path;
         switch (rate.mode) {
           case RateMode::kMaxError:
             EXPECT_LE(max_err, rate.value * max_free) << what;
