@@ -4,11 +4,13 @@
 // blocks that are all free or all forbidden answer without a decode.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <random>
 #include <thread>
 
+#include "../robot/test_scale.h"
 #include "cspz/reader.h"
 #include "dct_test_file.h"
 #include "test_space.h"
@@ -224,6 +226,48 @@ TEST(ReaderOnDct, TiledMaskBlocksAreReadOneTileAtATime) {
   std::vector<uint8_t> want(region.forbidden.size());
   copy_box_out(s.grid, region.box, s.forbidden.data(), want.data());
   EXPECT_EQ(region.forbidden, want);
+}
+
+// Eight threads on one reader under a 1 MiB cache that keeps evicting, each asking 10 million
+// queries under CSPZ_TEST_SCALE=large (100,000 by default, 20,000 under the sanitizers):
+// planner-like walks (a step on one axis, now and then a jump anywhere), value and is_free at
+// every step. Every answer equals the full decode, which the single-thread tests show a reader
+// serves. Run under ThreadSanitizer too (scripts/test.sh --tsan).
+TEST(ReaderOnDct, EightThreadsOfManyQueriesUnderAnEvictingCacheAnswerAsTheFullDecode) {
+  SampledSpace s = test::irregular_space({{-90, 90, 20}, {-60, 60, 18}, {0, 45, 16}, {-30, 30, 14}, {0, 60, 12}});
+  test::make_smooth(&s);
+  const std::vector<uint8_t> bytes = test::pack_dct(s, {4}, {8}, {4});
+  const SampledSpace full = test::full_decode(bytes);
+  const Grid& g = full.grid;
+  auto r = Reader::open_memory(bytes, {.cache_bytes = size_t{1} << 20}).value();
+  const int64_t queries = test::scaled(10'000'000, 100'000, 20'000);
+  std::vector<int64_t> wrong(8, 0);
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 8; ++t) {
+    threads.emplace_back([&, t] {
+      std::mt19937_64 rng(static_cast<uint64_t>(t) * 7919 + 1);
+      Coord v = g.voxel_of(static_cast<int64_t>(rng() % static_cast<uint64_t>(g.size())));
+      for (int64_t i = 0; i < queries; ++i) {
+        if (rng() % 64 == 0) {
+          v = g.voxel_of(static_cast<int64_t>(rng() % static_cast<uint64_t>(g.size())));
+        } else {
+          const int a = static_cast<int>(rng() % static_cast<uint64_t>(g.rank()));
+          v[a] = std::clamp<int64_t>(v[a] + (rng() % 2 == 0 ? -1 : 1), 0, g.shape()[a] - 1);
+        }
+        int64_t flat = 0;
+        for (int a = 0; a < g.rank(); ++a) flat = flat * g.shape()[a] + v[a];
+        float value = 0;
+        bool free = false;
+        if (!r->value_at(v, &value).is_ok() || value != full.field[static_cast<size_t>(flat)]) ++wrong[t];
+        if (!r->is_free_at(v, &free).is_ok() || free != (full.forbidden[static_cast<size_t>(flat)] == 0)) ++wrong[t];
+      }
+    });
+  }
+  for (auto& th : threads) th.join();
+  for (int t = 0; t < 8; ++t) EXPECT_EQ(wrong[t], 0) << "thread " << t;
+  const ReaderStats st = r->stats();
+  EXPECT_GT(st.evictions, 0u) << "the cache must evict";
+  EXPECT_GT(st.cache_hits, 0u);
 }
 
 // Eight threads on one reader over a blocked DCT file, with a cache of a few blocks: blocks are

@@ -15,6 +15,7 @@
 #include <string>
 
 #include "../cli/run_tool.h"
+#include "../container/container_patch.h"
 #include "../container/temp_dir.h"
 #include "cspz/raw_io.h"
 #include "cspz/robot.h"
@@ -184,6 +185,36 @@ TEST_F(UrdfMesh, TheToolCarriesTheMeshIntoItsFiles) {
   EXPECT_EQ(no_path.exit_code, 2);
   EXPECT_NE(no_path.err.find("needs --package-path DIR"), std::string::npos) << no_path.err;
   EXPECT_EQ(std::count(no_path.err.begin(), no_path.err.end(), '\n'), 1) << no_path.err;
+}
+
+// A file's content never makes the reader open another file: a model whose URDF names a mesh by
+// an absolute path that exists, with the mesh left out of the model's meshes, is refused for the
+// missing mesh; the path is not read.
+TEST_F(UrdfMesh, AFileNamingAMeshPathIsRefusedNotFollowed) {
+  const std::string map = dir.file("arm.cspz"), hostile = dir.file("hostile.cspz");
+  const std::string flags = "--urdf " + urdf + " --base base --tip l2 --package-path " + dir.file("") + " --samples 7";
+  ASSERT_EQ(run_tool(split_words("compress " + flags + " -o " + map)).exit_code, 0);
+  const std::string on_disk = dir.file("pkg/meshes/cube.stl");
+  testing::ContainerParts p = testing::split(testing::read_file_bytes(map)).value();
+  nlohmann::json m = nlohmann::json::parse(p.metadata);
+  ASSERT_EQ(m["robot"]["meshes"].size(), 1u);
+  m["robot"]["meshes"] = nlohmann::json::object();
+  m["robot"]["urdf"] = arm_urdf(on_disk);
+  p.metadata = m.dump();
+  testing::write_file_bytes(hostile, testing::join(p));
+  for (const char* command : {"decompress", "query"}) {
+    std::vector<std::string> args = {command, hostile};
+    if (std::string(command) == "decompress") {
+      args.insert(args.end(), {"-o", dir.file("back.h5")});
+    } else {
+      args.insert(args.end(), {"--at", "0,0"});
+    }
+    const auto run = run_tool(args);
+    EXPECT_EQ(run.exit_code, 2) << command << ": " << run.err;  // a robot model that does not build
+    EXPECT_NE(run.err.find("has the mesh collision shape '" + on_disk + "', which UrdfRobotSpec::meshes lacks"),
+              std::string::npos)
+        << command << ": " << run.err;
+  }
 }
 
 }  // namespace
