@@ -18,6 +18,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "cspz/mask.h"
@@ -145,13 +146,23 @@ int run(const cspz::RobotModel& model, const std::string& label, int64_t samples
   const size_t roaring = roaring_run_optimised(sp->forbidden);
   const size_t best_peer = std::min({z.size(), xz, roaring});
 
+  // Encoded on one thread, then on one per core (the default): the same bytes.
   t0 = Clock::now();
   cspz::MaskOptions lossless_options;
   if (mask_block > 0) lossless_options.block_edge = {mask_block};
+  lossless_options.threads = 1;
   auto lossless = cspz::encode_mask(*sp, lossless_options);
   const double enc_s = seconds_since(t0);
   if (!lossless.is_ok()) {
     std::fprintf(stderr, "%s\n", lossless.status().to_string().c_str());
+    return 1;
+  }
+  lossless_options.threads = 0;
+  t0 = Clock::now();
+  const auto parallel = cspz::encode_mask(*sp, lossless_options);
+  const double enc_parallel_s = seconds_since(t0);
+  if (!parallel.is_ok() || parallel->blocks != lossless->blocks) {
+    std::fprintf(stderr, "the encoder's threads changed its bytes\n");
     return 1;
   }
   const DecodeSpeed speed = time_decode(*lossless, *sp);
@@ -177,11 +188,13 @@ int run(const cspz::RobotModel& model, const std::string& label, int64_t samples
   std::string edges;
   for (int a = 0; a < grid->rank(); ++a) edges += (a ? "x" : "") + std::to_string(lossless->tiling.edge()[a]);
   std::printf(
-      "\nlossless: %lld blocks of edges %s (%lld mixed, %lld uniform), metadata %lld bytes, encode %.1f s; "
+      "\nlossless: %lld blocks of edges %s (%lld mixed, %lld uniform), metadata %lld bytes, encode %.1f s on one "
+      "thread, %.1f s on %u; "
       "mixed-block decode %.1f Mvoxel/s, zstd decompress %.1f Mvoxel/s (ratio %.2f); class of a block %.1f ns\n",
       static_cast<long long>(lossless->tiling.block_count()), edges.c_str(), static_cast<long long>(speed.mixed_blocks),
       static_cast<long long>(speed.uniform_blocks), static_cast<long long>(lossless->metadata.size()), enc_s,
-      speed.mixed_mvox_per_s, zstd_mvox, speed.mixed_mvox_per_s / zstd_mvox, speed.class_ns_per_block);
+      enc_parallel_s, std::max(1u, std::thread::hardware_concurrency()), speed.mixed_mvox_per_s, zstd_mvox,
+      speed.mixed_mvox_per_s / zstd_mvox, speed.class_ns_per_block);
 
   std::printf("\n| approximation | bytes | false-free | false-forbidden |\n|---|---:|---:|---:|\n");
   const std::vector<double> tolerances = approx >= 2

@@ -2,8 +2,9 @@
 # Builds cspz and runs every test. Installs missing Debian packages first.
 #   scripts/test.sh              release build in build/release
 #   scripts/test.sh --sanitize   AddressSanitizer + UndefinedBehaviorSanitizer build in build/asan
-#   scripts/test.sh --tsan       ThreadSanitizer build in build/tsan of the reader's concurrency
-#                                tests only (the block cache's, and the reader's threaded ones)
+#   scripts/test.sh --tsan       ThreadSanitizer build in build/tsan of the tests that run threads:
+#                                the block cache's and the reader's, the sampler's, the
+#                                compression pipeline's, the mask encoder's and the OMPL planners'
 set -euo pipefail
 cd "$(dirname "$0")/.."
 "$(pwd)/scripts/install-deps.sh"
@@ -39,9 +40,12 @@ case "${1:-}" in
            -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread -DCSPZ_BUILD_PYTHON=OFF)
     export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
     export CSPZ_TEST_SCALE=small
-    targets=(--target reader_block_cache_test reader_test reader_dct_test)
-    # The reader's tests that run threads.
-    tests=(-R 'EightThreads')
+    targets=(--target reader_block_cache_test reader_test reader_dct_test sampler_test codec_compress_test
+             mask_test planner_ompl_test)
+    # The tests that run threads: the reader's, the sampler's, the compressor's and the mask
+    # encoder's worker threads, and OMPL's (PRM* grows its roadmap in a thread of its own beside the one that checks for a
+    # solution, both asking the space).
+    tests=(-R 'EightThreads|Sampler[.]|Compress[.](OneAndTwoThreads|Streaming)|MaskTiled[.]Threads|EveryPlanner')
     ;;
   "") ;;
   *)

@@ -59,6 +59,9 @@ struct MaskOptions {
   // conservative: the largest fraction of free voxels that may be called forbidden.
   double max_free_loss = 0.0;
   MaskHullOptions hull;
+  // Threads that code a lossless mask's chunks, and that decode every block again for
+  // encode_mask's check (every scheme but hull); 0: one per core. The bytes do not depend on it.
+  int threads = 0;
 };
 
 // Blocks of at most 12 * 2^20 voxels (12,582,912): starting from the whole grid, axes 0, 1, ...

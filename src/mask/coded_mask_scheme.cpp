@@ -165,7 +165,7 @@ Result<EncodedMask> encode_coded_mask(const SampledSpace& space, const BlockTili
     copy_box_out(grid, tiling.block_box(b), space.forbidden.data(), v.data());
     if (mask_voxels_class(v) == MaskBlockClass::kMixed) mixed.push_back({tiling.block_shape(b), v});
   }
-  const MaskContextModel model = MaskContextModel::train(rank, mixed);
+  CSPZ_ASSIGN_OR_RETURN(const MaskContextModel model, MaskContextModel::train(rank, mixed, options.threads));
 
   std::vector<std::vector<LevelChoice>> choices;
   std::vector<int64_t> choice_block;

@@ -1,8 +1,15 @@
 // The public face of the mask codec: scheme names, defaults, and dispatch to the schemes.
 #include <algorithm>
+#include <cstdlib>
+#include <memory>
+#include <memory_resource>
+#include <mutex>
+#include <span>
 #include <string>
+#include <vector>
 
 #include "core/name_table.h"
+#include "core/parallel_for.h"
 #include "cspz/mask.h"
 #include "mask/analytic_mask_scheme.h"
 #include "mask/coded_mask_scheme.h"
@@ -46,30 +53,64 @@ Result<BlockTiling> mask_tiling(const Grid& grid, const MaskOptions& options) {
   return BlockTiling::make(grid, clamped);
 }
 
-// Decodes every block and counts where the result differs from the true mask.
-Status measure_errors(const SampledSpace& space, EncodedMask* enc) {
+// Adds the voxels where `decoded` differs from `truth` to *e, under `mu`.
+void count_errors(std::span<const uint8_t> truth, std::span<const uint8_t> decoded, std::mutex& mu, MaskErrors* e) {
+  int64_t false_free = 0, false_forbidden = 0;
+  for (size_t i = 0; i < truth.size(); ++i) {
+    false_free += truth[i] > decoded[i];
+    false_forbidden += truth[i] < decoded[i];
+  }
+  const std::lock_guard<std::mutex> lock(mu);
+  e->measured_voxels += static_cast<int64_t>(truth.size());
+  e->false_free += false_free;
+  e->false_forbidden += false_forbidden;
+}
+
+// Tiles decoded by one task of measure_errors, in a scratch of its own.
+constexpr int64_t kTilesPerTask = 64;
+
+// Decodes every block, or every tile of a tiled scheme (on `threads` threads), and counts where
+// the result differs from the true mask.
+Status measure_errors(const SampledSpace& space, int threads, EncodedMask* enc) {
   MaskErrors& e = enc->errors;
   e = MaskErrors{};
   e.forbidden_voxels = std::count(space.forbidden.begin(), space.forbidden.end(), uint8_t{1});
   e.free_voxels = static_cast<int64_t>(space.forbidden.size()) - e.forbidden_voxels;
   CSPZ_ASSIGN_OR_RETURN(
       auto decoder, detail::MaskSectionDecoder::from_text(enc->metadata, enc->tiling, space.grid, space.robot_json));
-  std::vector<uint8_t> truth(static_cast<size_t>(enc->tiling.max_block_voxels()));
-  std::vector<uint8_t> decoded(truth.size());
+  std::mutex mu;
+  if (MaskTileAccess* tiles = decoder->tile_access()) {
+    const std::vector<std::span<const uint8_t>> spans(enc->blocks.begin(), enc->blocks.end());
+    CSPZ_RETURN_IF_ERROR(tiles->bind(spans, std::pmr::get_default_resource()));
+    const BlockTiling& t = tiles->tiles();
+    const int64_t tasks = (t.block_count() + kTilesPerTask - 1) / kTilesPerTask;
+    return detail::parallel_for(tasks, threads, [&](int64_t task) -> Status {
+      const size_t scratch_bytes = decoder->scratch_bytes();
+      std::unique_ptr<uint8_t, decltype(&std::free)> scratch(
+          static_cast<uint8_t*>(std::aligned_alloc(64, (scratch_bytes + 63) / 64 * 64 + 64)), &std::free);
+      if (!scratch) return Status::internal("no memory for a mask decoder's scratch");
+      const std::span<uint8_t> work(scratch.get(), scratch_bytes);
+      decoder->prepare_scratch(work);
+      std::vector<uint8_t> truth, decoded;
+      for (int64_t i = task * kTilesPerTask; i < std::min(t.block_count(), (task + 1) * kTilesPerTask); ++i) {
+        truth.resize(static_cast<size_t>(t.block_voxels(i)));
+        decoded.resize(truth.size());
+        copy_box_out(space.grid, t.block_box(i), space.forbidden.data(), truth.data());
+        CSPZ_RETURN_IF_ERROR(tiles->decode_tile_with(i, decoded, work));
+        count_errors(truth, decoded, mu, &e);
+      }
+      return Status::ok();
+    });
+  }
   const std::vector<uint8_t> none;
-  for (int64_t b = 0; b < enc->tiling.block_count(); ++b) {
-    const IndexBox box = enc->tiling.block_box(b);
-    copy_box_out(space.grid, box, space.forbidden.data(), truth.data());
+  return detail::parallel_for(enc->tiling.block_count(), threads, [&](int64_t b) -> Status {
+    std::vector<uint8_t> truth(static_cast<size_t>(enc->tiling.block_voxels(b))), decoded(truth.size());
+    copy_box_out(space.grid, enc->tiling.block_box(b), space.forbidden.data(), truth.data());
     const auto& bytes = enc->blocks.empty() ? none : enc->blocks[static_cast<size_t>(b)];
     CSPZ_RETURN_IF_ERROR(decoder->decode_block(b, bytes, decoded));
-    const int64_t n = box.voxels(space.grid.rank());
-    e.measured_voxels += n;
-    for (int64_t i = 0; i < n; ++i) {
-      e.false_free += truth[static_cast<size_t>(i)] > decoded[static_cast<size_t>(i)];
-      e.false_forbidden += truth[static_cast<size_t>(i)] < decoded[static_cast<size_t>(i)];
-    }
-  }
-  return Status::ok();
+    count_errors(truth, decoded, mu, &e);
+    return Status::ok();
+  });
 }
 
 }  // namespace
@@ -145,7 +186,7 @@ Result<EncodedMask> encode_mask(const SampledSpace& space, const MaskOptions& op
     case MaskScheme::kLossless: {
       std::vector<int64_t> edge(tiling.edge().begin(), tiling.edge().begin() + space.grid.rank());
       CSPZ_ASSIGN_OR_RETURN(tiling, detail::tiled_chunk_tiling(space.grid, edge, tile_edge));
-      enc = detail::encode_tiled_mask(space, tiling, tile_edge);
+      enc = detail::encode_tiled_mask(space, tiling, tile_edge, options.threads);
       break;
     }
     case MaskScheme::kConservative:
@@ -159,7 +200,7 @@ Result<EncodedMask> encode_mask(const SampledSpace& space, const MaskOptions& op
   }
   if (!enc) return enc.status();
   // The hull encoder measures its own errors (on a sample for large grids: its decode is slow).
-  if (options.scheme != MaskScheme::kHull) CSPZ_RETURN_IF_ERROR(measure_errors(space, &enc.value()));
+  if (options.scheme != MaskScheme::kHull) CSPZ_RETURN_IF_ERROR(measure_errors(space, options.threads, &enc.value()));
   if (options.scheme != MaskScheme::kHull && enc->errors.false_free != 0) {
     return Status::internal("mask scheme " + std::string(mask_scheme_name(options.scheme)) +
                             " called a forbidden voxel free");

@@ -1,8 +1,10 @@
 #include "mask/mask_context_model.h"
 
+#include <atomic>
 #include <string>
 
 #include "container/json_fields.h"
+#include "core/parallel_for.h"
 #include "mask/base64.h"
 #include "mask/context_prior.h"
 #include "mask/mixed_block_coder.h"
@@ -25,16 +27,18 @@ MaskContextModel with_priors(const MaskContextTemplate& tmpl, std::span<const Ma
   return m;
 }
 
-// What the section costs with model m: its metadata text and every block's code.
-int64_t coded_bytes(const MaskContextModel& m, std::span<const MaskBlockSample> blocks) {
-  auto total = static_cast<int64_t>(m.to_json().dump().size());
-  std::vector<uint8_t> code;
-  for (const MaskBlockSample& b : blocks) {
-    code.clear();
+// What the section costs with model m: its metadata text and every block's code (the blocks
+// coded on `threads` threads).
+Result<int64_t> coded_bytes(const MaskContextModel& m, std::span<const MaskBlockSample> blocks, int threads) {
+  std::atomic<int64_t> total{static_cast<int64_t>(m.to_json().dump().size())};
+  CSPZ_RETURN_IF_ERROR(parallel_for(static_cast<int64_t>(blocks.size()), threads, [&](int64_t i) -> Status {
+    const MaskBlockSample& b = blocks[static_cast<size_t>(i)];
+    std::vector<uint8_t> code;
     encode_mixed_block(m.tmpl, b.shape, b.voxels, m.primary_p0, &code, b.place);
     total += static_cast<int64_t>(code.size());
-  }
-  return total;
+    return Status::ok();
+  }));
+  return total.load();
 }
 
 // The search's primary length assumes one static model per context; with the mixing predictor
@@ -44,14 +48,14 @@ constexpr int kPrimaryLengthsTried = 3;
 
 }  // namespace
 
-MaskContextModel MaskContextModel::train(int rank, std::span<const MaskBlockSample> blocks) {
+Result<MaskContextModel> MaskContextModel::train(int rank, std::span<const MaskBlockSample> blocks, int threads) {
   MaskContextTemplate tmpl = choose_mask_context_template(rank, blocks);
   MaskContextModel best = with_priors(tmpl, blocks);
-  int64_t best_bytes = coded_bytes(best, blocks);
+  CSPZ_ASSIGN_OR_RETURN(int64_t best_bytes, coded_bytes(best, blocks, threads));
   for (int shorter = 1; shorter <= kPrimaryLengthsTried && tmpl.primary > 0; ++shorter) {
     --tmpl.primary;
     MaskContextModel m = with_priors(tmpl, blocks);
-    const int64_t bytes = coded_bytes(m, blocks);
+    CSPZ_ASSIGN_OR_RETURN(const int64_t bytes, coded_bytes(m, blocks, threads));
     if (bytes >= best_bytes) break;
     best = std::move(m);
     best_bytes = bytes;

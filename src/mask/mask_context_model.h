@@ -21,8 +21,9 @@ struct MaskContextModel {
 
   // Chooses the template on `blocks` (context_search.h), then the primary length: the search's,
   // shortened by one offset at a time (at most 3) while that codes `blocks` plus the metadata
-  // smaller; each primary context's prior comes from its counts on `blocks`.
-  static MaskContextModel train(int rank, std::span<const MaskBlockSample> blocks);
+  // smaller; each primary context's prior comes from its counts on `blocks`. The trial codings
+  // run on `threads` threads (MaskOptions::threads); the model does not depend on them.
+  static Result<MaskContextModel> train(int rank, std::span<const MaskBlockSample> blocks, int threads);
   // {"template": [[offset per axis], ...], "primary": K, "priors": base64 of the range-coded
   // prior codes (prior_table_coder.h)}
   nlohmann::json to_json() const;

@@ -1,9 +1,11 @@
 #include "mask/tiled_mask_scheme.h"
 
 #include <algorithm>
+#include <numeric>
 #include <string>
 
 #include "container/limits.h"
+#include "core/parallel_for.h"
 #include "io/little_endian.h"
 #include "mask/mask_block_class.h"
 #include "mask/mask_context_model.h"
@@ -299,7 +301,7 @@ Result<BlockTiling> tiled_chunk_tiling(const Grid& grid, std::span<const int64_t
 }
 
 Result<EncodedMask> encode_tiled_mask(const SampledSpace& space, const BlockTiling& chunks,
-                                      std::span<const int64_t> tile_edge) {
+                                      std::span<const int64_t> tile_edge, int threads) {
   const Grid& grid = space.grid;
   const int rank = grid.rank();
   Coord te = edge_coord(rank, tile_edge);
@@ -310,8 +312,8 @@ Result<EncodedMask> encode_tiled_mask(const SampledSpace& space, const BlockTili
     std::vector<TilePlace> places;             // per tile
   };
   std::vector<Chunk> all(static_cast<size_t>(chunks.block_count()));
-  int64_t mixed_voxels = 0;
-  for (int64_t c = 0; c < chunks.block_count(); ++c) {
+  std::vector<int64_t> chunk_mixed_voxels(all.size(), 0);
+  CSPZ_RETURN_IF_ERROR(parallel_for(chunks.block_count(), threads, [&](int64_t c) -> Status {
     const ChunkTiles layout(chunks, te, c);
     const Coord origin = chunks.block_origin(c);
     Chunk& ch = all[static_cast<size_t>(c)];
@@ -330,13 +332,15 @@ Result<EncodedMask> encode_tiled_mask(const SampledSpace& space, const BlockTili
       const MaskBlockClass cls = mask_voxels_class(v);
       ch.classes[static_cast<size_t>(i)] = cls;
       if (cls == MaskBlockClass::kMixed) {
-        mixed_voxels += static_cast<int64_t>(v.size());
+        chunk_mixed_voxels[static_cast<size_t>(c)] += static_cast<int64_t>(v.size());
         ch.voxels[static_cast<size_t>(i)] = std::move(v);
       }
     }
     for (int64_t i = 0; i < layout.count; ++i)
       ch.places[static_cast<size_t>(i)] = TilePlace{rank, layout.tiles, layout.tile(rank, i), ch.classes};
-  }
+    return Status::ok();
+  }));
+  const int64_t mixed_voxels = std::accumulate(chunk_mixed_voxels.begin(), chunk_mixed_voxels.end(), int64_t{0});
   // Train on every s-th mixed tile.
   const int64_t stride = std::max<int64_t>(1, (mixed_voxels + kTrainingVoxels - 1) / kTrainingVoxels);
   std::vector<MaskBlockSample> training;
@@ -352,12 +356,36 @@ Result<EncodedMask> encode_tiled_mask(const SampledSpace& space, const BlockTili
       }
     }
   }
-  const MaskContextModel model = MaskContextModel::train(rank, training);
+  CSPZ_ASSIGN_OR_RETURN(const MaskContextModel model, MaskContextModel::train(rank, training, threads));
+
+  // Every mixed tile is coded on its own (on the threads: a few chunks may hold most of them),
+  // then each chunk joins its directory and its tiles' codes.
+  struct TileRef {
+    int64_t chunk;
+    size_t tile;
+  };
+  std::vector<TileRef> mixed;
+  for (int64_t c = 0; c < chunks.block_count(); ++c) {
+    const Chunk& ch = all[static_cast<size_t>(c)];
+    for (size_t i = 0; i < ch.classes.size(); ++i) {
+      if (ch.classes[i] == MaskBlockClass::kMixed) mixed.push_back({c, i});
+    }
+  }
+  std::vector<std::vector<uint8_t>> tile_codes(mixed.size());
+  CSPZ_RETURN_IF_ERROR(parallel_for(static_cast<int64_t>(mixed.size()), threads, [&](int64_t k) -> Status {
+    const TileRef& r = mixed[static_cast<size_t>(k)];
+    const Chunk& ch = all[static_cast<size_t>(r.chunk)];
+    const IndexBox box = ChunkTiles(chunks, te, r.chunk).box(rank, te, ch.places[r.tile].tile);
+    encode_mixed_block(model.tmpl, shape_of(rank, box), ch.voxels[r.tile], model.primary_p0,
+                       &tile_codes[static_cast<size_t>(k)], &ch.places[r.tile]);
+    return Status::ok();
+  }));
 
   EncodedMask enc;
   enc.scheme = MaskScheme::kLossless;
   enc.tiling = chunks;
   enc.blocks.resize(all.size());
+  size_t next_code = 0;
   for (int64_t c = 0; c < chunks.block_count(); ++c) {
     const ChunkTiles layout(chunks, te, c);
     const Chunk& ch = all[static_cast<size_t>(c)];
@@ -373,10 +401,9 @@ Result<EncodedMask> encode_tiled_mask(const SampledSpace& space, const BlockTili
     std::vector<uint32_t> sizes(ch.classes.size(), 0);
     for (size_t i = 0; i < ch.classes.size(); ++i) {
       if (ch.classes[i] != MaskBlockClass::kMixed) continue;
-      const size_t before = codes.size();
-      const IndexBox box = layout.box(rank, te, ch.places[i].tile);
-      encode_mixed_block(model.tmpl, shape_of(rank, box), ch.voxels[i], model.primary_p0, &codes, &ch.places[i]);
-      sizes[i] = static_cast<uint32_t>(codes.size() - before);
+      const std::vector<uint8_t>& code = tile_codes[next_code++];
+      sizes[i] = static_cast<uint32_t>(code.size());
+      codes.insert(codes.end(), code.begin(), code.end());
     }
     const std::vector<uint8_t> directory = encode_tile_directory(rank, layout.tiles, ch.classes, sizes);
     out.resize(kChunkHeadBytes);

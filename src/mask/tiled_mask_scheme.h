@@ -26,9 +26,11 @@ std::vector<int64_t> default_mask_tile_edge(const Grid& grid);
 Result<BlockTiling> tiled_chunk_tiling(const Grid& grid, std::span<const int64_t> block_edge,
                                        std::span<const int64_t> tile_edge);
 
+// Chunks are classified and coded on `threads` threads (MaskOptions::threads), the context model
+// trained on the calling one; the bytes do not depend on the threads.
 // REQUIRES: every edge of `chunks` is a multiple of tile_edge's on its axis, or the whole axis.
 Result<EncodedMask> encode_tiled_mask(const SampledSpace& space, const BlockTiling& chunks,
-                                      std::span<const int64_t> tile_edge);
+                                      std::span<const int64_t> tile_edge, int threads);
 
 Result<std::unique_ptr<MaskSectionDecoder>> make_tiled_mask_decoder(const nlohmann::json& metadata,
                                                                     const BlockTiling& chunks, const Grid& grid);

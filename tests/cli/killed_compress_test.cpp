@@ -1,8 +1,8 @@
 // kill -9 during `cspz compress` leaves the target path as it was: the tool writes a temporary
 // file beside it and renames it into place only when the file is complete (src/io/temp_file.h).
 // A killed run cannot remove its temporary file; that is left as ".<name>.tmp-XXXXXX".
-#include <gtest/gtest.h>
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>

@@ -83,6 +83,27 @@ TEST(MaskTiled, EveryTileDecodesAloneExactlyOnEveryTestMask) {
   }
 }
 
+// The chunks are coded and checked on worker threads: the bytes and the error counts do not
+// depend on how many.
+TEST(MaskTiled, ThreadsDoNotChangeTheBytes) {
+  for (const auto& m : testing::all_test_masks()) {
+    SCOPED_TRACE(m.name);
+    MaskOptions opt;
+    opt.tile_edge = {2};
+    opt.block_edge = {4};
+    opt.threads = 1;
+    const EncodedMask one = encode_mask(m.space, opt).value();
+    for (const int threads : {2, 3, 8}) {
+      opt.threads = threads;
+      const EncodedMask many = encode_mask(m.space, opt).value();
+      EXPECT_EQ(many.blocks, one.blocks) << threads << " threads";
+      EXPECT_EQ(many.metadata, one.metadata) << threads << " threads";
+      EXPECT_EQ(many.errors.measured_voxels, m.space.grid.size());
+      EXPECT_EQ(many.errors.false_free + many.errors.false_forbidden, 0);
+    }
+  }
+}
+
 TEST(MaskTiled, DefaultTilesAreTheLargestCubeOf4096Voxels) {
   // A grid of `samples` per axis, one more than the tile edge expected, so that no axis caps it.
   auto tile_of = [](int rank, int64_t samples) {

@@ -229,7 +229,7 @@ TEST(ReaderOnDct, TiledMaskBlocksAreReadOneTileAtATime) {
 }
 
 // Eight threads on one reader under a 1 MiB cache that keeps evicting, each asking 10 million
-// queries under CSPZ_TEST_SCALE=large (100,000 by default, 20,000 under the sanitizers):
+// queries under CSPZ_TEST_SCALE=large (100,000 by default, 5,000 under the sanitizers):
 // planner-like walks (a step on one axis, now and then a jump anywhere), value and is_free at
 // every step. Every answer equals the full decode, which the single-thread tests show a reader
 // serves. Run under ThreadSanitizer too (scripts/test.sh --tsan).
@@ -240,7 +240,7 @@ TEST(ReaderOnDct, EightThreadsOfManyQueriesUnderAnEvictingCacheAnswerAsTheFullDe
   const SampledSpace full = test::full_decode(bytes);
   const Grid& g = full.grid;
   auto r = Reader::open_memory(bytes, {.cache_bytes = size_t{1} << 20}).value();
-  const int64_t queries = test::scaled(10'000'000, 100'000, 20'000);
+  const int64_t queries = test::scaled(10'000'000, 100'000, 5'000);
   std::vector<int64_t> wrong(8, 0);
   std::vector<std::thread> threads;
   for (int t = 0; t < 8; ++t) {

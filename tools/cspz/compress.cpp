@@ -102,6 +102,7 @@ Result<MaskOptions> mask_options_from(const CompressArgs& a) {
   o.tile_edge = a.mask_tile;
   o.budget_bytes = a.mask_budget;
   o.max_free_loss = a.mask_tolerance;
+  o.threads = a.threads;
   return o;
 }
 
