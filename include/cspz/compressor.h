@@ -75,10 +75,15 @@ const char* field_codec_name(FieldCodec codec);
 // Block edges used when none is given (chosen from bench/codec_vs_zfp's block-edge table).
 // 0 means "the whole axis".
 inline constexpr int64_t kDefaultBlockEdge = 0;
+// The default layout (no block edge given) makes every axis whole while the grid holds at most
+// this many voxels (the 6-joint inchworm's 47 million); a larger grid is cut as
+// BlockTiling::halving_edges cuts it, because the encoder of a block takes about 25 bytes a voxel
+// while it searches (a whole-axis 7-joint block, 894 million voxels, would take 22 GB).
+inline constexpr int64_t kMaxDefaultBlockVoxels = int64_t{1} << 26;
 
 struct CompressOptions {
   // One edge per axis, or one edge for every axis, each in [1, samples]. Empty: the default
-  // (kDefaultBlockEdge).
+  // (whole axes, kDefaultBlockEdge, up to kMaxDefaultBlockVoxels).
   std::vector<int64_t> block_edge;
   double slope = 0.0;
   QuantizerNorm norm = QuantizerNorm::kL2;

@@ -108,6 +108,11 @@ class BlockTiling {
   // `edge` holds one edge for every axis, or a single edge for all axes; an edge must lie in
   // [1, samples] of its axis (an edge equal to samples makes the whole axis one block).
   static Result<BlockTiling> make(const Grid& grid, std::span<const int64_t> edge);
+  // One edge per axis: the whole axes, then axes 0, 1, ..., rank - 1, 0, ... in turn (skipping
+  // axes cut to edge 1) each cut into twice as many near-equal blocks (edge ceil(samples / m)
+  // for m blocks) until a block holds at most max_voxels voxels; the last axes stay whole
+  // longest. REQUIRES: max_voxels >= 1.
+  static std::vector<int64_t> halving_edges(const Grid& grid, int64_t max_voxels);
 
   BlockTiling() = default;
 

@@ -63,11 +63,10 @@ Status validate_options(const Grid& grid, const CompressOptions& o) {
 }
 
 Result<BlockTiling> tiling_for(const Grid& grid, const CompressOptions& o) {
-  std::vector<int64_t> edge(static_cast<size_t>(grid.rank()));
-  for (int a = 0; a < grid.rank(); ++a) {
-    int64_t e =
-        o.block_edge.empty() ? kDefaultBlockEdge : o.block_edge[o.block_edge.size() == 1 ? 0 : static_cast<size_t>(a)];
-    if (e == 0) e = grid.axis(a).samples;
+  std::vector<int64_t> edge = BlockTiling::halving_edges(grid, kMaxDefaultBlockVoxels);
+  for (int a = 0; a < grid.rank() && !o.block_edge.empty(); ++a) {
+    int64_t e = o.block_edge[o.block_edge.size() == 1 ? 0 : static_cast<size_t>(a)];
+    if (e == kDefaultBlockEdge) e = grid.axis(a).samples;
     edge[static_cast<size_t>(a)] = std::min<int64_t>(e, grid.axis(a).samples);
   }
   CSPZ_ASSIGN_OR_RETURN(BlockTiling tiling, BlockTiling::make(grid, edge));

@@ -161,6 +161,26 @@ IndexBox Grid::whole() const {
   return b;
 }
 
+std::vector<int64_t> BlockTiling::halving_edges(const Grid& grid, int64_t max_voxels) {
+  const int rank = grid.rank();
+  std::vector<int64_t> edge(static_cast<size_t>(rank)), blocks(static_cast<size_t>(rank), 1);
+  for (int a = 0; a < rank; ++a) edge[static_cast<size_t>(a)] = grid.axis(a).samples;
+  auto block_voxels = [&] {
+    int64_t n = 1;
+    for (int64_t e : edge) n *= e;
+    return n;
+  };
+  // Each step cuts one axis into twice as many near-equal blocks; a block of one voxel holds at
+  // most max_voxels >= 1, so the loop ends.
+  for (int a = 0; block_voxels() > max_voxels; a = (a + 1) % rank) {
+    const auto i = static_cast<size_t>(a);
+    if (edge[i] == 1) continue;
+    blocks[i] *= 2;
+    edge[i] = (grid.axis(a).samples + blocks[i] - 1) / blocks[i];
+  }
+  return edge;
+}
+
 Result<BlockTiling> BlockTiling::make(const Grid& grid, std::span<const int64_t> edge) {
   const int r = grid.rank();
   if (r == 0) return Status::invalid_argument("cannot tile an empty grid");

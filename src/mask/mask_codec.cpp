@@ -122,24 +122,8 @@ std::string_view mask_codec_name(MaskScheme scheme) { return kCodecNames.name(sc
 Result<MaskScheme> mask_scheme_from_name(std::string_view name) { return kSchemeNames.parse(name, "mask scheme"); }
 
 std::vector<int64_t> default_mask_block_edge(const Grid& grid) {
-  const int rank = grid.rank();
-  std::vector<int64_t> edge(static_cast<size_t>(rank)), blocks(static_cast<size_t>(rank), 1);
-  for (int a = 0; a < rank; ++a) edge[static_cast<size_t>(a)] = grid.axis(a).samples;
-  auto block_voxels = [&] {
-    int64_t n = 1;
-    for (int64_t e : edge) n *= e;
-    return n;
-  };
-  // Halve the block along axes 0, 1, ... in turn (each axis cut into twice as many near-equal
-  // blocks) until it holds at most kDefaultBlockVoxels: the last axes, along which the walk's
-  // rows run, stay whole longest.
-  for (int a = 0; block_voxels() > kDefaultBlockVoxels; a = (a + 1) % rank) {
-    const auto i = static_cast<size_t>(a);
-    if (edge[i] == 1) continue;
-    blocks[i] *= 2;
-    edge[i] = (grid.axis(a).samples + blocks[i] - 1) / blocks[i];
-  }
-  return edge;
+  // The last axes, along which the walk's rows run, stay whole longest.
+  return BlockTiling::halving_edges(grid, kDefaultBlockVoxels);
 }
 
 double MaskErrors::false_free_fraction() const {

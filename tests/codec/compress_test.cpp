@@ -248,6 +248,23 @@ TEST(Compress, EdgeCaseFieldsRoundTrip) {
   }
 }
 
+// The default layout: whole axes up to 2^26 voxels (the 6-joint inchworm's 19^6 = 47,045,881),
+// beyond that the first axes halved until a block holds at most 2^26 (19^7: edges 10 on axes
+// 0..4, BlockTiling.HalvingEdgesCutTheFirstAxesFirst); given edges are kept.
+TEST(Compress, TheDefaultLayoutIsWholeAxesUpToTwoToThe26Voxels) {
+  const Grid g6 = Grid::make(std::vector<Axis>(6, Axis{-90, 90, 19})).value();
+  const Grid g7 = Grid::make(std::vector<Axis>(7, Axis{-90, 90, 19})).value();
+  CompressOptions o;
+  EXPECT_EQ(tiling_for(g6, o).value().block_count(), 1);
+  const BlockTiling t7 = tiling_for(g7, o).value();
+  EXPECT_EQ(t7.block_count(), 32);
+  EXPECT_LE(t7.max_block_voxels(), kMaxDefaultBlockVoxels);
+  o.block_edge = {0};  // every axis whole, asked for
+  EXPECT_EQ(tiling_for(g7, o).value().block_count(), 1);
+  o.block_edge = {4};
+  EXPECT_EQ(tiling_for(g6, o).value().edge()[5], 4);
+}
+
 TEST(Compress, BadOptionsAreRejected) {
   const Grid g = *Grid::make({Axis{-90, 90, 5}, Axis{-90, 90, 7}});
   CompressOptions o;

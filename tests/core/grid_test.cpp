@@ -282,5 +282,19 @@ TEST(BlockTiling, RejectsBadEdges) {
   EXPECT_EQ(t.block_shape(15)[0], 4);  // the partial block at the upper edge: 19 = 5+5+5+4
 }
 
+// 19^7 = 893,871,739 voxels. At most 2^26 (67,108,864): axes 0..4 cut in two (edge 10) gives
+// 10^5 * 19^2 = 36,100,000, while four cuts leave 10^4 * 19^3 = 68,590,000. At most 12 * 2^20
+// (12,582,912): all seven cut, 10^7. A grid already small enough stays whole; an axis of one
+// sample is never cut.
+TEST(BlockTiling, HalvingEdgesCutTheFirstAxesFirst) {
+  const Grid g7 = Grid::make(std::vector<Axis>(7, Axis{-90, 90, 19})).value();
+  EXPECT_EQ(BlockTiling::halving_edges(g7, int64_t{1} << 26), (std::vector<int64_t>{10, 10, 10, 10, 10, 19, 19}));
+  EXPECT_EQ(BlockTiling::halving_edges(g7, int64_t{12} << 20), std::vector<int64_t>(7, 10));
+  const Grid g2 = Grid::make({{0, 0, 1}, {-90, 90, 19}}).value();
+  EXPECT_EQ(BlockTiling::halving_edges(g2, 19), (std::vector<int64_t>{1, 19}));
+  EXPECT_EQ(BlockTiling::halving_edges(g2, 5), (std::vector<int64_t>{1, 5}));  // 19 -> 10 -> 5
+  EXPECT_EQ(BlockTiling::halving_edges(g2, 1), (std::vector<int64_t>{1, 1}));
+}
+
 }  // namespace
 }  // namespace cspz
