@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "../container/temp_dir.h"
+#include "../robot/test_scale.h"
 #include "run_tool.h"
 
 namespace cspz {
@@ -53,7 +54,10 @@ TEST(KilledCompress, LeavesTheTargetAsItWas) {
   const std::vector<std::string> args = {"compress", raw, "-o", out, "--threads", "1"};
 
   int killed_while_writing = 0;
-  for (const int ms : {50, 200, 400, 700, 1000, 1300}) {
+  // Under the sanitizers (CSPZ_TEST_SCALE=small) the tool runs slower: fewer, spread moments.
+  const std::vector<int> moments =
+      test::small_scale() ? std::vector<int>{100, 700, 1500} : std::vector<int>{50, 200, 400, 700, 1000, 1300};
+  for (const int ms : moments) {
     const pid_t pid = start_tool(args);
     ASSERT_GT(pid, 0);
     std::this_thread::sleep_for(std::chrono::milliseconds(ms));

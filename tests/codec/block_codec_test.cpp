@@ -276,8 +276,9 @@ TEST(BlockEncoder, AllForbiddenCostsNothingAndConstantIsMeanOnly) {
 
 TEST(SparseBlock, EqualsBlockDecodeBitForBit) {
   for (int rank : {1, 2, 3, 5, 6}) {
-    std::vector<int64_t> dims(static_cast<size_t>(rank), 6);
-    dims.back() = rank == 1 ? 31 : 5;
+    // Rank 6 in blocks of 4^5 x 3: every voxel sums every term, so the cost grows as voxels^2.
+    std::vector<int64_t> dims(static_cast<size_t>(rank), rank == 6 ? 4 : 6);
+    dims.back() = rank == 1 ? 31 : (rank == 6 ? 3 : 5);
     const TestBlock t = make_block(rank, dims, true);
     const QuantizerShape qs{0.25, FrequencyNorm::kLInf};
     BlockEncoder enc;
