@@ -5,13 +5,13 @@
 #include <cmath>
 #include <optional>
 #include <string>
-#include <thread>
 
 #include "codec/block_pipeline.h"
 #include "codec/dct_field_decoder.h"
 #include "codec/log_bisection.h"
 #include "codec/rate_control.h"
 #include "codec/tt_compress.h"
+#include "core/thread_count.h"
 
 namespace cspz {
 
@@ -21,12 +21,6 @@ namespace {
 // within 1%: about 12 compressions of the field.
 constexpr int kTargetBisections = 20;
 constexpr double kTargetStepRatio = 1.01;
-
-int resolved_threads(int threads) {
-  if (threads > 0) return threads;
-  const unsigned hw = std::thread::hardware_concurrency();
-  return hw == 0 ? 1 : static_cast<int>(hw);
-}
 
 }  // namespace
 
@@ -84,7 +78,7 @@ class FieldBlockStream {
         sink_(sink),
         fixed_normalisation_(fixed_normalisation),
         fixed_step_(fixed_step),
-        pipeline_(detail::quantizer_shape(options), options.fill, grid.rank(), resolved_threads(options.threads),
+        pipeline_(detail::quantizer_shape(options), options.fill, grid.rank(), detail::threads_to_use(options.threads),
                   [this](int64_t block, const detail::BlockOutcome& o) { return emit(block, o); }) {
     result_.tiling = tiling_;
     result_.params.slope = options.slope;

@@ -109,7 +109,8 @@ const SparseFormHeader& sparse_form_header(const uint8_t* form) {
 float sparse_form_value(const uint8_t* form, const float* const* matrices, const Coord& local) {
   const SparseFormHeader& h = sparse_form_header(form);
   // Row k of axis a's matrix at column local[a] is matrices[a][k * n_a + local[a]]: point each
-  // axis at its column once, so a term costs rank loads and multiplies.
+  // axis at its column once, so a term costs one load and multiply-add, and a closed node one
+  // more.
   const float* column[kMaxRank];
   int64_t stride[kMaxRank];
   for (int a = 0; a < h.rank; ++a) {

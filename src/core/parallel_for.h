@@ -12,14 +12,10 @@
 #include <thread>
 #include <vector>
 
+#include "core/thread_count.h"
 #include "cspz/status.h"
 
 namespace cspz::detail {
-
-// The threads a `threads` option asks for: itself when positive, else one per core.
-inline int threads_to_use(int threads) {
-  return threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-}
 
 // Runs fn(i) (returning Status) for every i in [0, n) on threads_to_use(threads) threads, at
 // most n. Returns the error of the lowest index whose fn failed (an exception counts as an

@@ -87,7 +87,8 @@ Status measure_errors(const SampledSpace& space, int threads, EncodedMask* enc) 
     return detail::parallel_for(tasks, threads, [&](int64_t task) -> Status {
       const size_t scratch_bytes = decoder->scratch_bytes();
       std::unique_ptr<uint8_t, decltype(&std::free)> scratch(
-          static_cast<uint8_t*>(std::aligned_alloc(64, (scratch_bytes + 63) / 64 * 64 + 64)), &std::free);
+          static_cast<uint8_t*>(std::aligned_alloc(64, std::max<size_t>(64, (scratch_bytes + 63) / 64 * 64))),
+          &std::free);
       if (!scratch) return Status::internal("no memory for a mask decoder's scratch");
       const std::span<uint8_t> work(scratch.get(), scratch_bytes);
       decoder->prepare_scratch(work);

@@ -5,6 +5,8 @@
 #include <string>
 #include <thread>
 
+#include "core/thread_count.h"
+
 namespace cspz {
 
 int64_t CollisionCensus::touching_count(size_t pair) const {
@@ -42,8 +44,7 @@ Result<CollisionCensus> collision_census(const RobotModel& model, std::span<cons
   if (width == 0) return census;  // no shapes that could touch
 
   const int workers = static_cast<int>(
-      std::clamp<int64_t>(threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())),
-                          1, std::max<int64_t>(1, census.configurations)));
+      std::clamp<int64_t>(detail::threads_to_use(threads), 1, std::max<int64_t>(1, census.configurations)));
   std::vector<Status> status(static_cast<size_t>(workers));
   auto run = [&](int w) {
     auto evaluator = model.make_evaluator(FieldKind::kTau1);

@@ -11,6 +11,7 @@
 #include <thread>
 #include <vector>
 
+#include "core/thread_count.h"
 #include "cspz/sampler.h"
 
 namespace cspz {
@@ -27,9 +28,7 @@ class SamplingPool {
  public:
   SamplingPool(const RobotModel& model, const Grid& grid, const BlockTiling& tiling, const SampleOptions& options)
       : grid_(grid), tiling_(tiling), options_(options) {
-    threads_ =
-        options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    threads_ = static_cast<int>(std::min<int64_t>(threads_, tiling.block_count()));
+    threads_ = static_cast<int>(std::min<int64_t>(detail::threads_to_use(options.threads), tiling.block_count()));
     window_ = 2 * threads_ + 2;
     slots_.resize(static_cast<size_t>(window_));
     for (Slot& s : slots_) {

@@ -6,10 +6,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <string>
 #include <vector>
 
+#include "../fuzz/aligned_bytes.h"
 #include "../robot/test_scale.h"
 #include "cspz/cspz.h"
 #include "cspz/reader.h"
@@ -34,12 +34,6 @@ struct Served {
 // A budget below one decoded whole-axis block (59,049 floats, 7,776 at the small scale): such a
 // block is held sparse.
 constexpr size_t kSmallCache = 16384;
-
-struct AlignedWork {
-  explicit AlignedWork(size_t n) : bytes(std::aligned_alloc(64, (n + 63) / 64 * 64)) {}
-  ~AlignedWork() { std::free(bytes); }
-  void* bytes;
-};
 
 // Every free voxel through each read path.
 std::vector<Served> serve(const std::vector<uint8_t>& file, const SampledSpace& raw, bool* sparse_used) {
@@ -71,9 +65,10 @@ std::vector<Served> serve(const std::vector<uint8_t>& file, const SampledSpace& 
   cspz_error err;
   size_t need = 0;
   EXPECT_EQ(cspz_work_size(file.data(), file.size(), kSmallCache, &need, &err), CSPZ_OK) << err.message;
-  AlignedWork work(need);
+  const fuzz::AlignedBytes work(need);
   cspz_reader* c = nullptr;
-  EXPECT_EQ(cspz_open(file.data(), file.size(), kSmallCache, work.bytes, need, &c, &err), CSPZ_OK) << err.message;
+  EXPECT_EQ(cspz_open(file.data(), file.size(), kSmallCache, work.span().data(), need, &c, &err), CSPZ_OK)
+      << err.message;
   Served nearest{"C API nearest", std::vector<float>(n)}, linear{"C API linear", std::vector<float>(n)};
   for (size_t i = 0; c != nullptr && i < n; ++i) {
     if (raw.forbidden[i] != 0) continue;
