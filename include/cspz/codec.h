@@ -94,6 +94,10 @@ class MaskTileAccess {
   virtual Status bind(std::span<const std::span<const uint8_t>> blocks, std::pmr::memory_resource* memory) = 0;
   // REQUIRES (of both below): bind() succeeded; 0 <= tile < tiles().block_count().
   virtual MaskBlockClass tile_class(int64_t tile) const = 0;
+  // The class of the smallest part known without decoding that holds `voxel` (a cell of the
+  // coarse level, or its tile when the section has none): a query answers a voxel of a uniform
+  // part from it. REQUIRES: the voxel lies in the grid.
+  virtual MaskBlockClass voxel_class(const Coord& voxel) const = 0;
   // As MaskDecoder::decode_block_with, for one tile: out holds tiles().block_voxels(tile) bytes.
   virtual Status decode_tile_with(int64_t tile, std::span<uint8_t> out, std::span<uint8_t> scratch) const = 0;
 };

@@ -51,8 +51,10 @@ struct MaskOptions {
   // blocks; a query evaluates none). Lossless: rounded up to whole tiles.
   std::vector<int64_t> block_edge;
   // lossless: the edge of the tiles a block holds, each decoded alone by a reader (one edge per
-  // axis, or one for all, at least 2 on axes of 2 samples or more); empty: the largest edge
-  // whose cube holds at most 4096 voxels (4 at rank 6, 3 at rank 7).
+  // axis, or one for all, at least 2 on axes of 2 samples or more); empty: the largest even edge
+  // whose cube holds at most 16384 voxels (4 at ranks 6 and 7, 6 at rank 5), at most the axis.
+  // Under the tiles lie cells (doc/mask.md, "Tiles over cells"): a voxel of a uniform cell is
+  // answered without decoding its tile.
   std::vector<int64_t> tile_edge;
   // conservative: the largest total of block bytes (0: no budget, use max_free_loss).
   int64_t budget_bytes = 0;

@@ -106,26 +106,33 @@ int mask_template_limit(int64_t block_voxels) {
                   static_cast<int>(std::bit_width(static_cast<uint64_t>(std::max<int64_t>(1, block_voxels)))) + 2);
 }
 
-MaskContextTemplate choose_mask_context_template(int rank, std::span<const MaskBlockSample> blocks,
+int64_t MaskBlockSample::coded_voxels() const {
+  if (cells == nullptr) return static_cast<int64_t>(voxels.size());
+  return std::count(cells->coded.begin(), cells->coded.end(), uint8_t{1});
+}
+
+MaskContextTemplate choose_mask_context_template(int rank, std::span<const MaskBlockSample> blocks, int offsets_cap,
                                                  int64_t max_sampled_voxels) {
   const std::vector<MaskOffset> pool = mask_offset_candidates(rank);
   int64_t total = 0;
   int64_t largest = 1;
   for (const MaskBlockSample& b : blocks) {
-    total += static_cast<int64_t>(b.voxels.size());
-    largest = std::max<int64_t>(largest, static_cast<int64_t>(b.voxels.size()));
+    const int64_t coded = b.coded_voxels();
+    total += coded;
+    largest = std::max<int64_t>(largest, coded);
   }
-  const int max_offsets = mask_template_limit(largest);
+  const int max_offsets = std::min(offsets_cap, mask_template_limit(largest));
   // The search costs about (sample size) x (pool size) per added offset: keep that bounded.
   const int64_t budget =
       std::max<int64_t>(20000, std::min<int64_t>(max_sampled_voxels, kSearchWork / static_cast<int64_t>(pool.size())));
   const int64_t step = std::max<int64_t>(1, (total + budget - 1) / budget);
 
+  // Every step-th coded voxel, counted over the blocks in order.
   std::vector<uint8_t> bits;  // of the sampled voxels
   int64_t seen = 0;
   for (const MaskBlockSample& b : blocks) {
-    for (int64_t v = 0; v < static_cast<int64_t>(b.voxels.size()); ++v, ++seen) {
-      if (seen % step == 0) bits.push_back(b.voxels[static_cast<size_t>(v)]);
+    for (int64_t v = 0; v < static_cast<int64_t>(b.voxels.size()); ++v) {
+      if (b.coded(v) && seen++ % step == 0) bits.push_back(b.voxels[static_cast<size_t>(v)]);
     }
   }
   const size_t n = bits.size();
@@ -133,8 +140,8 @@ MaskContextTemplate choose_mask_context_template(int rank, std::span<const MaskB
   seen = 0;
   size_t i = 0;
   for (const MaskBlockSample& b : blocks) {
-    for (int64_t v = 0; v < static_cast<int64_t>(b.voxels.size()); ++v, ++seen) {
-      if (seen % step != 0) continue;
+    for (int64_t v = 0; v < static_cast<int64_t>(b.voxels.size()); ++v) {
+      if (!b.coded(v) || seen++ % step != 0) continue;
       Coord c{};
       int64_t rest = v;
       for (int a = rank - 1; a >= 0; --a) {
@@ -142,8 +149,13 @@ MaskContextTemplate choose_mask_context_template(int rank, std::span<const MaskB
         rest /= b.shape[a];
       }
       for (size_t j = 0; j < pool.size(); ++j) {
-        const int64_t delta = mask_neighbour_delta(pool[j], c, b.shape, rank);
-        columns.set(j, i, delta == 0, delta != 0 && b.voxels[static_cast<size_t>(v + delta)] != 0);
+        if (b.cells != nullptr) {
+          const uint8_t n = b.cells->comb[b.cells->tiles->neighbour(c, pool[j])];
+          columns.set(j, i, n == kCellMissing, n == 1);
+        } else {
+          const int64_t delta = mask_neighbour_delta(pool[j], c, b.shape, rank);
+          columns.set(j, i, delta == 0, delta != 0 && b.voxels[static_cast<size_t>(v + delta)] != 0);
+        }
       }
       ++i;
     }

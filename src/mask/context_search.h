@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "cspz/grid.h"
+#include "mask/cell_tile_coder.h"
 #include "mask/mixed_block_context.h"
 #include "mask/neighbour_tiles.h"
 
@@ -28,8 +29,16 @@ struct MaskBlockSample {
   Coord shape{};
   std::span<const uint8_t> voxels;  // C order over shape, 0 or 1
   // A tile's place in its chunk (its coding sees the uniform tiles around it), or nullptr. The
-  // template search itself sees every block alone.
+  // template search itself sees every such block alone.
   const TilePlace* place = nullptr;
+  // A tile over cells (codec version 5): the search and the coding see what its walk sees
+  // (cell_tile_walk.h) and only its coded voxels; nullptr for a block.
+  const CellTileSample* cells = nullptr;
+
+  // Whether the block's code holds voxel v.
+  bool coded(int64_t v) const { return cells == nullptr || cells->coded[static_cast<size_t>(v)] != 0; }
+  // The voxels the block's code holds.
+  int64_t coded_voxels() const;
 };
 
 // The candidate offsets for `rank`, in a fixed order.
@@ -42,8 +51,10 @@ std::vector<MaskOffset> mask_offset_candidates(int rank);
 // offsets against 256 kB at the 15 that blocks of 4^6 voxels allow.
 int mask_template_limit(int64_t block_voxels);
 
-// REQUIRES: rank in 1..kMaxRank; every block's shape has that rank.
+// `max_offsets`: at most this many offsets (capped by mask_template_limit of the blocks' coded
+// voxels). REQUIRES: rank in 1..kMaxRank; every block's shape has that rank.
 MaskContextTemplate choose_mask_context_template(int rank, std::span<const MaskBlockSample> blocks,
+                                                 int max_offsets = kMaskTemplateMax,
                                                  int64_t max_sampled_voxels = 1 << 20);
 
 }  // namespace cspz::detail

@@ -223,11 +223,11 @@ Result<std::unique_ptr<MaskSectionDecoder>> MaskSectionDecoder::make(const nlohm
   if (!scheme) return Status::unsupported("mask section: " + scheme.status().message());
   switch (*scheme) {
     case MaskScheme::kLossless: {
-      // Version 4 is tiled; the decoder of version 3's whole blocks reads older files (and
-      // rejects other versions).
+      // Versions 4 and 5 are tiled (that decoder rejects newer ones); the decoder of version 3's
+      // whole blocks reads older files (and rejects older versions).
       int version = 0;
       fields.optional_int("codec_version", &version);
-      if (version == 4) return make_tiled_mask_decoder(metadata, tiling, grid);
+      if (version >= 4) return make_tiled_mask_decoder(metadata, tiling, grid);
       return make_coded_mask_decoder(*scheme, metadata, tiling);
     }
     case MaskScheme::kConservative:

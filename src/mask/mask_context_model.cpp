@@ -6,6 +6,7 @@
 #include "container/json_fields.h"
 #include "core/parallel_for.h"
 #include "mask/base64.h"
+#include "mask/cell_tile_coder.h"
 #include "mask/context_prior.h"
 #include "mask/mixed_block_coder.h"
 #include "mask/prior_table_coder.h"
@@ -19,7 +20,13 @@ MaskContextModel with_priors(const MaskContextTemplate& tmpl, std::span<const Ma
   MaskContextModel m;
   m.tmpl = tmpl;
   std::vector<uint64_t> counts(2 * static_cast<size_t>(m.tmpl.primary_contexts()), 0);
-  for (const MaskBlockSample& b : blocks) count_mixed_block_contexts(m.tmpl, b.shape, b.voxels, counts, b.place);
+  for (const MaskBlockSample& b : blocks) {
+    if (b.cells != nullptr) {
+      count_cell_tile_contexts(m.tmpl, *b.cells, counts);
+    } else {
+      count_mixed_block_contexts(m.tmpl, b.shape, b.voxels, counts, b.place);
+    }
+  }
   m.prior_codes.resize(static_cast<size_t>(m.tmpl.primary_contexts()));
   for (size_t c = 0; c < m.prior_codes.size(); ++c)
     m.prior_codes[c] = prior_code_from_counts(counts[2 * c], counts[2 * c + 1]);
@@ -34,7 +41,11 @@ Result<int64_t> coded_bytes(const MaskContextModel& m, std::span<const MaskBlock
   CSPZ_RETURN_IF_ERROR(parallel_for(static_cast<int64_t>(blocks.size()), threads, [&](int64_t i) -> Status {
     const MaskBlockSample& b = blocks[static_cast<size_t>(i)];
     std::vector<uint8_t> code;
-    encode_mixed_block(m.tmpl, b.shape, b.voxels, m.primary_p0, &code, b.place);
+    if (b.cells != nullptr) {
+      encode_cell_tile(m.tmpl, *b.cells, m.primary_p0, &code);
+    } else {
+      encode_mixed_block(m.tmpl, b.shape, b.voxels, m.primary_p0, &code, b.place);
+    }
     total += static_cast<int64_t>(code.size());
     return Status::ok();
   }));
@@ -48,8 +59,9 @@ constexpr int kPrimaryLengthsTried = 3;
 
 }  // namespace
 
-Result<MaskContextModel> MaskContextModel::train(int rank, std::span<const MaskBlockSample> blocks, int threads) {
-  MaskContextTemplate tmpl = choose_mask_context_template(rank, blocks);
+Result<MaskContextModel> MaskContextModel::train(int rank, std::span<const MaskBlockSample> blocks, int threads,
+                                                 int max_offsets) {
+  MaskContextTemplate tmpl = choose_mask_context_template(rank, blocks, max_offsets);
   MaskContextModel best = with_priors(tmpl, blocks);
   CSPZ_ASSIGN_OR_RETURN(int64_t best_bytes, coded_bytes(best, blocks, threads));
   for (int shorter = 1; shorter <= kPrimaryLengthsTried && tmpl.primary > 0; ++shorter) {
@@ -75,9 +87,9 @@ nlohmann::json MaskContextModel::to_json() const {
           {"priors", base64_encode(encode_prior_table(prior_codes))}};
 }
 
-Result<MaskContextModel> MaskContextModel::from_json(const nlohmann::json& j, int rank) {
+Result<MaskContextModel> MaskContextModel::from_json(const nlohmann::json& j, int rank, std::string path) {
   if (!j.is_object()) return Status::corruption("mask context model is not a JSON object");
-  JsonFields fields = JsonFields::metadata(j, "sections.mask.params.context");
+  JsonFields fields = JsonFields::metadata(j, std::move(path));
   CSPZ_ASSIGN_OR_RETURN(const int64_t primary, fields.int64("primary"));
   CSPZ_ASSIGN_OR_RETURN(const std::string priors, fields.string("priors"));
   CSPZ_ASSIGN_OR_RETURN(const nlohmann::json* offsets, fields.member("template"));

@@ -15,9 +15,22 @@ int64_t voxel_count(int rank, const Coord& shape) {
   return n;
 }
 
-// The calling thread's predictor, with tables for templates of at least `offsets` offsets: made
-// at the thread's first block, and again larger at its first block of a longer template.
-MixedBlockPredictor& thread_predictor(int offsets) {
+int offsets_of(const MaskContextTemplate& tmpl) { return static_cast<int>(tmpl.offsets.size()); }
+
+// Walks the block with what its place tells of its surroundings, or alone.
+template <typename NextBit>
+void walk(const MaskContextTemplate& tmpl, const Coord& shape, uint8_t* voxels, NextBit&& next_bit,
+          const TilePlace* place) {
+  if (place != nullptr) {
+    walk_mixed_block(tmpl, shape, voxels, next_bit, NeighbourTiles(*place));
+  } else {
+    walk_mixed_block(tmpl, shape, voxels, next_bit);
+  }
+}
+
+}  // namespace
+
+MixedBlockPredictor& thread_mask_predictor(int offsets) {
   struct Held {
     int offsets = -1;
     std::vector<uint8_t> tables;
@@ -33,20 +46,9 @@ MixedBlockPredictor& thread_predictor(int offsets) {
   return *held.predictor;
 }
 
-int offsets_of(const MaskContextTemplate& tmpl) { return static_cast<int>(tmpl.offsets.size()); }
-
-// Walks the block with what its place tells of its surroundings, or alone.
-template <typename NextBit>
-void walk(const MaskContextTemplate& tmpl, const Coord& shape, uint8_t* voxels, NextBit&& next_bit,
-          const TilePlace* place) {
-  if (place != nullptr) {
-    walk_mixed_block(tmpl, shape, voxels, next_bit, NeighbourTiles(*place));
-  } else {
-    walk_mixed_block(tmpl, shape, voxels, next_bit);
-  }
+void trim_mask_code(std::vector<uint8_t>* out, size_t start) {
+  for (int k = 0; k < 4 && out->size() > start && out->back() == 0; ++k) out->pop_back();
 }
-
-}  // namespace
 
 void count_mixed_block_contexts(const MaskContextTemplate& tmpl, const Coord& shape, std::span<const uint8_t> voxels,
                                 std::span<uint64_t> counts, const TilePlace* place) {
@@ -64,7 +66,7 @@ void count_mixed_block_contexts(const MaskContextTemplate& tmpl, const Coord& sh
 
 void encode_mixed_block(const MaskContextTemplate& tmpl, const Coord& shape, std::span<const uint8_t> voxels,
                         std::span<const uint16_t> primary_p0, std::vector<uint8_t>* out, const TilePlace* place) {
-  MixedBlockPredictor& predictor = thread_predictor(offsets_of(tmpl));
+  MixedBlockPredictor& predictor = thread_mask_predictor(offsets_of(tmpl));
   predictor.start_block(tmpl, primary_p0);
   std::vector<uint8_t> scratch(voxels.begin(), voxels.end());
   const size_t start = out->size();
@@ -79,14 +81,12 @@ void encode_mixed_block(const MaskContextTemplate& tmpl, const Coord& shape, std
       },
       place);
   enc.finish();
-  // The decoder reads missing trailing bytes as zeros, so up to 4 trailing zero bytes of the
-  // flush need not be stored.
-  for (int k = 0; k < 4 && out->size() > start && out->back() == 0; ++k) out->pop_back();
+  trim_mask_code(out, start);
 }
 
 Status decode_mixed_block(const MaskContextTemplate& tmpl, const Coord& shape, std::span<const uint8_t> bytes,
                           std::span<const uint16_t> primary_p0, std::span<uint8_t> out, const TilePlace* place) {
-  return decode_mixed_block(tmpl, shape, bytes, primary_p0, out, &thread_predictor(offsets_of(tmpl)), place);
+  return decode_mixed_block(tmpl, shape, bytes, primary_p0, out, &thread_mask_predictor(offsets_of(tmpl)), place);
 }
 
 Status decode_mixed_block(const MaskContextTemplate& tmpl, const Coord& shape, std::span<const uint8_t> bytes,

@@ -16,6 +16,14 @@
 
 namespace cspz::detail {
 
+// The calling thread's predictor, with tables for templates of at least `offsets` offsets: made
+// at the thread's first call, and again larger at its first call with a longer template.
+MixedBlockPredictor& thread_mask_predictor(int offsets);
+
+// Drops up to 4 trailing zero bytes of the range code that starts at (*out)[start]: the decoder
+// reads missing trailing bytes as zeros.
+void trim_mask_code(std::vector<uint8_t>* out, size_t start);
+
 // Every function takes `place`: where a tile of a tiled chunk sits, so that its walk knows the
 // uniform tiles around it (neighbour_tiles.h); nullptr for a block coded alone.
 

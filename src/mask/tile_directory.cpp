@@ -78,4 +78,13 @@ Status decode_tile_directory(std::span<const uint8_t> bytes, int rank, const Coo
   return Status::ok();
 }
 
+std::vector<uint8_t> encode_tile_lengths(std::span<const uint32_t> sizes) {
+  std::vector<uint8_t> out;
+  BinaryRangeEncoder enc(&out);
+  AdaptiveUIntModel length;
+  for (const uint32_t s : sizes) length.encode(enc, s);
+  enc.finish();
+  return out;
+}
+
 }  // namespace cspz::detail

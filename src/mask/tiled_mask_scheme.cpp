@@ -2,12 +2,15 @@
 
 #include <algorithm>
 #include <numeric>
+#include <optional>
 #include <string>
 
 #include "container/limits.h"
 #include "core/parallel_for.h"
 #include "io/little_endian.h"
+#include "mask/cell_tile_coder.h"
 #include "mask/mask_block_class.h"
+#include "mask/mask_cells.h"
 #include "mask/mask_context_model.h"
 #include "mask/mixed_block_coder.h"
 #include "mask/neighbour_tiles.h"
@@ -17,14 +20,33 @@ namespace cspz::detail {
 
 namespace {
 
-// Version 4: the tiled layout. Version 3 (blocks coded whole) is read by coded_mask_scheme.h.
-constexpr int kCodecVersion = 4;
-// At most this many voxels a tile by default: a query decodes one tile.
-constexpr int64_t kDefaultTileVoxels = 4096;
-// The context model is trained on mixed tiles of about this many voxels in all, taken at an even
-// stride over the section: encoding time stays linear in the mask.
+// Version 5: tiles over a coarse level of cells (mask_cells.h). Version 4 (tiles without cells)
+// is still read; version 3 (blocks coded whole) is read by coded_mask_scheme.h.
+constexpr int kCodecVersion = 5;
+constexpr int kTilesWithoutCells = 4;
+// At most this many voxels a tile by default (its edge even, so that cells of 2 fit it): a
+// query into a mixed cell decodes one tile's mixed cells.
+constexpr int64_t kDefaultTileVoxels = 16384;
+// The tiles' template: at most this many offsets (secondary tables of 768 KiB a decoder).
+constexpr int kTileTemplateMax = 15;
+// The cell blocks' template: at most this many offsets (tables of 96 KiB, used at open).
+constexpr int kCellTemplateMax = 12;
+// Each context model is trained on blocks of about this many coded voxels in all, taken at an
+// even stride over the section: encoding time stays linear in the mask.
 constexpr int64_t kTrainingVoxels = int64_t{1} << 22;
-constexpr size_t kChunkHeadBytes = 5;  // class, u32 directory length
+constexpr size_t kChunkHeadBytes = 5;     // class, u32 directory length
+constexpr size_t kCellCodeHeadBytes = 4;  // u32 cell code length (version 5)
+
+size_t round_up_64(size_t n) { return (n + 63) / 64 * 64; }
+
+// `box` moved by `origin`.
+IndexBox shifted_box(IndexBox box, const Coord& origin) {
+  for (int a = 0; a < kMaxRank; ++a) {
+    box.lo[a] += origin[a];
+    box.hi[a] += origin[a];
+  }
+  return box;
+}
 
 int64_t voxels_of(int rank, const Coord& shape) {
   int64_t n = 1;
@@ -70,27 +92,49 @@ struct ChunkTiles {
   }
 };
 
-// Splits a tiled chunk's bytes: fills classes and sizes (one per tile) from its directory and
-// sets *codes to the tile codes, which the sizes must cover exactly. Allocates nothing.
-Status parse_chunk(int rank, const ChunkTiles& layout, std::span<const uint8_t> bytes,
-                   std::span<MaskBlockClass> classes, std::span<uint32_t> sizes, std::span<const uint8_t>* codes) {
+// A tiled chunk's parts.
+struct ChunkParts {
+  std::span<const uint8_t> directory, cell_code, codes;
+};
+
+// Splits a tiled chunk's bytes. Corruption when a length runs past the chunk.
+Status split_chunk(std::span<const uint8_t> bytes, bool cells, ChunkParts* parts) {
   if (bytes.size() < kChunkHeadBytes || bytes[0] != static_cast<uint8_t>(MaskBlockClass::kMixed))
     return Status::corruption("tiled mask chunk has no valid head");
   const uint32_t directory = get_u32(bytes.data() + 1);
   if (directory > bytes.size() - kChunkHeadBytes) return Status::corruption("tiled mask directory runs past its chunk");
-  CSPZ_RETURN_IF_ERROR(
-      decode_tile_directory(bytes.subspan(kChunkHeadBytes, directory), rank, layout.tiles, classes, sizes));
-  *codes = bytes.subspan(kChunkHeadBytes + directory);
+  parts->directory = bytes.subspan(kChunkHeadBytes, directory);
+  std::span<const uint8_t> rest = bytes.subspan(kChunkHeadBytes + directory);
+  if (cells) {
+    if (rest.size() < kCellCodeHeadBytes) return Status::corruption("tiled mask chunk has no cell code length");
+    const uint32_t cell_code = get_u32(rest.data());
+    if (cell_code > rest.size() - kCellCodeHeadBytes)
+      return Status::corruption("tiled mask cell code runs past its chunk");
+    parts->cell_code = rest.subspan(kCellCodeHeadBytes, cell_code);
+    rest = rest.subspan(kCellCodeHeadBytes + cell_code);
+  }
+  parts->codes = rest;
+  return Status::ok();
+}
+
+Status check_sizes_fill(std::span<const uint32_t> sizes, std::span<const uint8_t> codes) {
   uint64_t total = 0;
   for (const uint32_t s : sizes) total += s;
-  if (total != codes->size()) return Status::corruption("tiled mask tile codes do not fill their chunk");
+  if (total != codes.size()) return Status::corruption("tiled mask tile codes do not fill their chunk");
   return Status::ok();
 }
 
 class TiledMaskDecoder final : public MaskSectionDecoder, public MaskTileAccess {
  public:
-  TiledMaskDecoder(MaskContextModel model, BlockTiling chunks, BlockTiling tiles)
-      : model_(std::move(model)), chunks_(std::move(chunks)), tiles_(std::move(tiles)) {
+  // `cell_model` and `cell_tiles` for version 5 (nullopt: version 4, no cells).
+  TiledMaskDecoder(MaskContextModel model, std::optional<MaskContextModel> cell_model,
+                   std::optional<CellTiles> cell_tiles, BlockTiling chunks, BlockTiling tiles)
+      : model_(std::move(model)),
+        cell_model_(std::move(cell_model)),
+        cell_tiles_(std::move(cell_tiles)),
+        chunks_(std::move(chunks)),
+        tiles_(std::move(tiles)) {
+    if (cell_tiles_) cell_grid_ = cell_tiles_->cells();
     int64_t first = 0;
     for (int64_t c = 0; c < chunks_.block_count(); ++c) {
       chunk_first_.push_back(first);
@@ -115,35 +159,59 @@ class TiledMaskDecoder final : public MaskSectionDecoder, public MaskTileAccess 
       std::fill(out.begin(), out.begin() + static_cast<long>(n), cls == MaskBlockClass::kAllForbidden ? 1 : 0);
       return Status::ok();
     }
-    std::vector<MaskBlockClass> classes(static_cast<size_t>(layout.count));
-    std::vector<uint32_t> sizes(classes.size());
-    std::span<const uint8_t> codes;
     const auto named = [block](Status st) {
       return st.is_ok() ? st : st.with_context("mask block " + std::to_string(block));
     };
-    CSPZ_RETURN_IF_ERROR(named(parse_chunk(rank, layout, bytes, classes, sizes, &codes)));
+    std::vector<MaskBlockClass> classes(static_cast<size_t>(layout.count));
+    std::vector<uint32_t> sizes(classes.size());
+    std::span<const uint8_t> codes;
+    std::optional<CellClasses> cells;
+    if (cell_model_) cells.emplace(cell_grid_.cells());
+    std::vector<uint8_t> cell_block;
+    CSPZ_RETURN_IF_ERROR(named(read_chunk(
+        block, bytes, classes, sizes, &codes, cells ? &*cells : nullptr,
+        [&](size_t bytes_needed) {
+          cell_block.resize(bytes_needed);
+          return std::span<uint8_t>(cell_block);
+        },
+        nullptr)));
     std::vector<uint8_t> tile(static_cast<size_t>(tiles_.max_block_voxels()));
+    // Version 5: each tile in a comb (cell_tile_walk.h), the walk made for this decode.
+    std::vector<uint8_t> comb(cells ? cell_tiles_->comb_bytes() : 0), coded(cells ? cell_tiles_->tile_voxels() : 0);
+    std::optional<CellTileWalk> walk;
+    if (cells) walk.emplace(*cell_tiles_, model_.tmpl);
+    const Coord origin = chunks_.block_origin(block);
     size_t offset = 0;
     for (int64_t i = 0; i < layout.count; ++i) {
       const Coord t = layout.tile(rank, i);
       const IndexBox box = layout.box(rank, tiles_.edge(), t);
       const MaskBlockClass c = classes[static_cast<size_t>(i)];
       const size_t size = sizes[static_cast<size_t>(i)];
-      if (c == MaskBlockClass::kMixed) {
-        const TilePlace place{rank, layout.tiles, t, classes};
-        CSPZ_RETURN_IF_ERROR(named(decode_mixed_block(model_.tmpl, shape_of(rank, box), codes.subspan(offset, size),
-                                                      model_.primary_p0, tile, &place)));
-        offset += size;
-      } else {
+      const std::span<const uint8_t> code = codes.subspan(offset, size);
+      offset += size;
+      if (c != MaskBlockClass::kMixed) {
         std::fill(tile.begin(), tile.end(), c == MaskBlockClass::kAllForbidden ? 1 : 0);
+      } else if (cells) {
+        CSPZ_RETURN_IF_ERROR(
+            named(decode_cell_tile_into(*walk, *cells, shifted_box(box, origin), code, comb.data(), coded.data(),
+                                        &thread_mask_predictor(offsets()), tile.data())));
+      } else {
+        const TilePlace place{rank, layout.tiles, t, classes};
+        CSPZ_RETURN_IF_ERROR(
+            named(decode_mixed_block(model_.tmpl, shape_of(rank, box), code, model_.primary_p0, tile, &place)));
       }
       copy_box_part(rank, box, box, tile.data(), IndexBox{Coord{}, layout.shape}, out.data());
     }
     return Status::ok();
   }
 
-  // The scratch of a tile decode: a predictor and its tables.
-  size_t scratch_bytes() const override { return MixedBlockPredictor::placed_bytes(offsets()); }
+  // The scratch of a tile decode: a predictor and its tables, then (version 5) the tile's comb
+  // and its coded voxels.
+  size_t scratch_bytes() const override {
+    size_t bytes = MixedBlockPredictor::placed_bytes(offsets());
+    if (cell_tiles_) bytes += round_up_64(cell_tiles_->comb_bytes()) + round_up_64(cell_tiles_->tile_voxels());
+    return bytes;
+  }
   void prepare_scratch(std::span<uint8_t> scratch) const override { MixedBlockPredictor::place(scratch, offsets()); }
 
   const BlockTiling& tiles() const override { return tiles_; }
@@ -151,8 +219,16 @@ class TiledMaskDecoder final : public MaskSectionDecoder, public MaskTileAccess 
   size_t bind_bytes() const override {
     const auto n = static_cast<size_t>(tiles_.block_count());
     const auto chunks = static_cast<size_t>(chunks_.block_count());
-    return n * (2 * sizeof(MaskBlockClass) + 2 * sizeof(uint32_t)) + chunks * sizeof(std::span<const uint8_t>) +
-           5 * alignof(std::max_align_t);
+    size_t bytes = n * (2 * sizeof(MaskBlockClass) + 2 * sizeof(uint32_t)) + chunks * sizeof(std::span<const uint8_t>) +
+                   5 * alignof(std::max_align_t);
+    if (cell_model_) {
+      // The cells' classes and the tiles' walk; while binding, a predictor for the cell blocks
+      // and one chunk's cell block.
+      bytes += CellClasses::bytes(cell_grid_.cells()) + 64 + MixedBlockPredictor::placed_bytes(cell_offsets()) + 64 +
+               static_cast<size_t>(max_cell_block_voxels()) + alignof(std::max_align_t) +
+               CellTileWalk::bytes(*cell_tiles_, offsets());
+    }
+    return bytes;
   }
 
   Status bind(std::span<const std::span<const uint8_t>> blocks, std::pmr::memory_resource* memory) override {
@@ -165,19 +241,27 @@ class TiledMaskDecoder final : public MaskSectionDecoder, public MaskTileAccess 
     size_ = std::pmr::vector<uint32_t>(n, memory);
     offset_ = std::pmr::vector<uint32_t>(n, memory);
     codes_ = std::pmr::vector<std::span<const uint8_t>>(blocks.size(), memory);
+    MixedBlockPredictor* cell_predictor = nullptr;
+    std::span<uint8_t> cell_block;
+    if (cell_model_) {
+      cells_.emplace(cell_grid_.cells(), memory);
+      const size_t predictor_bytes = MixedBlockPredictor::placed_bytes(cell_offsets());
+      auto* p = static_cast<uint8_t*>(memory->allocate(predictor_bytes, 64));
+      MixedBlockPredictor::place(std::span<uint8_t>(p, predictor_bytes), cell_offsets());
+      cell_predictor = MixedBlockPredictor::placed(std::span<uint8_t>(p, predictor_bytes));
+      const auto block_bytes = static_cast<size_t>(max_cell_block_voxels());
+      cell_block = std::span<uint8_t>(static_cast<uint8_t*>(memory->allocate(block_bytes, 64)), block_bytes);
+      walk_.emplace(*cell_tiles_, model_.tmpl, memory);
+    }
     for (int64_t c = 0; c < chunks_.block_count(); ++c) {
       const ChunkTiles layout(chunks_, tiles_.edge(), c);
       const auto first = static_cast<size_t>(chunk_first_[static_cast<size_t>(c)]);
       const auto count = static_cast<size_t>(layout.count);
-      const std::span<const uint8_t> bytes = blocks[static_cast<size_t>(c)];
-      CSPZ_ASSIGN_OR_RETURN(const MaskBlockClass cls, block_class(c, bytes));
       const std::span<MaskBlockClass> classes(class_.data() + first, count);
       const std::span<uint32_t> sizes(size_.data() + first, count);
-      if (cls != MaskBlockClass::kMixed) {
-        std::fill(classes.begin(), classes.end(), cls);
-        continue;
-      }
-      CSPZ_RETURN_IF_ERROR(parse_chunk(rank, layout, bytes, classes, sizes, &codes_[static_cast<size_t>(c)])
+      CSPZ_RETURN_IF_ERROR(read_chunk(
+                               c, blocks[static_cast<size_t>(c)], classes, sizes, &codes_[static_cast<size_t>(c)],
+                               cells_ ? &*cells_ : nullptr, [&](size_t) { return cell_block; }, cell_predictor)
                                .with_context("mask block " + std::to_string(c)));
       uint32_t offset = 0;
       for (size_t i = 0; i < count; ++i) {
@@ -206,6 +290,11 @@ class TiledMaskDecoder final : public MaskSectionDecoder, public MaskTileAccess 
 
   MaskBlockClass tile_class(int64_t tile) const override { return tile_class_[static_cast<size_t>(tile)]; }
 
+  MaskBlockClass voxel_class(const Coord& voxel) const override {
+    if (cells_) return cells_->get(cell_grid_.cell_of(voxel));
+    return tile_class(tiles_.block_of_voxel(voxel));
+  }
+
   Status decode_tile_with(int64_t tile, std::span<uint8_t> out, std::span<uint8_t> scratch) const override {
     const int rank = tiles_.rank();
     const Located at = locate(tile);
@@ -216,11 +305,18 @@ class TiledMaskDecoder final : public MaskSectionDecoder, public MaskTileAccess 
       std::fill(out.begin(), out.begin() + static_cast<long>(n), class_[slot] == MaskBlockClass::kAllForbidden ? 1 : 0);
       return Status::ok();
     }
+    const std::span<const uint8_t> code = codes_[static_cast<size_t>(at.chunk)].subspan(offset_[slot], size_[slot]);
+    MixedBlockPredictor* predictor = MixedBlockPredictor::placed(scratch);
+    if (cells_) {
+      const size_t at_comb = MixedBlockPredictor::placed_bytes(offsets());
+      const size_t at_coded = at_comb + round_up_64(cell_tiles_->comb_bytes());
+      const Status st = decode_cell_tile_into(*walk_, *cells_, tiles_.block_box(tile), code, scratch.data() + at_comb,
+                                              scratch.data() + at_coded, predictor, out.data());
+      return st.is_ok() ? st : st.with_context("mask tile " + std::to_string(tile));
+    }
     const auto first = static_cast<size_t>(chunk_first_[static_cast<size_t>(at.chunk)]);
     const TilePlace place{rank, at.layout.tiles, at.local,
                           std::span<const MaskBlockClass>(class_.data() + first, static_cast<size_t>(at.layout.count))};
-    const std::span<const uint8_t> code = codes_[static_cast<size_t>(at.chunk)].subspan(offset_[slot], size_[slot]);
-    MixedBlockPredictor* predictor = MixedBlockPredictor::placed(scratch);
     const Status st =
         decode_mixed_block(model_.tmpl, tiles_.block_shape(tile), code, model_.primary_p0, out, predictor, &place);
     return st.is_ok() ? st : st.with_context("mask tile " + std::to_string(tile));
@@ -228,6 +324,82 @@ class TiledMaskDecoder final : public MaskSectionDecoder, public MaskTileAccess 
 
  private:
   int offsets() const { return static_cast<int>(model_.tmpl.offsets.size()); }
+  int cell_offsets() const { return static_cast<int>(cell_model_->tmpl.offsets.size()); }
+  // Version 5: decodes the tile at `box` (grid voxels) into out (its shape) through a comb and its
+  // coded voxels (the caller's memory, as CellTiles sizes them).
+  Status decode_cell_tile_into(const CellTileWalk& walk, const CellClasses& cells, const IndexBox& box,
+                               std::span<const uint8_t> code, uint8_t* comb, uint8_t* coded,
+                               MixedBlockPredictor* predictor, uint8_t* out) const {
+    const int rank = tiles_.rank();
+    if (cell_tiles_->fill_tile(cells, box, comb, coded).mixed) {
+      walk.fill_around(cells, box, cell_grid_.cells_of(chunks_.block_box(chunks_.block_of_voxel(box.lo))), comb);
+      CSPZ_RETURN_IF_ERROR(decode_cell_tile(walk, model_.tmpl, code, model_.primary_p0, comb, coded, predictor));
+    }
+    IndexBox part;
+    for (int a = 0; a < rank; ++a) part.hi[a] = box.hi[a] - box.lo[a];
+    copy_box_part(rank, part, IndexBox{Coord{}, cell_tiles_->tile_edge()}, comb, part, out);
+    return Status::ok();
+  }
+  // The voxels of the largest chunk's cell block.
+  int64_t max_cell_block_voxels() const {
+    IndexBox box;
+    for (int a = 0; a < chunks_.rank(); ++a) box.hi[a] = chunks_.edge()[a];
+    return 2 * cell_grid_.cells_of(box).voxels(chunks_.rank());
+  }
+
+  // Reads chunk `c`'s head, fills classes and sizes (one per tile), sets *codes to its tile codes
+  // and, for version 5, decodes its cells into *cells (cell_block(bytes) gives the scratch of its
+  // cell block; `predictor`, or the thread's when nullptr, decodes it): the classes come from
+  // the cells, and the directory holds the coded tiles' lengths. Allocates nothing itself.
+  template <typename CellBlock>
+  Status read_chunk(int64_t c, std::span<const uint8_t> bytes, std::span<MaskBlockClass> classes,
+                    std::span<uint32_t> sizes, std::span<const uint8_t>* codes, CellClasses* cells,
+                    CellBlock&& cell_block, MixedBlockPredictor* predictor) const {
+    const int rank = chunks_.rank();
+    const ChunkTiles layout(chunks_, tiles_.edge(), c);
+    CSPZ_ASSIGN_OR_RETURN(const MaskBlockClass cls, block_class(c, bytes));
+    if (cls != MaskBlockClass::kMixed) {
+      std::fill(classes.begin(), classes.end(), cls);
+      std::fill(sizes.begin(), sizes.end(), 0);
+      if (cells != nullptr) {
+        const IndexBox box = cell_grid_.cells_of(chunks_.block_box(c));
+        Coord at = box.lo;
+        do {
+          cells->set(cell_grid_.cell_id(at), cls);
+        } while (next_coord(rank, box.lo, box.hi, at) >= 0);
+      }
+      return Status::ok();
+    }
+    ChunkParts parts;
+    CSPZ_RETURN_IF_ERROR(split_chunk(bytes, cells != nullptr, &parts));
+    *codes = parts.codes;
+    if (cells == nullptr) {
+      CSPZ_RETURN_IF_ERROR(decode_tile_directory(parts.directory, rank, layout.tiles, classes, sizes));
+      return check_sizes_fill(sizes, parts.codes);
+    }
+    const IndexBox cell_box = cell_grid_.cells_of(chunks_.block_box(c));
+    const Coord cell_shape = cell_block_shape(rank, cell_box);
+    const auto cell_voxels = static_cast<size_t>(voxels_of(rank, cell_shape));
+    const std::span<uint8_t> block = cell_block(cell_voxels).first(cell_voxels);
+    const Status decoded = predictor != nullptr ? decode_mixed_block(cell_model_->tmpl, cell_shape, parts.cell_code,
+                                                                     cell_model_->primary_p0, block, predictor)
+                                                : decode_mixed_block(cell_model_->tmpl, cell_shape, parts.cell_code,
+                                                                     cell_model_->primary_p0, block);
+    CSPZ_RETURN_IF_ERROR(decoded.is_ok() ? decoded : decoded.with_context("mask cells"));
+    CSPZ_RETURN_IF_ERROR(cells_from_block(cell_grid_, block, cell_box, cells));
+    // The classes from the cells; the directory holds the lengths of the tiles with a mixed cell.
+    const Coord origin = chunks_.block_origin(c);
+    TileLengthReader lengths(parts.directory);
+    for (int64_t i = 0; i < layout.count; ++i) {
+      const auto k = static_cast<size_t>(i);
+      const CellSummary s = summarize_cells(cell_grid_, *cells,
+                                            shifted_box(layout.box(rank, tiles_.edge(), layout.tile(rank, i)), origin));
+      classes[k] = s.box_class();
+      sizes[k] = 0;
+      if (s.mixed) CSPZ_RETURN_IF_ERROR(lengths.next(&sizes[k]));
+    }
+    return check_sizes_fill(sizes, parts.codes);
+  }
 
   // Where a tile lies: its chunk, the chunk's tiles, its coordinates among them and its slot.
   struct Located {
@@ -253,13 +425,18 @@ class TiledMaskDecoder final : public MaskSectionDecoder, public MaskTileAccess 
   }
 
   MaskContextModel model_;
+  std::optional<MaskContextModel> cell_model_;  // version 5
+  std::optional<CellTiles> cell_tiles_;         // version 5
   BlockTiling chunks_, tiles_;
+  CellGrid cell_grid_;                // version 5
   std::vector<int64_t> chunk_first_;  // per chunk, the slot of its first tile
   // Set by bind(), per slot (chunk by chunk, each chunk's tiles in C order).
   std::pmr::vector<MaskBlockClass> class_;
   std::pmr::vector<MaskBlockClass> tile_class_;       // the same by tile index, for tile_class()
   std::pmr::vector<uint32_t> size_, offset_;          // a mixed tile's code: its bytes and where in its chunk's codes
   std::pmr::vector<std::span<const uint8_t>> codes_;  // per chunk
+  std::optional<CellClasses> cells_;                  // version 5: every cell's class
+  std::optional<CellTileWalk> walk_;                  // version 5: the tiles' walk
 };
 
 Coord edge_coord(int rank, std::span<const int64_t> edge) {
@@ -278,10 +455,24 @@ std::vector<int64_t> default_mask_tile_edge(const Grid& grid) {
     for (int a = 0; a < rank && n <= kDefaultTileVoxels; ++a) n *= edge;
     return n;
   };
-  while (cube(e + 1) <= kDefaultTileVoxels) ++e;
+  while (cube(e + 2) <= kDefaultTileVoxels) e += 2;
   std::vector<int64_t> edge(static_cast<size_t>(rank));
   for (int a = 0; a < rank; ++a) edge[static_cast<size_t>(a)] = std::min(e, grid.axis(a).samples);
   return edge;
+}
+
+Coord mask_cell_edge(const Grid& grid, const Coord& tile_edge) {
+  Coord c{};
+  for (int a = 0; a < grid.rank(); ++a) {
+    const int64_t samples = grid.axis(a).samples;
+    const int64_t t = tile_edge[a];
+    int64_t d = std::min<int64_t>(2, t);
+    if (t < samples) {
+      while (t % d != 0) ++d;
+    }
+    c[a] = d;
+  }
+  return c;
 }
 
 Result<BlockTiling> tiled_chunk_tiling(const Grid& grid, std::span<const int64_t> block_edge,
@@ -306,78 +497,114 @@ Result<EncodedMask> encode_tiled_mask(const SampledSpace& space, const BlockTili
   const int rank = grid.rank();
   Coord te = edge_coord(rank, tile_edge);
   for (int a = 0; a < rank; ++a) te[a] = std::min(te[a], grid.axis(a).samples);
+  const Coord ce = mask_cell_edge(grid, te);
+  const CellGrid cell_grid(grid, ce);
+  CSPZ_ASSIGN_OR_RETURN(const CellTiles cell_tiles, CellTiles::make(cell_grid, te));
+  CSPZ_ASSIGN_OR_RETURN(const CellClasses cells, classify_cells(grid, space.forbidden, cell_grid, threads));
+  const IndexBox whole{Coord{}, grid.shape()};
+  // A tile's comb with the true voxels (cell_tile_walk.h) and its coded voxels.
+  const auto fill_comb = [&](const IndexBox& box, uint8_t* comb, uint8_t* coded) {
+    const CellSummary s = cell_tiles.fill_tile(cells, box, comb, coded);
+    IndexBox full = box;
+    for (int a = 0; a < rank; ++a) full.hi[a] = box.lo[a] + te[a];
+    copy_box_part(rank, box, whole, space.forbidden.data(), full, comb);
+    const IndexBox chunk = cell_grid.cells_of(chunks.block_box(chunks.block_of_voxel(box.lo)));
+    cell_tiles.fill_around_all(cells, box, chunk, comb);
+    return s;
+  };
   struct Chunk {
-    std::vector<MaskBlockClass> classes;
-    std::vector<std::vector<uint8_t>> voxels;  // per tile; empty for a uniform one
-    std::vector<TilePlace> places;             // per tile
+    std::vector<MaskBlockClass> classes;  // per tile, from its cells
+    std::vector<uint8_t> coded;           // per tile: whether it holds a mixed cell
+    IndexBox cell_box;                    // the chunk's cells
+    std::vector<uint8_t> cell_block;      // their cell block (mask_cells.h); empty when uniform
   };
   std::vector<Chunk> all(static_cast<size_t>(chunks.block_count()));
-  std::vector<int64_t> chunk_mixed_voxels(all.size(), 0);
   CSPZ_RETURN_IF_ERROR(parallel_for(chunks.block_count(), threads, [&](int64_t c) -> Status {
     const ChunkTiles layout(chunks, te, c);
-    const Coord origin = chunks.block_origin(c);
+    const IndexBox chunk_box = chunks.block_box(c);
     Chunk& ch = all[static_cast<size_t>(c)];
     ch.classes.resize(static_cast<size_t>(layout.count));
-    ch.voxels.resize(ch.classes.size());
-    ch.places.resize(ch.classes.size());
+    ch.coded.resize(ch.classes.size());
     for (int64_t i = 0; i < layout.count; ++i) {
-      const Coord t = layout.tile(rank, i);
-      IndexBox box = layout.box(rank, te, t);
-      for (int a = 0; a < rank; ++a) {
-        box.lo[a] += origin[a];
-        box.hi[a] += origin[a];
-      }
-      std::vector<uint8_t> v(static_cast<size_t>(box.voxels(rank)));
-      copy_box_out(grid, box, space.forbidden.data(), v.data());
-      const MaskBlockClass cls = mask_voxels_class(v);
-      ch.classes[static_cast<size_t>(i)] = cls;
-      if (cls == MaskBlockClass::kMixed) {
-        chunk_mixed_voxels[static_cast<size_t>(c)] += static_cast<int64_t>(v.size());
-        ch.voxels[static_cast<size_t>(i)] = std::move(v);
-      }
+      const CellSummary s =
+          summarize_cells(cell_grid, cells, shifted_box(layout.box(rank, te, layout.tile(rank, i)), chunk_box.lo));
+      ch.classes[static_cast<size_t>(i)] = s.box_class();
+      ch.coded[static_cast<size_t>(i)] = s.mixed;
     }
-    for (int64_t i = 0; i < layout.count; ++i)
-      ch.places[static_cast<size_t>(i)] = TilePlace{rank, layout.tiles, layout.tile(rank, i), ch.classes};
+    ch.cell_box = cell_grid.cells_of(chunk_box);
+    const bool uniform = std::all_of(ch.classes.begin(), ch.classes.end(), [&](MaskBlockClass k) {
+      return k != MaskBlockClass::kMixed && k == ch.classes[0];
+    });
+    if (!uniform) {
+      ch.cell_block.resize(static_cast<size_t>(voxels_of(rank, cell_block_shape(rank, ch.cell_box))));
+      cells_to_block(cell_grid, cells, ch.cell_box, ch.cell_block);
+    }
     return Status::ok();
   }));
-  const int64_t mixed_voxels = std::accumulate(chunk_mixed_voxels.begin(), chunk_mixed_voxels.end(), int64_t{0});
-  // Train on every s-th mixed tile.
-  const int64_t stride = std::max<int64_t>(1, (mixed_voxels + kTrainingVoxels - 1) / kTrainingVoxels);
-  std::vector<MaskBlockSample> training;
-  int64_t seen = 0;
+  // The coded tiles, in section order.
+  std::vector<IndexBox> coded_tiles;
   for (int64_t c = 0; c < chunks.block_count(); ++c) {
     const ChunkTiles layout(chunks, te, c);
     const Chunk& ch = all[static_cast<size_t>(c)];
-    for (size_t i = 0; i < ch.classes.size(); ++i) {
-      if (ch.classes[i] != MaskBlockClass::kMixed) continue;
-      if (seen++ % stride == 0) {
-        const IndexBox box = layout.box(rank, te, ch.places[i].tile);
-        training.push_back({shape_of(rank, box), ch.voxels[i], &ch.places[i]});
-      }
+    for (int64_t i = 0; i < layout.count; ++i) {
+      if (ch.coded[static_cast<size_t>(i)])
+        coded_tiles.push_back(shifted_box(layout.box(rank, te, layout.tile(rank, i)), chunks.block_origin(c)));
     }
   }
-  CSPZ_ASSIGN_OR_RETURN(const MaskContextModel model, MaskContextModel::train(rank, training, threads));
 
-  // Every mixed tile is coded on its own (on the threads: a few chunks may hold most of them),
-  // then each chunk joins its directory and its tiles' codes.
-  struct TileRef {
-    int64_t chunk;
-    size_t tile;
-  };
-  std::vector<TileRef> mixed;
-  for (int64_t c = 0; c < chunks.block_count(); ++c) {
-    const Chunk& ch = all[static_cast<size_t>(c)];
-    for (size_t i = 0; i < ch.classes.size(); ++i) {
-      if (ch.classes[i] == MaskBlockClass::kMixed) mixed.push_back({c, i});
-    }
+  // The tiles' model, trained on every s-th coded tile (s from the mean coded voxels of a tile,
+  // counted on the cells); the cells' model on every s-th chunk's cell block.
+  int64_t mixed_cells = 0;
+  for (int64_t i = 0; i < cell_grid.cells(); ++i) mixed_cells += cells.get(i) == MaskBlockClass::kMixed;
+  int64_t cell_voxels_each = 1;
+  for (int a = 0; a < rank; ++a) cell_voxels_each *= ce[a];
+  const int64_t stride = std::max<int64_t>(1, (mixed_cells * cell_voxels_each + kTrainingVoxels - 1) / kTrainingVoxels);
+  std::vector<std::vector<uint8_t>> sample_combs, sample_coded;
+  for (size_t k = 0; k < coded_tiles.size(); k += static_cast<size_t>(stride)) {
+    sample_combs.emplace_back(cell_tiles.comb_bytes());
+    sample_coded.emplace_back(cell_tiles.tile_voxels());
+    fill_comb(coded_tiles[k], sample_combs.back().data(), sample_coded.back().data());
   }
-  std::vector<std::vector<uint8_t>> tile_codes(mixed.size());
-  CSPZ_RETURN_IF_ERROR(parallel_for(static_cast<int64_t>(mixed.size()), threads, [&](int64_t k) -> Status {
-    const TileRef& r = mixed[static_cast<size_t>(k)];
-    const Chunk& ch = all[static_cast<size_t>(r.chunk)];
-    const IndexBox box = ChunkTiles(chunks, te, r.chunk).box(rank, te, ch.places[r.tile].tile);
-    encode_mixed_block(model.tmpl, shape_of(rank, box), ch.voxels[r.tile], model.primary_p0,
-                       &tile_codes[static_cast<size_t>(k)], &ch.places[r.tile]);
+  std::vector<CellTileSample> samples(sample_combs.size());
+  std::vector<MaskBlockSample> training(samples.size());
+  for (size_t k = 0; k < samples.size(); ++k) {
+    samples[k] = CellTileSample{&cell_tiles, sample_combs[k], sample_coded[k]};
+    training[k] = MaskBlockSample{te, std::span<const uint8_t>(sample_combs[k]).first(cell_tiles.tile_voxels()),
+                                  nullptr, &samples[k]};
+  }
+  int64_t cell_voxels = 0;
+  for (const Chunk& ch : all) cell_voxels += static_cast<int64_t>(ch.cell_block.size());
+  const int64_t cell_stride = std::max<int64_t>(1, (cell_voxels + kTrainingVoxels - 1) / kTrainingVoxels);
+  std::vector<MaskBlockSample> cell_training;
+  int64_t cell_seen = 0;
+  for (const Chunk& ch : all) {
+    if (!ch.cell_block.empty() && cell_seen++ % cell_stride == 0)
+      cell_training.push_back({cell_block_shape(rank, ch.cell_box), ch.cell_block});
+  }
+  CSPZ_ASSIGN_OR_RETURN(const MaskContextModel model,
+                        MaskContextModel::train(rank, training, threads, kTileTemplateMax));
+  CSPZ_ASSIGN_OR_RETURN(const MaskContextModel cell_model,
+                        MaskContextModel::train(rank, cell_training, threads, kCellTemplateMax));
+
+  // Every coded tile on its own and every chunk's cell block, on the threads (a few chunks may
+  // hold most of the tiles); then each chunk joins its parts.
+  std::vector<std::vector<uint8_t>> tile_codes(coded_tiles.size());
+  CSPZ_RETURN_IF_ERROR(parallel_for(static_cast<int64_t>(coded_tiles.size()), threads, [&](int64_t k) -> Status {
+    thread_local std::vector<uint8_t> comb, coded;
+    comb.resize(cell_tiles.comb_bytes());
+    coded.resize(cell_tiles.tile_voxels());
+    fill_comb(coded_tiles[static_cast<size_t>(k)], comb.data(), coded.data());
+    encode_cell_tile(model.tmpl, CellTileSample{&cell_tiles, comb, coded}, model.primary_p0,
+                     &tile_codes[static_cast<size_t>(k)]);
+    return Status::ok();
+  }));
+  std::vector<std::vector<uint8_t>> cell_codes(all.size());
+  CSPZ_RETURN_IF_ERROR(parallel_for(chunks.block_count(), threads, [&](int64_t c) -> Status {
+    const Chunk& ch = all[static_cast<size_t>(c)];
+    if (!ch.cell_block.empty()) {
+      encode_mixed_block(cell_model.tmpl, cell_block_shape(rank, ch.cell_box), ch.cell_block, cell_model.primary_p0,
+                         &cell_codes[static_cast<size_t>(c)]);
+    }
     return Status::ok();
   }));
 
@@ -387,38 +614,45 @@ Result<EncodedMask> encode_tiled_mask(const SampledSpace& space, const BlockTili
   enc.blocks.resize(all.size());
   size_t next_code = 0;
   for (int64_t c = 0; c < chunks.block_count(); ++c) {
-    const ChunkTiles layout(chunks, te, c);
     const Chunk& ch = all[static_cast<size_t>(c)];
     std::vector<uint8_t>& out = enc.blocks[static_cast<size_t>(c)];
-    const bool uniform = std::all_of(ch.classes.begin(), ch.classes.end(), [&](MaskBlockClass k) {
-      return k != MaskBlockClass::kMixed && k == ch.classes[0];
-    });
-    if (uniform) {
+    if (ch.cell_block.empty()) {
       out = {static_cast<uint8_t>(ch.classes[0])};
       continue;
     }
     std::vector<uint8_t> codes;
-    std::vector<uint32_t> sizes(ch.classes.size(), 0);
+    std::vector<uint32_t> sizes;
     for (size_t i = 0; i < ch.classes.size(); ++i) {
-      if (ch.classes[i] != MaskBlockClass::kMixed) continue;
+      if (!ch.coded[i]) continue;
       const std::vector<uint8_t>& code = tile_codes[next_code++];
-      sizes[i] = static_cast<uint32_t>(code.size());
+      sizes.push_back(static_cast<uint32_t>(code.size()));
       codes.insert(codes.end(), code.begin(), code.end());
     }
-    const std::vector<uint8_t> directory = encode_tile_directory(rank, layout.tiles, ch.classes, sizes);
+    const std::vector<uint8_t> directory = encode_tile_lengths(sizes);
+    const std::vector<uint8_t>& cell_code = cell_codes[static_cast<size_t>(c)];
     out.resize(kChunkHeadBytes);
     out[0] = static_cast<uint8_t>(MaskBlockClass::kMixed);
     put_u32(out.data() + 1, static_cast<uint32_t>(directory.size()));
     out.insert(out.end(), directory.begin(), directory.end());
+    const size_t at = out.size();
+    out.resize(at + kCellCodeHeadBytes);
+    put_u32(out.data() + at, static_cast<uint32_t>(cell_code.size()));
+    out.insert(out.end(), cell_code.begin(), cell_code.end());
     out.insert(out.end(), codes.begin(), codes.end());
   }
   nlohmann::json tile = nlohmann::json::array();
-  for (int a = 0; a < rank; ++a) tile.push_back(te[a]);
+  nlohmann::json cell = nlohmann::json::array();
+  for (int a = 0; a < rank; ++a) {
+    tile.push_back(te[a]);
+    cell.push_back(ce[a]);
+  }
   enc.metadata = nlohmann::json{{"scheme", "lossless"},
                                 {"codec_version", kCodecVersion},
                                 {"rank", rank},
                                 {"tile", std::move(tile)},
-                                {"context", model.to_json()}}
+                                {"cell", std::move(cell)},
+                                {"context", model.to_json()},
+                                {"cell_context", cell_model.to_json()}}
                      .dump();
   return enc;
 }
@@ -427,6 +661,9 @@ Result<std::unique_ptr<MaskSectionDecoder>> make_tiled_mask_decoder(const nlohma
                                                                     const BlockTiling& chunks, const Grid& grid) {
   const int rank = chunks.rank();
   JsonFields fields = JsonFields::metadata(metadata, kMaskParamsPath);
+  CSPZ_ASSIGN_OR_RETURN(const int64_t version, fields.int64("codec_version"));
+  if (version != kTilesWithoutCells)
+    CSPZ_RETURN_IF_ERROR(check_mask_codec_version(fields, "lossless", kCodecVersion, "3, 4 and 5"));
   CSPZ_RETURN_IF_ERROR(check_mask_rank(fields, rank));
   CSPZ_ASSIGN_OR_RETURN(const std::vector<int64_t> te, fields.int64_array("tile", static_cast<size_t>(rank)));
   if (te.size() != static_cast<size_t>(rank))
@@ -444,8 +681,32 @@ Result<std::unique_ptr<MaskSectionDecoder>> make_tiled_mask_decoder(const nlohma
   CSPZ_RETURN_IF_ERROR(check_tiling_limits(tiles, 1, "the mask's tiling of tiles"));
   CSPZ_ASSIGN_OR_RETURN(const nlohmann::json* context, fields.object("context"));
   CSPZ_ASSIGN_OR_RETURN(MaskContextModel model, MaskContextModel::from_json(*context, rank));
-  return std::unique_ptr<MaskSectionDecoder>(
-      std::make_unique<TiledMaskDecoder>(std::move(model), chunks, std::move(tiles)));
+  if (version == kTilesWithoutCells) {
+    return std::unique_ptr<MaskSectionDecoder>(
+        std::make_unique<TiledMaskDecoder>(std::move(model), std::nullopt, std::nullopt, chunks, std::move(tiles)));
+  }
+  CSPZ_ASSIGN_OR_RETURN(const std::vector<int64_t> cell, fields.int64_array("cell", static_cast<size_t>(rank)));
+  if (cell.size() != static_cast<size_t>(rank))
+    return Status::corruption("tiled mask metadata lacks one cell edge per axis");
+  Coord ce{};
+  for (int a = 0; a < rank; ++a) {
+    const int64_t t = te[static_cast<size_t>(a)];
+    ce[a] = cell[static_cast<size_t>(a)];
+    if (ce[a] < 1 || ce[a] > t || (t % ce[a] != 0 && t != grid.axis(a).samples))
+      return Status::corruption("tiled mask cell edge of axis " + std::to_string(a) +
+                                " is outside 1..tile edge or does not divide the tile");
+  }
+  CSPZ_ASSIGN_OR_RETURN(const BlockTiling cell_tiling,
+                        BlockTiling::make(grid, std::vector<int64_t>(ce.begin(), ce.begin() + rank)));
+  CSPZ_RETURN_IF_ERROR(check_tiling_limits(cell_tiling, 1, "the mask's cells"));
+  Result<CellTiles> cell_tiles = CellTiles::make(CellGrid(grid, ce), edge_coord(rank, te));
+  if (!cell_tiles) return Status::corruption("tiled mask metadata: " + cell_tiles.status().message());
+  CSPZ_ASSIGN_OR_RETURN(const nlohmann::json* cell_context, fields.object("cell_context"));
+  CSPZ_ASSIGN_OR_RETURN(
+      MaskContextModel cell_model,
+      MaskContextModel::from_json(*cell_context, rank, std::string(kMaskParamsPath) + ".cell_context"));
+  return std::unique_ptr<MaskSectionDecoder>(std::make_unique<TiledMaskDecoder>(
+      std::move(model), std::move(cell_model), std::move(*cell_tiles), chunks, std::move(tiles)));
 }
 
 }  // namespace cspz::detail

@@ -22,6 +22,11 @@ namespace cspz::detail {
 // one per axis, at most the axis (and at least 2 on axes of 2 samples or more).
 std::vector<int64_t> default_mask_tile_edge(const Grid& grid);
 
+// The cells' edge for tiles of `tile_edge` (codec version 5), per axis: the smallest divisor of at
+// least 2 of the tile edge (2 for an even one), or 2 when the tile is the whole axis (at most the
+// tile edge).
+Coord mask_cell_edge(const Grid& grid, const Coord& tile_edge);
+
 // The chunk tiling for `tile_edge`: the requested block edges rounded up to whole tiles.
 Result<BlockTiling> tiled_chunk_tiling(const Grid& grid, std::span<const int64_t> block_edge,
                                        std::span<const int64_t> tile_edge);

@@ -284,6 +284,13 @@ Status SectionCaches::forbidden_voxel(const Coord& voxel, BlockCache::Pin* pin, 
     *forbidden = mask_oracle_->forbidden_voxel(voxel);
     return Status::ok();
   }
+  if (mask_tiles_ != nullptr) {
+    const MaskBlockClass cls = mask_tiles_->voxel_class(voxel);
+    if (cls != MaskBlockClass::kMixed) {
+      *forbidden = cls == MaskBlockClass::kAllForbidden;
+      return Status::ok();
+    }
+  }
   const BlockSpot spot = locate_voxel(mask_units_, voxel);
   int uniform = -1;
   CSPZ_RETURN_IF_ERROR(mask_uniform(spot.block, &uniform));

@@ -8,7 +8,9 @@ container: the .cspz files; field_block, mask_block: (metadata, block) inputs of
 tests/fuzz/block_input.h cut from them; npy, hdf5: the raw spaces; robot_json, scene_json: the
 robot models the files carry (the inchworm, built in and as URDF), and their scenes; urdf: the
 inchworm's URDF, with and without an SRDF. Inputs libFuzzer found (crashes made regression
-tests) sit beside the seeds under other names and are kept."""
+tests) sit beside the seeds under other names and are kept, as are the seeds of codec versions
+this build still reads but no longer writes (mask_block/lossless_v4_0, container/lossless_v4.cspz:
+the tiled lossless mask without cells)."""
 import json
 import os
 import struct

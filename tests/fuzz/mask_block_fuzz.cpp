@@ -1,8 +1,8 @@
-// Fuzz target: one block of a mask scheme (raw; lossless, tiled v4 and untiled v3;
-// conservative; hull) decoded from (metadata, block bytes) (block_input.h), whole and, for a
-// tiled scheme, tile by tile (every block of the section given the same bytes). Checks that a
-// decode writes only 0 and 1, that a block's class agrees with its decode, and that the tiles
-// decode to the block.
+// Fuzz target: one block of a mask scheme (raw; lossless, tiled over cells v5, tiled v4 and
+// untiled v3; conservative; hull) decoded from (metadata, block bytes) (block_input.h), whole
+// and, for a tiled scheme, tile by tile (every block of the section given the same bytes).
+// Checks that a decode writes only 0 and 1, that a block's class agrees with its decode, that the
+// tiles decode to the block, and that a voxel known without a decode (voxel_class) is as decoded.
 #include <algorithm>
 #include <vector>
 
@@ -48,6 +48,8 @@ void check_tiles(const cspz::fuzz::BlockInput& in, cspz::MaskDecoder& decoder, s
       for (int a = 0; a < rank; ++a) flat = flat * (box.hi[a] - box.lo[a]) + (v[a] - box.lo[a]);
       CSPZ_FUZZ_CHECK(out[i] == mask[static_cast<size_t>(flat)]);
       if (c != cspz::MaskBlockClass::kMixed) CSPZ_FUZZ_CHECK(out[i] == (c == cspz::MaskBlockClass::kAllForbidden));
+      const cspz::MaskBlockClass vc = tiles->voxel_class(v);
+      if (vc != cspz::MaskBlockClass::kMixed) CSPZ_FUZZ_CHECK(out[i] == (vc == cspz::MaskBlockClass::kAllForbidden));
       int a = rank - 1;
       while (a >= 0 && ++v[a] == tb.hi[a]) v[a] = tb.lo[a], --a;
     }

@@ -123,11 +123,18 @@ std::vector<CodedGolden> coded_goldens() {
   std::vector<CodedGolden> out;
   const RateControl max_error{RateMode::kMaxError, 1e-3};
   {
+    // Version 5: tiles over cells.
     MaskOptions mo;
-    mo.tile_edge = {3};
-    mo.block_edge = {6};
-    out.push_back(coded("dct2-lossless4", "dct", 2, "mask-lossless", 4, s,
+    mo.tile_edge = {4};
+    mo.block_edge = {8};
+    out.push_back(coded("dct2-lossless5", "dct", 2, "mask-lossless", 5, s,
                         field_options(FieldCodec::kDct, {3}, max_error), encode_mask(s, mo)));
+  }
+  {
+    // Version 4 of the lossless scheme: tiles without cells, read and no longer written.
+    out.push_back(coded("dct2-lossless4", "dct", 2, "mask-lossless", 4, s,
+                        field_options(FieldCodec::kDct, {3}, max_error), Status::unsupported("not written")));
+    out.back().written = false;
   }
   {
     MaskOptions mo;

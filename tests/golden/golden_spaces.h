@@ -27,11 +27,12 @@ std::vector<uint8_t> golden_container(int rank);
 // (sines, defined at forbidden voxels too) and a ball of forbidden voxels.
 SampledSpace coded_space();
 
-// One file per codec version that this build writes, and for lossless mask version 3, which it
-// still reads; golden/codecs/<name>.cspz. `name` is <field codec><version>-<mask codec><version>.
-// `mask_exact`: the mask decodes to coded_space()'s (lossless, analytic); `conservative`: it
-// calls no forbidden voxel free. An empty `bytes`: this build cannot write it (the hull scheme
-// without qhull).
+// One file per codec version that this build writes, and for lossless mask versions 3 and 4,
+// which it still reads; golden/codecs/<name>.cspz. `name` is <field codec><version>-<mask
+// codec><version>. `mask_exact`: the mask decodes to coded_space()'s (lossless, analytic);
+// `conservative`: it calls no forbidden voxel free. `written`: this build writes it (false: an
+// older version it only reads, whose committed file stays as it was). An empty `bytes` of a
+// written file: this build cannot write it (the hull scheme without qhull).
 struct CodedGolden {
   std::string name;
   std::string field_codec;
@@ -44,6 +45,7 @@ struct CodedGolden {
   bool rmse;
   SampledSpace space;  // what it was made from
   std::vector<uint8_t> bytes;
+  bool written = true;
 };
 std::vector<CodedGolden> coded_goldens();
 // The checksums of a space's decoded field (float32 little-endian) and mask (one byte a voxel),

@@ -78,7 +78,7 @@ nlohmann::json committed_checksums() {
 // Each codec version's committed file: its sections name that codec and version, it decodes to
 // its committed checksums, its field meets its bound against the space it was made from and its
 // mask is that space's (or, conservative, calls no forbidden voxel free), and this build still
-// writes it byte for byte.
+// writes it byte for byte (unless it is an older version it only reads).
 TEST(Golden, CodecFilesDecodeAsCommittedAndAreStillWrittenTheSame) {
   const nlohmann::json checksums = committed_checksums();
   for (const golden::CodedGolden& g : golden::coded_goldens()) {
@@ -118,6 +118,9 @@ TEST(Golden, CodecFilesDecodeAsCommittedAndAreStillWrittenTheSame) {
       EXPECT_EQ(false_free, 0);
     }
 
+    if (!g.written) {
+      continue;  // an older version, read only
+    }
     if (g.bytes.empty()) {
       ADD_FAILURE() << "this build cannot write " << g.name;
     } else {
@@ -142,6 +145,7 @@ TEST(Golden, OtherCodecVersionsAreRefusedWithAdvice) {
       {"dct2-lossless4", "field", 3, "dct codec version 3 (this cspz reads version 2)"},
       {"tt2-conservative3", "field", 1, "tt codec version 1 (this cspz reads version 2; compress the space again)"},
       {"dct2-lossless4", "mask", 2, "compress the space again"},
+      {"dct2-lossless5", "mask", 6, "lossless mask codec version 6 is not supported (this build reads 3, 4 and 5)"},
       {"tt2-conservative3", "mask", 2, "compress the space again"},
   };
   for (const Case& c : cases) {

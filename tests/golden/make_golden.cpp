@@ -6,6 +6,7 @@
 //   build/tests/golden/cspz_make_golden tests/golden
 #include <fstream>
 #include <iostream>
+#include <iterator>
 
 #include <nlohmann/json.hpp>
 
@@ -18,6 +19,10 @@ bool write(const std::string& path, const std::vector<uint8_t>& bytes) {
   std::ofstream out(path, std::ios::binary);
   out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
   return static_cast<bool>(out);
+}
+std::vector<uint8_t> read(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::vector<uint8_t>(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 }  // namespace
 
@@ -34,13 +39,15 @@ int main(int argc, char** argv) {
   for (const auto& bad : cspz::golden::bad_files()) ok &= write(dir + "/bad/" + bad.name + ".cspz", bad.bytes);
   nlohmann::json decoded = nlohmann::json::object();
   for (const auto& g : cspz::golden::coded_goldens()) {
-    if (g.bytes.empty()) {
-      std::cerr << "cspz_make_golden: this build cannot write " << g.name << "\n";
+    // An older version this build only reads keeps its committed file.
+    const std::vector<uint8_t> bytes = g.written ? g.bytes : read(dir + "/codecs/" + g.name + ".cspz");
+    if (bytes.empty()) {
+      std::cerr << "cspz_make_golden: this build cannot write " << g.name << (g.written ? "" : ", nor read it") << "\n";
       ok = false;
       continue;
     }
-    ok &= write(dir + "/codecs/" + g.name + ".cspz", g.bytes);
-    auto reader = cspz::ContainerReader::open(cspz::MemoryFile::borrowing(g.bytes));
+    if (g.written) ok &= write(dir + "/codecs/" + g.name + ".cspz", bytes);
+    auto reader = cspz::ContainerReader::open(cspz::MemoryFile::borrowing(bytes));
     const auto space = reader ? cspz::decode_space(**reader) : cspz::Result<cspz::SampledSpace>(reader.status());
     if (!space) {
       std::cerr << "cspz_make_golden: " << g.name << ": " << space.status().to_string() << "\n";

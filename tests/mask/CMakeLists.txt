@@ -1,3 +1,3 @@
-cspz_add_test(mask_test SOURCES mask_lossless_test.cpp mask_tiled_test.cpp mask_context_test.cpp mask_inchworm_test.cpp mask_hull_test.cpp)
+cspz_add_test(mask_test SOURCES mask_lossless_test.cpp mask_tiled_test.cpp mask_context_test.cpp mask_cell_walk_test.cpp mask_inchworm_test.cpp mask_hull_test.cpp)
 cspz_add_test(mask_urdf_test SOURCES mask_urdf_analytic_test.cpp)
 cspz_add_test(mask_analytic_voxel_test SOURCES mask_analytic_voxel_test.cpp)

@@ -1,5 +1,6 @@
-// The lossless scheme's tiled layout (codec version 4): every tile decodes alone, from its
-// chunk's directory, to exactly the true mask; bad chunks and metadata are rejected.
+// The lossless scheme's tiled layout over cells (codec version 5): every tile decodes alone, from
+// its chunk's directory and cells, to exactly the true mask; a voxel of a uniform cell is known
+// without a decode; bad chunks and metadata are rejected.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -43,6 +44,23 @@ void expect_every_tile_exact(const EncodedMask& enc, const SampledSpace& sp) {
   const std::span<uint8_t> aligned(scratch.data() + (64 - reinterpret_cast<uintptr_t>(scratch.data()) % 64) % 64,
                                    (*made)->scratch_bytes());
   (*made)->prepare_scratch(aligned);
+  // The cells, from the metadata's edges, classified here from the true mask.
+  const nlohmann::json cell = nlohmann::json::parse(enc.metadata)["cell"];
+  const int rank = sp.grid.rank();
+  Coord cells_edge{};
+  for (int a = 0; a < rank; ++a) cells_edge[a] = cell[static_cast<size_t>(a)].get<int64_t>();
+  const BlockTiling cells =
+      BlockTiling::make(sp.grid, std::vector<int64_t>(cells_edge.begin(), cells_edge.begin() + rank)).value();
+  for (int64_t c = 0; c < cells.block_count(); ++c) {
+    const IndexBox box = cells.block_box(c);
+    std::vector<uint8_t> truth(static_cast<size_t>(box.voxels(rank)));
+    copy_box_out(sp.grid, box, sp.forbidden.data(), truth.data());
+    const MaskBlockClass want = class_of(truth);
+    Coord v = box.lo;
+    do {
+      ASSERT_EQ(tiles->voxel_class(v), want) << "cell " << c;
+    } while (next_coord(rank, box.lo, box.hi, v) >= 0);
+  }
   for (int64_t i = 0; i < t.block_count(); ++i) {
     std::vector<uint8_t> want(static_cast<size_t>(t.block_voxels(i)));
     copy_box_out(sp.grid, t.block_box(i), sp.forbidden.data(), want.data());
@@ -76,7 +94,7 @@ TEST(MaskTiled, EveryTileDecodesAloneExactlyOnEveryTestMask) {
       if (!tile.empty()) opt.block_edge = {tile[0] * 2};  // several blocks of several tiles
       auto enc = encode_mask(m.space, opt);
       ASSERT_TRUE(enc.is_ok()) << enc.status().to_string();
-      EXPECT_EQ(nlohmann::json::parse(enc->metadata)["codec_version"], 4);
+      EXPECT_EQ(nlohmann::json::parse(enc->metadata)["codec_version"], 5);
       expect_every_tile_exact(*enc, m.space);
       expect_blocks_exact(*enc, m.space);
     }
@@ -104,20 +122,20 @@ TEST(MaskTiled, ThreadsDoNotChangeTheBytes) {
   }
 }
 
-TEST(MaskTiled, DefaultTilesAreTheLargestCubeOf4096Voxels) {
+TEST(MaskTiled, DefaultTilesAreTheLargestEvenCubeOf16384Voxels) {
   // A grid of `samples` per axis, one more than the tile edge expected, so that no axis caps it.
   auto tile_of = [](int rank, int64_t samples) {
     const SampledSpace sp = testing::random_space(std::vector<int64_t>(static_cast<size_t>(rank), samples), 0.5, 3);
     const auto enc = encode_mask(sp, MaskOptions{}).value();
     return nlohmann::json::parse(enc.metadata)["tile"][0].get<int64_t>();
   };
-  EXPECT_EQ(tile_of(6, 5), 4);    // 4^6 = 4096
-  EXPECT_EQ(tile_of(5, 6), 5);    // 5^5 = 3125, 6^5 = 7776
-  EXPECT_EQ(tile_of(4, 9), 8);    // 8^4 = 4096
-  EXPECT_EQ(tile_of(3, 17), 16);  // 16^3 = 4096
-  EXPECT_EQ(tile_of(2, 65), 64);  // 64^2 = 4096
-  EXPECT_EQ(tile_of(7, 4), 3);    // 3^7 = 2187, 4^7 = 16384
-  EXPECT_EQ(tile_of(6, 3), 3);    // at most the axis
+  EXPECT_EQ(tile_of(6, 5), 4);      // 4^6 = 4096, 6^6 = 46656
+  EXPECT_EQ(tile_of(7, 5), 4);      // 4^7 = 16384
+  EXPECT_EQ(tile_of(5, 7), 6);      // 6^5 = 7776, 8^5 = 32768
+  EXPECT_EQ(tile_of(4, 11), 10);    // 10^4 = 10000, 12^4 = 20736
+  EXPECT_EQ(tile_of(3, 25), 24);    // 24^3 = 13824, 26^3 = 17576
+  EXPECT_EQ(tile_of(2, 129), 128);  // 128^2 = 16384
+  EXPECT_EQ(tile_of(6, 3), 3);      // at most the axis
 }
 
 TEST(MaskTiled, UniformTilesCostNoCodeAndAreKnownWithoutDecoding) {
@@ -190,9 +208,21 @@ TEST(MaskTiled, MalformedTileMetadataIsCorruption) {
     EXPECT_EQ(detail::MaskSectionDecoder::make(j, enc.tiling, sp.grid, "").status().code(), StatusCode::kCorruption)
         << tile.dump();
   }
-  nlohmann::json j = stored;
-  j.erase("tile");
-  EXPECT_EQ(detail::MaskSectionDecoder::make(j, enc.tiling, sp.grid, "").status().code(), StatusCode::kCorruption);
+  // The cells' edges: 1 .. the tile edge, dividing it (tiles of 3 on 9 samples).
+  for (const nlohmann::json& cell :
+       {nlohmann::json::array({1, 1}), nlohmann::json::array({0, 1, 1}), nlohmann::json::array({4, 1, 1}),
+        nlohmann::json::array({2, 1, 1}), nlohmann::json("1")}) {
+    nlohmann::json j = stored;
+    j["cell"] = cell;
+    EXPECT_EQ(detail::MaskSectionDecoder::make(j, enc.tiling, sp.grid, "").status().code(), StatusCode::kCorruption)
+        << cell.dump();
+  }
+  for (const char* key : {"tile", "cell", "cell_context"}) {
+    nlohmann::json j = stored;
+    j.erase(key);
+    EXPECT_EQ(detail::MaskSectionDecoder::make(j, enc.tiling, sp.grid, "").status().code(), StatusCode::kCorruption)
+        << key;
+  }
 }
 
 TEST(MaskTiled, BadTileOptionsAreInvalidArguments) {

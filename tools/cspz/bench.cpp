@@ -229,6 +229,7 @@ struct Agreement {
 struct ColdPlan {
   Queries queries;
   std::vector<int64_t> field_block, mask_block;  // of each query
+  std::vector<Coord> voxels;                     // of each query
   std::vector<size_t> starts;                    // of each reader's run, then queries.size()
 };
 
@@ -254,6 +255,7 @@ ColdPlan plan_cold(const Grid& grid, const BlockTiling& field, const BlockTiling
     plan.queries.push_back(angles_in(grid, v, rng));
     plan.field_block.push_back(fb);
     plan.mask_block.push_back(mb);
+    plan.voxels.push_back(v);
   }
   plan.starts.push_back(plan.queries.size());
   return plan;
@@ -354,7 +356,8 @@ Result<MaskUnits> mask_units(const ContainerReader& container) {
 }
 
 // Whether each cold query's is_free loads its mask unit: not when the mask codec tells that it
-// is all free or all forbidden (from a block's bytes, or a tile's class), nor when it answers
+// is all free or all forbidden (from a block's bytes, or the class of the tile or cell that
+// holds the voxel), nor when it answers
 // voxels alone (the analytic scheme): the reader then answers from that.
 Result<std::vector<uint8_t>> mask_loads(const ContainerReader& container, const MaskUnits& units,
                                         const ColdPlan& plan) {
@@ -362,7 +365,7 @@ Result<std::vector<uint8_t>> mask_loads(const ContainerReader& container, const 
   std::vector<uint8_t> loads(plan.queries.size(), 1);
   if (units.tiles != nullptr) {
     for (size_t i = 0; i < loads.size(); ++i)
-      loads[i] = units.tiles->tile_class(plan.mask_block[i]) == MaskBlockClass::kMixed;
+      loads[i] = units.tiles->voxel_class(plan.voxels[i]) == MaskBlockClass::kMixed;
     return loads;
   }
   const MaskBlockClassifier* classifier = units.decoder->classifier();

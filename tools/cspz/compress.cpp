@@ -222,8 +222,8 @@ CommandRegistration reg{
           ->delimiter(',');
       cmd->add_option("--mask-tile", a->mask_tile,
                       "lossless: the edge of the tiles a reader decodes alone, one for all axes or one per axis "
-                      "(default: the largest cube of at most 4096 voxels; larger tiles code smaller, smaller ones "
-                      "answer a first query sooner)")
+                      "(default: the largest cube of even edge and at most 16384 voxels; larger tiles code "
+                      "smaller, smaller ones answer a first query sooner)")
           ->delimiter(',');
       cmd->add_option("--mask-budget", a->mask_budget, "conservative: the most bytes the mask blocks may take");
       cmd->add_option("--mask-tolerance", a->mask_tolerance,
