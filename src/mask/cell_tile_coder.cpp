@@ -65,11 +65,12 @@ Status decode_cell_tile(const CellTileWalk& walk, const MaskContextTemplate& tmp
                         MixedBlockPredictor* predictor) {
   predictor->start_block(tmpl, primary_p0);
   BinaryRangeDecoder dec(bytes);
-  walk.walk(comb, coded, [&](uint32_t ctx, int64_t) __attribute__((always_inline)) {
-    const int bit = dec.decode_with_p0(predictor->p0(ctx));
-    predictor->update(bit);
-    return bit;
-  });
+  walk.walk(
+      comb, coded, [&](uint32_t ctx, int64_t) __attribute__((always_inline)) {
+        const int bit = dec.decode_with_p0(predictor->p0(ctx));
+        predictor->update(bit);
+        return bit;
+      });
   if (dec.overrun()) return Status::corruption("mask tile code ends before the tile");
   return Status::ok();
 }

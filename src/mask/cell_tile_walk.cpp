@@ -34,6 +34,8 @@ Result<CellTiles> CellTiles::make(const CellGrid& cells, const Coord& tile_edge)
                                       std::to_string(kMaxCombBytes) + " bytes; use smaller tiles");
     }
   }
+  const int last = cells.rank() - 1;
+  for (int64_t j = 0; j < tile_edge[last]; ++j) t.row_cell_.push_back(j / cells.edge()[last]);
   return t;
 }
 
@@ -58,8 +60,7 @@ uint16_t CellTiles::neighbour(const Coord& at, const MaskOffset& o) const {
   return static_cast<uint16_t>(tile_voxels_ + static_cast<size_t>(index));
 }
 
-CellSummary CellTiles::fill_tile(const CellClasses& classes, const IndexBox& box, uint8_t* comb,
-                                 uint8_t* coded) const {
+CellSummary CellTiles::fill_tile(const CellClasses& classes, const IndexBox& box, uint8_t* comb, uint8_t* coded) const {
   const int rank = cells_.rank();
   const int last = rank - 1;
   const Coord& edge = cells_.edge();
@@ -87,21 +88,20 @@ CellSummary CellTiles::fill_tile(const CellClasses& classes, const IndexBox& box
       std::fill_n(coded + i, row_len, uint8_t{0});
       i += static_cast<size_t>(row_len);
     } else {
-      int64_t row = 0;
+      int64_t row = box.lo[last] / edge[last];
       for (int a = 0; a < last; ++a) row += term[a];
-      for (int64_t j = 0; j < row_end;) {
-        const int64_t cell = (box.lo[last] + j) / edge[last];
-        const int64_t end = std::min((cell + 1) * edge[last] - box.lo[last], row_end);
-        const MaskBlockClass c = classes.get(row + cell);
-        const auto n = static_cast<size_t>(end - j);
-        std::fill_n(comb + i, n, static_cast<uint8_t>(c == MaskBlockClass::kAllForbidden));
-        std::fill_n(coded + i, n, static_cast<uint8_t>(c == MaskBlockClass::kMixed));
-        s.free |= c == MaskBlockClass::kAllFree;
-        s.forbidden |= c == MaskBlockClass::kAllForbidden;
-        s.mixed |= c == MaskBlockClass::kMixed;
-        i += n;
-        j = end;
+      // Voxel by voxel (a cell's run along the row is a few voxels: no memset for each).
+      uint32_t seen = 0;  // bit c: a cell of class c
+      for (int64_t j = 0; j < row_end; ++j) {
+        const auto c = static_cast<uint32_t>(classes.get(row + row_cell_[static_cast<size_t>(j)]));
+        comb[i] = static_cast<uint8_t>(c == static_cast<uint32_t>(MaskBlockClass::kAllForbidden));
+        coded[i] = static_cast<uint8_t>(c == static_cast<uint32_t>(MaskBlockClass::kMixed));
+        seen |= 1u << c;
+        ++i;
       }
+      s.free |= (seen >> static_cast<int>(MaskBlockClass::kAllFree)) & 1u;
+      s.forbidden |= (seen >> static_cast<int>(MaskBlockClass::kAllForbidden)) & 1u;
+      s.mixed |= (seen >> static_cast<int>(MaskBlockClass::kMixed)) & 1u;
       std::fill_n(comb + i, row_len - row_end, kCellMissing);
       std::fill_n(coded + i, row_len - row_end, uint8_t{0});
       i += static_cast<size_t>(row_len - row_end);

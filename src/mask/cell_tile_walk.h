@@ -74,6 +74,7 @@ class CellTiles {
   Coord tile_{};
   Coord around_lo_{}, around_count_{};  // the cells around, relative to the tile's first cell
   std::array<bool, kMaxRank> whole_{};  // axes the tile spans whole
+  std::vector<int64_t> row_cell_;       // per voxel along a row of the tile, its cell from the row's first
   size_t tile_voxels_ = 0, around_cells_ = 0;
 };
 
@@ -129,9 +130,9 @@ class CellTileWalk {
 
   // A cell around the tile that some neighbour reads.
   struct UsedCell {
-    uint16_t comb;                      // its index in the comb
-    std::array<int8_t, kMaxRank> rel;   // its cell coordinates from the tile's first cell
-    int64_t offset;                     // its cell index less the first cell's
+    uint16_t comb;                     // its index in the comb
+    std::array<int8_t, kMaxRank> rel;  // its cell coordinates from the tile's first cell
+    int64_t offset;                    // its cell index less the first cell's
   };
 
   const CellTiles* tiles_;

@@ -28,8 +28,8 @@ class CellGrid {
 
   int rank() const { return rank_; }
   const Coord& edge() const { return edge_; }
-  const Coord& count() const { return count_; }    // cells per axis
-  const Coord& stride() const { return stride_; }  // of the cells, C order
+  const Coord& count() const { return count_; }      // cells per axis
+  const Coord& stride() const { return stride_; }    // of the cells, C order
   const Coord& samples() const { return samples_; }  // the grid's voxels per axis
   int64_t cells() const { return cells_; }
   int64_t cell_of(const Coord& voxel) const {

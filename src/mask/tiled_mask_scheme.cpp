@@ -224,9 +224,8 @@ class TiledMaskDecoder final : public MaskSectionDecoder, public MaskTileAccess 
     if (cell_model_) {
       // The cells' classes and the tiles' walk; while binding, a predictor for the cell blocks
       // and one chunk's cell block.
-      bytes += CellClasses::bytes(cell_grid_.cells()) + 64 + MixedBlockPredictor::placed_bytes(cell_offsets()) + 64 +
-               static_cast<size_t>(max_cell_block_voxels()) + alignof(std::max_align_t) +
-               CellTileWalk::bytes(*cell_tiles_, offsets());
+      bytes += CellClasses::bytes(cell_grid_.cells()) + 64 + MixedBlockPredictor::placed_bytes(cell_offsets()) +
+               static_cast<size_t>(max_cell_block_voxels()) + 64 + CellTileWalk::bytes(*cell_tiles_, offsets());
     }
     return bytes;
   }
@@ -241,16 +240,27 @@ class TiledMaskDecoder final : public MaskSectionDecoder, public MaskTileAccess 
     size_ = std::pmr::vector<uint32_t>(n, memory);
     offset_ = std::pmr::vector<uint32_t>(n, memory);
     codes_ = std::pmr::vector<std::span<const uint8_t>>(blocks.size(), memory);
+    // While binding (version 5): a predictor for the cell blocks, then one chunk's cell block.
+    struct Scratch {
+      std::pmr::memory_resource* memory;
+      size_t bytes;
+      uint8_t* data;
+      ~Scratch() {
+        if (data != nullptr) memory->deallocate(data, bytes, 64);
+      }
+    };
+    Scratch scratch{memory, 0, nullptr};
     MixedBlockPredictor* cell_predictor = nullptr;
     std::span<uint8_t> cell_block;
     if (cell_model_) {
       cells_.emplace(cell_grid_.cells(), memory);
       const size_t predictor_bytes = MixedBlockPredictor::placed_bytes(cell_offsets());
-      auto* p = static_cast<uint8_t*>(memory->allocate(predictor_bytes, 64));
-      MixedBlockPredictor::place(std::span<uint8_t>(p, predictor_bytes), cell_offsets());
-      cell_predictor = MixedBlockPredictor::placed(std::span<uint8_t>(p, predictor_bytes));
       const auto block_bytes = static_cast<size_t>(max_cell_block_voxels());
-      cell_block = std::span<uint8_t>(static_cast<uint8_t*>(memory->allocate(block_bytes, 64)), block_bytes);
+      scratch.bytes = predictor_bytes + block_bytes;
+      scratch.data = static_cast<uint8_t*>(memory->allocate(scratch.bytes, 64));
+      MixedBlockPredictor::place(std::span<uint8_t>(scratch.data, predictor_bytes), cell_offsets());
+      cell_predictor = MixedBlockPredictor::placed(std::span<uint8_t>(scratch.data, predictor_bytes));
+      cell_block = std::span<uint8_t>(scratch.data + predictor_bytes, block_bytes);
       walk_.emplace(*cell_tiles_, model_.tmpl, memory);
     }
     for (int64_t c = 0; c < chunks_.block_count(); ++c) {

@@ -66,7 +66,8 @@ TEST(MaskCellWalk, ContextsFollowTheRuleFromGridCoordinates) {
       std::vector<int64_t> chunk_edge;
       for (int a = 0; a < rank; ++a) chunk_edge.push_back(std::min(2 * tile[a], grid.axis(a).samples));
       const BlockTiling chunks = BlockTiling::make(grid, chunk_edge).value();
-      const BlockTiling tile_tiling = BlockTiling::make(grid, std::vector<int64_t>(tile.begin(), tile.begin() + rank)).value();
+      const BlockTiling tile_tiling =
+          BlockTiling::make(grid, std::vector<int64_t>(tile.begin(), tile.begin() + rank)).value();
       std::vector<uint8_t> comb(tiles.comb_bytes()), coded(tiles.tile_voxels());
       for (int64_t t = 0; t < tile_tiling.block_count(); ++t) {
         const IndexBox box = tile_tiling.block_box(t);
