@@ -165,6 +165,8 @@ CellTileWalk::CellTileWalk(const CellTiles& tiles, const MaskContextTemplate& tm
     lo[a] = tiles.around_lo_[a];
     hi[a] = tiles.around_lo_[a] + tiles.around_count_[a];
   }
+  // Reserved whole: a reader's memory resource does not take back what a vector outgrows.
+  used_.reserve(static_cast<size_t>(std::count(used.begin(), used.end(), true)));
   Coord rel = lo;
   size_t index = tiles.tile_voxels();
   do {

@@ -87,5 +87,46 @@ TEST(CapiNoAllocation, TensorTrainFieldWithALosslessMask) {
   }
 }
 
+// A lossless mask of tiles over cells (codec version 5) at several tile edges: the reader opens
+// in exactly the work memory cspz_work_size asks for (its tables, cells and walks taken from it),
+// allocates nothing per query, and answers every voxel as the true mask.
+TEST(CapiNoAllocation, LosslessMaskTilesOfEveryEdgeOpenInTheirWorkSize) {
+  SampledSpace s = test::irregular_space({{-90, 90, 13}, {-60, 60, 11}, {0, 45, 9}, {-30, 30, 12}, {0, 60, 10}});
+  test::make_smooth(&s);
+  // Blobs (a ball and a slab), so that cells of all three classes occur.
+  for (int64_t i = 0; i < s.grid.size(); ++i) {
+    const Coord c = s.grid.voxel_of(i);
+    double r2 = 0;
+    for (int a = 0; a < 5; ++a) {
+      const double x = static_cast<double>(c[a]) / static_cast<double>(s.grid.axis(a).samples - 1) - 0.5;
+      r2 += x * x;
+    }
+    s.forbidden[static_cast<size_t>(i)] = r2 < 0.2 || c[0] + c[1] < 3 ? 1 : 0;
+  }
+  for (const std::vector<int64_t>& tile : {std::vector<int64_t>{2}, std::vector<int64_t>{3}, std::vector<int64_t>{4},
+                                           std::vector<int64_t>{6}, std::vector<int64_t>{4, 6, 3, 6, 10}}) {
+    SCOPED_TRACE(::testing::PrintToString(tile));
+    const auto file = test::pack_coded(s, FieldCodec::kTt, {}, {}, tile);
+    ASSERT_FALSE(file.empty());
+    EXPECT_EQ(allocations_of_queries(file, s.grid, size_t{1} << 16, 20000), 0u);
+    cspz_error err;
+    size_t need = 0;
+    ASSERT_EQ(cspz_work_size(file.data(), file.size(), size_t{1} << 16, &need, &err), CSPZ_OK) << err.message;
+    AlignedWork work(need);
+    cspz_reader* r = nullptr;
+    ASSERT_EQ(cspz_open(file.data(), file.size(), size_t{1} << 16, work.bytes, need, &r, &err), CSPZ_OK) << err.message;
+    int64_t wrong = 0;
+    std::vector<double> q(5);
+    for (int64_t i = 0; i < s.grid.size(); ++i) {
+      s.grid.angles_of(s.grid.voxel_of(i), q);
+      int is_free = -1;
+      ASSERT_EQ(cspz_is_free(r, q.data(), 5, &is_free, &err), CSPZ_OK) << err.message;
+      wrong += is_free != (s.forbidden[static_cast<size_t>(i)] == 0);
+    }
+    cspz_close(r);
+    EXPECT_EQ(wrong, 0);
+  }
+}
+
 }  // namespace
 }  // namespace cspz
