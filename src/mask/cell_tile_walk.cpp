@@ -34,8 +34,10 @@ Result<CellTiles> CellTiles::make(const CellGrid& cells, const Coord& tile_edge)
                                       std::to_string(kMaxCombBytes) + " bytes; use smaller tiles");
     }
   }
-  const int last = cells.rank() - 1;
-  for (int64_t j = 0; j < tile_edge[last]; ++j) t.row_cell_.push_back(j / cells.edge()[last]);
+  for (int a = 0; a < cells.rank(); ++a) {
+    t.rel_cell_at_[a] = static_cast<int64_t>(t.rel_cell_.size());
+    for (int64_t j = 0; j < tile_edge[a]; ++j) t.rel_cell_.push_back(j / cells.edge()[a]);
+  }
   return t;
 }
 
@@ -68,22 +70,21 @@ CellSummary CellTiles::fill_tile(const CellClasses& classes, const IndexBox& box
   comb[comb_bytes() - 1] = kCellMissing;
   CellSummary s;
   size_t i = 0;
-  Coord rel{};   // the row's coordinates in the full tile (slow axes)
-  Coord term{};  // per slow axis, its part of the row's first cell index
-  bool past = false;
+  Coord rel{};        // the row's coordinates in the full tile (slow axes)
+  Coord term{};       // per slow axis, its part of the row's first cell index
+  uint32_t past = 0;  // bit a: the row lies past the grid's upper face on axis a
   const auto refresh = [&](int from) {
-    past = false;
-    for (int a = 0; a < last; ++a) {
-      const int64_t v = box.lo[a] + rel[a];
-      past = past || v >= box.hi[a];
-      if (a >= from) term[a] = v / edge[a] * strides[a];
+    for (int a = from; a < last; ++a) {
+      term[a] = (box.lo[a] / edge[a] + rel_cell_[static_cast<size_t>(rel_cell_at_[a] + rel[a])]) * strides[a];
+      past = (past & ~(1u << a)) | (static_cast<uint32_t>(box.lo[a] + rel[a] >= box.hi[a]) << a);
     }
   };
   refresh(0);
+  const int64_t* row_cell = rel_cell_.data() + rel_cell_at_[last];
   const int64_t row_len = tile_[last];
   const int64_t row_end = box.hi[last] - box.lo[last];  // the row's voxels inside the grid
   for (;;) {
-    if (past) {
+    if (past != 0) {
       std::fill_n(comb + i, row_len, kCellMissing);
       std::fill_n(coded + i, row_len, uint8_t{0});
       i += static_cast<size_t>(row_len);
@@ -93,7 +94,7 @@ CellSummary CellTiles::fill_tile(const CellClasses& classes, const IndexBox& box
       // Voxel by voxel (a cell's run along the row is a few voxels: no memset for each).
       uint32_t seen = 0;  // bit c: a cell of class c
       for (int64_t j = 0; j < row_end; ++j) {
-        const auto c = static_cast<uint32_t>(classes.get(row + row_cell_[static_cast<size_t>(j)]));
+        const auto c = static_cast<uint32_t>(classes.get(row + row_cell[j]));
         comb[i] = static_cast<uint8_t>(c == static_cast<uint32_t>(MaskBlockClass::kAllForbidden));
         coded[i] = static_cast<uint8_t>(c == static_cast<uint32_t>(MaskBlockClass::kMixed));
         seen |= 1u << c;
@@ -102,9 +103,11 @@ CellSummary CellTiles::fill_tile(const CellClasses& classes, const IndexBox& box
       s.free |= (seen >> static_cast<int>(MaskBlockClass::kAllFree)) & 1u;
       s.forbidden |= (seen >> static_cast<int>(MaskBlockClass::kAllForbidden)) & 1u;
       s.mixed |= (seen >> static_cast<int>(MaskBlockClass::kMixed)) & 1u;
-      std::fill_n(comb + i, row_len - row_end, kCellMissing);
-      std::fill_n(coded + i, row_len - row_end, uint8_t{0});
-      i += static_cast<size_t>(row_len - row_end);
+      if (row_end < row_len) {  // a tile cut by the grid's upper face
+        std::fill_n(comb + i, row_len - row_end, kCellMissing);
+        std::fill_n(coded + i, row_len - row_end, uint8_t{0});
+        i += static_cast<size_t>(row_len - row_end);
+      }
     }
     const int changed = next_coord(last, Coord{}, tile_, rel);
     if (changed < 0) break;

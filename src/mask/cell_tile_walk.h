@@ -74,7 +74,10 @@ class CellTiles {
   Coord tile_{};
   Coord around_lo_{}, around_count_{};  // the cells around, relative to the tile's first cell
   std::array<bool, kMaxRank> whole_{};  // axes the tile spans whole
-  std::vector<int64_t> row_cell_;       // per voxel along a row of the tile, its cell from the row's first
+  // Per axis, per voxel coordinate in the tile, its cell from the tile's first (axis a's from
+  // rel_cell_at_[a]).
+  std::vector<int64_t> rel_cell_;
+  Coord rel_cell_at_{};
   size_t tile_voxels_ = 0, around_cells_ = 0;
 };
 

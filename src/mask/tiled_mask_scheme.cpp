@@ -346,8 +346,16 @@ class TiledMaskDecoder final : public MaskSectionDecoder, public MaskTileAccess 
       CSPZ_RETURN_IF_ERROR(decode_cell_tile(walk, model_.tmpl, code, model_.primary_p0, comb, coded, predictor));
     }
     IndexBox part;
-    for (int a = 0; a < rank; ++a) part.hi[a] = box.hi[a] - box.lo[a];
-    copy_box_part(rank, part, IndexBox{Coord{}, cell_tiles_->tile_edge()}, comb, part, out);
+    bool full = true;
+    for (int a = 0; a < rank; ++a) {
+      part.hi[a] = box.hi[a] - box.lo[a];
+      full = full && part.hi[a] == cell_tiles_->tile_edge()[a];
+    }
+    if (full) {
+      std::copy_n(comb, cell_tiles_->tile_voxels(), out);
+    } else {
+      copy_box_part(rank, part, IndexBox{Coord{}, cell_tiles_->tile_edge()}, comb, part, out);
+    }
     return Status::ok();
   }
   // The voxels of the largest chunk's cell block.
