@@ -44,6 +44,21 @@ std::string describe_json(const ContainerReader& r) {
     j[p + "_bytes"] = r.section_bytes(s);
   }
   if (const std::vector<int> ranks = field_tt_ranks(m); !ranks.empty()) j["field_ranks"] = ranks;
+  // Each section's codec version, and a tiled mask's tile and cell edges, as stored (the decoders
+  // check them when the sections are read).
+  for (Section s : kSections) {
+    const std::string p = section_name(s);
+    const auto params = nlohmann::json::parse(m.section(s).params, nullptr, /*allow_exceptions=*/false);
+    const bool object = params.is_object();
+    const auto integer = [&](const char* key) {
+      return object && params.contains(key) && params[key].is_number_integer() ? params[key] : nlohmann::json(nullptr);
+    };
+    j[p + "_codec_version"] = integer("codec_version");
+    if (s != Section::kMask || !object) continue;
+    for (const auto& [key, name] : {std::pair{"tile", "mask_tile_edge"}, std::pair{"cell", "mask_cell_edge"}}) {
+      if (params.contains(key) && params[key].is_array()) j[name] = params[key];
+    }
+  }
   // The robot model's name and its scene (doc/scene.md), as the file's robot JSON says.
   const auto robot = nlohmann::json::parse(m.robot_json, nullptr, /*allow_exceptions=*/false);
   const nlohmann::json* model = nullptr;

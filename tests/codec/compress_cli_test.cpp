@@ -46,6 +46,22 @@ TEST(CompressCli, BadParametersExitWithStatus2) {
   EXPECT_FALSE(std::filesystem::exists(out));
 }
 
+// info --json names each section's codec version and a tiled mask's tile and cell edges.
+TEST(CompressCli, InfoNamesCodecVersionsAndMaskTiles) {
+  const std::string raw = temp_path("tiles.h5"), map = temp_path("tiles.cspz");
+  ASSERT_EQ(run("sample --robot inchworm --dof 3 --samples 9 -o " + raw), 0);
+  ASSERT_EQ(run("compress " + raw + " --field-codec dct --max-error 1e-3 --mask-tile 4,3,9 -o " + map), 0);
+  const auto info = cspz::testing::run_tool({"info", map, "--json"});
+  ASSERT_EQ(info.exit_code, 0) << info.err;
+  const auto j = nlohmann::json::parse(info.out);
+  EXPECT_EQ(j["field_codec_version"], 2);
+  EXPECT_EQ(j["mask_codec_version"], 5);
+  EXPECT_EQ(j["mask_tile_edge"], nlohmann::json::array({4, 3, 9}));
+  // Cells: 2 on an even tile edge, the tile edge's smallest divisor (3) on an odd one, 2 where
+  // the tile spans the axis.
+  EXPECT_EQ(j["mask_cell_edge"], nlohmann::json::array({2, 3, 2}));
+}
+
 // --field-codec: tt reports its ranks in compress --json and in info --json; auto (the default)
 // picks one of the two and says which; tt with --threshold or --block names the flags.
 TEST(CompressCli, FieldCodecFlag) {

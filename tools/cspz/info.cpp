@@ -73,8 +73,9 @@ CommandRegistration reg{
       auto* cmd = root.add_subcommand("info", "Describe a .cspz file: grid, codecs, sizes, ratio, forbidden fraction");
       cmd->add_option("file", opts->path, "The .cspz file")->required();
       cmd->add_flag("--json", opts->json,
-                    "Print one JSON object (rank, axes, field_codec, field_ranks for tt, mask_codec, field_bytes, "
-                    "mask_bytes, total_bytes, ratio_f32, forbidden_fraction, robot_model, scene, ...)");
+                    "Print one JSON object (rank, axes, field_codec, field_codec_version, field_ranks for tt, "
+                    "mask_codec, mask_codec_version, mask_tile_edge and mask_cell_edge for a tiled mask, "
+                    "field_bytes, mask_bytes, total_bytes, ratio_f32, forbidden_fraction, robot_model, scene, ...)");
       cmd->callback([opts, &exit_code] { exit_code = run_info(*opts); });
     }};
 
