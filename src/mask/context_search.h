@@ -20,7 +20,6 @@
 #include "cspz/grid.h"
 #include "mask/cell_tile_coder.h"
 #include "mask/mixed_block_context.h"
-#include "mask/neighbour_tiles.h"
 
 namespace cspz::detail {
 
@@ -28,9 +27,6 @@ namespace cspz::detail {
 struct MaskBlockSample {
   Coord shape{};
   std::span<const uint8_t> voxels;  // C order over shape, 0 or 1
-  // A tile's place in its chunk (its coding sees the uniform tiles around it), or nullptr. The
-  // template search itself sees every such block alone.
-  const TilePlace* place = nullptr;
   // A tile over cells (codec version 5): the search and the coding see what its walk sees
   // (cell_tile_walk.h) and only its coded voxels; nullptr for a block.
   const CellTileSample* cells = nullptr;

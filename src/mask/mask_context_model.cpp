@@ -24,7 +24,7 @@ MaskContextModel with_priors(const MaskContextTemplate& tmpl, std::span<const Ma
     if (b.cells != nullptr) {
       count_cell_tile_contexts(m.tmpl, *b.cells, counts);
     } else {
-      count_mixed_block_contexts(m.tmpl, b.shape, b.voxels, counts, b.place);
+      count_mixed_block_contexts(m.tmpl, b.shape, b.voxels, counts);
     }
   }
   m.prior_codes.resize(static_cast<size_t>(m.tmpl.primary_contexts()));
@@ -44,7 +44,7 @@ Result<int64_t> coded_bytes(const MaskContextModel& m, std::span<const MaskBlock
     if (b.cells != nullptr) {
       encode_cell_tile(m.tmpl, *b.cells, m.primary_p0, &code);
     } else {
-      encode_mixed_block(m.tmpl, b.shape, b.voxels, m.primary_p0, &code, b.place);
+      encode_mixed_block(m.tmpl, b.shape, b.voxels, m.primary_p0, &code);
     }
     total += static_cast<int64_t>(code.size());
     return Status::ok();

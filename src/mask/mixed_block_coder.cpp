@@ -17,7 +17,7 @@ int64_t voxel_count(int rank, const Coord& shape) {
 
 int offsets_of(const MaskContextTemplate& tmpl) { return static_cast<int>(tmpl.offsets.size()); }
 
-// Walks the block with what its place tells of its surroundings, or alone.
+// Walks the block with what its place tells of its surroundings (a version-4 tile), or alone.
 template <typename NextBit>
 void walk(const MaskContextTemplate& tmpl, const Coord& shape, uint8_t* voxels, NextBit&& next_bit,
           const TilePlace* place) {
@@ -51,35 +51,29 @@ void trim_mask_code(std::vector<uint8_t>* out, size_t start) {
 }
 
 void count_mixed_block_contexts(const MaskContextTemplate& tmpl, const Coord& shape, std::span<const uint8_t> voxels,
-                                std::span<uint64_t> counts, const TilePlace* place) {
+                                std::span<uint64_t> counts) {
   std::vector<uint8_t> scratch(voxels.begin(), voxels.end());
   const uint32_t primary_mask = static_cast<uint32_t>(tmpl.primary_contexts() - 1);
-  walk(
-      tmpl, shape, scratch.data(),
-      [&](uint32_t ctx, int64_t i) {
-        const int bit = voxels[static_cast<size_t>(i)];
-        ++counts[2 * (ctx & primary_mask) + static_cast<uint32_t>(bit)];
-        return bit;
-      },
-      place);
+  walk_mixed_block(tmpl, shape, scratch.data(), [&](uint32_t ctx, int64_t i) {
+    const int bit = voxels[static_cast<size_t>(i)];
+    ++counts[2 * (ctx & primary_mask) + static_cast<uint32_t>(bit)];
+    return bit;
+  });
 }
 
 void encode_mixed_block(const MaskContextTemplate& tmpl, const Coord& shape, std::span<const uint8_t> voxels,
-                        std::span<const uint16_t> primary_p0, std::vector<uint8_t>* out, const TilePlace* place) {
+                        std::span<const uint16_t> primary_p0, std::vector<uint8_t>* out) {
   MixedBlockPredictor& predictor = thread_mask_predictor(offsets_of(tmpl));
   predictor.start_block(tmpl, primary_p0);
   std::vector<uint8_t> scratch(voxels.begin(), voxels.end());
   const size_t start = out->size();
   BinaryRangeEncoder enc(out);
-  walk(
-      tmpl, shape, scratch.data(),
-      [&](uint32_t ctx, int64_t i) {
-        const int bit = voxels[static_cast<size_t>(i)];
-        enc.encode_with_p0(predictor.p0(ctx), bit);
-        predictor.update(bit);
-        return bit;
-      },
-      place);
+  walk_mixed_block(tmpl, shape, scratch.data(), [&](uint32_t ctx, int64_t i) {
+    const int bit = voxels[static_cast<size_t>(i)];
+    enc.encode_with_p0(predictor.p0(ctx), bit);
+    predictor.update(bit);
+    return bit;
+  });
   enc.finish();
   trim_mask_code(out, start);
 }

@@ -24,18 +24,18 @@ MixedBlockPredictor& thread_mask_predictor(int offsets);
 // reads missing trailing bytes as zeros.
 void trim_mask_code(std::vector<uint8_t>* out, size_t start);
 
-// Every function takes `place`: where a tile of a tiled chunk sits, so that its walk knows the
-// uniform tiles around it (neighbour_tiles.h); nullptr for a block coded alone.
+// The decoders take `place`: where a tile of a version-4 chunk sits, so that its walk knows the
+// uniform tiles around it (neighbour_tiles.h); nullptr for a block coded alone (every block this
+// build writes).
 
 // Adds the block's (primary context, bit) occurrences to counts[2 * context + bit].
 // REQUIRES: counts has 2 * tmpl.primary_contexts() entries; voxels holds the block (0 or 1).
 void count_mixed_block_contexts(const MaskContextTemplate& tmpl, const Coord& shape, std::span<const uint8_t> voxels,
-                                std::span<uint64_t> counts, const TilePlace* place = nullptr);
+                                std::span<uint64_t> counts);
 
 // Appends the block's code to *out. `primary_p0`: as for MixedBlockPredictor::start_block.
 void encode_mixed_block(const MaskContextTemplate& tmpl, const Coord& shape, std::span<const uint8_t> voxels,
-                        std::span<const uint16_t> primary_p0, std::vector<uint8_t>* out,
-                        const TilePlace* place = nullptr);
+                        std::span<const uint16_t> primary_p0, std::vector<uint8_t>* out);
 
 // Decodes a block coded by encode_mixed_block into `out` (one byte per voxel, 1 = forbidden),
 // with `predictor` (the caller's: a reader keeps one in each decode scratch). Allocates nothing.

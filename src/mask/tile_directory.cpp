@@ -38,25 +38,6 @@ void for_each_tile(int rank, const Coord& tiles, std::span<const MaskBlockClass>
 
 }  // namespace
 
-std::vector<uint8_t> encode_tile_directory(int rank, const Coord& tiles, std::span<const MaskBlockClass> classes,
-                                           std::span<const uint32_t> sizes) {
-  std::vector<uint8_t> out;
-  BinaryRangeEncoder enc(&out);
-  DirectoryModel m;
-  for_each_tile(rank, tiles, classes, [&](int64_t i, int ctx) {
-    const MaskBlockClass c = classes[static_cast<size_t>(i)];
-    enc.encode(m.mixed[ctx], c == MaskBlockClass::kMixed);
-    if (c == MaskBlockClass::kMixed) {
-      m.length.encode(enc, sizes[static_cast<size_t>(i)]);
-    } else {
-      enc.encode(m.forbidden[ctx], c == MaskBlockClass::kAllForbidden);
-    }
-    return true;
-  });
-  enc.finish();
-  return out;
-}
-
 Status decode_tile_directory(std::span<const uint8_t> bytes, int rank, const Coord& tiles,
                              std::span<MaskBlockClass> classes, std::span<uint32_t> sizes) {
   BinaryRangeDecoder dec(bytes);

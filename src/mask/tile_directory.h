@@ -1,6 +1,6 @@
-// The directory at the head of a tiled mask chunk (doc/mask.md, "Tiles"). Version 4: for every tile of the
-// chunk, in C order over its tiles, the tile's class and, for a mixed tile, the byte length of
-// its code. One range code:
+// The directory at the head of a tiled mask chunk (doc/mask.md, "Tiles over cells"). Version 4
+// (read only): for every tile of the chunk, in C order over its tiles, the tile's class and, for
+// a mixed tile, the byte length of its code. One range code:
 //   class  two adaptive bits (mixed?, then forbidden? for a uniform tile), each in the context
 //          of the classes of the tiles before it along the last two axes (or "none" at the
 //          chunk's face): 16 contexts;
@@ -18,12 +18,9 @@
 
 namespace cspz::detail {
 
-// `tiles`: the chunk's tiles per axis. REQUIRES: classes and sizes hold one entry per tile.
-std::vector<uint8_t> encode_tile_directory(int rank, const Coord& tiles, std::span<const MaskBlockClass> classes,
-                                           std::span<const uint32_t> sizes);
-
 // Fills classes and sizes (one entry per tile; 0 for a uniform tile) from the directory's
-// bytes. Allocates nothing. Corruption when the bytes end early.
+// bytes; `tiles`: the chunk's tiles per axis. Allocates nothing. Corruption when the bytes end
+// early. REQUIRES: classes and sizes hold one entry per tile.
 Status decode_tile_directory(std::span<const uint8_t> bytes, int rank, const Coord& tiles,
                              std::span<MaskBlockClass> classes, std::span<uint32_t> sizes);
 

@@ -134,7 +134,6 @@ class TiledMaskDecoder final : public MaskSectionDecoder, public MaskTileAccess 
         cell_tiles_(std::move(cell_tiles)),
         chunks_(std::move(chunks)),
         tiles_(std::move(tiles)) {
-    if (cell_tiles_) cell_grid_ = cell_tiles_->cells();
     int64_t first = 0;
     for (int64_t c = 0; c < chunks_.block_count(); ++c) {
       chunk_first_.push_back(first);
@@ -166,15 +165,10 @@ class TiledMaskDecoder final : public MaskSectionDecoder, public MaskTileAccess 
     std::vector<uint32_t> sizes(classes.size());
     std::span<const uint8_t> codes;
     std::optional<CellClasses> cells;
-    if (cell_model_) cells.emplace(cell_grid_.cells());
-    std::vector<uint8_t> cell_block;
-    CSPZ_RETURN_IF_ERROR(named(read_chunk(
-        block, bytes, classes, sizes, &codes, cells ? &*cells : nullptr,
-        [&](size_t bytes_needed) {
-          cell_block.resize(bytes_needed);
-          return std::span<uint8_t>(cell_block);
-        },
-        nullptr)));
+    if (cell_model_) cells.emplace(cell_grid().cells());
+    std::vector<uint8_t> cell_block(cells ? static_cast<size_t>(max_cell_block_voxels()) : 0);
+    CSPZ_RETURN_IF_ERROR(named(read_chunk(block, bytes, classes, sizes, &codes, cells ? &*cells : nullptr, cell_block,
+                                          cells ? &thread_mask_predictor(cell_offsets()) : nullptr)));
     std::vector<uint8_t> tile(static_cast<size_t>(tiles_.max_block_voxels()));
     // Version 5: each tile in a comb (cell_tile_walk.h), the walk made for this decode.
     std::vector<uint8_t> comb(cells ? cell_tiles_->comb_bytes() : 0), coded(cells ? cell_tiles_->tile_voxels() : 0);
@@ -193,7 +187,7 @@ class TiledMaskDecoder final : public MaskSectionDecoder, public MaskTileAccess 
         std::fill(tile.begin(), tile.end(), c == MaskBlockClass::kAllForbidden ? 1 : 0);
       } else if (cells) {
         CSPZ_RETURN_IF_ERROR(
-            named(decode_cell_tile_into(*walk, *cells, shifted_box(box, origin), code, comb.data(), coded.data(),
+            named(decode_cell_tile_into(*walk, *cells, block, shifted_box(box, origin), code, comb.data(), coded.data(),
                                         &thread_mask_predictor(offsets()), tile.data())));
       } else {
         const TilePlace place{rank, layout.tiles, t, classes};
@@ -224,7 +218,7 @@ class TiledMaskDecoder final : public MaskSectionDecoder, public MaskTileAccess 
     if (cell_model_) {
       // The cells' classes and the tiles' walk; while binding, a predictor for the cell blocks
       // and one chunk's cell block.
-      bytes += CellClasses::bytes(cell_grid_.cells()) + 64 + MixedBlockPredictor::placed_bytes(cell_offsets()) +
+      bytes += CellClasses::bytes(cell_grid().cells()) + 64 + MixedBlockPredictor::placed_bytes(cell_offsets()) +
                static_cast<size_t>(max_cell_block_voxels()) + 64 + CellTileWalk::bytes(*cell_tiles_, offsets());
     }
     return bytes;
@@ -253,7 +247,7 @@ class TiledMaskDecoder final : public MaskSectionDecoder, public MaskTileAccess 
     MixedBlockPredictor* cell_predictor = nullptr;
     std::span<uint8_t> cell_block;
     if (cell_model_) {
-      cells_.emplace(cell_grid_.cells(), memory);
+      cells_.emplace(cell_grid().cells(), memory);
       const size_t predictor_bytes = MixedBlockPredictor::placed_bytes(cell_offsets());
       const auto block_bytes = static_cast<size_t>(max_cell_block_voxels());
       scratch.bytes = predictor_bytes + block_bytes;
@@ -269,9 +263,9 @@ class TiledMaskDecoder final : public MaskSectionDecoder, public MaskTileAccess 
       const auto count = static_cast<size_t>(layout.count);
       const std::span<MaskBlockClass> classes(class_.data() + first, count);
       const std::span<uint32_t> sizes(size_.data() + first, count);
-      CSPZ_RETURN_IF_ERROR(read_chunk(
-                               c, blocks[static_cast<size_t>(c)], classes, sizes, &codes_[static_cast<size_t>(c)],
-                               cells_ ? &*cells_ : nullptr, [&](size_t) { return cell_block; }, cell_predictor)
+      CSPZ_RETURN_IF_ERROR(read_chunk(c, blocks[static_cast<size_t>(c)], classes, sizes,
+                                      &codes_[static_cast<size_t>(c)], cells_ ? &*cells_ : nullptr, cell_block,
+                                      cell_predictor)
                                .with_context("mask block " + std::to_string(c)));
       uint32_t offset = 0;
       for (size_t i = 0; i < count; ++i) {
@@ -301,7 +295,7 @@ class TiledMaskDecoder final : public MaskSectionDecoder, public MaskTileAccess 
   MaskBlockClass tile_class(int64_t tile) const override { return tile_class_[static_cast<size_t>(tile)]; }
 
   MaskBlockClass voxel_class(const Coord& voxel) const override {
-    if (cells_) return cells_->get(cell_grid_.cell_of(voxel));
+    if (cells_) return cells_->get(cell_grid().cell_of(voxel));
     return tile_class(tiles_.block_of_voxel(voxel));
   }
 
@@ -320,8 +314,9 @@ class TiledMaskDecoder final : public MaskSectionDecoder, public MaskTileAccess 
     if (cells_) {
       const size_t at_comb = MixedBlockPredictor::placed_bytes(offsets());
       const size_t at_coded = at_comb + round_up_64(cell_tiles_->comb_bytes());
-      const Status st = decode_cell_tile_into(*walk_, *cells_, tiles_.block_box(tile), code, scratch.data() + at_comb,
-                                              scratch.data() + at_coded, predictor, out.data());
+      const Status st =
+          decode_cell_tile_into(*walk_, *cells_, at.chunk, tiles_.block_box(tile), code, scratch.data() + at_comb,
+                                scratch.data() + at_coded, predictor, out.data());
       return st.is_ok() ? st : st.with_context("mask tile " + std::to_string(tile));
     }
     const auto first = static_cast<size_t>(chunk_first_[static_cast<size_t>(at.chunk)]);
@@ -335,14 +330,16 @@ class TiledMaskDecoder final : public MaskSectionDecoder, public MaskTileAccess 
  private:
   int offsets() const { return static_cast<int>(model_.tmpl.offsets.size()); }
   int cell_offsets() const { return static_cast<int>(cell_model_->tmpl.offsets.size()); }
-  // Version 5: decodes the tile at `box` (grid voxels) into out (its shape) through a comb and its
-  // coded voxels (the caller's memory, as CellTiles sizes them).
-  Status decode_cell_tile_into(const CellTileWalk& walk, const CellClasses& cells, const IndexBox& box,
+  // Version 5: where the cells lie.
+  const CellGrid& cell_grid() const { return cell_tiles_->cells(); }
+  // Version 5: decodes the tile at `box` (grid voxels) of chunk `chunk` into out (its shape)
+  // through a comb and its coded voxels (the caller's memory, as CellTiles sizes them).
+  Status decode_cell_tile_into(const CellTileWalk& walk, const CellClasses& cells, int64_t chunk, const IndexBox& box,
                                std::span<const uint8_t> code, uint8_t* comb, uint8_t* coded,
                                MixedBlockPredictor* predictor, uint8_t* out) const {
     const int rank = tiles_.rank();
     if (cell_tiles_->fill_tile(cells, box, comb, coded).mixed) {
-      walk.fill_around(cells, box, cell_grid_.cells_of(chunks_.block_box(chunks_.block_of_voxel(box.lo))), comb);
+      walk.fill_around(cells, box, cell_grid().cells_of(chunks_.block_box(chunk)), comb);
       CSPZ_RETURN_IF_ERROR(decode_cell_tile(walk, model_.tmpl, code, model_.primary_p0, comb, coded, predictor));
     }
     IndexBox part;
@@ -362,17 +359,16 @@ class TiledMaskDecoder final : public MaskSectionDecoder, public MaskTileAccess 
   int64_t max_cell_block_voxels() const {
     IndexBox box;
     for (int a = 0; a < chunks_.rank(); ++a) box.hi[a] = chunks_.edge()[a];
-    return 2 * cell_grid_.cells_of(box).voxels(chunks_.rank());
+    return 2 * cell_grid().cells_of(box).voxels(chunks_.rank());
   }
 
   // Reads chunk `c`'s head, fills classes and sizes (one per tile), sets *codes to its tile codes
-  // and, for version 5, decodes its cells into *cells (cell_block(bytes) gives the scratch of its
-  // cell block; `predictor`, or the thread's when nullptr, decodes it): the classes come from
-  // the cells, and the directory holds the coded tiles' lengths. Allocates nothing itself.
-  template <typename CellBlock>
+  // and, for version 5, decodes its cells into *cells (through `cell_block`, max_cell_block_voxels
+  // bytes, with `predictor`): the classes come from the cells, and the directory holds the coded
+  // tiles' lengths. Allocates nothing.
   Status read_chunk(int64_t c, std::span<const uint8_t> bytes, std::span<MaskBlockClass> classes,
                     std::span<uint32_t> sizes, std::span<const uint8_t>* codes, CellClasses* cells,
-                    CellBlock&& cell_block, MixedBlockPredictor* predictor) const {
+                    std::span<uint8_t> cell_block, MixedBlockPredictor* predictor) const {
     const int rank = chunks_.rank();
     const ChunkTiles layout(chunks_, tiles_.edge(), c);
     CSPZ_ASSIGN_OR_RETURN(const MaskBlockClass cls, block_class(c, bytes));
@@ -380,10 +376,10 @@ class TiledMaskDecoder final : public MaskSectionDecoder, public MaskTileAccess 
       std::fill(classes.begin(), classes.end(), cls);
       std::fill(sizes.begin(), sizes.end(), 0);
       if (cells != nullptr) {
-        const IndexBox box = cell_grid_.cells_of(chunks_.block_box(c));
+        const IndexBox box = cell_grid().cells_of(chunks_.block_box(c));
         Coord at = box.lo;
         do {
-          cells->set(cell_grid_.cell_id(at), cls);
+          cells->set(cell_grid().cell_id(at), cls);
         } while (next_coord(rank, box.lo, box.hi, at) >= 0);
       }
       return Status::ok();
@@ -395,22 +391,19 @@ class TiledMaskDecoder final : public MaskSectionDecoder, public MaskTileAccess 
       CSPZ_RETURN_IF_ERROR(decode_tile_directory(parts.directory, rank, layout.tiles, classes, sizes));
       return check_sizes_fill(sizes, parts.codes);
     }
-    const IndexBox cell_box = cell_grid_.cells_of(chunks_.block_box(c));
+    const IndexBox cell_box = cell_grid().cells_of(chunks_.block_box(c));
     const Coord cell_shape = cell_block_shape(rank, cell_box);
-    const auto cell_voxels = static_cast<size_t>(voxels_of(rank, cell_shape));
-    const std::span<uint8_t> block = cell_block(cell_voxels).first(cell_voxels);
-    const Status decoded = predictor != nullptr ? decode_mixed_block(cell_model_->tmpl, cell_shape, parts.cell_code,
-                                                                     cell_model_->primary_p0, block, predictor)
-                                                : decode_mixed_block(cell_model_->tmpl, cell_shape, parts.cell_code,
-                                                                     cell_model_->primary_p0, block);
+    const std::span<uint8_t> block = cell_block.first(static_cast<size_t>(voxels_of(rank, cell_shape)));
+    const Status decoded =
+        decode_mixed_block(cell_model_->tmpl, cell_shape, parts.cell_code, cell_model_->primary_p0, block, predictor);
     CSPZ_RETURN_IF_ERROR(decoded.is_ok() ? decoded : decoded.with_context("mask cells"));
-    CSPZ_RETURN_IF_ERROR(cells_from_block(cell_grid_, block, cell_box, cells));
+    CSPZ_RETURN_IF_ERROR(cells_from_block(cell_grid(), block, cell_box, cells));
     // The classes from the cells; the directory holds the lengths of the tiles with a mixed cell.
     const Coord origin = chunks_.block_origin(c);
     TileLengthReader lengths(parts.directory);
     for (int64_t i = 0; i < layout.count; ++i) {
       const auto k = static_cast<size_t>(i);
-      const CellSummary s = summarize_cells(cell_grid_, *cells,
+      const CellSummary s = summarize_cells(cell_grid(), *cells,
                                             shifted_box(layout.box(rank, tiles_.edge(), layout.tile(rank, i)), origin));
       classes[k] = s.box_class();
       sizes[k] = 0;
@@ -446,7 +439,6 @@ class TiledMaskDecoder final : public MaskSectionDecoder, public MaskTileAccess 
   std::optional<MaskContextModel> cell_model_;  // version 5
   std::optional<CellTiles> cell_tiles_;         // version 5
   BlockTiling chunks_, tiles_;
-  CellGrid cell_grid_;                // version 5
   std::vector<int64_t> chunk_first_;  // per chunk, the slot of its first tile
   // Set by bind(), per slot (chunk by chunk, each chunk's tiles in C order).
   std::pmr::vector<MaskBlockClass> class_;
@@ -587,8 +579,8 @@ Result<EncodedMask> encode_tiled_mask(const SampledSpace& space, const BlockTili
   std::vector<MaskBlockSample> training(samples.size());
   for (size_t k = 0; k < samples.size(); ++k) {
     samples[k] = CellTileSample{&cell_tiles, sample_combs[k], sample_coded[k]};
-    training[k] = MaskBlockSample{te, std::span<const uint8_t>(sample_combs[k]).first(cell_tiles.tile_voxels()),
-                                  nullptr, &samples[k]};
+    training[k] =
+        MaskBlockSample{te, std::span<const uint8_t>(sample_combs[k]).first(cell_tiles.tile_voxels()), &samples[k]};
   }
   int64_t cell_voxels = 0;
   for (const Chunk& ch : all) cell_voxels += static_cast<int64_t>(ch.cell_block.size());

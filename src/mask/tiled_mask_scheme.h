@@ -1,13 +1,16 @@
-// The lossless scheme, codec version 4 (doc/mask.md, "Tiles"): every block of the section (a
-// "chunk") holds many small tiles, each decodable alone, so that a reader answers one voxel by
-// decoding one tile.
+// The lossless scheme, codec version 5 (doc/mask.md, "Tiles over cells"): every block of the
+// section (a "chunk") holds many small tiles, each decodable alone, over a coarse level of cells
+// (mask_cells.h) that a reader keeps decoded, so that it answers a voxel of a uniform cell from
+// the cells and any other by decoding one tile's mixed cells.
 //
 // Chunk bytes:  [0]                            all free
 //               [1]                            all forbidden
-//               [2][u32 D][directory][codes]   tiled: D bytes of directory (tile_directory.h),
-//                                              then the codes of the mixed tiles in tile order
-// A mixed tile's code is encode_mixed_block's output for the tile, its walk seeing the uniform
-// tiles of its chunk around it (neighbour_tiles.h).
+//               [2][u32 D][directory][u32 C][cell code][codes]
+//                                              tiled: the coded tiles' lengths (tile_directory.h),
+//                                              the chunk's cell block, then the codes of the tiles
+//                                              with a mixed cell in tile order
+// A coded tile's code is encode_cell_tile's output (cell_tile_coder.h). Version 4 (tiles without
+// cells, each mixed tile a version-3 block walked with neighbour_tiles.h) is read, not written.
 #pragma once
 
 #include <memory>

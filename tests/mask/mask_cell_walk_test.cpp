@@ -7,6 +7,7 @@
 
 #include "mask/cell_tile_walk.h"
 #include "mask/context_search.h"
+#include "test_masks.h"
 
 namespace cspz::detail {
 namespace {
@@ -109,22 +110,12 @@ TEST(MaskCellWalk, ContextsFollowTheRuleFromGridCoordinates) {
           }
           const size_t count = tmpl.offsets.size();
           std::vector<int> value(count);
-          int first = 0;
-          bool found = false;
           for (size_t k = 0; k < count; ++k) {
             Coord q{};
             for (int a = 0; a < rank; ++a) q[a] = g[a] + tmpl.offsets[k][a];
             value[k] = rule(q);
-            if (value[k] >= 0 && !found) {
-              first = value[k];
-              found = true;
-            }
           }
-          uint32_t want = 0;
-          for (size_t k = 0; k < count; ++k) {
-            want |= static_cast<uint32_t>(value[k] < 0 ? first : value[k]) << k;
-            if (value[k] < 0) want |= uint32_t{1} << count;
-          }
+          const uint32_t want = testing::documented_mask_context(value);
           EXPECT_EQ(ctx, want) << "tile " << t << " voxel " << i;
           ++walked;
           with_missing += (want >> count) & 1;

@@ -13,6 +13,7 @@
 #include "mask/mixed_block_context.h"
 #include "mask/prior_table_coder.h"
 #include "mask/probability_refiner.h"
+#include "test_masks.h"
 
 namespace cspz::detail {
 namespace {
@@ -50,22 +51,12 @@ TEST(MaskContext, WalkMatchesTheNeighbourRuleAtEveryVoxel) {
         // The documented rule: each neighbour by mask_neighbour_delta; a missing one (delta 0)
         // reads the first present neighbour in template order (0 when none is); bit K says
         // some neighbour was missing.
-        const size_t count = tmpl.offsets.size();
-        std::vector<int> value(count, -1);
-        int first_present = 0;
-        bool found = false;
-        for (size_t k = 0; k < count; ++k) {
+        std::vector<int> value(tmpl.offsets.size(), -1);
+        for (size_t k = 0; k < value.size(); ++k) {
           const int64_t d = mask_neighbour_delta(tmpl.offsets[k], c, shape, rank);
-          if (d == 0) continue;
-          value[k] = truth[static_cast<size_t>(i + d)];
-          if (!found) first_present = value[k];
-          found = true;
+          if (d != 0) value[k] = truth[static_cast<size_t>(i + d)];
         }
-        uint32_t want = 0;
-        for (size_t k = 0; k < count; ++k) {
-          want |= static_cast<uint32_t>(value[k] < 0 ? first_present : value[k]) << k;
-          if (value[k] < 0) want |= uint32_t{1} << count;
-        }
+        const uint32_t want = testing::documented_mask_context(value);
         EXPECT_EQ(ctx, want) << "rank " << rank << " voxel " << i;
         ++visited;
         return truth[static_cast<size_t>(i)];

@@ -99,4 +99,23 @@ inline std::vector<NamedMask> all_test_masks() {
   return out;
 }
 
+// The context that the walks' documented missing-neighbour rule makes of the neighbours' values
+// (template order; -1: missing): a missing one reads as the first present one (0 when none is),
+// and bit K (K = value.size(), the face bit) says that some neighbour was missing.
+inline uint32_t documented_mask_context(const std::vector<int>& value) {
+  int first_present = 0;
+  for (const int v : value) {
+    if (v >= 0) {
+      first_present = v;
+      break;
+    }
+  }
+  uint32_t ctx = 0;
+  for (size_t k = 0; k < value.size(); ++k) {
+    ctx |= static_cast<uint32_t>(value[k] < 0 ? first_present : value[k]) << k;
+    if (value[k] < 0) ctx |= uint32_t{1} << value.size();
+  }
+  return ctx;
+}
+
 }  // namespace cspz::testing
