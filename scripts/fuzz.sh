@@ -26,9 +26,10 @@ for t in "${targets[@]}"; do
   mkdir -p "$run/corpus" "$run/artifacts"
   cp tests/fuzz/corpus/"$t"/* "$run/corpus/"
   # -timeout: an input slower than 10 s is a finding; -rss_limit_mb: so is one over 2 GiB.
-  # libhdf5 asks malloc for sizes read from a damaged file, and copes when it answers null.
+  # libhdf5 (in the raw reader's child process) asks malloc for sizes read from a damaged file,
+  # and copes when it answers null.
   asan=$ASAN_OPTIONS
-  [ "$t" = hdf5 ] && asan+=:allocator_may_return_null=1
+  [ "$t" = hdf5 ] && asan+=:allocator_may_return_null=1:max_allocation_size_mb=2048
   ASAN_OPTIONS=$asan "$build/tests/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
     -artifact_prefix="$run/artifacts/" "$run/corpus" >"$run/log" 2>&1 || true
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$run/log")

@@ -54,10 +54,20 @@ class RawWriter {
   std::unique_ptr<Impl> impl_;
 };
 
-// Reads boxes of a space in the HDF5 layout.
+struct RawReadOptions {
+  // The longest one step of reading may take (opening the file and reading its attributes, or
+  // one request of at most 4 Mi voxels) before the file is refused as damaged.
+  double step_seconds = 30.0;
+};
+
+// Reads boxes of a space in the HDF5 layout. libhdf5 runs in a child process that the reader
+// starts at open and ends when destroyed: a damaged file that crashes libhdf5, hangs it past
+// RawReadOptions::step_seconds or exhausts its memory ends the child, and the reader returns
+// kInvalidArgument ("libhdf5 failed on this file ..."). The child is made with fork(); open a
+// RawReader while no other thread is inside libhdf5.
 class RawReader {
  public:
-  static Result<std::unique_ptr<RawReader>> open(const std::string& path);
+  static Result<std::unique_ptr<RawReader>> open(const std::string& path, const RawReadOptions& options = {});
   ~RawReader();
   RawReader(const RawReader&) = delete;
   RawReader& operator=(const RawReader&) = delete;
@@ -74,7 +84,7 @@ class RawReader {
  private:
   struct Impl;
   explicit RawReader(std::unique_ptr<Impl> impl);
-  static Result<std::unique_ptr<Impl>> open_impl(const std::string& path);
+  static Result<std::unique_ptr<Impl>> open_impl(const std::string& path, const RawReadOptions& options);
   std::unique_ptr<Impl> impl_;
 };
 
