@@ -86,7 +86,8 @@ Result<std::unique_ptr<Hdf5RawFile>> Hdf5RawFile::open(const std::string& path) 
   std::vector<int64_t> shape, mask_shape;
   CSPZ_ASSIGN_OR_RETURN(raw->field_, open_dataset(f, "field", H5T_FLOAT, "a float dataset", &shape));
   if (H5Lexists(f, "forbidden", H5P_DEFAULT) > 0) {
-    CSPZ_ASSIGN_OR_RETURN(raw->forbidden_, open_dataset(f, "forbidden", H5T_INTEGER, "an integer dataset", &mask_shape));
+    CSPZ_ASSIGN_OR_RETURN(raw->forbidden_,
+                          open_dataset(f, "forbidden", H5T_INTEGER, "an integer dataset", &mask_shape));
     if (mask_shape != shape) {
       return Status::invalid_argument("/forbidden has shape " + shape_string(mask_shape) + ", /field " +
                                       shape_string(shape));

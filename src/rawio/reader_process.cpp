@@ -111,7 +111,8 @@ void serve_requests(const std::string& path, int fd, uint8_t* shared) {
     std::copy_n(request.begin(), kMaxRank, box.lo.begin());
     std::copy_n(request.begin() + kMaxRank, kMaxRank, box.hi.begin());
     Reply status;
-    status.put_status((*raw)->read_box(box, reinterpret_cast<float*>(shared), has_mask ? shared + kMaskOffset : nullptr));
+    status.put_status(
+        (*raw)->read_box(box, reinterpret_cast<float*>(shared), has_mask ? shared + kMaskOffset : nullptr));
     if (!status.send(fd)) return;
   }
 }
@@ -172,8 +173,7 @@ Result<std::unique_ptr<Hdf5ReaderProcess>> Hdf5ReaderProcess::start(const std::s
     child_main(path, fds[1], static_cast<uint8_t*>(shared), parent);
   }
   ::close(fds[1]);
-  std::unique_ptr<Hdf5ReaderProcess> p(
-      new Hdf5ReaderProcess(pid, fds[0], static_cast<uint8_t*>(shared), step_seconds));
+  std::unique_ptr<Hdf5ReaderProcess> p(new Hdf5ReaderProcess(pid, fds[0], static_cast<uint8_t*>(shared), step_seconds));
   // Nothing the file says is longer than the file (the default strings are short).
   CSPZ_RETURN_IF_ERROR(p->receive_header(std::max<uint64_t>(static_cast<uint64_t>(st.st_size), 64)));
   return p;
@@ -206,7 +206,8 @@ Status Hdf5ReaderProcess::stop(bool kill, const std::string& why) {
 Status Hdf5ReaderProcess::receive(void* out, size_t n, Deadline deadline) {
   auto* p = static_cast<uint8_t*>(out);
   while (n > 0) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    const auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     if (left.count() <= 0) {
       char seconds[32];
       std::snprintf(seconds, sizeof seconds, "%g", step_seconds_);

@@ -90,8 +90,7 @@ TEST(RawReaderProcess, StepTimeMustBePositive) {
   const Status st = open_and_read(kCorpus + "raw.h5", {.step_seconds = 0});
   EXPECT_EQ(st.code(), StatusCode::kInvalidArgument);
   EXPECT_NE(st.message().find("step_seconds must be positive"), std::string::npos) << st.message();
-  EXPECT_TRUE(open_and_read(kCorpus + "raw.h5", {.step_seconds = std::nan("")}).code() ==
-              StatusCode::kInvalidArgument);
+  EXPECT_TRUE(open_and_read(kCorpus + "raw.h5", {.step_seconds = std::nan("")}).code() == StatusCode::kInvalidArgument);
 }
 
 // Boxes of more than Hdf5ReaderProcess::kMaxRequestVoxels are read in several requests, split
