@@ -85,6 +85,16 @@ struct ReaderStats {
   uint64_t bytes_read = 0;      // stored (compressed) bytes read from the file and checksummed
 };
 
+// What a reader takes from its memory resource, by use (the C API's work memory is their sum and
+// the C reader's own few bytes).
+struct ReaderMemory {
+  size_t field_cache = 0;     // the field's cache slots and block map
+  size_t mask_cache = 0;      // the mask's cache slots and block map
+  size_t mask_state = 0;      // the mask blocks' classes, or a tiled mask's decoded cells and tables
+  size_t decode_scratch = 0;  // the block decoders' working memory, shared by the two sections
+  size_t total() const { return field_cache + mask_cache + mask_state + decode_scratch; }
+};
+
 // A dense box of the space, C order over the box.
 struct Region {
   IndexBox box;
@@ -107,7 +117,7 @@ class Reader final : public SpaceView {
   static Result<std::unique_ptr<Reader>> open(std::shared_ptr<RandomAccessFile> file, const ReaderOptions& options,
                                               std::pmr::memory_resource* memory = std::pmr::get_default_resource());
   // What open() will take from `memory` for this container and options.
-  static size_t cache_memory_bytes(const ContainerReader& container, const ReaderOptions& options);
+  static ReaderMemory cache_memory(const ContainerReader& container, const ReaderOptions& options);
 
   ~Reader() override;
   Reader(const Reader&) = delete;

@@ -99,7 +99,7 @@ cspz_status cspz_work_size(const void* file, size_t file_size, size_t cache_byte
   return guarded(error, [&] {
     auto container = cspz::ContainerReader::open(cspz::MemoryFile::borrowing(bytes_of(file, file_size)));
     if (!container.is_ok()) return report(container.status(), error);
-    *work_size = kHeadBytes + cspz::Reader::cache_memory_bytes(**container, options_for(cache_bytes));
+    *work_size = kHeadBytes + cspz::Reader::cache_memory(**container, options_for(cache_bytes)).total();
     return report(cspz::Status::ok(), error);
   });
 }

@@ -44,9 +44,9 @@ Result<std::unique_ptr<Reader>> Reader::open(std::shared_ptr<RandomAccessFile> f
       new Reader(std::move(container), options, std::make_unique<Caches>(Caches{std::move(caches)})));
 }
 
-size_t Reader::cache_memory_bytes(const ContainerReader& container, const ReaderOptions& options) {
-  return detail::SectionCaches::memory_bytes(container, options.cache_bytes, options.sparse_evaluation,
-                                             options.decode_scratches);
+ReaderMemory Reader::cache_memory(const ContainerReader& container, const ReaderOptions& options) {
+  return detail::SectionCaches::memory(container, options.cache_bytes, options.sparse_evaluation,
+                                       options.decode_scratches);
 }
 
 const Grid& Reader::grid() const { return container_->metadata().grid; }

@@ -107,18 +107,20 @@ size_t mask_class_bytes(const ContainerReader& c, MaskDecoder& mask) {
 
 }  // namespace
 
-size_t SectionCaches::memory_bytes(const ContainerReader& c, size_t budget, bool sparse, size_t scratches) {
+ReaderMemory SectionCaches::memory(const ContainerReader& c, size_t budget, bool sparse, size_t scratches) {
   auto field = make_field_decoder(c);
   auto mask = make_mask_decoder(c);
-  if (!field.is_ok() || !mask.is_ok()) return 0;  // make() fails the same way
+  if (!field.is_ok() || !mask.is_ok()) return {};  // make() fails the same way
   const SparseFieldForm* form = sparse ? (*field)->sparse_form() : nullptr;
   const BlockTiling& units = mask_units(c, **mask);
   const CacheLayout l = layout_of(c, units, form != nullptr, resident_sparse_bytes(c, form), budget);
-  if (!check_budget(l, budget).is_ok()) return 0;
-  return BlockCache::memory_bytes(c.tiling(Section::kField).block_count(), l.field_slot_bytes, l.field_slots) +
-         BlockCache::memory_bytes(units.block_count(), l.mask_slot_bytes, l.mask_slots) + mask_class_bytes(c, **mask) +
-         DecodeScratchPool::memory_bytes(DecodeScratchPool::count_for(scratches), **field, **mask,
-                                         units.max_block_voxels());
+  if (!check_budget(l, budget).is_ok()) return {};
+  return {.field_cache =
+              BlockCache::memory_bytes(c.tiling(Section::kField).block_count(), l.field_slot_bytes, l.field_slots),
+          .mask_cache = BlockCache::memory_bytes(units.block_count(), l.mask_slot_bytes, l.mask_slots),
+          .mask_state = mask_class_bytes(c, **mask),
+          .decode_scratch = DecodeScratchPool::memory_bytes(DecodeScratchPool::count_for(scratches), **field, **mask,
+                                                            units.max_block_voxels())};
 }
 
 SectionCaches::SectionCaches(const ContainerReader& container, std::unique_ptr<FieldDecoder> field,

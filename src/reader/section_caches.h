@@ -39,6 +39,7 @@
 #include "cspz/codec.h"
 #include "cspz/container.h"
 #include "cspz/mask.h"
+#include "cspz/reader.h"
 #include "reader/block_cache.h"
 #include "reader/block_locator.h"
 #include "reader/decode_scratch_pool.h"
@@ -74,8 +75,8 @@ class SectionCaches {
   // (DecodeScratchPool::count_for).
   static Result<std::unique_ptr<SectionCaches>> make(const ContainerReader& container, size_t budget_bytes, bool sparse,
                                                      size_t scratches, std::pmr::memory_resource* memory);
-  // What make() takes from its memory resource.
-  static size_t memory_bytes(const ContainerReader& container, size_t budget_bytes, bool sparse, size_t scratches);
+  // What make() takes from its memory resource (all zero when make() would fail).
+  static ReaderMemory memory(const ContainerReader& container, size_t budget_bytes, bool sparse, size_t scratches);
 
   const BlockTiling& field_tiling() const { return container_.tiling(Section::kField); }
   // The mask cache's units: the mask codec's tiles when it has them (MaskTileAccess), else the

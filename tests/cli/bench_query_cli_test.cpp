@@ -127,6 +127,14 @@ TEST(BenchQueryCli, EveryColdQueryLoadsItsBlocks) {
   size_t work = 0;
   ASSERT_EQ(cspz_work_size(bytes.data(), bytes.size(), 65536, &work, nullptr), CSPZ_OK);
   EXPECT_EQ(j.at("work_bytes"), work);
+  // The budget holds every block, so each has a slot of the largest block's decoded size
+  // (3^4 float32 and 2^4 mask bytes); what is left is the C reader's own state, a few bytes.
+  const nlohmann::json& parts = j.at("work_bytes_parts");
+  EXPECT_GE(parts.at("field_cache").get<int64_t>(), field_blocks * 81 * 4);
+  EXPECT_GE(parts.at("mask_cache").get<int64_t>(), mask_blocks * 16);
+  EXPECT_GT(parts.at("decode_scratch").get<int64_t>(), 0);
+  EXPECT_GT(parts.at("c_reader").get<int64_t>(), 0);
+  EXPECT_LT(parts.at("c_reader").get<int64_t>(), 4096);
 
   const nlohmann::json few = bench(map, "--cold-blocks 5");
   EXPECT_EQ(few.at("cold_queries"), 5);

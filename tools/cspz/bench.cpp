@@ -77,7 +77,10 @@ constexpr const char* kBenchQueryFooter =
                         form agree to float rounding: max_difference_vs_array)
   neighbourhood3_us, neighbourhood5_us  neighbourhood(q, 1) and (q, 2) (3^n and 5^n voxels) at
                         random q anywhere in the grid, continuing with the same cache
-  work_bytes            what cspz_work_size asks for at --cache-bytes (the C API's work memory)
+  work_bytes            what cspz_work_size asks for at --cache-bytes (the C API's work memory);
+                        work_bytes_parts splits it as Reader::cache_memory does at the C API's
+                        one decode scratch (field_cache, mask_cache, mask_state,
+                        decode_scratch) and c_reader, the rest: the C reader's own state
   file_bytes            the whole file
   rss_bytes             resident memory after the reader's warm, random and neighbourhood runs,
                         before the arrays are decoded; rss_anon_bytes is what is not a mapped
@@ -580,7 +583,7 @@ Status bench_query(const BenchQueryArgs& args, nlohmann::ordered_json* out) {
   // Cold: each kind of query on fresh readers of its own, then through the C API.
   ColdRun cold, cold_value, cold_is_free, cold_c_api, cold_value_c_api;
   CSPZ_ASSIGN_OR_RETURN(const std::shared_ptr<RandomAccessFile> file, PosixFile::open(args.input));
-  CSPZ_ASSIGN_OR_RETURN(Pool pool, make_pool(Reader::cache_memory_bytes(*probe, options)));
+  CSPZ_ASSIGN_OR_RETURN(Pool pool, make_pool(Reader::cache_memory(*probe, options).total()));
   CSPZ_RETURN_IF_ERROR(run_cold(file, options, pool, cold_plan, Ask::kQuery, budget, &sink, &cold));
   CSPZ_RETURN_IF_ERROR(run_cold(file, options, pool, cold_plan, Ask::kValue, budget, &sink, &cold_value));
   CSPZ_RETURN_IF_ERROR(run_cold(file, options, pool, cold_plan, Ask::kIsFree, budget, &sink, &cold_is_free));
@@ -646,6 +649,12 @@ Status bench_query(const BenchQueryArgs& args, nlohmann::ordered_json* out) {
   o["file"] = args.input;
   o["file_bytes"] = reader->container().file().size();
   o["work_bytes"] = c_api.work.bytes;
+  const ReaderMemory parts = Reader::cache_memory(*probe, {.cache_bytes = args.cache_bytes, .decode_scratches = 1});
+  o["work_bytes_parts"] = {{"field_cache", parts.field_cache},
+                           {"mask_cache", parts.mask_cache},
+                           {"mask_state", parts.mask_state},
+                           {"decode_scratch", parts.decode_scratch},
+                           {"c_reader", c_api.work.bytes - parts.total()}};
   o["voxels"] = grid.size();
   o["field_block_voxels"] = field_tiling.max_block_voxels();
   o["mask_block_voxels"] = mask_tiling.max_block_voxels();
