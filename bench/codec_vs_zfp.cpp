@@ -6,6 +6,8 @@
 //
 //   cspz_codec_vs_zfp [--dofs 3,4,5,6] [--errors 1e-2,1e-3,1e-4] [--edges-dof 5] [--no-extra]
 //                     [--fill mean|neighbour|harmonic|biharmonic]   (default: keep the sampled values)
+//                     [--urdf FILE --base LINK --tip LINK [--srdf FILE] [--package-path DIR]
+//                      [--samples 9]]   (one more map: the URDF arm's gravity torque, tau1)
 #include <zstd.h>
 
 #include <algorithm>
@@ -27,6 +29,7 @@
 #include "cspz/compressor.h"
 #include "cspz/robot.h"
 #include "cspz/sampler.h"
+#include "cspz/urdf_files.h"
 #include "peers/zfp_peer.h"
 
 namespace cspz {
@@ -221,6 +224,31 @@ SampledSpace inchworm(int dof, FieldKind kind) {
   return std::move(*s);
 }
 
+// The URDF arm's tau1 (the gravity torque of its first joint that has one) over `samples` per
+// joint within the URDF's limits, with the collisions its URDF (and SRDF) define.
+SampledSpace urdf_arm(const UrdfFiles& files, const std::string& base, const std::string& tip, int samples) {
+  UrdfRobotSpec spec;
+  spec.base_link = base;
+  spec.tip_link = tip;
+  auto read = read_urdf_files(files, &spec);
+  if (!read.is_ok()) {
+    std::fprintf(stderr, "urdf: %s\n", read.status().to_string().c_str());
+    std::exit(1);
+  }
+  auto model = make_urdf_robot(spec);
+  if (!model.is_ok()) {
+    std::fprintf(stderr, "urdf: %s\n", model.status().with_context(files.urdf).to_string().c_str());
+    std::exit(1);
+  }
+  auto grid = Grid::make((*model)->default_axes(samples));
+  auto s = sample_in_memory(**model, *grid, SampleOptions{});
+  if (!s.is_ok()) {
+    std::fprintf(stderr, "sample: %s\n", s.status().to_string().c_str());
+    std::exit(1);
+  }
+  return std::move(*s);
+}
+
 std::vector<double> parse_list(const char* text) {
   std::vector<double> v;
   std::stringstream in(text);
@@ -309,6 +337,9 @@ int main(int argc, char** argv) {
   std::vector<double> errors = {1e-2, 1e-3, 1e-4};
   int edges_dof = 5;
   bool extra = true;
+  UrdfFiles urdf;
+  std::string base, tip;
+  int urdf_samples = 9;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--dofs") && i + 1 < argc)
       dofs = parse_list(argv[++i]);
@@ -322,11 +353,29 @@ int main(int argc, char** argv) {
       auto f = parse_fill_method(argv[++i]);
       if (!f.is_ok()) return 2;
       g_fill = *f;
-    } else {
-      std::fprintf(stderr, "usage: %s [--dofs 3,4,5,6] [--errors 1e-2,1e-3,1e-4] [--edges-dof N] [--no-extra]\n",
+    } else if (!std::strcmp(argv[i], "--urdf") && i + 1 < argc)
+      urdf.urdf = argv[++i];
+    else if (!std::strcmp(argv[i], "--srdf") && i + 1 < argc)
+      urdf.srdf = argv[++i];
+    else if (!std::strcmp(argv[i], "--package-path") && i + 1 < argc)
+      urdf.package_path = argv[++i];
+    else if (!std::strcmp(argv[i], "--base") && i + 1 < argc)
+      base = argv[++i];
+    else if (!std::strcmp(argv[i], "--tip") && i + 1 < argc)
+      tip = argv[++i];
+    else if (!std::strcmp(argv[i], "--samples") && i + 1 < argc)
+      urdf_samples = std::atoi(argv[++i]);
+    else {
+      std::fprintf(stderr,
+                   "usage: %s [--dofs 3,4,5,6] [--errors 1e-2,1e-3,1e-4] [--edges-dof N] [--no-extra]\n"
+                   "          [--urdf FILE --base LINK --tip LINK [--srdf FILE] [--package-path DIR] [--samples 9]]\n",
                    argv[0]);
       return 2;
     }
+  }
+  if (!urdf.urdf.empty() && (base.empty() || tip.empty() || urdf_samples < 2)) {
+    std::fprintf(stderr, "--urdf needs --base LINK and --tip LINK, and --samples at least 2\n");
+    return 2;
   }
   std::printf(
       "| map | max error | cspz bytes | zstd on cspz symbols | zstd/cspz | zfp bytes | zfp/cspz | cspz max err | "
@@ -351,6 +400,12 @@ int main(int argc, char** argv) {
     std::normal_distribution<float> noise(0.0f, 0.001f * (hi - lo));
     for (auto& v : noisy.field) v += noise(rng);
     compare("tau1 6 joints + 0.1% noise", noisy, errors);
+  }
+  if (!urdf.urdf.empty()) {
+    const SampledSpace arm = urdf_arm(urdf, base, tip, urdf_samples);
+    compare(urdf.urdf.substr(urdf.urdf.find_last_of('/') + 1) + " tau1 " + std::to_string(arm.grid.rank()) +
+                " joints, " + std::to_string(urdf_samples) + " samples",
+            arm, errors);
   }
   std::printf(
       "\nThe tensor-train codec beside them (dct and zfp bytes from the table above):\n\n"
