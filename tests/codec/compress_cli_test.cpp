@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "../cli/run_tool.h"
+#include "../container/temp_dir.h"
 
 namespace {
 
@@ -48,7 +49,8 @@ TEST(CompressCli, BadParametersExitWithStatus2) {
 
 // info --json names each section's codec version and a tiled mask's tile and cell edges.
 TEST(CompressCli, InfoNamesCodecVersionsAndMaskTiles) {
-  const std::string raw = temp_path("tiles.h5"), map = temp_path("tiles.cspz");
+  cspz::testing::TempDir dir;
+  const std::string raw = dir.file("tiles.h5"), map = dir.file("tiles.cspz");
   ASSERT_EQ(run("sample --robot inchworm --dof 3 --samples 9 -o " + raw), 0);
   ASSERT_EQ(run("compress " + raw + " --field-codec dct --max-error 1e-3 --mask-tile 4,3,9 -o " + map), 0);
   const auto info = cspz::testing::run_tool({"info", map, "--json"});

@@ -30,6 +30,7 @@ TEST(MotionFigure, StraightAndBentPosesByHand) {
   EXPECT_NEAR(std::stod(f.rows[2].at("y3")), 0.1, 1e-12);
   EXPECT_TRUE(testing::is_png(dir + "/motion.png"));
   EXPECT_TRUE(std::filesystem::exists(dir + "/report.md"));
+  std::filesystem::remove_all(dir);
 }
 
 TEST(MotionFigure, RejectsPlansWithoutAUsablePath) {
@@ -51,6 +52,7 @@ TEST(MotionFigure, CommandLineErrorsExitTwo) {
   EXPECT_EQ(run(tool + " experiment motion " + dir + "/missing.json --out " + dir), 2);
   EXPECT_EQ(run(tool + " experiment paper"), 2);  // --out is required
   EXPECT_EQ(run(tool + " experiment paper --out " + dir + " --threads -1"), 2);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

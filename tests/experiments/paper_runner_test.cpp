@@ -64,6 +64,7 @@ class PaperRunner : public ::testing::Test {
     status_ = new Status(run_paper_experiment(o, [](const std::string&) {}));
   }
   static void TearDownTestSuite() {
+    std::filesystem::remove_all(*dir_);
     delete dir_;
     delete options_;
     delete status_;
