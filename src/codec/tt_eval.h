@@ -78,11 +78,61 @@ inline double tt_value(const TtView& tt, const Coord& voxel, int64_t flat) {
   return tt_product(tt, voxel) + tt_correction(tt, flat);
 }
 
-// Calls fn(flat, product) for every voxel in C order, product exactly as tt_product computes it
-// (the same row_times_slice calls on the same inputs): the row vector after cores 0..k is kept
-// per depth and recomputed only from the first axis whose index changed.
+// The last stage of a walk over the grid: the products of one row vector with every slice of the
+// last core (a column each, as r_d = 1), each summed as row_times_slice sums it (from j = 0's term
+// upwards), but across the columns at once from the core transposed, so that the sums vectorise.
+// A core too large for the transposed buffer is summed one row_times_slice per column.
+class LastCoreRows {
+ public:
+  static constexpr int64_t kMaxEntries = 1536;  // 12 KiB of stack for the transposed core
+  static constexpr int64_t kMaxColumns = 512;   // and 4 KiB for a run of products
+
+  explicit LastCoreRows(const TtView& tt)
+      : tt_(tt), last_(tt.rank - 1), rows_(tt.bond[last_]), columns_(tt.shape[last_]) {
+    transposed_ = columns_ <= kMaxColumns && rows_ * columns_ <= kMaxEntries;
+    if (!transposed_) return;
+    for (int j = 0; j < rows_; ++j) {
+      for (int64_t c = 0; c < columns_; ++c) core_[j * columns_ + c] = tt_slice(tt, last_, c)[j];
+    }
+  }
+
+  // Calls fn(c0, products, n) for runs of columns [c0, c0 + n) that cover the core in order;
+  // products[c] is column c0 + c's.
+  template <typename Fn>
+  void for_each_run(const double* row, Fn&& fn) {
+    if (!transposed_) {
+      for (int64_t c0 = 0; c0 < columns_; c0 += kMaxColumns) {
+        const int64_t n = std::min(kMaxColumns, columns_ - c0);
+        for (int64_t c = 0; c < n; ++c) row_times_slice(row, rows_, tt_slice(tt_, last_, c0 + c), 1, &products_[c]);
+        fn(c0, static_cast<const double*>(products_), n);
+      }
+      return;
+    }
+    const double r0 = row[0];
+    for (int64_t c = 0; c < columns_; ++c) products_[c] = r0 * core_[c];
+    for (int j = 1; j < rows_; ++j) {
+      const double rj = row[j];
+      const double* g = core_ + j * columns_;
+      for (int64_t c = 0; c < columns_; ++c) products_[c] += rj * g[c];
+    }
+    fn(int64_t{0}, static_cast<const double*>(products_), columns_);
+  }
+
+ private:
+  const TtView& tt_;
+  int last_, rows_;
+  int64_t columns_;
+  bool transposed_;
+  double core_[kMaxEntries];
+  double products_[kMaxColumns];
+};
+
+// Calls fn(flat, products, n) for runs of voxels [flat, flat + n) that cover the grid in C order,
+// products[c] the TT product at flat + c exactly as tt_product computes it (the same sums of the
+// same products in the same order): the row vector after cores 0..k is kept per depth and
+// recomputed only from the first axis whose index changed.
 template <typename Fn>
-void for_each_tt_product(const TtView& tt, Fn&& fn) {
+void for_each_tt_run(const TtView& tt, Fn&& fn) {
   const int d = tt.rank;
   // prefix[k]: the row after cores 0..k-1 (prefix[0] = the 1 x 1 one).
   double prefix[kMaxRank + 1][kMaxTtBondRank];
@@ -91,22 +141,25 @@ void for_each_tt_product(const TtView& tt, Fn&& fn) {
   int from = 0;  // the first depth whose prefix is stale
   int64_t flat = 0;
   const int last = d - 1;
-  const int64_t n_last = tt.shape[last];
+  LastCoreRows last_core(tt);
   for (;;) {
     for (int k = from; k < last; ++k) {
       row_times_slice(prefix[k], tt.bond[k], tt_slice(tt, k, i[k]), tt.bond[k + 1], prefix[k + 1]);
     }
-    const double* row = prefix[last];
-    const int rows = tt.bond[last];
-    for (int64_t j = 0; j < n_last; ++j) {
-      double v;
-      row_times_slice(row, rows, tt_slice(tt, last, j), 1, &v);
-      fn(flat + j, v);
-    }
-    flat += n_last;
+    last_core.for_each_run(prefix[last],
+                           [&](int64_t c0, const double* products, int64_t n) { fn(flat + c0, products, n); });
+    flat += tt.shape[last];
     from = next_coord(last, Coord{}, tt.shape, i);
     if (from < 0) return;
   }
+}
+
+// Calls fn(flat, product) for every voxel in C order, product as for_each_tt_run gives it.
+template <typename Fn>
+void for_each_tt_product(const TtView& tt, Fn&& fn) {
+  for_each_tt_run(tt, [&](int64_t flat, const double* products, int64_t n) {
+    for (int64_t c = 0; c < n; ++c) fn(flat + c, products[c]);
+  });
 }
 
 // Calls fn(flat, value) for every voxel in C order: for_each_tt_product plus the corrections,

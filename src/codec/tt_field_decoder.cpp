@@ -148,13 +148,14 @@ Status TtFieldDecoder::decode_block_with(int64_t block, std::span<const uint8_t>
     if (!status.is_ok()) next_index = -1;
   };
   advance();
-  for_each_tt_product(tt, [&](int64_t flat, double product) {
-    double correction = 0.0;
-    if (flat == next_index) {
-      correction = next_value;
+  for_each_tt_run(tt, [&](int64_t flat, const double* products, int64_t n) {
+    float* o = out.data() + flat;
+    // + 0.0 as tt_value adds a voxel's absent correction (it turns -0.0 into +0.0).
+    for (int64_t c = 0; c < n; ++c) o[c] = static_cast<float>(products[c] + 0.0);
+    while (next_index >= flat && next_index < flat + n) {
+      o[next_index - flat] = static_cast<float>(products[next_index - flat] + next_value);
       advance();
     }
-    out[static_cast<size_t>(flat)] = static_cast<float>(product + correction);
   });
   return corrupt_block(status);
 }

@@ -256,6 +256,36 @@ TEST(TtCodec, RoughFieldMeetsEveryRateMode) {
   EXPECT_EQ(compress_field_tt(s, o, sink).status().code(), StatusCode::kInvalidArgument);
 }
 
+// The walk sums the last core across a run of voxels from its transposed copy, or one voxel at a
+// time when the copy does not fit (a last axis of more than LastCoreRows::kMaxColumns samples, or
+// more than kMaxEntries entries in the last core); every way gives tt_product's bits, in runs
+// that cover the grid in order.
+TEST(TtEval, WalkEqualsPointProductOnEveryLastCoreShape) {
+  std::mt19937 rng(11);
+  struct Case {
+    Coord shape;
+    std::vector<int> bonds;
+  };
+  const int64_t long_axis = detail::LastCoreRows::kMaxColumns + 188;
+  for (const Case& c : {Case{{4, 3, 19}, {1, 3, 4, 1}}, Case{{3, 2, long_axis}, {1, 2, 3, 1}},
+                        Case{{2, 3, 50}, {1, 2, 40, 1}}, Case{{long_axis}, {1, 1}}}) {
+    const int rank = static_cast<int>(c.bonds.size()) - 1;
+    const detail::TtCores tt = random_tt(rng, rank, c.shape, c.bonds);
+    const detail::TtView v = tt.view();
+    std::vector<Axis> axes;
+    for (int a = 0; a < rank; ++a) axes.push_back({0, 1, c.shape[a]});
+    const Grid g = *Grid::make(axes);
+    int64_t next = 0, wrong = 0;
+    detail::for_each_tt_run(v, [&](int64_t flat, const double* products, int64_t n) {
+      EXPECT_EQ(flat, next);
+      for (int64_t k = 0; k < n; ++k) wrong += products[k] != detail::tt_product(v, g.voxel_of(flat + k));
+      next = flat + n;
+    });
+    EXPECT_EQ(next, g.size());
+    EXPECT_EQ(wrong, 0);
+  }
+}
+
 TEST(TtCodec, PointValuesEqualWholeGridDecodeBitForBit) {
   const SampledSpace s = rough_space();
   CompressOptions o;
