@@ -14,13 +14,15 @@ namespace {
 constexpr double kTargetBoundRatio = 1.02;
 constexpr int kTargetBisections = 24;
 
-Result<detail::TtEncoding> encode(const SampledSpace& s, const detail::TtBound& bound) {
+Result<detail::TtEncoding> encode(const SampledSpace& s, const detail::TtBound& bound, int threads) {
   const Grid& g = s.grid;
-  return detail::encode_tt_field(g.rank(), g.shape(), s.field, s.forbidden, bound);
+  detail::TtEncodeOptions options;
+  options.threads = threads;
+  return detail::encode_tt_field(g.rank(), g.shape(), s.field, s.forbidden, bound, options);
 }
 
-Result<detail::TtEncoding> encode_for_target(const SampledSpace& s, double target, double scale) {
-  auto at = [&](double bound) { return encode(s, {detail::TtBoundKind::kMaxAbs, bound}); };
+Result<detail::TtEncoding> encode_for_target(const SampledSpace& s, double target, double scale, int threads) {
+  auto at = [&](double bound) { return encode(s, {detail::TtBoundKind::kMaxAbs, bound}, threads); };
   const double hi = scale;
   CSPZ_ASSIGN_OR_RETURN(detail::TtEncoding coarsest, at(hi));
   if (static_cast<double>(coarsest.payload.size()) > target) {
@@ -76,19 +78,19 @@ Result<TtCompressResult> compress_field_tt(const SampledSpace& space, const Comp
   detail::TtEncoding enc;
   switch (options.rate.mode) {
     case RateMode::kMaxError: {
-      CSPZ_ASSIGN_OR_RETURN(enc, encode(space, {detail::TtBoundKind::kMaxAbs, v * scale}));
+      CSPZ_ASSIGN_OR_RETURN(enc, encode(space, {detail::TtBoundKind::kMaxAbs, v * scale}, options.threads));
       break;
     }
     case RateMode::kMaxAbsError: {
-      CSPZ_ASSIGN_OR_RETURN(enc, encode(space, {detail::TtBoundKind::kMaxAbs, v}));
+      CSPZ_ASSIGN_OR_RETURN(enc, encode(space, {detail::TtBoundKind::kMaxAbs, v}, options.threads));
       break;
     }
     case RateMode::kRmse: {
-      CSPZ_ASSIGN_OR_RETURN(enc, encode(space, {detail::TtBoundKind::kRmse, v * scale}));
+      CSPZ_ASSIGN_OR_RETURN(enc, encode(space, {detail::TtBoundKind::kRmse, v * scale}, options.threads));
       break;
     }
     case RateMode::kTargetBytes: {
-      CSPZ_ASSIGN_OR_RETURN(enc, encode_for_target(space, v, scale));
+      CSPZ_ASSIGN_OR_RETURN(enc, encode_for_target(space, v, scale, options.threads));
       break;
     }
     case RateMode::kThreshold:

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/parallel_for.h"
+
 namespace cspz::detail {
 
 namespace {
@@ -118,10 +120,9 @@ Result<TtCores> tt_svd(int rank, const Coord& shape, std::span<const float> valu
     ++free_count;
   }
   const double mean = free_count > 0 ? free_sum / static_cast<double>(free_count) : 0.0;
-  std::vector<double> filled(values.size());
+  std::vector<double> filled(values.begin(), values.end());
   for (size_t i = 0; i < values.size(); ++i) {
-    const double v = values[i];
-    filled[i] = forbidden[i] && !std::isfinite(v) ? mean : v;
+    if (forbidden[i] && !std::isfinite(filled[i])) filled[i] = mean;
   }
   if (!any_forbidden) return tt_svd_dense(rank, shape, filled, options);
   // Hard imputation: decompose coarsely, fill the forbidden voxels with that TT, and decompose
@@ -133,9 +134,15 @@ Result<TtCores> tt_svd(int rank, const Coord& shape, std::span<const float> valu
     round_options.drop_below = options.drop_below * std::pow(4.0, options.fill_rounds - round);
     tt = tt_svd_dense(rank, shape, filled, round_options);
     if (round == options.fill_rounds) break;
-    for_each_tt_product(tt.view(), [&](int64_t flat, double product) {
-      if (forbidden[static_cast<size_t>(flat)]) filled[static_cast<size_t>(flat)] = product;
-    });
+    const TtView view = tt.view();
+    CSPZ_RETURN_IF_ERROR(parallel_for(tt_slab_count(view), options.threads, [&](int64_t slab) {
+      for_each_tt_run_in_slab(view, slab, [&](int64_t first, const double* products, int64_t n) {
+        for (int64_t c = 0; c < n; ++c) {
+          if (forbidden[static_cast<size_t>(first + c)]) filled[static_cast<size_t>(first + c)] = products[c];
+        }
+      });
+      return Status::ok();
+    }));
   }
   return tt;
 }

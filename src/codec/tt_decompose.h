@@ -33,6 +33,8 @@ struct TtSvdOptions {
   // Rounds of "fill the forbidden voxels with the current TT, decompose again" after the first;
   // round r (0 .. fill_rounds) drops below drop_below * 4^(fill_rounds - r).
   int fill_rounds = 3;
+  // Threads for the refills (core/thread_count.h); the decomposition is the same for any.
+  int threads = 1;
 };
 
 // The TT-SVD of `values` (C order over `shape`, `rank` axes). Forbidden voxels (forbidden[i] ==

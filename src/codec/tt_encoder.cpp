@@ -9,6 +9,7 @@
 #include "codec/tt_payload.h"
 #include "codec/tt_quantize.h"
 #include "codec/tt_round.h"
+#include "core/parallel_for.h"
 
 namespace cspz::detail {
 
@@ -40,36 +41,61 @@ struct Corrected {
   bool met = true;  // every free voxel within the bound (max-abs), as decoded
 };
 
-// Gives up (nullopt) past max_corrections too.
-std::optional<Corrected> correct(const TtView& tt, const Input& in, double bound, float step, size_t max_corrections) {
+// Gives up (nullopt) past max_corrections too. Walks the grid's slabs on `threads` threads
+// (tt_slab_count) and joins them in order: the corrections and figures are the same for any
+// number of threads.
+Result<std::optional<Corrected>> correct(const TtView& tt, const Input& in, double bound, float step,
+                                         size_t max_corrections, int threads) {
+  struct Slab {
+    Corrected part;
+    bool overflow = false;
+  };
+  std::vector<Slab> slabs(static_cast<size_t>(tt_slab_count(tt)));
+  const double cs = step;
+  CSPZ_RETURN_IF_ERROR(parallel_for(static_cast<int64_t>(slabs.size()), threads, [&](int64_t s) {
+    Slab& slab = slabs[static_cast<size_t>(s)];
+    Corrected& out = slab.part;
+    for_each_tt_run_in_slab(tt, s, [&](int64_t first, const double* products, int64_t n) {
+      for (int64_t c = 0; c < n && !slab.overflow; ++c) {
+        const int64_t flat = first + c;
+        const auto i = static_cast<size_t>(flat);
+        if (in.forbidden[i]) continue;
+        const double product = products[c];
+        const double f = in.values[i];
+        const double plain = static_cast<float>(product);
+        if (std::abs(plain - f) <= bound) {
+          out.sum_sq += (plain - f) * (plain - f);
+          continue;
+        }
+        double q = std::nearbyint((f - product) / cs);
+        if (q == 0.0) q = f > product ? 1.0 : -1.0;
+        if (!(std::abs(q) <= static_cast<double>(kMaxTtQuantum))) {
+          slab.overflow = true;
+          break;
+        }
+        const double decoded = static_cast<float>(product + q * cs);
+        if (std::abs(decoded - f) > bound) out.met = false;
+        out.sum_sq += (decoded - f) * (decoded - f);
+        out.corrections.index.push_back(flat);
+        out.corrections.q.push_back(static_cast<int32_t>(q));
+        // The whole grid has at least this slab's corrections.
+        if (out.corrections.index.size() > max_corrections) slab.overflow = true;
+      }
+    });
+    return Status::ok();
+  }));
   Corrected out;
   out.corrections.step = step;
-  const double cs = step;
-  bool overflow = false;
-  for_each_tt_product(tt, [&](int64_t flat, double product) {
-    const auto i = static_cast<size_t>(flat);
-    if (overflow || in.forbidden[i]) return;
-    const double f = in.values[i];
-    const double plain = static_cast<float>(product);
-    if (std::abs(plain - f) <= bound) {
-      out.sum_sq += (plain - f) * (plain - f);
-      return;
-    }
-    double q = std::nearbyint((f - product) / cs);
-    if (q == 0.0) q = f > product ? 1.0 : -1.0;
-    if (!(std::abs(q) <= static_cast<double>(kMaxTtQuantum))) {
-      overflow = true;
-      return;
-    }
-    const double decoded = static_cast<float>(product + q * cs);
-    if (std::abs(decoded - f) > bound) out.met = false;
-    out.sum_sq += (decoded - f) * (decoded - f);
-    out.corrections.index.push_back(flat);
-    out.corrections.q.push_back(static_cast<int32_t>(q));
-    if (out.corrections.index.size() > max_corrections) overflow = true;
-  });
-  if (overflow) return std::nullopt;
-  return out;
+  for (Slab& slab : slabs) {
+    if (slab.overflow) return std::optional<Corrected>();
+    const TtCorrections& c = slab.part.corrections;
+    out.corrections.index.insert(out.corrections.index.end(), c.index.begin(), c.index.end());
+    out.corrections.q.insert(out.corrections.q.end(), c.q.begin(), c.q.end());
+    if (out.corrections.index.size() > max_corrections) return std::optional<Corrected>();
+    out.sum_sq += slab.part.sum_sq;
+    out.met = out.met && slab.part.met;
+  }
+  return std::optional<Corrected>(std::move(out));
 }
 
 // One rank candidate's cores with their per-core exponents.
@@ -90,7 +116,8 @@ struct Trial {
 // payload so far could hold at that rate is abandoned.
 constexpr double kMinBitsPerCorrection = 2.0;
 
-Trial trial(const RankCandidate& c, const Input& in, const TtBound& bound, int j, size_t best_size) {
+Result<Trial> trial(const RankCandidate& c, const Input& in, const TtBound& bound, int j, size_t best_size,
+                    int threads) {
   const size_t max_corrections =
       best_size == std::numeric_limits<size_t>::max()
           ? best_size
@@ -108,7 +135,8 @@ Trial trial(const RankCandidate& c, const Input& in, const TtBound& bound, int j
   float step = static_cast<float>(kCorrectionStepOfBound * threshold);
   for (int retry = 0; retry < kCorrectionRetries; ++retry, step *= 0.5f) {
     if (!(step > 0.0f)) return t;
-    auto corrected = correct(view, in, threshold, step, max_corrections);
+    CSPZ_ASSIGN_OR_RETURN(const std::optional<Corrected> corrected,
+                          correct(view, in, threshold, step, max_corrections, threads));
     if (!corrected) return t;
     if (bound.kind == TtBoundKind::kMaxAbs && !corrected->met) continue;
     if (bound.kind == TtBoundKind::kRmse) {
@@ -125,16 +153,19 @@ Trial trial(const RankCandidate& c, const Input& in, const TtBound& bound, int j
 // The smallest payload of one candidate over the step positions: from j = 0 down until a trial
 // is feasible, then down or up while the payload shrinks. Trials are abandoned once they
 // cannot beat best_so_far.
-Trial best_step(const RankCandidate& c, const Input& in, const TtBound& bound, size_t best_so_far) {
+Result<Trial> best_step(const RankCandidate& c, const Input& in, const TtBound& bound, size_t best_so_far,
+                        int threads) {
   int j = 0;
-  Trial best = trial(c, in, bound, j, best_so_far);
-  while (best.payload.empty() && j > -kFeasibleSearchLimit) best = trial(c, in, bound, --j, best_so_far);
+  CSPZ_ASSIGN_OR_RETURN(Trial best, trial(c, in, bound, j, best_so_far, threads));
+  while (best.payload.empty() && j > -kFeasibleSearchLimit) {
+    CSPZ_ASSIGN_OR_RETURN(best, trial(c, in, bound, --j, best_so_far, threads));
+  }
   if (best.payload.empty()) return best;
   for (int direction : {+1, -1}) {
     int k = j;
     for (int s = 0; s < kStepSearchLimit; ++s) {
       k += direction;
-      Trial t = trial(c, in, bound, k, std::min(best_so_far, best.size()));
+      CSPZ_ASSIGN_OR_RETURN(Trial t, trial(c, in, bound, k, std::min(best_so_far, best.size()), threads));
       if (t.size() >= best.size()) break;
       best = std::move(t);
       j = k;
@@ -195,11 +226,12 @@ Result<TtEncoding> encode_tt_field(int rank, const Coord& shape, std::span<const
   svd.drop_below = factors.front() * scale;
   svd.max_bond = options.max_bond;
   svd.fill_rounds = options.fill_rounds;
+  svd.threads = options.threads;
   CSPZ_ASSIGN_OR_RETURN(const TtCores fine, tt_svd(rank, shape, values, forbidden, svd));
 
   Trial best;
   // The candidates rounded from one fine TT, until two in a row do not improve on the best.
-  const auto search = [&](const TtCores& from) {
+  const auto search = [&](const TtCores& from) -> Status {
     int worse_in_a_row = 0;
     int last_bond[kMaxRank + 1] = {};
     for (size_t f = 0; f < factors.size(); ++f) {
@@ -207,7 +239,7 @@ Result<TtEncoding> encode_tt_field(int rank, const Coord& shape, std::span<const
       // A candidate with the bonds of the one before gives the same payloads: skip it.
       if (f > 0 && std::equal(tt.bond, tt.bond + rank + 1, last_bond)) continue;
       std::copy(tt.bond, tt.bond + rank + 1, last_bond);
-      Trial t = best_step(candidate_of(std::move(tt)), in, bound, best.size());
+      CSPZ_ASSIGN_OR_RETURN(Trial t, best_step(candidate_of(std::move(tt)), in, bound, best.size(), options.threads));
       if (t.size() < best.size()) {
         best = std::move(t);
         worse_in_a_row = 0;
@@ -215,15 +247,16 @@ Result<TtEncoding> encode_tt_field(int rank, const Coord& shape, std::span<const
         break;
       }
     }
+    return Status::ok();
   };
-  search(fine);
+  CSPZ_RETURN_IF_ERROR(search(fine));
   // Where the field is defined at the forbidden voxels too, its own values there may be what
   // makes it low-rank: imputation at a loose bound's thresholds replaces them by a coarse TT's
   // and can raise the ranks. So the TT of the field as given competes as well.
   if (defined_where_forbidden(values, forbidden)) {
     svd.fill_rounds = 0;
     CSPZ_ASSIGN_OR_RETURN(const TtCores given, tt_svd(rank, shape, values, forbidden, svd));
-    search(given);
+    CSPZ_RETURN_IF_ERROR(search(given));
   }
   if (best.payload.empty()) return Status::internal("tt: no candidate met the bound");
 

@@ -25,6 +25,8 @@ struct TtBound {
 struct TtEncodeOptions {
   int max_bond = kMaxTtBondRank;
   int fill_rounds = 3;  // tt_decompose.h
+  // Threads for the walks over the grid (core/thread_count.h); the encoding is the same for any.
+  int threads = 1;
   // Truncation candidates: the singular values dropped at each bond are at most
   // c * bound * sqrt(voxels), for c = drop_factors[i].
   std::vector<double> drop_factors = {1.0 / 64, 1.0 / 16, 1.0 / 4, 1.0, 4.0, 16.0, 64.0};

@@ -127,20 +127,26 @@ class LastCoreRows {
   double products_[kMaxColumns];
 };
 
-// Calls fn(flat, products, n) for runs of voxels [flat, flat + n) that cover the grid in C order,
-// products[c] the TT product at flat + c exactly as tt_product computes it (the same sums of the
-// same products in the same order): the row vector after cores 0..k is kept per depth and
-// recomputed only from the first axis whose index changed.
+// Calls fn(flat, products, n) for runs of voxels [flat, flat + n) that cover, in C order, the
+// voxels whose index on axis 0 lies in [first, end) (the whole grid by default), products[c] the
+// TT product at flat + c exactly as tt_product computes it (the same sums of the same products
+// in the same order): the row vector after cores 0..k is kept per depth and recomputed only from
+// the first axis whose index changed. REQUIRES: 0 <= first < end <= shape[0], and the whole
+// axis when the TT has rank 1 (axis 0 is then the last core's).
 template <typename Fn>
-void for_each_tt_run(const TtView& tt, Fn&& fn) {
+void for_each_tt_run(const TtView& tt, Fn&& fn, int64_t first = 0, int64_t end = -1) {
   const int d = tt.rank;
   // prefix[k]: the row after cores 0..k-1 (prefix[0] = the 1 x 1 one).
   double prefix[kMaxRank + 1][kMaxTtBondRank];
   prefix[0][0] = 1.0;
-  Coord i{};
+  Coord lo{}, hi = tt.shape;
+  lo[0] = first;
+  if (end >= 0) hi[0] = end;
+  Coord i = lo;
   int from = 0;  // the first depth whose prefix is stale
-  int64_t flat = 0;
   const int last = d - 1;
+  int64_t flat = first;
+  for (int a = 1; a < d; ++a) flat *= tt.shape[a];
   LastCoreRows last_core(tt);
   for (;;) {
     for (int k = from; k < last; ++k) {
@@ -149,8 +155,23 @@ void for_each_tt_run(const TtView& tt, Fn&& fn) {
     last_core.for_each_run(prefix[last],
                            [&](int64_t c0, const double* products, int64_t n) { fn(flat + c0, products, n); });
     flat += tt.shape[last];
-    from = next_coord(last, Coord{}, tt.shape, i);
+    from = next_coord(last, lo, hi, i);
     if (from < 0) return;
+  }
+}
+
+// A walk over the grid cut into slabs for threads: slab s holds index s of axis 0 (at rank 1,
+// the one slab is the whole grid). The slabs depend on the grid alone, so that a figure summed
+// slab by slab in order is the same on any number of threads.
+inline int64_t tt_slab_count(const TtView& tt) { return tt.rank >= 2 ? tt.shape[0] : 1; }
+
+// for_each_tt_run over slab `slab` (tt_slab_count).
+template <typename Fn>
+void for_each_tt_run_in_slab(const TtView& tt, int64_t slab, Fn&& fn) {
+  if (tt.rank >= 2) {
+    for_each_tt_run(tt, fn, slab, slab + 1);
+  } else {
+    for_each_tt_run(tt, fn);
   }
 }
 

@@ -286,6 +286,33 @@ TEST(TtEval, WalkEqualsPointProductOnEveryLastCoreShape) {
   }
 }
 
+// The encoder's walks (the corrections, the refills of the forbidden voxels) run on threads over
+// slabs of axis 0 and join them in order: 1, 2 and 3 threads write the same bytes, corrections,
+// imputation and the rmse mode's sum of squares included.
+TEST(TtCodec, ThreadsDoNotChangeTheBytes) {
+  const SampledSpace s = rough_space(test::scaled(11, 7));
+  ASSERT_GT(std::count(s.forbidden.begin(), s.forbidden.end(), 1), 0);
+  for (const RateControl rate : {RateControl{RateMode::kMaxError, 1e-3}, RateControl{RateMode::kRmse, 1e-2}}) {
+    std::vector<uint8_t> first;
+    for (int threads : {1, 2, 3}) {
+      CompressOptions o;
+      o.rate = rate;
+      o.threads = threads;
+      KeepBlock sink;
+      auto r = compress_field_tt(s, o, sink);
+      ASSERT_TRUE(r.is_ok()) << r.status().to_string();
+      if (rate.mode == RateMode::kMaxError) {
+        EXPECT_GT(r->corrections, 0);
+      }
+      if (threads == 1) {
+        first = sink.payload;
+      } else {
+        EXPECT_TRUE(sink.payload == first) << threads << " threads";
+      }
+    }
+  }
+}
+
 TEST(TtCodec, PointValuesEqualWholeGridDecodeBitForBit) {
   const SampledSpace s = rough_space();
   CompressOptions o;
