@@ -56,7 +56,7 @@ class RawWriter {
 
 struct RawReadOptions {
   // The longest one step of reading may take (opening the file and reading its attributes, or
-  // one request of at most 4 Mi voxels) before the file is refused as damaged.
+  // one request of at most 4 Mi voxels) before the file is refused as damaged; in (0, 1e6].
   double step_seconds = 30.0;
 };
 

@@ -4,6 +4,10 @@
 
 namespace cspz {
 
+namespace {
+constexpr double kMaxStepSeconds = 1e6;  // RawReadOptions::step_seconds' largest (11.6 days)
+}  // namespace
+
 struct RawReader::Impl {
   std::string path;
   Grid grid;
@@ -20,7 +24,9 @@ const std::string& RawReader::robot_json() const { return impl_->robot_json; }
 
 Result<std::unique_ptr<RawReader::Impl>> RawReader::open_impl(const std::string& path, const RawReadOptions& options) {
   CSPZ_RETURN_IF_ERROR(detail::check_input_file(path));
-  if (!(options.step_seconds > 0)) return Status::invalid_argument("RawReadOptions::step_seconds must be positive");
+  if (!(options.step_seconds > 0 && options.step_seconds <= kMaxStepSeconds)) {
+    return Status::invalid_argument("RawReadOptions::step_seconds must be in (0, 1e6]");
+  }
   auto impl = std::make_unique<RawReader::Impl>();
   impl->path = path;
   CSPZ_ASSIGN_OR_RETURN(impl->process, detail::Hdf5ReaderProcess::start(path, options.step_seconds));

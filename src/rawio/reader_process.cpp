@@ -3,7 +3,6 @@
 #include <poll.h>
 #include <signal.h>
 #include <sys/mman.h>
-#include <sys/prctl.h>
 #include <sys/socket.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -12,6 +11,7 @@
 #include <algorithm>
 #include <array>
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <vector>
 
@@ -84,9 +84,13 @@ class Reply {
   std::vector<uint8_t> bytes_;
 };
 
-// Opens the file, sends the header, then answers requests until the parent closes its end.
-void serve_requests(const std::string& path, int fd, uint8_t* shared) {
+// Opens the file, sends the header, then answers requests until the parent closes its end (as it
+// does when it ends, however it ends). Each step runs under an alarm of `alarm_seconds`: should
+// the parent be gone while libhdf5 hangs, the child still ends.
+void serve_requests(const std::string& path, int fd, uint8_t* shared, unsigned alarm_seconds) {
+  ::alarm(alarm_seconds);
   auto raw = Hdf5RawFile::open(path);
+  ::alarm(0);
   Reply header;
   header.put_status(raw.status());
   if (raw.is_ok()) {
@@ -111,19 +115,21 @@ void serve_requests(const std::string& path, int fd, uint8_t* shared) {
     std::copy_n(request.begin(), kMaxRank, box.lo.begin());
     std::copy_n(request.begin() + kMaxRank, kMaxRank, box.hi.begin());
     Reply status;
+    ::alarm(alarm_seconds);
     status.put_status(
         (*raw)->read_box(box, reinterpret_cast<float*>(shared), has_mask ? shared + kMaskOffset : nullptr));
+    ::alarm(0);
     if (!status.send(fd)) return;
   }
 }
 
-[[noreturn]] void child_main(const std::string& path, int fd, uint8_t* shared, pid_t parent) {
-  ::prctl(PR_SET_PDEATHSIG, SIGKILL);
-  if (::getppid() != parent) ::_exit(0);
+[[noreturn]] void child_main(const std::string& path, int fd, uint8_t* shared, double step_seconds) {
+  // No PR_SET_PDEATHSIG: it fires when the thread that forked ends, which a reader may outlive.
+  ::signal(SIGALRM, SIG_DFL);
   if (&__sanitizer_set_death_callback != nullptr) __sanitizer_set_death_callback([] { ::_exit(kFaultExit); });
   // _exit, never exit: the parent's atexit handlers and buffers are the parent's.
   try {
-    serve_requests(path, fd, shared);
+    serve_requests(path, fd, shared, static_cast<unsigned>(std::ceil(step_seconds)) + 1);
   } catch (...) {
     ::_exit(kFaultExit);
   }
@@ -159,7 +165,6 @@ Result<std::unique_ptr<Hdf5ReaderProcess>> Hdf5ReaderProcess::start(const std::s
     ::munmap(shared, kSharedBytes);
     return errno_status("cannot start the HDF5 reader process: socketpair", err);
   }
-  const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
   if (pid < 0) {
     const int err = errno;
@@ -170,7 +175,7 @@ Result<std::unique_ptr<Hdf5ReaderProcess>> Hdf5ReaderProcess::start(const std::s
   }
   if (pid == 0) {
     ::close(fds[0]);
-    child_main(path, fds[1], static_cast<uint8_t*>(shared), parent);
+    child_main(path, fds[1], static_cast<uint8_t*>(shared), step_seconds);
   }
   ::close(fds[1]);
   std::unique_ptr<Hdf5ReaderProcess> p(new Hdf5ReaderProcess(pid, fds[0], static_cast<uint8_t*>(shared), step_seconds));

@@ -9,6 +9,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
+#include <thread>
 
 #include "../container/temp_dir.h"
 #include "cspz/raw_io.h"
@@ -86,11 +88,25 @@ TEST(RawReaderProcess, AFileThatHangsLibhdf5IsRefusedAfterTheStepTime) {
   EXPECT_LT(seconds, 2.5);
 }
 
-TEST(RawReaderProcess, StepTimeMustBePositive) {
-  const Status st = open_and_read(kCorpus + "raw.h5", {.step_seconds = 0});
-  EXPECT_EQ(st.code(), StatusCode::kInvalidArgument);
-  EXPECT_NE(st.message().find("step_seconds must be positive"), std::string::npos) << st.message();
-  EXPECT_TRUE(open_and_read(kCorpus + "raw.h5", {.step_seconds = std::nan("")}).code() == StatusCode::kInvalidArgument);
+TEST(RawReaderProcess, StepTimeMustBeInRange) {
+  for (const double bad : {0.0, -1.0, std::nan(""), 2e6, std::numeric_limits<double>::infinity()}) {
+    const Status st = open_and_read(kCorpus + "raw.h5", {.step_seconds = bad});
+    EXPECT_EQ(st.code(), StatusCode::kInvalidArgument) << bad;
+    EXPECT_NE(st.message().find("step_seconds must be in (0, 1e6]"), std::string::npos) << st.message();
+  }
+  EXPECT_TRUE(open_and_read(kCorpus + "raw.h5", {.step_seconds = 1e6}).is_ok());
+}
+
+// The child outlives the thread that opened its reader: reads from another thread still work.
+TEST(RawReaderProcess, AReaderOutlivesTheThreadThatOpenedIt) {
+  std::unique_ptr<RawReader> reader;
+  std::thread([&] { reader = RawReader::open(kCorpus + "raw.h5").value(); }).join();
+  ::usleep(100000);
+  const Grid& g = reader->grid();
+  std::vector<float> field(static_cast<size_t>(g.size()));
+  std::vector<uint8_t> forbidden(field.size());
+  const Status st = reader->read_box(g.whole(), field, forbidden);
+  EXPECT_TRUE(st.is_ok()) << st.to_string();
 }
 
 // Boxes of more than Hdf5ReaderProcess::kMaxRequestVoxels are read in several requests, split
