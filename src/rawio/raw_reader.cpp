@@ -11,16 +11,14 @@ constexpr double kMaxStepSeconds = 1e6;  // RawReadOptions::step_seconds' larges
 struct RawReader::Impl {
   std::string path;
   Grid grid;
-  FieldInfo info;
-  std::string robot_json;
-  std::unique_ptr<detail::Hdf5ReaderProcess> process;
+  std::unique_ptr<detail::Hdf5ReaderProcess> process;  // its header holds the info and the robot
 };
 
 RawReader::RawReader(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 RawReader::~RawReader() = default;
 const Grid& RawReader::grid() const { return impl_->grid; }
-const FieldInfo& RawReader::info() const { return impl_->info; }
-const std::string& RawReader::robot_json() const { return impl_->robot_json; }
+const FieldInfo& RawReader::info() const { return impl_->process->header().info; }
+const std::string& RawReader::robot_json() const { return impl_->process->header().robot_json; }
 
 Result<std::unique_ptr<RawReader::Impl>> RawReader::open_impl(const std::string& path, const RawReadOptions& options) {
   CSPZ_RETURN_IF_ERROR(detail::check_input_file(path));
@@ -30,10 +28,7 @@ Result<std::unique_ptr<RawReader::Impl>> RawReader::open_impl(const std::string&
   auto impl = std::make_unique<RawReader::Impl>();
   impl->path = path;
   CSPZ_ASSIGN_OR_RETURN(impl->process, detail::Hdf5ReaderProcess::start(path, options.step_seconds));
-  const detail::RawHeader& h = impl->process->header();
-  CSPZ_ASSIGN_OR_RETURN(impl->grid, Grid::make(h.axes));
-  impl->info = h.info;
-  impl->robot_json = h.robot_json;
+  CSPZ_ASSIGN_OR_RETURN(impl->grid, Grid::make(impl->process->header().axes));
   return impl;
 }
 
