@@ -40,7 +40,7 @@ case "${1:-}" in
            -DCMAKE_EXE_LINKER_FLAGS=-fsanitize=thread -DCSPZ_BUILD_PYTHON=OFF)
     export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
     export CSPZ_TEST_SCALE=small
-    targets=(--target reader_block_cache_test reader_test reader_dct_test sampler_test codec_compress_test
+    targets=(--target reader_block_cache_test reader_test reader_dct_test reader_resident_mask_test sampler_test codec_compress_test
              codec_tt_test mask_test planner_ompl_test)
     # The tests that run threads: the reader's, the sampler's, the compressor's, the tt encoder's
     # and the mask encoder's worker threads, and OMPL's (PRM* grows its roadmap in a thread of its own beside the one that checks for a

@@ -100,6 +100,18 @@ class MaskTileAccess {
   virtual MaskBlockClass voxel_class(const Coord& voxel) const = 0;
   // As MaskDecoder::decode_block_with, for one tile: out holds tiles().block_voxels(tile) bytes.
   virtual Status decode_tile_with(int64_t tile, std::span<uint8_t> out, std::span<uint8_t> scratch) const = 0;
+
+  // A decoded tile's compact form, its record, when the codec has one (a reader may then hold
+  // every tile decoded in little memory). records_bytes(): what the records of every tile that
+  // needs one take, known before bind() (0 when the codec has no records or the section does not
+  // say). write_record: tile's record from its voxels as decode_tile_with wrote them, into out
+  // (at least max_record_bytes()); returns its length. record_forbidden: the voxel's answer from
+  // the record. REQUIRES (of the last two): bind() succeeded and records_bytes() > 0; of the
+  // last, that `record` is tile's and voxel_class(voxel) is kMixed.
+  virtual size_t records_bytes() const = 0;
+  virtual size_t max_record_bytes() const = 0;
+  virtual size_t write_record(int64_t tile, std::span<const uint8_t> decoded, uint8_t* out) const = 0;
+  virtual bool record_forbidden(int64_t tile, const uint8_t* record, const Coord& voxel) const = 0;
 };
 
 class MaskDecoder {

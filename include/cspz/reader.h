@@ -83,6 +83,9 @@ struct ReaderStats {
   uint64_t cache_hits = 0;      // block lookups answered from the cache
   uint64_t evictions = 0;       // decoded blocks dropped to make room
   uint64_t bytes_read = 0;      // stored (compressed) bytes read from the file and checksummed
+  // Tiles of a tiled mask held whole (in compact form, answered without a decode ever after);
+  // the reader holds a mask so when all its tiles fit the mask's share of cache_bytes.
+  uint64_t mask_tiles_held = 0;
 };
 
 // What a reader takes from its memory resource, by use (the C API's work memory is their sum and

@@ -10,11 +10,11 @@ endif()
 cspz_module(cspz_mask SOURCES
   base64.cpp coarse_block.cpp mask_block_class.cpp coded_mask_scheme.cpp context_prior.cpp context_search.cpp mask_codec.cpp
   mask_codec_entries.cpp mask_context_model.cpp mixed_block_coder.cpp mixed_block_context.cpp mixed_block_predictor.cpp
-  prior_table_coder.cpp mask_cells.cpp cell_tile_walk.cpp cell_tile_coder.cpp tile_directory.cpp tiled_mask_scheme.cpp analytic_mask_scheme.cpp
+  prior_table_coder.cpp mask_cells.cpp cell_records.cpp cell_tile_walk.cpp cell_tile_coder.cpp tile_directory.cpp tiled_mask_scheme.cpp analytic_mask_scheme.cpp
   forbidden_oracle.cpp hull_mask_scheme.cpp convex_hull.cpp
   ${hull_builder}
   PUBLIC cspz_container cspz_entropy ${CSPZ_JSON})
-cspz_hot_sources(mixed_block_coder.cpp context_search.cpp mask_cells.cpp cell_tile_walk.cpp cell_tile_coder.cpp)
+cspz_hot_sources(mixed_block_coder.cpp context_search.cpp mask_cells.cpp cell_records.cpp cell_tile_walk.cpp cell_tile_coder.cpp)
 if(CSPZ_QHULL_FOUND)
   target_link_libraries(cspz_mask PRIVATE PkgConfig::CSPZ_QHULL)
 endif()

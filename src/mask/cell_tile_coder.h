@@ -1,4 +1,4 @@
-// Codes the voxels of a tile's mixed cells (lossless mask codec version 5) with the binary range
+// Codes the voxels of a tile's mixed cells (lossless mask codec versions 5 and 6) with the binary range
 // coder, each at the mixing predictor's probability (mixed_block_predictor.h) for its context
 // from the cell walk (cell_tile_walk.h). The bytes hold the range coder's output only.
 #pragma once

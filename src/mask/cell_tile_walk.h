@@ -1,4 +1,4 @@
-// The walk of a tile over cells (lossless mask codec version 5; doc/mask.md, "Cells"): the
+// The walk of a tile over cells (lossless mask codec versions 5 and 6; doc/mask.md, "Cells"): the
 // voxels of the tile's mixed cells in C order, each with the context of its template neighbours
 // (mixed_block_context.h's template, bits and face bit), where a neighbour
 //   - inside the tile reads its voxel: decoded before it (the offsets are causal), or known from

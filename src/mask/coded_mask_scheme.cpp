@@ -210,9 +210,9 @@ Result<EncodedMask> encode_coded_mask(const SampledSpace& space, const BlockTili
 Result<std::unique_ptr<MaskSectionDecoder>> make_coded_mask_decoder(MaskScheme scheme, const nlohmann::json& metadata,
                                                                     const BlockTiling& tiling) {
   JsonFields fields = JsonFields::metadata(metadata, kMaskParamsPath);
-  // The lossless scheme's versions 4 and 5 are the tiled layouts (tiled_mask_scheme.h).
+  // The lossless scheme's versions 4, 5 and 6 are the tiled layouts (tiled_mask_scheme.h).
   CSPZ_RETURN_IF_ERROR(check_mask_codec_version(fields, mask_scheme_name(scheme), kCodecVersion,
-                                                scheme == MaskScheme::kLossless ? "3, 4 and 5" : "3"));
+                                                scheme == MaskScheme::kLossless ? "3, 4, 5 and 6" : "3"));
   CSPZ_RETURN_IF_ERROR(check_mask_rank(fields, tiling.rank()));
   CSPZ_ASSIGN_OR_RETURN(const nlohmann::json* context, fields.object("context"));
   CSPZ_ASSIGN_OR_RETURN(MaskContextModel model, MaskContextModel::from_json(*context, tiling.rank()));

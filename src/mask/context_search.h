@@ -27,7 +27,7 @@ namespace cspz::detail {
 struct MaskBlockSample {
   Coord shape{};
   std::span<const uint8_t> voxels;  // C order over shape, 0 or 1
-  // A tile over cells (codec version 5): the search and the coding see what its walk sees
+  // A tile over cells (codec versions 5 and 6): the search and the coding see what its walk sees
   // (cell_tile_walk.h) and only its coded voxels; nullptr for a block.
   const CellTileSample* cells = nullptr;
 

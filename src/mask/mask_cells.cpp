@@ -110,8 +110,9 @@ CellSummary summarize_cells(const CellGrid& grid, const CellClasses& classes, co
     const MaskBlockClass c = classes.get(grid.cell_id(at));
     s.free |= c == MaskBlockClass::kAllFree;
     s.forbidden |= c == MaskBlockClass::kAllForbidden;
-    s.mixed |= c == MaskBlockClass::kMixed;
+    s.mixed_cells += c == MaskBlockClass::kMixed;
   } while (next_coord(grid.rank(), cells.lo, cells.hi, at) >= 0);
+  s.mixed = s.mixed_cells > 0;
   return s;
 }
 

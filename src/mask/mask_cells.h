@@ -1,4 +1,4 @@
-// The coarse level of the tiled lossless mask (codec version 5; doc/mask.md, "Cells"): the grid
+// The coarse level of the tiled lossless mask (codec versions 5 and 6; doc/mask.md, "Cells"): the grid
 // cut into cells of `edge` voxels per axis (fewer at the grid's upper faces), each all free, all
 // forbidden or mixed. A reader keeps every cell's class (2 bits a cell) and answers a voxel of a
 // uniform cell from it; a tile's code holds only the voxels of its mixed cells.
@@ -88,6 +88,7 @@ Status cells_from_block(const CellGrid& grid, std::span<const uint8_t> block, co
 // What the cells of a voxel box hold.
 struct CellSummary {
   bool free = false, forbidden = false, mixed = false;  // some cell all free, all forbidden, mixed
+  int64_t mixed_cells = 0;
 
   // The box's class without its voxels: uniform when its cells are, else mixed.
   MaskBlockClass box_class() const {

@@ -223,7 +223,7 @@ Result<std::unique_ptr<MaskSectionDecoder>> MaskSectionDecoder::make(const nlohm
   if (!scheme) return Status::unsupported("mask section: " + scheme.status().message());
   switch (*scheme) {
     case MaskScheme::kLossless: {
-      // Versions 4 and 5 are tiled (that decoder rejects newer ones); the decoder of version 3's
+      // Versions 4, 5 and 6 are tiled (that decoder rejects newer ones); the decoder of version 3's
       // whole blocks reads older files (and rejects older versions).
       int version = 0;
       fields.optional_int("codec_version", &version);

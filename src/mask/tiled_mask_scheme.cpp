@@ -8,6 +8,7 @@
 #include "container/limits.h"
 #include "core/parallel_for.h"
 #include "io/little_endian.h"
+#include "mask/cell_records.h"
 #include "mask/cell_tile_coder.h"
 #include "mask/mask_block_class.h"
 #include "mask/mask_cells.h"
@@ -20,9 +21,11 @@ namespace cspz::detail {
 
 namespace {
 
-// Version 5: tiles over a coarse level of cells (mask_cells.h). Version 4 (tiles without cells)
-// is still read; version 3 (blocks coded whole) is read by coded_mask_scheme.h.
-constexpr int kCodecVersion = 5;
+// Version 6: tiles over a coarse level of cells (mask_cells.h), the metadata counting the mixed
+// cells (cell_records.h). Version 5 (the same without the counts) and version 4 (tiles without
+// cells) are still read; version 3 (blocks coded whole) is read by coded_mask_scheme.h.
+constexpr int kCodecVersion = 6;
+constexpr int kCellsWithoutCounts = 5;
 constexpr int kTilesWithoutCells = 4;
 // At most this many voxels a tile by default (its edge even, so that cells of 2 fit it): a
 // query into a mixed cell decodes one tile's mixed cells.
@@ -35,7 +38,7 @@ constexpr int kCellTemplateMax = 12;
 // even stride over the section: encoding time stays linear in the mask.
 constexpr int64_t kTrainingVoxels = int64_t{1} << 22;
 constexpr size_t kChunkHeadBytes = 5;     // class, u32 directory length
-constexpr size_t kCellCodeHeadBytes = 4;  // u32 cell code length (version 5)
+constexpr size_t kCellCodeHeadBytes = 4;  // u32 cell code length (versions 5, 6)
 
 size_t round_up_64(size_t n) { return (n + 63) / 64 * 64; }
 
@@ -124,16 +127,26 @@ Status check_sizes_fill(std::span<const uint32_t> sizes, std::span<const uint8_t
   return Status::ok();
 }
 
+// What the metadata's "mixed" says of the section (version 6): its coded tiles, its mixed cells
+// and their mixed groups (cell_records.h).
+struct MixedCounts {
+  int64_t tiles = 0, cells = 0, groups = 0;
+};
+
 class TiledMaskDecoder final : public MaskSectionDecoder, public MaskTileAccess {
  public:
-  // `cell_model` and `cell_tiles` for version 5 (nullopt: version 4, no cells).
+  // `cell_model` and `cell_tiles` for versions 5 and 6 (nullopt: version 4, no cells); `mixed`
+  // for version 6.
   TiledMaskDecoder(MaskContextModel model, std::optional<MaskContextModel> cell_model,
-                   std::optional<CellTiles> cell_tiles, BlockTiling chunks, BlockTiling tiles)
+                   std::optional<CellTiles> cell_tiles, std::optional<MixedCounts> mixed, BlockTiling chunks,
+                   BlockTiling tiles)
       : model_(std::move(model)),
         cell_model_(std::move(cell_model)),
         cell_tiles_(std::move(cell_tiles)),
+        mixed_(mixed),
         chunks_(std::move(chunks)),
         tiles_(std::move(tiles)) {
+    if (cell_tiles_) records_.emplace(cell_tiles_->cells(), cell_tiles_->tile_edge());
     int64_t first = 0;
     for (int64_t c = 0; c < chunks_.block_count(); ++c) {
       chunk_first_.push_back(first);
@@ -168,7 +181,7 @@ class TiledMaskDecoder final : public MaskSectionDecoder, public MaskTileAccess 
     if (cell_model_) cells.emplace(cell_grid().cells());
     std::vector<uint8_t> cell_block(cells ? static_cast<size_t>(max_cell_block_voxels()) : 0);
     CSPZ_RETURN_IF_ERROR(named(read_chunk(block, bytes, classes, sizes, &codes, cells ? &*cells : nullptr, cell_block,
-                                          cells ? &thread_mask_predictor(cell_offsets()) : nullptr)));
+                                          cells ? &thread_mask_predictor(cell_offsets()) : nullptr, nullptr)));
     std::vector<uint8_t> tile(static_cast<size_t>(tiles_.max_block_voxels()));
     // Version 5: each tile in a comb (cell_tile_walk.h), the walk made for this decode.
     std::vector<uint8_t> comb(cells ? cell_tiles_->comb_bytes() : 0), coded(cells ? cell_tiles_->tile_voxels() : 0);
@@ -199,7 +212,7 @@ class TiledMaskDecoder final : public MaskSectionDecoder, public MaskTileAccess 
     return Status::ok();
   }
 
-  // The scratch of a tile decode: a predictor and its tables, then (version 5) the tile's comb
+  // The scratch of a tile decode: a predictor and its tables, then (versions 5, 6) the tile's comb
   // and its coded voxels.
   size_t scratch_bytes() const override {
     size_t bytes = MixedBlockPredictor::placed_bytes(offsets());
@@ -234,7 +247,7 @@ class TiledMaskDecoder final : public MaskSectionDecoder, public MaskTileAccess 
     size_ = std::pmr::vector<uint32_t>(n, memory);
     offset_ = std::pmr::vector<uint32_t>(n, memory);
     codes_ = std::pmr::vector<std::span<const uint8_t>>(blocks.size(), memory);
-    // While binding (version 5): a predictor for the cell blocks, then one chunk's cell block.
+    // While binding (versions 5, 6): a predictor for the cell blocks, then one chunk's cell block.
     struct Scratch {
       std::pmr::memory_resource* memory;
       size_t bytes;
@@ -257,6 +270,7 @@ class TiledMaskDecoder final : public MaskSectionDecoder, public MaskTileAccess 
       cell_block = std::span<uint8_t>(scratch.data + predictor_bytes, block_bytes);
       walk_.emplace(*cell_tiles_, model_.tmpl, memory);
     }
+    MixedCounts seen;
     for (int64_t c = 0; c < chunks_.block_count(); ++c) {
       const ChunkTiles layout(chunks_, tiles_.edge(), c);
       const auto first = static_cast<size_t>(chunk_first_[static_cast<size_t>(c)]);
@@ -265,13 +279,18 @@ class TiledMaskDecoder final : public MaskSectionDecoder, public MaskTileAccess 
       const std::span<uint32_t> sizes(size_.data() + first, count);
       CSPZ_RETURN_IF_ERROR(read_chunk(c, blocks[static_cast<size_t>(c)], classes, sizes,
                                       &codes_[static_cast<size_t>(c)], cells_ ? &*cells_ : nullptr, cell_block,
-                                      cell_predictor)
+                                      cell_predictor, &seen)
                                .with_context("mask block " + std::to_string(c)));
       uint32_t offset = 0;
       for (size_t i = 0; i < count; ++i) {
         offset_[first + i] = offset;
         offset += sizes[i];
       }
+    }
+    if (mixed_ && (seen.tiles != mixed_->tiles || seen.cells != mixed_->cells)) {
+      return Status::corruption("mask metadata says " + std::to_string(mixed_->tiles) + " coded tiles and " +
+                                std::to_string(mixed_->cells) + " mixed cells; the cells give " +
+                                std::to_string(seen.tiles) + " and " + std::to_string(seen.cells));
     }
     // The classes again by tile index, chunk by chunk: a chunk's tiles are the grid's tiles from
     // the chunk's origin on (its edges are whole tiles), its slots those tiles in C order.
@@ -327,6 +346,18 @@ class TiledMaskDecoder final : public MaskSectionDecoder, public MaskTileAccess 
     return st.is_ok() ? st : st.with_context("mask tile " + std::to_string(tile));
   }
 
+  size_t records_bytes() const override {
+    return mixed_ ? records_->held_bytes(mixed_->tiles, mixed_->cells, mixed_->groups) : 0;
+  }
+  size_t max_record_bytes() const override { return records_ ? records_->max_record_bytes() : 0; }
+  size_t write_record(int64_t tile, std::span<const uint8_t> decoded, uint8_t* out) const override {
+    int64_t groups = 0;
+    return records_->write(*cells_, tiles_.block_box(tile), decoded.data(), tiles_.block_shape(tile), out, &groups);
+  }
+  bool record_forbidden(int64_t tile, const uint8_t* record, const Coord& voxel) const override {
+    return records_->forbidden(record, tiles_.block_box(tile).lo, voxel);
+  }
+
  private:
   int offsets() const { return static_cast<int>(model_.tmpl.offsets.size()); }
   int cell_offsets() const { return static_cast<int>(cell_model_->tmpl.offsets.size()); }
@@ -363,12 +394,12 @@ class TiledMaskDecoder final : public MaskSectionDecoder, public MaskTileAccess 
   }
 
   // Reads chunk `c`'s head, fills classes and sizes (one per tile), sets *codes to its tile codes
-  // and, for version 5, decodes its cells into *cells (through `cell_block`, max_cell_block_voxels
+  // and, for versions 5 and 6, decodes its cells into *cells (through `cell_block`, max_cell_block_voxels
   // bytes, with `predictor`): the classes come from the cells, and the directory holds the coded
-  // tiles' lengths. Allocates nothing.
+  // tiles' lengths; adds its coded tiles and mixed cells to *seen (when given). Allocates nothing.
   Status read_chunk(int64_t c, std::span<const uint8_t> bytes, std::span<MaskBlockClass> classes,
                     std::span<uint32_t> sizes, std::span<const uint8_t>* codes, CellClasses* cells,
-                    std::span<uint8_t> cell_block, MixedBlockPredictor* predictor) const {
+                    std::span<uint8_t> cell_block, MixedBlockPredictor* predictor, MixedCounts* seen) const {
     const int rank = chunks_.rank();
     const ChunkTiles layout(chunks_, tiles_.edge(), c);
     CSPZ_ASSIGN_OR_RETURN(const MaskBlockClass cls, block_class(c, bytes));
@@ -408,6 +439,10 @@ class TiledMaskDecoder final : public MaskSectionDecoder, public MaskTileAccess 
       classes[k] = s.box_class();
       sizes[k] = 0;
       if (s.mixed) CSPZ_RETURN_IF_ERROR(lengths.next(&sizes[k]));
+      if (seen != nullptr) {
+        seen->tiles += s.mixed;
+        seen->cells += s.mixed_cells;
+      }
     }
     return check_sizes_fill(sizes, parts.codes);
   }
@@ -436,8 +471,10 @@ class TiledMaskDecoder final : public MaskSectionDecoder, public MaskTileAccess 
   }
 
   MaskContextModel model_;
-  std::optional<MaskContextModel> cell_model_;  // version 5
-  std::optional<CellTiles> cell_tiles_;         // version 5
+  std::optional<MaskContextModel> cell_model_;  // versions 5, 6
+  std::optional<CellTiles> cell_tiles_;         // versions 5, 6
+  std::optional<CellRecords> records_;          // versions 5, 6
+  std::optional<MixedCounts> mixed_;            // version 6
   BlockTiling chunks_, tiles_;
   std::vector<int64_t> chunk_first_;  // per chunk, the slot of its first tile
   // Set by bind(), per slot (chunk by chunk, each chunk's tiles in C order).
@@ -445,8 +482,8 @@ class TiledMaskDecoder final : public MaskSectionDecoder, public MaskTileAccess 
   std::pmr::vector<MaskBlockClass> tile_class_;       // the same by tile index, for tile_class()
   std::pmr::vector<uint32_t> size_, offset_;          // a mixed tile's code: its bytes and where in its chunk's codes
   std::pmr::vector<std::span<const uint8_t>> codes_;  // per chunk
-  std::optional<CellClasses> cells_;                  // version 5: every cell's class
-  std::optional<CellTileWalk> walk_;                  // version 5: the tiles' walk
+  std::optional<CellClasses> cells_;                  // versions 5, 6: every cell's class
+  std::optional<CellTileWalk> walk_;                  // versions 5, 6: the tiles' walk
 };
 
 Coord edge_coord(int rank, std::span<const int64_t> edge) {
@@ -598,14 +635,20 @@ Result<EncodedMask> encode_tiled_mask(const SampledSpace& space, const BlockTili
 
   // Every coded tile on its own and every chunk's cell block, on the threads (a few chunks may
   // hold most of the tiles); then each chunk joins its parts.
+  // Each tile's record is written too, for the mixed groups that the metadata counts.
+  const CellRecords records(cell_grid, te);
   std::vector<std::vector<uint8_t>> tile_codes(coded_tiles.size());
+  std::vector<int64_t> tile_groups(coded_tiles.size());
   CSPZ_RETURN_IF_ERROR(parallel_for(static_cast<int64_t>(coded_tiles.size()), threads, [&](int64_t k) -> Status {
-    thread_local std::vector<uint8_t> comb, coded;
+    thread_local std::vector<uint8_t> comb, coded, record;
     comb.resize(cell_tiles.comb_bytes());
     coded.resize(cell_tiles.tile_voxels());
-    fill_comb(coded_tiles[static_cast<size_t>(k)], comb.data(), coded.data());
+    record.resize(records.max_record_bytes());
+    const IndexBox& box = coded_tiles[static_cast<size_t>(k)];
+    fill_comb(box, comb.data(), coded.data());
     encode_cell_tile(model.tmpl, CellTileSample{&cell_tiles, comb, coded}, model.primary_p0,
                      &tile_codes[static_cast<size_t>(k)]);
+    records.write(cells, box, comb.data(), te, record.data(), &tile_groups[static_cast<size_t>(k)]);
     return Status::ok();
   }));
   std::vector<std::vector<uint8_t>> cell_codes(all.size());
@@ -662,7 +705,11 @@ Result<EncodedMask> encode_tiled_mask(const SampledSpace& space, const BlockTili
                                 {"tile", std::move(tile)},
                                 {"cell", std::move(cell)},
                                 {"context", model.to_json()},
-                                {"cell_context", cell_model.to_json()}}
+                                {"cell_context", cell_model.to_json()},
+                                {"mixed",
+                                 {{"tiles", coded_tiles.size()},
+                                  {"cells", mixed_cells},
+                                  {"groups", std::accumulate(tile_groups.begin(), tile_groups.end(), int64_t{0})}}}}
                      .dump();
   return enc;
 }
@@ -672,8 +719,8 @@ Result<std::unique_ptr<MaskSectionDecoder>> make_tiled_mask_decoder(const nlohma
   const int rank = chunks.rank();
   JsonFields fields = JsonFields::metadata(metadata, kMaskParamsPath);
   CSPZ_ASSIGN_OR_RETURN(const int64_t version, fields.int64("codec_version"));
-  if (version != kTilesWithoutCells)
-    CSPZ_RETURN_IF_ERROR(check_mask_codec_version(fields, "lossless", kCodecVersion, "3, 4 and 5"));
+  if (version != kTilesWithoutCells && version != kCellsWithoutCounts)
+    CSPZ_RETURN_IF_ERROR(check_mask_codec_version(fields, "lossless", kCodecVersion, "3, 4, 5 and 6"));
   CSPZ_RETURN_IF_ERROR(check_mask_rank(fields, rank));
   CSPZ_ASSIGN_OR_RETURN(const std::vector<int64_t> te, fields.int64_array("tile", static_cast<size_t>(rank)));
   if (te.size() != static_cast<size_t>(rank))
@@ -692,8 +739,8 @@ Result<std::unique_ptr<MaskSectionDecoder>> make_tiled_mask_decoder(const nlohma
   CSPZ_ASSIGN_OR_RETURN(const nlohmann::json* context, fields.object("context"));
   CSPZ_ASSIGN_OR_RETURN(MaskContextModel model, MaskContextModel::from_json(*context, rank));
   if (version == kTilesWithoutCells) {
-    return std::unique_ptr<MaskSectionDecoder>(
-        std::make_unique<TiledMaskDecoder>(std::move(model), std::nullopt, std::nullopt, chunks, std::move(tiles)));
+    return std::unique_ptr<MaskSectionDecoder>(std::make_unique<TiledMaskDecoder>(
+        std::move(model), std::nullopt, std::nullopt, std::nullopt, chunks, std::move(tiles)));
   }
   CSPZ_ASSIGN_OR_RETURN(const std::vector<int64_t> cell, fields.int64_array("cell", static_cast<size_t>(rank)));
   if (cell.size() != static_cast<size_t>(rank))
@@ -715,8 +762,22 @@ Result<std::unique_ptr<MaskSectionDecoder>> make_tiled_mask_decoder(const nlohma
   CSPZ_ASSIGN_OR_RETURN(
       MaskContextModel cell_model,
       MaskContextModel::from_json(*cell_context, rank, std::string(kMaskParamsPath) + ".cell_context"));
+  std::optional<MixedCounts> mixed;
+  if (version != kCellsWithoutCounts) {
+    CSPZ_ASSIGN_OR_RETURN(const nlohmann::json* m, fields.object("mixed"));
+    JsonFields counts = JsonFields::metadata(*m, std::string(kMaskParamsPath) + ".mixed");
+    CSPZ_ASSIGN_OR_RETURN(const int64_t t, counts.int64("tiles"));
+    CSPZ_ASSIGN_OR_RETURN(const int64_t c, counts.int64("cells"));
+    CSPZ_ASSIGN_OR_RETURN(const int64_t g, counts.int64("groups"));
+    const CellRecords records(cell_tiles->cells(), cell_tiles->tile_edge());
+    if (t < 0 || t > tiles.block_count() || c < t || c > cell_tiling.block_count() || g < 0 ||
+        g > c * records.groups_per_cell())
+      return Status::corruption("tiled mask metadata's mixed counts are out of range");
+    mixed = MixedCounts{t, c, g};
+  }
+  CSPZ_RETURN_IF_ERROR(fields.finish());
   return std::unique_ptr<MaskSectionDecoder>(std::make_unique<TiledMaskDecoder>(
-      std::move(model), std::move(cell_model), std::move(*cell_tiles), chunks, std::move(tiles)));
+      std::move(model), std::move(cell_model), std::move(*cell_tiles), mixed, chunks, std::move(tiles)));
 }
 
 }  // namespace cspz::detail

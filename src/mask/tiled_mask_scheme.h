@@ -1,4 +1,4 @@
-// The lossless scheme, codec version 5 (doc/mask.md, "Tiles over cells"): every block of the
+// The lossless scheme, codec version 6 (doc/mask.md, "Tiles over cells"): every block of the
 // section (a "chunk") holds many small tiles, each decodable alone, over a coarse level of cells
 // (mask_cells.h) that a reader keeps decoded, so that it answers a voxel of a uniform cell from
 // the cells and any other by decoding one tile's mixed cells.
@@ -9,8 +9,11 @@
 //                                              tiled: the coded tiles' lengths (tile_directory.h),
 //                                              the chunk's cell block, then the codes of the tiles
 //                                              with a mixed cell in tile order
-// A coded tile's code is encode_cell_tile's output (cell_tile_coder.h). Version 4 (tiles without
-// cells, each mixed tile a version-3 block walked with neighbour_tiles.h) is read, not written.
+// A coded tile's code is encode_cell_tile's output (cell_tile_coder.h); the metadata counts the
+// mixed cells and their groups, so that a reader knows before it decodes anything what holding
+// every tile decoded takes (cell_records.h). Version 5 (the same without the counts) and version 4
+// (tiles without cells, each mixed tile a version-3 block walked with neighbour_tiles.h) are read,
+// not written.
 #pragma once
 
 #include <memory>
@@ -25,7 +28,7 @@ namespace cspz::detail {
 // one per axis, at most the axis (and at least 2 on axes of 2 samples or more).
 std::vector<int64_t> default_mask_tile_edge(const Grid& grid);
 
-// The cells' edge for tiles of `tile_edge` (codec version 5), per axis: the smallest divisor of at
+// The cells' edge for tiles of `tile_edge` (codec versions 5 and 6), per axis: the smallest divisor of at
 // least 2 of the tile edge (2 for an even one), or 2 when the tile is the whole axis (at most the
 // tile edge).
 Coord mask_cell_edge(const Grid& grid, const Coord& tile_edge);

@@ -248,8 +248,12 @@ Status Reader::neighbourhood(std::span<const double> deg, int64_t radius, Region
 ReaderStats Reader::stats() const {
   const auto f = caches_->sections->field_stats(), m = caches_->sections->mask_stats();
   const uint64_t sparse = caches_->sections->sparse_loads();
-  return {f.loads + m.loads - sparse, sparse, f.hits + m.hits, f.evictions + m.evictions,
-          caches_->sections->bytes_read()};
+  return {f.loads + m.loads - sparse,
+          sparse,
+          f.hits + m.hits,
+          f.evictions + m.evictions,
+          caches_->sections->bytes_read(),
+          static_cast<uint64_t>(caches_->sections->mask_tiles_held())};
 }
 
 size_t Reader::cache_bytes() const { return caches_->sections->cache_bytes(); }

@@ -26,8 +26,9 @@ constexpr size_t kMinSparseSlotBytes = size_t{64} << 10;
 // How the budget becomes slots.
 struct CacheLayout {
   size_t field_slot_bytes, field_slots, mask_slot_bytes, mask_slots;
-  bool sparse_only;  // field slots sized by the budget, smaller than a decoded block
-  bool resident;     // the one field block is loaded in sparse form when the caches are made
+  bool sparse_only;     // field slots sized by the budget, smaller than a decoded block
+  bool resident;        // the one field block is loaded in sparse form when the caches are made
+  size_t mask_records;  // ResidentTiles' memory when the mask is held whole, else 0
 };
 
 // The slot bytes of a one-block field's sparse form, when its codec tells them from the block's
@@ -53,8 +54,8 @@ size_t resident_sparse_bytes(const ContainerReader& c, const SparseFieldForm* sp
 // the codec has a sparse form, the field gets half the budget in up to kSparseSlots slots and
 // holds every block in sparse form. A budget of 0 keeps one decoded block of each section (or
 // the resident sparse form), which serves every file.
-CacheLayout layout_of(const ContainerReader& c, const BlockTiling& mask_units, bool has_sparse, size_t resident,
-                      size_t budget) {
+CacheLayout slot_layout(const ContainerReader& c, const BlockTiling& mask_units, bool has_sparse, size_t resident,
+                        size_t budget) {
   const size_t f = decoded_field_bytes(c), m = static_cast<size_t>(mask_units.max_block_voxels());
   const int64_t field_blocks = c.tiling(Section::kField).block_count();
   const int64_t mask_blocks = mask_units.block_count();
@@ -87,6 +88,29 @@ CacheLayout layout_of(const ContainerReader& c, const BlockTiling& mask_units, b
   return l;
 }
 
+// ResidentTiles' memory for this mask, or 0 when it is not tiled or has no records.
+size_t mask_records_bytes(MaskDecoder& mask) {
+  const MaskTileAccess* tiles = mask.tile_access();
+  return tiles == nullptr ? 0 : ResidentTiles::memory_bytes(*tiles);
+}
+
+// A tiled mask is held whole (resident_tiles.h) when its records fit in the larger of what the
+// slot layout gives the mask and half a nonzero budget, and the rest of the budget still holds
+// one block of each section: the records are then taken from the budget first, and the slots
+// laid out in what is left.
+CacheLayout layout_of(const ContainerReader& c, MaskDecoder& mask, const BlockTiling& mask_units, bool has_sparse,
+                      size_t resident, size_t budget) {
+  const CacheLayout slots = slot_layout(c, mask_units, has_sparse, resident, budget);
+  const size_t records = mask_records_bytes(mask);
+  if (budget == 0 || records == 0 || records > std::max(slots.mask_slots * slots.mask_slot_bytes, budget / 2)) {
+    return slots;
+  }
+  CacheLayout l = slot_layout(c, mask_units, has_sparse, resident, budget - records);
+  if (l.field_slot_bytes + l.mask_slot_bytes > budget - records) return slots;
+  l.mask_records = records;
+  return l;
+}
+
 // Whatever the budget, the caches keep one slot of each section; a nonzero budget may be exceeded
 // by that minimum only up to kMaxOverBudgetBlockBytes (cspz/limits.h).
 Status check_budget(const CacheLayout& l, size_t budget) {
@@ -113,11 +137,11 @@ ReaderMemory SectionCaches::memory(const ContainerReader& c, size_t budget, bool
   if (!field.is_ok() || !mask.is_ok()) return {};  // make() fails the same way
   const SparseFieldForm* form = sparse ? (*field)->sparse_form() : nullptr;
   const BlockTiling& units = mask_units(c, **mask);
-  const CacheLayout l = layout_of(c, units, form != nullptr, resident_sparse_bytes(c, form), budget);
+  const CacheLayout l = layout_of(c, **mask, units, form != nullptr, resident_sparse_bytes(c, form), budget);
   if (!check_budget(l, budget).is_ok()) return {};
   return {.field_cache =
               BlockCache::memory_bytes(c.tiling(Section::kField).block_count(), l.field_slot_bytes, l.field_slots),
-          .mask_cache = BlockCache::memory_bytes(units.block_count(), l.mask_slot_bytes, l.mask_slots),
+          .mask_cache = BlockCache::memory_bytes(units.block_count(), l.mask_slot_bytes, l.mask_slots) + l.mask_records,
           .mask_state = mask_class_bytes(c, **mask),
           .decode_scratch = DecodeScratchPool::memory_bytes(DecodeScratchPool::count_for(scratches), **field, **mask,
                                                             units.max_block_voxels())};
@@ -135,12 +159,14 @@ SectionCaches::SectionCaches(const ContainerReader& container, std::unique_ptr<F
       mask_oracle_(mask_decoder_->voxel_oracle()),
       mask_units_(mask_units(container, *mask_decoder_)),
       mask_class_(mask_tiles_ != nullptr ? 0 : static_cast<size_t>(mask_tiling().block_count()), memory) {
-  const CacheLayout l = layout_of(container, mask_units_, sparse_ != nullptr, resident_bytes, budget_bytes);
+  const CacheLayout l =
+      layout_of(container, *mask_decoder_, mask_units_, sparse_ != nullptr, resident_bytes, budget_bytes);
   sparse_only_ = l.sparse_only;
   // A sparse-only slot is filled only as far as its form reaches, so it is not pre-faulted.
   field_cache_ = std::make_unique<BlockCache>(field_tiling().block_count(), l.field_slot_bytes, l.field_slots, memory,
                                               !l.sparse_only);
   mask_cache_ = std::make_unique<BlockCache>(mask_tiling().block_count(), l.mask_slot_bytes, l.mask_slots, memory);
+  if (l.mask_records > 0) mask_records_ = std::make_unique<ResidentTiles>(*mask_tiles_, memory);
   scratch_pool_ = std::make_unique<DecodeScratchPool>(DecodeScratchPool::count_for(scratches), *field_decoder_,
                                                       *mask_decoder_, mask_tiling().max_block_voxels(), memory);
   for (auto& c : mask_class_) c.store(0, std::memory_order_relaxed);
@@ -153,7 +179,8 @@ Result<std::unique_ptr<SectionCaches>> SectionCaches::make(const ContainerReader
   CSPZ_ASSIGN_OR_RETURN(auto mask, make_mask_decoder(container));
   const SparseFieldForm* form = sparse ? field->sparse_form() : nullptr;
   const size_t resident = resident_sparse_bytes(container, form);
-  const CacheLayout l = layout_of(container, mask_units(container, *mask), form != nullptr, resident, budget_bytes);
+  const CacheLayout l =
+      layout_of(container, *mask, mask_units(container, *mask), form != nullptr, resident, budget_bytes);
   CSPZ_RETURN_IF_ERROR(check_budget(l, budget_bytes).with_context(container.file().name()));
   if (MaskTileAccess* tiles = mask->tile_access()) {
     // Every block is read (and its checksum checked) once, here; tiles are then read in place.
@@ -293,6 +320,22 @@ Status SectionCaches::forbidden_voxel(const Coord& voxel, BlockCache::Pin* pin, 
       return Status::ok();
     }
   }
+  if (mask_records_ != nullptr) {
+    // A voxel of a mixed cell: from its tile's record once held; else from the tile decoded,
+    // whose record is then held.
+    const int64_t tile = mask_units_.block_of_voxel(voxel);
+    if (const uint8_t* record = mask_records_->record(tile)) {
+      *forbidden = mask_tiles_->record_forbidden(tile, record, voxel);
+      return Status::ok();
+    }
+    const BlockSpot spot = locate_voxel(mask_units_, voxel);
+    CSPZ_RETURN_IF_ERROR(pin_mask(spot.block, pin));
+    const auto n = static_cast<size_t>(mask_units_.block_voxels(spot.block));
+    CSPZ_RETURN_IF_ERROR(mask_records_->hold(spot.block, std::span<const uint8_t>(pin->data(), n))
+                             .with_context(container_.file().name()));
+    *forbidden = pin->data()[spot.offset] != 0;
+    return Status::ok();
+  }
   const BlockSpot spot = locate_voxel(mask_units_, voxel);
   int uniform = -1;
   CSPZ_RETURN_IF_ERROR(mask_uniform(spot.block, &uniform));
@@ -331,7 +374,8 @@ Status SectionCaches::mask_uniform(int64_t block, int* uniform) const {
 
 size_t SectionCaches::cache_bytes() const {
   return field_cache_->slot_bytes() * field_cache_->slot_count() +
-         mask_cache_->slot_bytes() * mask_cache_->slot_count();
+         mask_cache_->slot_bytes() * mask_cache_->slot_count() +
+         (mask_records_ != nullptr ? ResidentTiles::memory_bytes(*mask_tiles_) : 0);
 }
 
 }  // namespace cspz::detail

@@ -26,7 +26,9 @@
 // Mask blocks that are all free or all forbidden (the mask codec says so from their first byte)
 // are answered from a per-block class, read and checked once, without a decode or a cache slot.
 // A mask codec that answers a voxel alone (the analytic scheme) is asked one voxel at a time,
-// and decodes a block only for a region.
+// and decodes a block only for a region. A tiled mask whose records (MaskTileAccess) fit the
+// budget is held whole (resident_tiles.h; the rule: layout_of in section_caches.cpp): a query into
+// a mixed cell then reads its tile's record, once a query has decoded that tile.
 //
 // REQUIRES (of callers): a thread holds at most one pin over both caches at a time (see
 // BlockCache), so that two threads never wait on each other's pins.
@@ -43,6 +45,7 @@
 #include "reader/block_cache.h"
 #include "reader/block_locator.h"
 #include "reader/decode_scratch_pool.h"
+#include "reader/resident_tiles.h"
 
 namespace cspz::detail {
 
@@ -105,6 +108,8 @@ class SectionCaches {
 
   BlockCacheStats field_stats() const { return field_cache_->stats(); }
   BlockCacheStats mask_stats() const { return mask_cache_->stats(); }
+  // Mask tiles held whole so far (0 when the mask is not held whole).
+  int64_t mask_tiles_held() const { return mask_records_ != nullptr ? mask_records_->held() : 0; }
   uint64_t bytes_read() const { return bytes_read_.load(std::memory_order_relaxed); }
   // Field loads that left the block in sparse form (field_stats().loads counts them too).
   uint64_t sparse_loads() const { return sparse_loads_.load(std::memory_order_relaxed); }
@@ -129,6 +134,7 @@ class SectionCaches {
   bool sparse_only_ = false;  // field slots smaller than a decoded block: every block stays sparse
   std::unique_ptr<BlockCache> field_cache_;
   std::unique_ptr<BlockCache> mask_cache_;
+  std::unique_ptr<ResidentTiles> mask_records_;  // when the mask is held whole
   std::unique_ptr<DecodeScratchPool> scratch_pool_;
   // Per mask block (none with tiles): 0 not yet read, else 1 + MaskBlockClass.
   mutable std::pmr::vector<std::atomic<uint8_t>> mask_class_;

@@ -57,7 +57,7 @@ TEST(CompressCli, InfoNamesCodecVersionsAndMaskTiles) {
   ASSERT_EQ(info.exit_code, 0) << info.err;
   const auto j = nlohmann::json::parse(info.out);
   EXPECT_EQ(j["field_codec_version"], 2);
-  EXPECT_EQ(j["mask_codec_version"], 5);
+  EXPECT_EQ(j["mask_codec_version"], 6);
   EXPECT_EQ(j["mask_tile_edge"], nlohmann::json::array({4, 3, 9}));
   // Cells: 2 on an even tile edge, the tile edge's smallest divisor (3) on an odd one, 2 where
   // the tile spans the axis.

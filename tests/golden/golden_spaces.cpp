@@ -123,12 +123,19 @@ std::vector<CodedGolden> coded_goldens() {
   std::vector<CodedGolden> out;
   const RateControl max_error{RateMode::kMaxError, 1e-3};
   {
-    // Version 5: tiles over cells.
+    // Version 6: tiles over cells, the metadata counting the mixed cells.
     MaskOptions mo;
     mo.tile_edge = {4};
     mo.block_edge = {8};
-    out.push_back(coded("dct2-lossless5", "dct", 2, "mask-lossless", 5, s,
+    out.push_back(coded("dct2-lossless6", "dct", 2, "mask-lossless", 6, s,
                         field_options(FieldCodec::kDct, {3}, max_error), encode_mask(s, mo)));
+  }
+  {
+    // Version 5 of the lossless scheme: as version 6 without the counts, read and no longer
+    // written.
+    out.push_back(coded("dct2-lossless5", "dct", 2, "mask-lossless", 5, s,
+                        field_options(FieldCodec::kDct, {3}, max_error), Status::unsupported("not written")));
+    out.back().written = false;
   }
   {
     // Version 4 of the lossless scheme: tiles without cells, read and no longer written.

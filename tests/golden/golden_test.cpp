@@ -145,7 +145,7 @@ TEST(Golden, OtherCodecVersionsAreRefusedWithAdvice) {
       {"dct2-lossless4", "field", 3, "dct codec version 3 (this cspz reads version 2)"},
       {"tt2-conservative3", "field", 1, "tt codec version 1 (this cspz reads version 2; compress the space again)"},
       {"dct2-lossless4", "mask", 2, "compress the space again"},
-      {"dct2-lossless5", "mask", 6, "lossless mask codec version 6 is not supported (this build reads 3, 4 and 5)"},
+      {"dct2-lossless6", "mask", 7, "lossless mask codec version 7 is not supported (this build reads 3, 4, 5 and 6)"},
       {"tt2-conservative3", "mask", 2, "compress the space again"},
   };
   for (const Case& c : cases) {

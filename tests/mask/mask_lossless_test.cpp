@@ -134,12 +134,12 @@ TEST(MaskLossless, MalformedMetadataIsRejected) {
   ASSERT_TRUE(enc.is_ok());
   const nlohmann::json stored = nlohmann::json::parse(enc->metadata);
   nlohmann::json j = stored;
-  // 1 and 2: the coders this build no longer reads (they ask for a new compression); 6: newer.
-  for (int version : {1, 2, 6}) {
+  // 1 and 2: the coders this build no longer reads (they ask for a new compression); 7: newer.
+  for (int version : {1, 2, 7}) {
     j["codec_version"] = version;
     const Status s = detail::MaskSectionDecoder::make(j, enc->tiling, sp.grid, "").status();
     EXPECT_EQ(s.code(), StatusCode::kUnsupported);
-    EXPECT_NE(s.message().find("this build reads 3, 4 and 5"), std::string::npos) << s.message();
+    EXPECT_NE(s.message().find("this build reads 3, 4, 5 and 6"), std::string::npos) << s.message();
     EXPECT_EQ(s.message().find("compress the space again") != std::string::npos, version < 3) << s.message();
   }
   j = stored;

@@ -20,6 +20,49 @@ MaskBlockClass class_of(const std::vector<uint8_t>& v) {
                 : (n == static_cast<long>(v.size()) ? MaskBlockClass::kAllForbidden : MaskBlockClass::kMixed);
 }
 
+// What the metadata's "mixed" must say, counted here from the true mask by the definitions of
+// doc/mask.md: the tiles holding a mixed cell, the mixed cells, and their mixed groups (a cell's
+// positions over its full box in C order, 8 at a time, mixed when its voxels in the grid are of
+// both values).
+nlohmann::json brute_force_mixed(const SampledSpace& sp, const BlockTiling& tiles, const Coord& cell_edge) {
+  const int rank = sp.grid.rank();
+  const BlockTiling cells =
+      BlockTiling::make(sp.grid, std::vector<int64_t>(cell_edge.begin(), cell_edge.begin() + rank)).value();
+  int64_t positions = 1;
+  for (int a = 0; a < rank; ++a) positions *= cell_edge[a];
+  std::vector<bool> tile_mixed(static_cast<size_t>(tiles.block_count()), false);
+  int64_t mixed_cells = 0, mixed_groups = 0;
+  for (int64_t c = 0; c < cells.block_count(); ++c) {
+    const IndexBox box = cells.block_box(c);
+    std::vector<uint8_t> truth(static_cast<size_t>(box.voxels(rank)));
+    copy_box_out(sp.grid, box, sp.forbidden.data(), truth.data());
+    if (class_of(truth) != MaskBlockClass::kMixed) continue;
+    ++mixed_cells;
+    tile_mixed[static_cast<size_t>(tiles.block_of_voxel(box.lo))] = true;
+    for (int64_t g = 0; g * 8 < positions; ++g) {
+      bool free = false, forbidden = false;
+      for (int64_t j = g * 8; j < std::min(positions, g * 8 + 8); ++j) {
+        int64_t rest = j;
+        Coord v{};
+        bool inside = true;
+        for (int a = rank - 1; a >= 0; --a) {
+          v[a] = box.lo[a] + rest % cell_edge[a];
+          rest /= cell_edge[a];
+          inside = inside && v[a] < sp.grid.axis(a).samples;
+        }
+        if (!inside) continue;
+        const bool f = sp.forbidden[static_cast<size_t>(sp.grid.flat_index(v))] != 0;
+        free = free || !f;
+        forbidden = forbidden || f;
+      }
+      mixed_groups += free && forbidden;
+    }
+  }
+  return {{"tiles", std::count(tile_mixed.begin(), tile_mixed.end(), true)},
+          {"cells", mixed_cells},
+          {"groups", mixed_groups}};
+}
+
 // Binds a decoder to copies of the blocks (each its own buffer) and checks every tile, decoded
 // alone in its own scratch, against the true mask over the tile's box.
 void expect_every_tile_exact(const EncodedMask& enc, const SampledSpace& sp) {
@@ -70,6 +113,35 @@ void expect_every_tile_exact(const EncodedMask& enc, const SampledSpace& sp) {
     ASSERT_TRUE(s.is_ok()) << s.to_string();
     ASSERT_EQ(got, want) << "tile " << i;
   }
+  // The metadata's counts of the mixed cells, and every tile's record: its mixed cells' voxels
+  // answered from it, the records' lengths summing to what the counts give.
+  const nlohmann::json mixed = brute_force_mixed(sp, t, cells_edge);
+  ASSERT_EQ(nlohmann::json::parse(enc.metadata)["mixed"], mixed);
+  ASSERT_EQ(tiles->records_bytes() > 0, mixed["cells"].get<int64_t>() > 0);
+  size_t records = 0;
+  std::vector<uint8_t> record(tiles->max_record_bytes());
+  for (int64_t i = 0; i < t.block_count(); ++i) {
+    const IndexBox box = t.block_box(i);
+    std::vector<uint8_t> decoded(static_cast<size_t>(t.block_voxels(i)));
+    copy_box_out(sp.grid, box, sp.forbidden.data(), decoded.data());
+    bool has_mixed_cell = false;
+    Coord v = box.lo;
+    do {
+      has_mixed_cell = has_mixed_cell || tiles->voxel_class(v) == MaskBlockClass::kMixed;
+    } while (next_coord(rank, box.lo, box.hi, v) >= 0);
+    if (!has_mixed_cell) continue;
+    const size_t n = tiles->write_record(i, decoded, record.data());
+    ASSERT_LE(n, record.size());
+    records += n;
+    v = box.lo;
+    do {
+      if (tiles->voxel_class(v) != MaskBlockClass::kMixed) continue;
+      ASSERT_EQ(tiles->record_forbidden(i, record.data(), v),
+                sp.forbidden[static_cast<size_t>(sp.grid.flat_index(v))] != 0)
+          << "tile " << i;
+    } while (next_coord(rank, box.lo, box.hi, v) >= 0);
+  }
+  EXPECT_EQ(records, tiles->records_bytes());
 }
 
 // Each block decoded whole from its own bytes.
@@ -94,7 +166,7 @@ TEST(MaskTiled, EveryTileDecodesAloneExactlyOnEveryTestMask) {
       if (!tile.empty()) opt.block_edge = {tile[0] * 2};  // several blocks of several tiles
       auto enc = encode_mask(m.space, opt);
       ASSERT_TRUE(enc.is_ok()) << enc.status().to_string();
-      EXPECT_EQ(nlohmann::json::parse(enc->metadata)["codec_version"], 5);
+      EXPECT_EQ(nlohmann::json::parse(enc->metadata)["codec_version"], 6);
       expect_every_tile_exact(*enc, m.space);
       expect_blocks_exact(*enc, m.space);
     }
@@ -216,6 +288,35 @@ TEST(MaskTiled, MalformedTileMetadataIsCorruption) {
     j["cell"] = cell;
     EXPECT_EQ(detail::MaskSectionDecoder::make(j, enc.tiling, sp.grid, "").status().code(), StatusCode::kCorruption)
         << cell.dump();
+  }
+  // The counts of the mixed cells: in range, and equal to the cells' (checked when the decoder
+  // binds the blocks).
+  for (const char* key : {"tiles", "cells", "groups"}) {
+    for (const nlohmann::json& bad : {nlohmann::json(-1), nlohmann::json(int64_t{1} << 40), nlohmann::json("1")}) {
+      nlohmann::json j = stored;
+      j["mixed"][key] = bad;
+      EXPECT_EQ(detail::MaskSectionDecoder::make(j, enc.tiling, sp.grid, "").status().code(), StatusCode::kCorruption)
+          << key << " " << bad.dump();
+    }
+  }
+  {
+    // Version 5 had no counts: such a file is read, with no records.
+    nlohmann::json j = stored;
+    j.erase("mixed");
+    EXPECT_EQ(detail::MaskSectionDecoder::make(j, enc.tiling, sp.grid, "").status().code(), StatusCode::kCorruption);
+    j["codec_version"] = 5;
+    auto dec = detail::MaskSectionDecoder::make(j, enc.tiling, sp.grid, "");
+    ASSERT_TRUE(dec.is_ok()) << dec.status().to_string();
+    EXPECT_EQ((*dec)->tile_access()->records_bytes(), 0u);
+  }
+  const std::vector<std::span<const uint8_t>> spans(enc.blocks.begin(), enc.blocks.end());
+  for (const auto& [key, change] : {std::pair{"tiles", -1}, std::pair{"cells", 1}}) {
+    nlohmann::json j = stored;
+    j["mixed"][key] = j["mixed"][key].get<int64_t>() + change;
+    auto made = detail::MaskSectionDecoder::make(j, enc.tiling, sp.grid, "");
+    ASSERT_TRUE(made.is_ok()) << made.status().to_string();
+    auto& dec = *made;
+    EXPECT_EQ(dec->tile_access()->bind(spans, std::pmr::get_default_resource()).code(), StatusCode::kCorruption) << key;
   }
   for (const char* key : {"tile", "cell", "cell_context"}) {
     nlohmann::json j = stored;

@@ -10,6 +10,7 @@ cspz_add_reader_test(reader_block_cache_test block_cache_test.cpp)
 cspz_add_reader_test(reader_test reader_test.cpp)
 cspz_add_reader_test(reader_dct_test dct_reader_test.cpp)
 cspz_add_reader_test(reader_tt_test tt_reader_test.cpp)
+cspz_add_reader_test(reader_resident_mask_test resident_mask_test.cpp)
 # Its own executable: it replaces the global operator new.
 cspz_add_test(reader_no_alloc_test SOURCES no_alloc_test.cpp)
 cspz_add_test(reader_query_cli_test SOURCES query_cli_test.cpp LIBS nlohmann_json::nlohmann_json)

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <nlohmann/json.hpp>
 #include <random>
 
 #include "../robot/test_scale.h"
@@ -101,13 +102,30 @@ TEST(NoAllocation, AMillionReaderQueriesOnceOpen) {
 }
 
 // The same on a DCT field (blocks loaded in sparse form, decoded in place by the cost rule,
-// evicted and loaded again) with a lossless coded mask (mixed blocks decoded by the mixing
-// predictor): every decode runs in the reader's scratch.
-TEST(NoAllocation, AMillionReaderQueriesOnADctFieldAndALosslessMask) {
+// evicted and loaded again) with a lossless coded mask (mixed tiles decoded by the mixing
+// predictor): every decode runs in the reader's scratch. `held`: the mask keeps its counts of
+// mixed cells, so that the reader holds its tiles whole once met (resident_tiles.h); without
+// them, its tiles are cached and evicted like the field's blocks.
+void expect_no_allocation_on_a_dct_field_and_a_lossless_mask(bool held) {
   SampledSpace space = test::irregular_space({{-90, 90, 12}, {-60, 60, 10}, {0, 45, 9}, {-30, 30, 8}});
   test::make_smooth(&space);
-  const auto bytes = test::pack_dct(space, {5, 6, 9, 4}, {3});
-  // Field blocks of 1080 voxels (4320 bytes decoded), mask blocks of 81: room for a few of each.
+  CompressOptions options;
+  options.codec = FieldCodec::kDct;
+  options.block_edge = {5, 6, 9, 4};
+  options.threads = 1;
+  options.fill = std::nullopt;
+  MaskOptions mo;
+  mo.tile_edge = {3};
+  mo.block_edge = {3};
+  EncodedMask mask = encode_mask(space, mo).value();
+  if (!held) {
+    nlohmann::json m = nlohmann::json::parse(mask.metadata);
+    m.erase("mixed");
+    m["codec_version"] = 5;  // a file of version 5, which has no counts
+    mask.metadata = m.dump();
+  }
+  const auto bytes = test::pack_space(space, options, mask);
+  // Field blocks of 1080 voxels (4320 bytes decoded), mask blocks of 27: room for a few of each.
   auto r = Reader::open_memory(bytes, {.cache_bytes = 16000}).value();
   ASSERT_EQ(r->container().metadata().section(Section::kField).codec, kDctCodecName);
   ASSERT_EQ(r->container().metadata().section(Section::kMask).codec, mask_codec_name(MaskScheme::kLossless));
@@ -117,7 +135,20 @@ TEST(NoAllocation, AMillionReaderQueriesOnADctFieldAndALosslessMask) {
   EXPECT_GT(stats.blocks_sparse,
             static_cast<uint64_t>(kQueries / 1000));  // field blocks loaded sparse, again and again
   EXPECT_GT(stats.blocks_decoded,
-            static_cast<uint64_t>(kQueries / 1000));  // field blocks decoded in place, mixed mask blocks
+            static_cast<uint64_t>(kQueries / 1000));  // field blocks decoded in place, mixed mask tiles
+  if (held) {
+    EXPECT_GT(stats.mask_tiles_held, 100u);
+  } else {
+    EXPECT_EQ(stats.mask_tiles_held, 0u);
+  }
+}
+
+TEST(NoAllocation, AMillionReaderQueriesOnADctFieldAndALosslessMask) {
+  expect_no_allocation_on_a_dct_field_and_a_lossless_mask(false);
+}
+
+TEST(NoAllocation, AMillionReaderQueriesOnADctFieldAndALosslessMaskHeldWhole) {
+  expect_no_allocation_on_a_dct_field_and_a_lossless_mask(true);
 }
 
 }  // namespace

@@ -86,7 +86,8 @@ constexpr const char* kBenchQueryFooter =
                         before the arrays are decoded; rss_anon_bytes is what is not a mapped
                         file; reader_rss_anon_bytes and reader_rss_file_bytes are what opening
                         and querying that reader added (the queries are drawn before it opens)
-  stats                 that reader's counters at the end (ReaderStats)
+  stats                 that reader's counters at the end (ReaderStats; mask_tiles_held: the tiles
+                        of a mask held whole, which then answer without a decode)
   file, voxels, field_block_voxels, mask_block_voxels, cache_bytes (the reader's budget rounded
                         to whole blocks); checksum sums the answers so that no timed loop is
                         optimised away
@@ -690,11 +691,9 @@ Status bench_query(const BenchQueryArgs& args, nlohmann::ordered_json* out) {
   o["reader_rss_anon_bytes"] = rss.anon - before_open.anon;
   o["reader_rss_file_bytes"] = rss.file - before_open.file;
   o["rss_file_bytes"] = rss.file;
-  o["stats"] = {{"blocks_decoded", stats.blocks_decoded},
-                {"blocks_sparse", stats.blocks_sparse},
-                {"cache_hits", stats.cache_hits},
-                {"evictions", stats.evictions},
-                {"bytes_read", stats.bytes_read}};
+  o["stats"] = {{"blocks_decoded", stats.blocks_decoded}, {"blocks_sparse", stats.blocks_sparse},
+                {"cache_hits", stats.cache_hits},         {"evictions", stats.evictions},
+                {"bytes_read", stats.bytes_read},         {"mask_tiles_held", stats.mask_tiles_held}};
   o["checksum"] = sink;  // keeps the timed loops from being optimised away
   if (!agree.free_equal) return Status::internal("the reader's is_free answers differ from the array's");
   // Float rounding is far below this; a difference beyond it is a wrong answer.
