@@ -132,8 +132,9 @@ size_t CellRecords::write(const CellClasses& classes, const IndexBox& box, const
           const int64_t n = std::min<int64_t>(kGroupVoxels, positions_ - g * kGroupVoxels);
           unsigned bits = 0;
           for (int64_t i = 0; i < n; ++i) {
-            bits |= static_cast<unsigned>(voxels[base + position_offset[static_cast<size_t>(g * kGroupVoxels + i)]] != 0)
-                    << i;
+            bits |=
+                static_cast<unsigned>(voxels[base + position_offset[static_cast<size_t>(g * kGroupVoxels + i)]] != 0)
+                << i;
           }
           put(g, static_cast<uint8_t>(bits), bits != (1u << n) - 1, bits != 0);
         }
@@ -184,8 +185,8 @@ bool CellRecords::forbidden(const uint8_t* record, const Coord& tile_lo, const C
   if (cls != kGroupMixed) return cls == kGroupForbidden;
   // The mixed groups before g: those of the whole header bytes before its own, then of the
   // groups below it in its byte (its bits masked off).
-  const size_t m = mixed_groups_in(header, in_byte) +
-                   kMixedInByte[static_cast<uint8_t>(header[in_byte] & ((1u << shift) - 1))];
+  const size_t m =
+      mixed_groups_in(header, in_byte) + kMixedInByte[static_cast<uint8_t>(header[in_byte] & ((1u << shift) - 1))];
   return (header[header_bytes_ + m] >> (j % kGroupVoxels)) & 1;
 }
 

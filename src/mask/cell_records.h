@@ -45,8 +45,8 @@ class CellRecords {
   // upper faces) into out (at least max_record_bytes()) and returns its length. `voxels` holds the
   // tile's voxels (1 forbidden, 0 free) in C order over `shape` (box's own, or the full tile's),
   // the cells' classes which of its cells are mixed. *groups gets its mixed groups.
-  size_t write(const CellClasses& classes, const IndexBox& box, const uint8_t* voxels, const Coord& shape,
-               uint8_t* out, int64_t* groups) const;
+  size_t write(const CellClasses& classes, const IndexBox& box, const uint8_t* voxels, const Coord& shape, uint8_t* out,
+               int64_t* groups) const;
 
   // Whether `voxel` is forbidden, from the record of the tile whose first voxel is `tile_lo`.
   // REQUIRES: the voxel lies in a mixed cell of that tile.

@@ -6,3 +6,4 @@ cspz_add_test(codec_compress_cli_test SOURCES compress_cli_test.cpp LIBS nlohman
 cspz_add_test(codec_tt_test SOURCES tt_codec_test.cpp)
 cspz_add_test(codec_tt_payload_test SOURCES tt_payload_test.cpp)
 cspz_add_test(codec_field_codec_choice_test SOURCES field_codec_choice_test.cpp)
+cspz_add_test(codec_tt_cross_test SOURCES tt_cross_test.cpp)

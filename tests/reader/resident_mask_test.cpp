@@ -122,7 +122,8 @@ TEST(ResidentMask, EightThreadsHoldEveryTileOnceAndAnswerAsOne) {
   auto r = Reader::open_memory(file, {.cache_bytes = 1 << 20}).value();
   std::vector<int> wrong(8);
   std::vector<std::thread> threads;
-  for (int t = 0; t < 8; ++t) threads.emplace_back([&, t] { wrong[static_cast<size_t>(t)] = wrong_answers(*r, s, t, 8); });
+  for (int t = 0; t < 8; ++t)
+    threads.emplace_back([&, t] { wrong[static_cast<size_t>(t)] = wrong_answers(*r, s, t, 8); });
   for (auto& th : threads) th.join();
   for (int t = 0; t < 8; ++t) EXPECT_EQ(wrong[static_cast<size_t>(t)], 0) << "thread " << t;
   EXPECT_EQ(r->stats().mask_tiles_held, static_cast<uint64_t>(coded_tiles(mask)));
