@@ -10,7 +10,8 @@ robot models the files carry (the inchworm, built in and as URDF), and their sce
 inchworm's URDF, with and without an SRDF. Inputs libFuzzer found (crashes made regression
 tests) sit beside the seeds under other names and are kept, as are the seeds of codec versions
 this build still reads but no longer writes (mask_block/lossless_v4_0, container/lossless_v4.cspz:
-the tiled lossless mask without cells)."""
+the tiled lossless mask without cells; mask_block/lossless_v5_0, container/lossless_v5.cspz: with
+cells, without the counts of mixed cells)."""
 import json
 import os
 import struct
