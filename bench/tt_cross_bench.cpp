@@ -78,7 +78,9 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  std::printf("| joints | samples (step) | voxels | build s | evaluations | sweeps | bond ranks | TT numbers | voxels checked | max error / max abs |\n");
+  std::printf(
+      "| joints | samples (step) | voxels | build s | evaluations | sweeps | bond ranks | TT numbers | voxels checked "
+      "| max error / max abs |\n");
   std::printf("|---|---|---:|---:|---:|---:|---|---:|---:|---:|\n");
   for (int dof : dofs) {
     InchwormParams p;
@@ -91,8 +93,7 @@ int main(int argc, char** argv) {
       options.tolerance = 1e-7;
       const auto t0 = std::chrono::steady_clock::now();
       const Result<detail::TtCrossResult> r = detail::tt_cross(
-          dof, grid.shape(), [&](std::span<const Coord> v, std::span<double> out) { return sampler(v, out); },
-          options);
+          dof, grid.shape(), [&](std::span<const Coord> v, std::span<double> out) { return sampler(v, out); }, options);
       const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       if (!r.is_ok()) {
         std::fprintf(stderr, "%s\n", r.status().to_string().c_str());
@@ -107,7 +108,8 @@ int main(int argc, char** argv) {
         if (whole) {
           voxels[static_cast<size_t>(i)] = grid.voxel_of(i);
         } else {
-          for (int a = 0; a < dof; ++a) voxels[static_cast<size_t>(i)][a] = static_cast<int64_t>(rng() % static_cast<uint64_t>(s));
+          for (int a = 0; a < dof; ++a)
+            voxels[static_cast<size_t>(i)][a] = static_cast<int64_t>(rng() % static_cast<uint64_t>(s));
         }
       }
       std::vector<double> truth(voxels.size());
@@ -121,8 +123,8 @@ int main(int argc, char** argv) {
       std::string bonds;
       for (int k = 1; k < dof; ++k) bonds += (k > 1 ? "," : "") + std::to_string(r->cores.bond[k]);
       std::printf("| %d | %d (%.3g deg) | %.3g | %.2f | %lld | %d | %s | %lld | %lld%s | %.2e |\n", dof, s,
-                  (grid.axis(0).max_deg - grid.axis(0).min_deg) / (s - 1), static_cast<double>(grid.size()),
-                  secs, static_cast<long long>(r->evaluations), r->sweeps, bonds.c_str(),
+                  (grid.axis(0).max_deg - grid.axis(0).min_deg) / (s - 1), static_cast<double>(grid.size()), secs,
+                  static_cast<long long>(r->evaluations), r->sweeps, bonds.c_str(),
                   static_cast<long long>(r->cores.parameters()), static_cast<long long>(n), whole ? " (all)" : "",
                   worst / largest);
       std::fflush(stdout);

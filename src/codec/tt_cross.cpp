@@ -97,7 +97,8 @@ class Cross {
         largest = std::max(largest, std::abs(now[i]));
         if (!before.empty()) moved = std::max(moved, std::abs(now[i] - before[i]));
       }
-      const bool same_ranks = !before.empty() && std::equal(std::begin(bonds_), std::end(bonds_), std::begin(previous_bonds_));
+      const bool same_ranks =
+          !before.empty() && std::equal(std::begin(bonds_), std::end(bonds_), std::begin(previous_bonds_));
       if (same_ranks && moved <= options_.tolerance * largest) break;
       before = std::move(now);
       std::copy(std::begin(bonds_), std::end(bonds_), std::begin(previous_bonds_));
@@ -133,7 +134,8 @@ class Cross {
     m->resize(rows, cols);
     CSPZ_RETURN_IF_ERROR(sampler_(voxels, std::span<double>(m->data(), static_cast<size_t>(m->size()))));
     *evaluations += static_cast<int64_t>(voxels.size());
-    if (!m->allFinite()) return Status::invalid_argument("the sampled function is not finite at a voxel the cross asked");
+    if (!m->allFinite())
+      return Status::invalid_argument("the sampled function is not finite at a voxel the cross asked");
     return Status::ok();
   }
 
@@ -177,7 +179,8 @@ class Cross {
         std::vector<double>& tail = tt.cores[static_cast<size_t>(d_ - 1)];
         tail.assign(static_cast<size_t>(last * r), 0.0);
         for (Eigen::Index beta = 0; beta < r; ++beta) {
-          for (int64_t j = 0; j < last; ++j) tail[static_cast<size_t>(j * r + beta)] = m(rows[static_cast<size_t>(beta)], j);
+          for (int64_t j = 0; j < last; ++j)
+            tail[static_cast<size_t>(j * r + beta)] = m(rows[static_cast<size_t>(beta)], j);
         }
       }
     }

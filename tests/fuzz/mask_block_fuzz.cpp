@@ -1,8 +1,10 @@
-// Fuzz target: one block of a mask scheme (raw; lossless, tiled over cells v5, tiled v4 and
-// untiled v3; conservative; hull) decoded from (metadata, block bytes) (block_input.h), whole
+// Fuzz target: one block of a mask scheme (raw; lossless, tiled over cells v6 and v5, tiled v4
+// and untiled v3; conservative; hull) decoded from (metadata, block bytes) (block_input.h), whole
 // and, for a tiled scheme, tile by tile (every block of the section given the same bytes).
 // Checks that a decode writes only 0 and 1, that a block's class agrees with its decode, that the
-// tiles decode to the block, and that a voxel known without a decode (voxel_class) is as decoded.
+// tiles decode to the block, that a voxel known without a decode (voxel_class) is as decoded,
+// and that a tile's record (v6) fits its bound and answers every voxel of its mixed cells as
+// decoded.
 #include <algorithm>
 #include <vector>
 
@@ -36,10 +38,12 @@ void check_tiles(const cspz::fuzz::BlockInput& in, cspz::MaskDecoder& decoder, s
   const cspz::BlockTiling& t = tiles->tiles();
   const cspz::IndexBox box = in.tiling.block_box(in.block);
   const int rank = in.tiling.rank();
+  std::vector<uint8_t> record(tiles->records_bytes() > 0 ? tiles->max_record_bytes() : 0);
   for (const int64_t tile : t.blocks_in_box(box)) {
     std::vector<uint8_t> out(static_cast<size_t>(t.block_voxels(tile)));
     const cspz::MaskBlockClass c = tiles->tile_class(tile);
     if (!tiles->decode_tile_with(tile, out, scratch)) continue;
+    if (!record.empty()) CSPZ_FUZZ_CHECK(tiles->write_record(tile, out, record.data()) <= record.size());
     // The tile's voxels against the block's, in C order over the tile.
     const cspz::IndexBox tb = t.block_box(tile);
     cspz::Coord v = tb.lo;
@@ -50,6 +54,8 @@ void check_tiles(const cspz::fuzz::BlockInput& in, cspz::MaskDecoder& decoder, s
       if (c != cspz::MaskBlockClass::kMixed) CSPZ_FUZZ_CHECK(out[i] == (c == cspz::MaskBlockClass::kAllForbidden));
       const cspz::MaskBlockClass vc = tiles->voxel_class(v);
       if (vc != cspz::MaskBlockClass::kMixed) CSPZ_FUZZ_CHECK(out[i] == (vc == cspz::MaskBlockClass::kAllForbidden));
+      if (vc == cspz::MaskBlockClass::kMixed && !record.empty())
+        CSPZ_FUZZ_CHECK(tiles->record_forbidden(tile, record.data(), v) == (out[i] != 0));
       int a = rank - 1;
       while (a >= 0 && ++v[a] == tb.hi[a]) v[a] = tb.lo[a], --a;
     }
