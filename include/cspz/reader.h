@@ -115,6 +115,9 @@ class Reader final : public SpaceView {
   // A file in memory. REQUIRES: bytes outlive the reader.
   static Result<std::unique_ptr<Reader>> open_memory(std::span<const uint8_t> bytes, const ReaderOptions& options = {},
                                                      std::string name = "<memory>");
+  // Refused at compile time: a temporary's bytes are gone before the reader reads them.
+  static Result<std::unique_ptr<Reader>> open_memory(std::vector<uint8_t>&& bytes, const ReaderOptions& options = {},
+                                                     std::string name = "<memory>") = delete;
   // Any file that reads in place (file.reads_in_place()); kUnsupported otherwise. The cache's
   // slots and map are taken from `memory` (the C API hands in the caller's work memory).
   static Result<std::unique_ptr<Reader>> open(std::shared_ptr<RandomAccessFile> file, const ReaderOptions& options,

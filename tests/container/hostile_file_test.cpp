@@ -258,7 +258,8 @@ TEST_F(HostileFile, ARobotOfTheWrongShapeIsRefused) {
     return rewritten(raw_file(), [&](ContainerParts& p, json& m) { make_analytic(p, m, robot); });
   };
   // The control: an inchworm of 3 links on the 3-axis grid computes its mask.
-  auto r = Reader::open_memory(with_robot({{"model", "inchworm"}, {"links", 3}})).value();
+  const std::vector<uint8_t> control = with_robot({{"model", "inchworm"}, {"links", 3}});
+  auto r = Reader::open_memory(control).value();
   bool free = false;
   EXPECT_TRUE(r->is_free_at(Coord{}, &free).is_ok());
 
@@ -328,7 +329,8 @@ TEST_F(HostileFile, AWholeDecodeBeyondItsLimitIsRefused) {
 }
 
 TEST_F(HostileFile, ARegionOutsideTheGridIsRefusedBeforeItsArraysAreSized) {
-  auto r = Reader::open_memory(raw_file()).value();
+  const std::vector<uint8_t> file = raw_file();
+  auto r = Reader::open_memory(file).value();
   IndexBox box;
   for (int a = 0; a < 3; ++a) box.hi[a] = int64_t{1} << 40;  // 2^120 voxels: no array holds them
   Region region;
