@@ -168,12 +168,12 @@ size_t CellRecords::write(const CellClasses& classes, const IndexBox& box, const
   return at;
 }
 
-bool CellRecords::forbidden(const uint8_t* record, const Coord& tile_lo, const Coord& voxel) const {
+bool CellRecords::forbidden(const uint8_t* record, const Coord& voxel) const {
+  // Tiles start on cell boundaries: the voxel's cell among its tile's, and its position in it.
   int64_t k = 0, j = 0;
   for (int a = 0; a < rank_; ++a) {
-    const int64_t local = voxel[a] - tile_lo[a];
-    k += local / cell_edge_[a] * cell_stride_[a];
-    j += local % cell_edge_[a] * position_stride_[a];
+    k += voxel[a] / cell_edge_[a] % cells_per_tile_[a] * cell_stride_[a];
+    j += voxel[a] % cell_edge_[a] * position_stride_[a];
   }
   const size_t before = bits_before(record, k);
   const uint8_t* header = record + map_bytes_;

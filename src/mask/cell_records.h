@@ -48,9 +48,9 @@ class CellRecords {
   size_t write(const CellClasses& classes, const IndexBox& box, const uint8_t* voxels, const Coord& shape, uint8_t* out,
                int64_t* groups) const;
 
-  // Whether `voxel` is forbidden, from the record of the tile whose first voxel is `tile_lo`.
+  // Whether `voxel` is forbidden, from the record of its tile.
   // REQUIRES: the voxel lies in a mixed cell of that tile.
-  bool forbidden(const uint8_t* record, const Coord& tile_lo, const Coord& voxel) const;
+  bool forbidden(const uint8_t* record, const Coord& voxel) const;
 
  private:
   // A table of a cell's positions' offsets is kept on the stack for cells of at most this many.

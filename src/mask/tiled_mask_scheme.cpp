@@ -354,8 +354,8 @@ class TiledMaskDecoder final : public MaskSectionDecoder, public MaskTileAccess 
     int64_t groups = 0;
     return records_->write(*cells_, tiles_.block_box(tile), decoded.data(), tiles_.block_shape(tile), out, &groups);
   }
-  bool record_forbidden(int64_t tile, const uint8_t* record, const Coord& voxel) const override {
-    return records_->forbidden(record, tiles_.block_box(tile).lo, voxel);
+  bool record_forbidden(int64_t /*tile*/, const uint8_t* record, const Coord& voxel) const override {
+    return records_->forbidden(record, voxel);
   }
 
  private:
